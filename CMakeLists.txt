@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(FpiLab VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Interactive simulator of the multiple-components fixed point iteration-based adaptive controller")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FPI_BUILD_GUI "Build the Qt window, the figures and the fpisim executable" ON)
+option(FPI_BUILD_TESTS "Build the test suite" ON)
+option(FPI_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(FPI_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_subdirectory(core)
+if(FPI_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent)
+  find_package(QCustomPlotQt6 REQUIRED)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
+
+if(FPI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

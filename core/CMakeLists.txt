@@ -1,0 +1,27 @@
+# The simulation: plain C++20 and Eigen (plus the header-only nlohmann-json for the
+# scenario file). No Qt here: a test of the core links this library alone.
+
+# The presets of SPEC.md §8 live in resources/presets.json and are compiled in.
+set(FPI_PRESETS_JSON "${PROJECT_SOURCE_DIR}/resources/presets.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${FPI_PRESETS_JSON}")
+file(READ "${FPI_PRESETS_JSON}" FPI_PRESETS_TEXT)
+configure_file(presets_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp" @ONLY)
+
+add_library(fpi_core STATIC
+  abstract_rotation.cpp
+  channels.cpp
+  controller.cpp
+  delayed_plant.cpp
+  metrics.cpp
+  presets.cpp
+  scenario.cpp
+  simulation.cpp
+  trajectory_csv.cpp
+  window_filter.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
+)
+target_include_directories(fpi_core PUBLIC "${PROJECT_SOURCE_DIR}")
+target_compile_features(fpi_core PUBLIC cxx_std_20)
+target_link_libraries(fpi_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

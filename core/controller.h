@@ -1,0 +1,54 @@
+#pragma once
+// The controller's cycle (SPEC.md §2 steps 2–8): buffer, window filter, kinematic block,
+// the buffers of the fixed point iteration, the abstract rotation, and the control force
+// from the approximate model.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/abstract_rotation.h"
+#include "core/channels.h"
+#include "core/kinematic_block.h"
+#include "core/nominal.h"
+#include "core/scenario.h"
+#include "core/window_filter.h"
+
+namespace fpi {
+
+class FpiController {
+ public:
+  explicit FpiController(const Scenario& s);
+
+  // Cycle i with the measurement q̃_i and the nominal at t_i. Fills the controller's
+  // channels of `row` (q_meas … u, phi). Returns false when the rotation does not exist.
+  bool cycle(std::int64_t i, double qMeasured, const NominalPoint& nominal, Sample& row);
+
+  int length() const { return L_; }
+  const Eigen::VectorXd& deformedBuffer() const { return deformed_; }
+
+ private:
+  struct FilteredState {
+    double q, qDot;
+  };
+
+  int L_;
+  double dt_;
+  bool adaptive_;
+  double R_, lambdaA_;
+  ModelParams model_;
+  std::int64_t modelDelayCycles_;  // n̂ = round(τ̂/δt)
+
+  QuadraticWindowFilter filter_;
+  KinematicBlock kinematic_;
+  AbstractRotation rotation_;
+
+  Eigen::VectorXd window_;    // W_i, measured positions
+  Eigen::VectorXd fitted_;    // F_i = O_i, the observed buffer
+  Eigen::VectorXd desired_;   // D_i
+  Eigen::VectorXd deformed_;  // X_i
+  std::vector<FilteredState> filteredHistory_;  // q̄, q̄̇ of cycles i−n̂ … i
+};
+
+}  // namespace fpi

@@ -1,0 +1,40 @@
+#pragma once
+// The exact plant (P) of SPEC.md §1: a van der Pol oscillator whose restoring, van der
+// Pol and damping terms act on the state delayed by τ, integrated by Euler steps.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/scenario.h"
+
+namespace fpi {
+
+class DelayedPlant {
+ public:
+  DelayedPlant(const PlantParams& p, double cycleTime_s);
+
+  double q() const { return q_; }
+  double qDot() const { return qDot_; }
+
+  // Integrates over one control cycle with u held constant (`substeps` fine steps).
+  void advanceCycle(double u);
+
+  // q̈ of (P) for a delayed state and a force.
+  double acceleration(double qDelayed, double qDotDelayed, double u) const {
+    return (-p_.k * qDelayed + p_.b1 * (p_.a * p_.a - qDelayed * qDelayed) * qDotDelayed - p_.b2 * qDotDelayed + u) /
+           p_.m;
+  }
+
+ private:
+  struct State {
+    double q, qDot;
+  };
+  PlantParams p_;
+  double h_;                    // fine step δt/substeps
+  std::int64_t delaySteps_;     // n_τ = round(τ/h)
+  std::int64_t fineStep_ = 0;   // j, the index of the current state on the fine grid
+  std::vector<State> history_;  // states j−n_τ … j, slot j mod (n_τ+1)
+  double q_, qDot_;
+};
+
+}  // namespace fpi

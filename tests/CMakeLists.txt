@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(FPI_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_executable(fpi_core_tests
+  core/test_abstract_rotation.cpp
+  core/test_conformance.cpp
+  core/test_delayed_plant.cpp
+  core/test_metrics.cpp
+  core/test_presets.cpp
+  core/test_scenario.cpp
+  core/test_simulation.cpp
+  core/test_splitmix64.cpp
+  core/test_window_filter.cpp
+  core/test_support.cpp
+)
+target_link_libraries(fpi_core_tests PRIVATE fpi_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(fpi_core_tests PRIVATE FPI_TEST_DATA_DIR="${FPI_TEST_DATA_DIR}")
+gtest_discover_tests(fpi_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS core)
+
+if(FPI_BUILD_GUI)
+  add_subdirectory(cli)
+  add_subdirectory(ui)
+endif()

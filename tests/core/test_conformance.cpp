@@ -1,0 +1,94 @@
+// Conformance of all fifteen channels with the reference trajectories, which were
+// computed independently from SPEC.md (tests/data/, copied from the shared reference).
+//
+// Tolerances. The two implementations evaluate the same formulas with different, equally
+// exact arithmetic (the filter here uses the orthogonal polynomial basis instead of a hat
+// matrix; dot products sum in another order), so they differ by rounding. A rounding
+// difference of ~1e-16·|q| in a fitted position is divided by δt = 1e-3 in q̄̇ and by
+// δt² = 1e-6 in q̈ᴼᵇˢ, q̈ᴰᵉᶠ (and u = m̂·q̈ᴰᵉᶠ + …), so those channels carry ~1e-10 relative
+// noise per cycle, and the closed loop feeds it back into q. We therefore compare each
+// channel with |got − ref| ≤ atol + rtol·scale, scale = the channel's largest magnitude
+// over the run, with rtol = 1e-9 for every channel. That is six orders of magnitude below
+// any modelling error (a wrong sign, index shift or delay changes channels at the 1e-3
+// level or more) yet above the rounding noise the loop accumulates over 2000 cycles.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scenario.h"
+#include "test_support.h"
+
+namespace fpi {
+namespace {
+
+struct Case {
+  const char* name;
+};
+
+class Conformance : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Conformance, AllChannelsMatchTheReference) {
+  const std::string base = GetParam();
+  const Scenario s = scenarioFromJson(test::readFile(test::dataPath(base + ".scenario.json")));
+  const test::Csv ref = test::readCsv(test::dataPath(base + ".trajectory.csv"));
+  const test::Run run = test::runAll(s);
+
+  ASSERT_EQ(ref.header.size(), kChannelCount);
+  for (std::size_t c = 0; c < kChannelCount; ++c) ASSERT_EQ(ref.header[c], kChannels[c].csvName);
+  ASSERT_EQ(run.rows.size(), ref.rows.size());
+
+  const double rtol = 1e-9;
+  for (std::size_t c = 0; c < kChannelCount; ++c) {
+    double scale = 0.0;
+    for (const auto& r : ref.rows) scale = std::max(scale, std::abs(r[c]));
+    double worst = 0.0;
+    std::size_t worstRow = 0;
+    for (std::size_t i = 0; i < ref.rows.size(); ++i) {
+      const double d = std::abs(run.rows[i].data()[c] - ref.rows[i][c]);
+      if (d > worst) worst = d, worstRow = i;
+    }
+    const double allowed = 1e-300 + rtol * scale;
+    EXPECT_LE(worst, allowed) << base << " channel " << kChannels[c].csvName << ": largest deviation " << worst
+                              << " at row " << worstRow << " (scale " << scale << ")";
+    // Printed so that the largest deviation per channel is on record in the test log.
+    std::printf("[conformance] %s %-10s max|dev| = %.3e  relative to scale %.3e\n", base.c_str(),
+                std::string(kChannels[c].csvName).c_str(), worst, scale > 0 ? worst / scale : 0.0);
+  }
+}
+
+TEST_P(Conformance, MetricsMatchTheReference) {
+  const std::string base = GetParam();
+  const Scenario s = scenarioFromJson(test::readFile(test::dataPath(base + ".scenario.json")));
+  const auto ref = nlohmann::json::parse(test::readFile(test::dataPath(base + ".metrics.json")));
+  const test::Run run = test::runAll(s);
+  EXPECT_EQ(ref["status"], "ok");
+  EXPECT_EQ(run.metrics.outcome.status, RunStatus::Ok);
+  EXPECT_EQ(run.metrics.outcome.steps, ref["steps"].get<std::int64_t>());
+  auto near = [](const std::optional<double>& got, const nlohmann::json& want, const char* key) {
+    ASSERT_TRUE(got.has_value()) << key;
+    EXPECT_NEAR(*got, want.get<double>(), 1e-9 * std::abs(want.get<double>())) << key;
+  };
+  near(run.metrics.rmsError, ref["rms_error"], "rms_error");
+  near(run.metrics.maxAbsError, ref["max_abs_error"], "max_abs_error");
+  near(run.metrics.iae, ref["iae"], "iae");
+  near(run.metrics.ise, ref["ise"], "ise");
+  near(run.metrics.rmsU, ref["rms_u"], "rms_u");
+  near(run.metrics.maxAbsU, ref["max_abs_u"], "max_abs_u");
+  near(run.metrics.controlEffort, ref["control_effort"], "control_effort");
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, Conformance,
+                         ::testing::Values("paper-L5-adaptive-2s", "paper-L5-nonadaptive-2s",
+                                           "paper-L5-noise-adaptive-2s"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace fpi
