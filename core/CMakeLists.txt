@@ -13,6 +13,7 @@ add_library(fpi_core STATIC
   controller.cpp
   delayed_plant.cpp
   metrics.cpp
+  output_file.cpp
   presets.cpp
   scenario.cpp
   simulation.cpp

@@ -21,6 +21,10 @@ std::string formatNumber(double v) {
   if (std::isnan(v)) return "NaN";
   if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
   char buf[64];
+  if (std::floor(v) == v && std::abs(v) < 1e16) {  // integral values as integers ("100000", not "1e+05")
+    auto res = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v));
+    return std::string(buf, res.ptr);
+  }
   auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
 }
@@ -62,13 +66,17 @@ void checkNumber(std::string_view key, double v, Rule r) {
     fail(std::string(key) + " must be " + ruleText(r) + ", got " + formatNumber(v));
 }
 
+// Integer bounds print exactly (2^64 − 1 has no exact double).
+std::string formatBound(long double v) {
+  if (v == 18446744073709551615.0L) return std::to_string(std::numeric_limits<std::uint64_t>::max());
+  return formatNumber(static_cast<double>(v));
+}
+
 void checkInteger(std::string_view key, long double v, long double lo, long double hi) {
   if (v < lo)
-    fail(std::string(key) + " must be an integer >= " + formatNumber(static_cast<double>(lo)) +
-         ", got " + formatNumber(static_cast<double>(v)));
+    fail(std::string(key) + " must be an integer >= " + formatBound(lo) + ", got " + formatNumber(static_cast<double>(v)));
   if (v > hi)
-    fail(std::string(key) + " must be an integer <= " + formatNumber(static_cast<double>(hi)) +
-         ", got " + formatNumber(static_cast<double>(v)));
+    fail(std::string(key) + " must be an integer <= " + formatBound(hi) + ", got " + formatNumber(static_cast<double>(v)));
 }
 
 // One settable key of the scenario: its dotted name, how to read it from JSON into the
@@ -113,10 +121,6 @@ KeyDesc integerKey(std::string key, T& (*field)(Scenario&), long double lo, long
           double x = v.get<double>();
           if (!std::isfinite(x) || std::floor(x) != x) fail(key + " must be " + rule + ", got " + describe(v));
           checkInteger(key, x, lo, hi);
-          // 2^64 itself rounds into range as a long double compare only when hi is 2^64 - 1.
-          if (static_cast<long double>(x) >= 18446744073709551616.0L)
-            fail(key + " must be an integer <= " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
-                 ", got " + describe(v));
           field(s) = static_cast<T>(x);
         }
       },
@@ -263,7 +267,7 @@ Json parseJson(std::string_view text, const std::string& what) {
     Json j = Json::parse(text.begin(), text.end(), callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
     if (!duplicate.empty()) fail(what + ": duplicate key '" + duplicate + "'");
     return j;
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for a number overflow
     std::string msg = e.what();
     // "[json.exception.parse_error.101] parse error at line 2, column 5: ..." → "line 2, column 5: ..."
     if (auto pos = msg.find("at line "); pos != std::string::npos) msg = msg.substr(pos + 3);

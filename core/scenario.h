@@ -25,6 +25,8 @@ struct PlantParams {
   double qdot0 = 0.0;
   Integrator integrator = Integrator::SemiImplicitEuler;
   int substeps = 1;
+
+  bool operator==(const PlantParams&) const = default;
 };
 
 // The approximate model the controller believes in (hatted symbols).
@@ -35,6 +37,8 @@ struct ModelParams {
   double a = 1.0;
   double b1 = 1.0;
   double b2 = 2.0;
+
+  bool operator==(const ModelParams&) const = default;
 };
 
 struct ControllerParams {
@@ -43,6 +47,8 @@ struct ControllerParams {
   double Lambda_per_s = 2.0;
   double R = 1e4;
   double lambda_a = 0.9;
+
+  bool operator==(const ControllerParams&) const = default;
 };
 
 struct NominalParams {
@@ -50,6 +56,8 @@ struct NominalParams {
   double amplitude = 1.0;
   double omega_rad_per_s = 2.0;
   double offset = 0.0;
+
+  bool operator==(const NominalParams&) const = default;
 };
 
 struct Scenario {

@@ -16,3 +16,36 @@ void appendCsvRow(std::string& out, const Sample& row) {
 }
 
 }  // namespace fpi
+
+#include "core/output_file.h"
+
+namespace fpi {
+
+namespace {
+constexpr std::size_t kFlushBytes = 1 << 20;
+}
+
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& path)
+    : file_(std::make_unique<OutputFile>(path)) {
+  buffer_.reserve(kFlushBytes + 1024);
+  buffer_.append(csvHeader());
+  buffer_ += '\n';
+}
+
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;
+
+void TrajectoryCsvWriter::append(const Sample& row) {
+  appendCsvRow(buffer_, row);
+  if (buffer_.size() >= kFlushBytes) {
+    file_->write(buffer_);
+    buffer_.clear();
+  }
+}
+
+void TrajectoryCsvWriter::commit() {
+  file_->write(buffer_);
+  buffer_.clear();
+  file_->commit();
+}
+
+}  // namespace fpi

@@ -12,3 +12,26 @@ namespace fpi {
 void appendCsvRow(std::string& out, const Sample& row);
 
 }  // namespace fpi
+
+#include <filesystem>
+#include <memory>
+
+namespace fpi {
+
+class OutputFile;
+
+// Streams trajectory.csv to disk in blocks (memory stays bounded for any run length);
+// the file appears under its name only on commit().
+class TrajectoryCsvWriter {
+ public:
+  explicit TrajectoryCsvWriter(const std::filesystem::path& path);  // writes the header
+  ~TrajectoryCsvWriter();
+  void append(const Sample& row);
+  void commit();
+
+ private:
+  std::unique_ptr<OutputFile> file_;
+  std::string buffer_;
+};
+
+}  // namespace fpi

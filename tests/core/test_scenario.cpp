@@ -1,1 +1,191 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/scenario.h"
+#include "test_support.h"
+
+namespace fpi {
+namespace {
+
+std::string errorOf(const std::string& json) {
+  try {
+    scenarioFromJson(json);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string overrideError(const std::vector<Override>& o) {
+  try {
+    applyOverrides(Scenario{}, o);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Scenario, EmptyObjectGivesTheDefaultsOfTheSpec) {
+  const Scenario s = scenarioFromJson("{}");
+  EXPECT_EQ(s.duration_s, 10.0);
+  EXPECT_EQ(s.cycleTime_s, 1e-3);
+  EXPECT_EQ(s.bufferLength, 5);
+  EXPECT_EQ(s.noiseAmplitude, 0.0);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_TRUE(s.controller.adaptive);
+  EXPECT_EQ(s.controller.kinematic, Kinematic::PID);
+  EXPECT_EQ(s.controller.Lambda_per_s, 2.0);
+  EXPECT_EQ(s.controller.R, 1e4);
+  EXPECT_EQ(s.controller.lambda_a, 0.9);
+  EXPECT_EQ(s.plant.k, 150.0);
+  EXPECT_EQ(s.plant.m, 1.5);
+  EXPECT_EQ(s.plant.tau_s, 6e-3);
+  EXPECT_EQ(s.plant.a, 1.2);
+  EXPECT_EQ(s.plant.b1, 1.5);
+  EXPECT_EQ(s.plant.b2, 2.5);
+  EXPECT_EQ(s.plant.integrator, Integrator::SemiImplicitEuler);
+  EXPECT_EQ(s.plant.substeps, 1);
+  EXPECT_EQ(s.model.k, 100.0);
+  EXPECT_EQ(s.model.m, 1.0);
+  EXPECT_EQ(s.model.tau_s, 10e-3);
+  EXPECT_EQ(s.model.a, 1.0);
+  EXPECT_EQ(s.model.b1, 1.0);
+  EXPECT_EQ(s.model.b2, 2.0);
+  EXPECT_EQ(s.nominal.amplitude, 1.0);
+  EXPECT_EQ(s.nominal.omega_rad_per_s, 2.0);
+  EXPECT_EQ(s.nominal.offset, 0.0);
+  EXPECT_EQ(s.cycleCount(), 10000);
+}
+
+TEST(Scenario, SavedFileLoadsBackToTheSameScenario) {
+  Scenario s;
+  s.duration_s = 3.3;
+  s.cycleTime_s = 0.1 / 7.0;  // not a short decimal
+  s.bufferLength = 17;
+  s.seed = 18446744073709551615ULL;
+  s.controller.adaptive = false;
+  s.controller.kinematic = Kinematic::PD;
+  s.plant.integrator = Integrator::ExplicitEuler;
+  s.plant.substeps = 4;
+  s.model.b2 = -0.1;
+  s.nominal.offset = 1.0 / 3.0;
+  const std::string json = scenarioToJson(s);
+  EXPECT_EQ(scenarioFromJson(json), s);
+  EXPECT_NE(json.find("\"seed\": 18446744073709551615"), std::string::npos);
+}
+
+TEST(Scenario, RefusalsNameTheKeyAndTheRule) {
+  EXPECT_EQ(errorOf(R"({"buffer_length": 2})"), "buffer_length must be an integer >= 3, got 2");
+  EXPECT_EQ(errorOf(R"({"buffer_length": 5.5})"), "buffer_length must be an integer >= 3, got 5.5");
+  EXPECT_EQ(errorOf(R"({"buffer_length": 1e30})"), "buffer_length must be an integer <= 100000, got 1e+30");
+  EXPECT_EQ(errorOf(R"({"buffer_length": "5"})"), "buffer_length must be an integer >= 3, got \"5\"");
+  EXPECT_EQ(errorOf(R"({"duration_s": 0})"), "duration_s must be a finite number > 0, got 0");
+  EXPECT_EQ(errorOf(R"({"cycle_time_s": 20})"), "cycle_time_s must be <= duration_s (10), got 20");
+  EXPECT_EQ(errorOf(R"({"noise_amplitude": -0.1})"), "noise_amplitude must be a finite number >= 0, got -0.1");
+  EXPECT_EQ(errorOf(R"({"seed": -1})"), "seed must be an integer >= 0, got -1");
+  EXPECT_EQ(errorOf(R"({"seed": 18446744073709551616})"),
+            "seed must be an integer <= 18446744073709551615, got 18446744073709551616");
+  EXPECT_EQ(errorOf(R"({"controller": {"lambda_a": 1.5}})"), "controller.lambda_a must be a number from 0 to 1, got 1.5");
+  EXPECT_EQ(errorOf(R"({"controller": {"R": 0}})"), "controller.R must be a finite number > 0, got 0");
+  EXPECT_EQ(errorOf(R"({"controller": {"adaptive": 1}})"), "controller.adaptive must be true or false, got 1");
+  EXPECT_EQ(errorOf(R"({"controller": {"kinematic": "PI"}})"),
+            "controller.kinematic must be one of \"PID\", \"PD\", got \"PI\"");
+  EXPECT_EQ(errorOf(R"({"plant": {"m": 0}})"), "plant.m must be a finite number > 0, got 0");
+  EXPECT_EQ(errorOf(R"({"plant": {"tau_s": -1e-3}})"), "plant.tau_s must be a finite number >= 0, got -0.001");
+  EXPECT_EQ(errorOf(R"({"plant": {"substeps": 0}})"), "plant.substeps must be an integer >= 1, got 0");
+  EXPECT_EQ(errorOf(R"({"plant": {"integrator": "rk4"}})"),
+            "plant.integrator must be one of \"semi-implicit-euler\", \"explicit-euler\", got \"rk4\"");
+  EXPECT_EQ(errorOf(R"({"model": {"m": -1}})"), "model.m must be a finite number > 0, got -1");
+  EXPECT_EQ(errorOf(R"({"plant": 3})"), "plant must be an object, got 3");
+  EXPECT_EQ(errorOf(R"([1, 2])"), "the scenario must be a JSON object, got [1,2]");
+  EXPECT_EQ(errorOf(R"({"plant": {"k": 1e999}})"), "the scenario is not valid JSON: number overflow parsing '1e999'");
+}
+
+TEST(Scenario, UnknownKeysAreRefusedByName) {
+  EXPECT_EQ(errorOf(R"({"bufer_length": 5})").rfind("unknown key 'bufer_length' (valid keys: ", 0), 0u);
+  EXPECT_EQ(errorOf(R"({"controller": {"lambda": 0.5}})"),
+            "unknown key 'controller.lambda' (valid keys in controller: Lambda_per_s, R, adaptive, kinematic, lambda_a)");
+}
+
+TEST(Scenario, MalformedJsonNamesLineAndColumn) {
+  const std::string e = errorOf("{\n  \"seed\": 1,\n  \"duration_s\": ,\n}");
+  EXPECT_NE(e.find("the scenario is not valid JSON: line 3, column"), std::string::npos) << e;
+  EXPECT_NE(errorOf(R"({"duration_s": NaN})").find("not valid JSON: line 1, column"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"duration_s": Infinity})").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(errorOf("").find("not valid JSON"), std::string::npos);
+}
+
+TEST(Scenario, DuplicateKeysAreRefused) {
+  EXPECT_EQ(errorOf(R"({"seed": 1, "seed": 2})"), "the scenario: duplicate key 'seed'");
+}
+
+TEST(Scenario, IntegralFloatsAreAcceptedForIntegerKeys) {
+  EXPECT_EQ(scenarioFromJson(R"({"buffer_length": 7.0})").bufferLength, 7);
+  EXPECT_EQ(scenarioFromJson(R"({"seed": 18446744073709551615})").seed, 18446744073709551615ULL);
+}
+
+TEST(Scenario, OverridesTakeDottedKeysAndJsonValues) {
+  const Scenario s = applyOverrides(Scenario{}, {{"controller.lambda_a", "0.5"},
+                                                 {"plant.integrator", "explicit-euler"},
+                                                 {"buffer_length", "12"},
+                                                 {"controller.adaptive", "false"}});
+  EXPECT_EQ(s.controller.lambda_a, 0.5);
+  EXPECT_EQ(s.plant.integrator, Integrator::ExplicitEuler);
+  EXPECT_EQ(s.bufferLength, 12);
+  EXPECT_FALSE(s.controller.adaptive);
+}
+
+TEST(Scenario, BadOverridesAreRefusedByName) {
+  EXPECT_EQ(overrideError({{"controller.lambda_a", "2"}}),
+            "--set controller.lambda_a=2: controller.lambda_a must be a number from 0 to 1, got 2");
+  EXPECT_EQ(overrideError({{"duration_s", "NaN"}}),
+            "--set duration_s=NaN: duration_s must be a finite number > 0, got \"NaN\"");
+  EXPECT_EQ(overrideError({{"controller.foo", "1"}}).rfind("--set controller.foo: unknown key 'controller.foo'", 0), 0u);
+  EXPECT_EQ(overrideError({{"controller", "1"}}).rfind("--set controller: unknown key 'controller'", 0), 0u);
+  try {
+    parseOverride("lambda_a");
+    ADD_FAILURE() << "accepted a --set without '='";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "--set expects KEY=VALUE, got 'lambda_a'");
+  }
+}
+
+TEST(Scenario, LimitsThatKeepARunBounded) {
+  EXPECT_EQ(errorOf(R"({"duration_s": 1e300, "cycle_time_s": 1e-300})"),
+            "duration_s / cycle_time_s would need Infinity control cycles; at most 1000000000000 are supported");
+  EXPECT_NE(errorOf(R"({"duration_s": 1e300, "cycle_time_s": 1e-3})").find("control cycles; at most"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"plant": {"tau_s": 1e300}})").find("plant.tau_s needs a delay line"), std::string::npos);
+  EXPECT_NE(errorOf(R"({"model": {"tau_s": 1e6}})").find("model.tau_s needs a delay line"), std::string::npos);
+}
+
+TEST(Scenario, FilesThatCannotBeReadAreNamed) {
+  const auto dir = std::filesystem::temp_directory_path();
+  try {
+    loadScenarioFile(dir.string());
+    ADD_FAILURE() << "a directory was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
+  }
+  try {
+    loadScenarioFile("/nonexistent/run.json");
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "cannot read scenario file '/nonexistent/run.json'");
+  }
+  const auto path = dir / "fpi-scenario-test-bad.json";
+  std::ofstream(path) << "{\"buffer_length\": 2}";
+  try {
+    loadScenarioFile(path.string());
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "scenario file '" + path.string() + "': buffer_length must be an integer >= 3, got 2");
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace fpi

@@ -1,0 +1,11 @@
+add_library(fpi_app STATIC
+  cli.cpp
+  headless.cpp
+)
+target_link_libraries(fpi_app PUBLIC fpi_core fpi_figures fpi_gui Qt6::Core Qt6::Widgets)
+target_compile_options(fpi_app PRIVATE -Wall -Wextra)
+
+add_executable(fpisim main.cpp)
+target_link_libraries(fpisim PRIVATE fpi_app)
+install(TARGETS fpisim RUNTIME DESTINATION bin)
+target_compile_definitions(fpi_app PUBLIC FPI_VERSION="${PROJECT_VERSION}")

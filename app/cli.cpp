@@ -1,0 +1,232 @@
+#include "app/cli.h"
+
+#include <cmath>
+#include <limits>
+
+#include <QCommandLineParser>
+#include <QFileInfo>
+
+#include "core/presets.h"
+
+namespace fpi::app {
+namespace {
+
+const char* const kUsageHint = " (see 'fpisim --help')";
+
+ParseOutcome usageError(const QString& message) {
+  ParseOutcome r;
+  r.exitCode = 2;
+  r.error = "fpisim: " + message;
+  return r;
+}
+
+bool parseSize(const QString& text, int& w, int& h) {
+  const auto parts = text.toLower().split('x');
+  if (parts.size() != 2) return false;
+  bool okW = false, okH = false;
+  w = parts[0].toInt(&okW);
+  h = parts[1].toInt(&okH);
+  return okW && okH && w >= 200 && h >= 150 && w <= 10000 && h <= 10000;
+}
+
+}  // namespace
+
+QString presetListing() {
+  QString out;
+  int width = 0;
+  for (const auto& p : presets()) width = std::max(width, static_cast<int>(p.name.size()));
+  for (const auto& p : presets())
+    out += QString::fromStdString(p.name).leftJustified(width + 2) + QString::fromStdString(p.description) +
+           " (seed paper fig. " + QString::fromStdString(p.figures) + ")\n";
+  return out;
+}
+
+SweepAxis parseSweep(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got '" + spec + "'");
+  SweepAxis axis;
+  axis.key = spec.substr(0, eq);
+  const std::string rest = spec.substr(eq + 1);
+  bool known = false;
+  for (const auto& k : scenarioKeys()) known = known || k == axis.key;
+  if (!known) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
+  if (rest.empty()) throw ScenarioError("--sweep " + axis.key + ": no values given");
+  if (rest.find(':') != std::string::npos) {
+    const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
+    if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
+      throw ScenarioError("--sweep " + axis.key + ": a range is START:STOP:STEP, got '" + rest + "'");
+    auto number = [&](const std::string& text, const char* what) {
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || text.empty() || !std::isfinite(v))
+        throw ScenarioError("--sweep " + axis.key + ": " + what + " must be a finite number, got '" + text + "'");
+      return v;
+    };
+    const double start = number(rest.substr(0, c1), "START");
+    const double stop = number(rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
+    const double step = number(rest.substr(c2 + 1), "STEP");
+    if (step == 0.0) throw ScenarioError("--sweep " + axis.key + ": STEP must not be 0");
+    if ((stop - start) / step < -1e-9)
+      throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " is empty (STEP goes away from STOP)");
+    const double count = std::floor((stop - start) / step + 1e-9) + 1;
+    if (count > 1e6) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " has more than 10^6 values");
+    for (long k = 0; k < static_cast<long>(count); ++k) {
+      const double v = start + static_cast<double>(k) * step;
+      // Values START + k·STEP while they do not exceed STOP by more than 1e-9·|STEP|.
+      if (step > 0 ? v > stop + 1e-9 * std::abs(step) : v < stop - 1e-9 * std::abs(step)) break;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", v);
+      // Integral values print as integers so that integer keys accept them.
+      if (std::floor(v) == v && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+      axis.values.emplace_back(buf);
+    }
+  } else {
+    std::size_t begin = 0;
+    while (begin <= rest.size()) {
+      const auto comma = rest.find(',', begin);
+      const std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+      if (item.empty()) throw ScenarioError("--sweep " + axis.key + ": empty value in '" + rest + "'");
+      axis.values.push_back(item);
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+  }
+  if (axis.values.empty()) throw ScenarioError("--sweep " + axis.key + ": no values in '" + rest + "'");
+  return axis;
+}
+
+ParseOutcome parseCommandLine(const QStringList& args) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "FPI Lab: the fixed point iteration-based adaptive controller (abstract rotation of a buffer of "
+      "filtered positions) controlling a time-delayed van der Pol oscillator through an imprecise model.");
+  parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+  const QCommandLineOption help({"h", "help"}, "Show this help and exit.");
+  const QCommandLineOption version("version", "Show the version and exit.");
+  const QCommandLineOption preset("preset", "Start from the preset NAME (see --list-presets).", "NAME");
+  const QCommandLineOption scenario("scenario", "Start from the scenario file FILE (JSON).", "FILE");
+  const QCommandLineOption set("set", "Override one scenario key, e.g. controller.lambda_a=0.5 (repeatable).",
+                               "KEY=VALUE");
+  const QCommandLineOption headless("headless", "Run without a window and export into --out.");
+  const QCommandLineOption out("out", "Output directory of --headless (created if missing).", "DIR");
+  const QCommandLineOption formats("formats", "Comma-separated outputs of --headless: csv,json,png,svg,pdf "
+                                              "(default csv,json,png).", "LIST");
+  const QCommandLineOption imageSize("image-size", "Size of exported figures in pixels (default 1200x800).", "WxH");
+  const QCommandLineOption listPresets("list-presets", "List the presets with a line of description each.");
+  const QCommandLineOption screenshot("screenshot", "Open the window, let the run finish, save the window to FILE.png, "
+                                                    "exit.", "FILE.png");
+  const QCommandLineOption compare("compare", "With --headless: run adaptive and non-adaptive with the same noise.");
+  const QCommandLineOption sweep("sweep", "With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
+                                          "(repeatable: every combination).", "SPEC");
+  const QCommandLineOption jobs("jobs", "Threads of --sweep (default: the number of cores).", "N");
+  const QCommandLineOption yes("yes", "Allow a sweep of more than 10000 combinations.");
+  parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
+                     compare, sweep, jobs, yes});
+
+  if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
+  if (!parser.positionalArguments().isEmpty())
+    return usageError("unexpected argument '" + parser.positionalArguments().first() + "'" + kUsageHint);
+
+  ParseOutcome r;
+  if (parser.isSet(help)) {
+    r.output = parser.helpText() +
+               "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
+               "(nothing is written), 1 for anything else.\n";
+    return r;
+  }
+  if (parser.isSet(version)) {
+    r.output = "fpisim " FPI_VERSION "\n";
+    return r;
+  }
+  if (parser.isSet(listPresets)) {
+    r.output = presetListing();
+    return r;
+  }
+
+  Options o;
+  const bool isHeadless = parser.isSet(headless);
+  const bool isScreenshot = parser.isSet(screenshot);
+  if (isHeadless && isScreenshot) return usageError("--headless and --screenshot exclude each other");
+  o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
+
+  // Options that belong to --headless only.
+  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize})
+    if (!isHeadless && parser.isSet(*opt))
+      return usageError("--" + opt->names().constLast() + " needs --headless");
+  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize})
+    if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
+  if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
+
+  try {
+    std::vector<Override> overrides;
+    for (const auto& s : parser.values(set)) overrides.push_back(parseOverride(s.toStdString()));
+    if (parser.isSet(preset)) {
+      const std::string name = parser.value(preset).toStdString();
+      o.scenario = scenarioWithOverrides(presetJson(name), overrides);
+      o.sourceDescription = "preset " + parser.value(preset);
+      o.scenarioGiven = true;
+    } else if (parser.isSet(scenario)) {
+      const Scenario fromFile = loadScenarioFile(parser.value(scenario).toStdString());
+      o.scenario = applyOverrides(fromFile, overrides);
+      o.sourceDescription = "scenario " + QFileInfo(parser.value(scenario)).fileName();
+      o.scenarioGiven = true;
+    } else {
+      o.scenario = applyOverrides(Scenario{}, overrides);
+      o.sourceDescription = "default scenario";
+      o.scenarioGiven = !overrides.empty();
+    }
+    for (const auto& s : parser.values(sweep)) o.sweeps.push_back(parseSweep(s.toStdString()));
+  } catch (const ScenarioError& e) {
+    return usageError(QString::fromUtf8(e.what()));
+  }
+
+  if (isScreenshot) {
+    o.screenshotPath = parser.value(screenshot);
+    if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))
+      return usageError("--screenshot needs a file name ending in .png, got '" + o.screenshotPath + "'");
+  }
+
+  if (isHeadless) {
+    if (!parser.isSet(out)) return usageError("--headless needs --out DIR");
+    o.outDir = parser.value(out);
+    if (o.outDir.isEmpty()) return usageError("--out needs a directory name");
+    const QFileInfo outInfo(o.outDir);
+    if (outInfo.exists() && !outInfo.isDir()) return usageError("--out '" + o.outDir + "' exists and is not a directory");
+    if (parser.isSet(formats)) {
+      o.formats = OutputFormats{false, false, false, false, false};
+      const auto list = parser.value(formats).split(',');
+      for (const auto& raw : list) {
+        const QString f = raw.trimmed().toLower();
+        if (f == "csv") o.formats.csv = true;
+        else if (f == "json") o.formats.json = true;
+        else if (f == "png") o.formats.png = true;
+        else if (f == "svg") o.formats.svg = true;
+        else if (f == "pdf") o.formats.pdf = true;
+        else return usageError("--formats: unknown format '" + raw + "' (valid: csv, json, png, svg, pdf)");
+      }
+    }
+    if (parser.isSet(imageSize) && !parseSize(parser.value(imageSize), o.imageWidth, o.imageHeight))
+      return usageError("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '" +
+                        parser.value(imageSize) + "'");
+    o.compare = parser.isSet(compare);
+    o.yes = parser.isSet(yes);
+    if (o.compare && !o.sweeps.empty()) return usageError("--compare and --sweep exclude each other");
+    if (parser.isSet(jobs)) {
+      if (o.sweeps.empty()) return usageError("--jobs needs --sweep");
+      bool ok = false;
+      o.jobs = parser.value(jobs).toInt(&ok);
+      if (!ok || o.jobs < 1 || o.jobs > 256) return usageError("--jobs must be an integer from 1 to 256, got '" +
+                                                               parser.value(jobs) + "'");
+    }
+  }
+  r.options = std::move(o);
+  return r;
+}
+
+}  // namespace fpi::app

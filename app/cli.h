@@ -1,0 +1,59 @@
+#pragma once
+// The command line of SPEC.md §7, parsed and checked before anything is written.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QString>
+#include <QStringList>
+
+#include "core/scenario.h"
+
+namespace fpi::app {
+
+enum class Mode { Gui, Headless, Screenshot, ListPresets, Help, Version };
+
+struct OutputFormats {
+  bool csv = true, json = true, png = true, svg = false, pdf = false;
+  bool anyImage() const { return png || svg || pdf; }
+};
+
+// One --sweep: the key as given and the values it takes.
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;  // JSON texts, one per value
+};
+
+struct Options {
+  Mode mode = Mode::Gui;
+  Scenario scenario;          // the effective scenario (preset or file, with --set applied)
+  bool scenarioGiven = false; // --preset or --scenario was given
+  QString sourceDescription;  // "preset paper-L5-adaptive", "scenario run.json", "default scenario"
+  QString outDir;
+  OutputFormats formats;
+  int imageWidth = 1200, imageHeight = 800;
+  QString screenshotPath;
+  bool compare = false;
+  std::vector<SweepAxis> sweeps;
+  int jobs = 0;  // 0: the number of cores
+  bool yes = false;
+};
+
+struct ParseOutcome {
+  std::optional<Options> options;  // set when the program should go on
+  int exitCode = 0;                // otherwise: exit with this status
+  QString output;                  // ... after printing this on stdout
+  QString error;                   // ... or this on stderr (one line naming the problem)
+};
+
+// `args` without the program name.
+ParseOutcome parseCommandLine(const QStringList& args);
+
+// The text of --list-presets.
+QString presetListing();
+
+// Sweep specification KEY=START:STOP:STEP or KEY=V1,V2,...; throws ScenarioError.
+SweepAxis parseSweep(const std::string& spec);
+
+}  // namespace fpi::app

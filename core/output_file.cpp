@@ -1,0 +1,65 @@
+#include "core/output_file.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace fpi {
+
+std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
+  static std::atomic<unsigned> counter{0};
+  const auto name = "." + target.stem().string() + "." + std::to_string(::getpid()) + "." +
+                    std::to_string(counter.fetch_add(1)) + ".part" + target.extension().string();
+  return target.parent_path() / name;
+}
+
+OutputFile::OutputFile(std::filesystem::path target) : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
+  file_ = std::fopen(temp_.c_str(), "wb");
+  if (!file_) {
+    const std::string why = std::strerror(errno);
+    throw OutputError("cannot write '" + target_.string() + "': " + why);
+  }
+}
+
+OutputFile::~OutputFile() {
+  if (file_) std::fclose(file_);
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove(temp_, ec);
+  }
+}
+
+void OutputFile::fail(const std::string& what) {
+  const std::string why = std::strerror(errno);
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(temp_, ec);
+  throw OutputError("cannot write '" + target_.string() + "': " + what + (why.empty() ? "" : ": " + why));
+}
+
+void OutputFile::write(std::string_view data) {
+  if (!file_) throw OutputError("cannot write '" + target_.string() + "': file is closed");
+  if (!data.empty() && std::fwrite(data.data(), 1, data.size(), file_) != data.size()) fail("write failed");
+}
+
+void OutputFile::commit() {
+  if (!file_) throw OutputError("cannot write '" + target_.string() + "': file is closed");
+  if (std::fflush(file_) != 0) fail("flush failed");
+  const int closed = std::fclose(file_);
+  file_ = nullptr;
+  if (closed != 0) fail("close failed");
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0) fail("rename failed");
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::filesystem::path& target, std::string_view content) {
+  OutputFile f(target);
+  f.write(content);
+  f.commit();
+}
+
+}  // namespace fpi

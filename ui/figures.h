@@ -1,0 +1,83 @@
+#pragma once
+// The six figures of a run (SPEC.md §7), drawn with QCustomPlot. The same code draws the
+// window's live plots and the headless exports, so an exported image looks like the plot
+// on screen.
+//
+// Everything here touches widgets: call it from the GUI thread, with a QApplication alive
+// (headless: QT_QPA_PLATFORM=offscreen).
+
+#include <array>
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include <QColor>
+#include <QString>
+
+#include "core/recording.h"
+
+class QCustomPlot;
+
+namespace fpi::ui {
+
+enum class Figure { Trajectory, Phase, Accelerations, Control, Rotation, Error };
+inline constexpr std::array kFigures = {Figure::Trajectory, Figure::Phase, Figure::Accelerations,
+                                        Figure::Control,    Figure::Rotation, Figure::Error};
+
+// File stem of the figure: "trajectory", "phase", "accelerations", "control", "rotation", "error".
+std::string_view figureName(Figure f);
+// Human title: "Trajectory and nominal", ...
+QString figureTitle(Figure f);
+
+enum class ImageFormat { Png, Svg, Pdf };
+std::string_view formatExtension(ImageFormat f);  // "png", "svg", "pdf"
+
+// One run drawn into a figure: its data and the name it has in the legend
+// ("adaptive", "non-adaptive"). Several runs are overlaid (twin / compare mode).
+struct RunView {
+  const RunRecord* run = nullptr;
+  QString label;
+};
+
+// Pen widths: 1 keeps live plots of dense data fast; exports use the thicker pen.
+inline constexpr double kLivePenWidth = 1.0;
+inline constexpr double kExportPenWidth = 1.5;
+
+// Colours (Okabe–Ito, colour-blind safe). Quantities of the nominal trajectory are black
+// and dashed; run 0 draws in blues and green, run 1 in vermillion, purple and orange, so
+// each run is one colour family. runColor is the family's main colour (the realised q,
+// u, φ, e of that run): for labels next to the plots.
+QColor runColor(int runIndex);
+QColor nominalColor();
+
+// Prepares `plot` for figure `f` with `runLabels.size()` overlaid runs: axes with labels and
+// units, grid, legend, title, one graph (or curve, for the phase portrait) per drawn
+// quantity and run, in colour-blind-safe colours. Clears what was there before.
+// Quantities of the nominal trajectory (qᴺ, q̈ᴺ, the nominal phase curve) are drawn once,
+// from run 0: overlaid runs share their nominal, as twin runs do. With more than one run
+// each run's legend entries carry its label ("q (adaptive)").
+void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLabels,
+                 double penWidth = kLivePenWidth);
+
+// Replaces the data of run `index` (as given to setupFigure) with the run's recording,
+// skipping non-finite samples; sets the title's status line (diverged at t = … s: reason)
+// and the axis ranges (time axes span the scenario's duration). Does not replot.
+void setFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run);
+
+// Live plots: appends rows [fromRow, run.recording.size()) of run `index` to what the plot
+// already holds (rows before fromRow must have been given before), then updates the
+// status line and the ranges like setFigureData. Does not replot.
+void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow);
+
+// The status of a run in one line, as the title shows it: "running: t = 1.2 s of 10 s",
+// "completed: T = 10 s, 10000 cycles", "diverged at t = 1.234 s: buffer norm ≥ R".
+QString statusText(const RunRecord& run);
+
+// Sets up the figure, fills it with the runs, and writes it to `path` at width × height
+// pixels (PNG, SVG or PDF). Returns false and sets *error (naming the path) on failure.
+// The file is written under a temporary name in the same directory and renamed onto
+// `path` when complete, so `path` never holds a partial image.
+bool saveFigure(Figure f, const std::vector<RunView>& runs, ImageFormat format, const QString& path,
+                int width = 1200, int height = 800, QString* error = nullptr);
+
+}  // namespace fpi::ui

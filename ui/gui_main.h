@@ -1,0 +1,26 @@
+#pragma once
+// Entry point of the interactive window, called by app/main.cpp.
+
+#include <QString>
+
+#include "core/scenario.h"
+
+class QApplication;
+
+namespace fpi::ui {
+
+struct GuiOptions {
+  // Empty: interactive. Otherwise: let the run finish, grab the whole window into this
+  // PNG file, and exit (SPEC.md §7 --screenshot).
+  QString screenshotPath;
+  // Where the initial scenario came from, for the title bar ("preset paper-L5-adaptive").
+  QString sourceDescription;
+  // True when the initial scenario was given on the command line (a preset or a file);
+  // otherwise the window may restore the last session's scenario.
+  bool scenarioGiven = false;
+};
+
+// Opens the main window on `initial` and runs the event loop. Returns the exit status.
+int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options);
+
+}  // namespace fpi::ui
