@@ -17,12 +17,14 @@ add_library(fpi_core STATIC
   presets.cpp
   scenario.cpp
   simulation.cpp
+  sweep.cpp
   trajectory_csv.cpp
   window_filter.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
 )
 target_include_directories(fpi_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_features(fpi_core PUBLIC cxx_std_20)
-target_link_libraries(fpi_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,179 @@
+#include "core/sweep.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "core/run.h"
+
+namespace fpi {
+
+namespace {
+
+std::string formatValue(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, res.ptr);
+}
+
+bool isKnownKey(const std::string& key) {
+  for (const auto& k : scenarioKeys())
+    if (k == key) return true;
+  return false;
+}
+
+double parseNumber(const std::string& key, const std::string& text, const char* what) {
+  double v = 0;
+  const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
+    throw ScenarioError("--sweep " + key + ": " + what + " must be a finite number, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+SweepAxis parseSweepAxis(const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got '" + spec + "'");
+  SweepAxis axis;
+  axis.key = spec.substr(0, eq);
+  const std::string rest = spec.substr(eq + 1);
+  if (!isKnownKey(axis.key)) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
+  if (rest.empty()) throw ScenarioError("--sweep " + axis.key + ": no values given");
+  if (rest.find(':') != std::string::npos) {
+    const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
+    if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
+      throw ScenarioError("--sweep " + axis.key + ": a range is START:STOP:STEP, got '" + rest + "'");
+    const double start = parseNumber(axis.key, rest.substr(0, c1), "START");
+    const double stop = parseNumber(axis.key, rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
+    const double step = parseNumber(axis.key, rest.substr(c2 + 1), "STEP");
+    if (step == 0.0) throw ScenarioError("--sweep " + axis.key + ": STEP must not be 0");
+    const double tolerance = 1e-9 * std::abs(step);
+    const bool beyond = step > 0 ? start > stop + tolerance : start < stop - tolerance;
+    if (beyond) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " is empty");
+    const double count = std::floor((stop - start) / step + 1e-9) + 1;
+    if (count > 1e6) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " has more than 1000000 values");
+    for (std::int64_t k = 0;; ++k) {
+      const double v = start + static_cast<double>(k) * step;
+      if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
+      axis.values.push_back(formatValue(v));
+    }
+  } else {
+    std::size_t begin = 0;
+    for (;;) {
+      const auto comma = rest.find(',', begin);
+      std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+      if (item.empty()) throw ScenarioError("--sweep " + axis.key + ": empty value in '" + rest + "'");
+      axis.values.push_back(std::move(item));
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+  }
+  return axis;
+}
+
+std::uint64_t combinationCount(const std::vector<SweepAxis>& axes) {
+  std::uint64_t n = 1;
+  for (const auto& a : axes) {
+    if (a.values.empty()) return 0;
+    if (n > UINT64_MAX / a.values.size()) return UINT64_MAX;
+    n *= a.values.size();
+  }
+  return n;
+}
+
+SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes) {
+  SweepPlan plan;
+  plan.axes = axes;
+  const std::uint64_t total = combinationCount(axes);
+  std::vector<std::size_t> idx(axes.size(), 0);
+  for (std::uint64_t c = 0; c < total; ++c) {
+    std::vector<Override> overrides;
+    std::string where;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      overrides.push_back({axes[a].key, axes[a].values[idx[a]]});
+      where += (where.empty() ? "" : ", ") + axes[a].key + "=" + axes[a].values[idx[a]];
+    }
+    try {
+      plan.scenarios.push_back(applyOverrides(base, overrides));
+    } catch (const ScenarioError& e) {
+      std::string msg = e.what();
+      if (msg.rfind("--set ", 0) == 0) msg = msg.substr(msg.find(": ") + 2);
+      throw ScenarioError("--sweep combination " + where + ": " + msg);
+    }
+    plan.index.push_back(idx);
+    for (std::size_t a = axes.size(); a-- > 0;) {  // the last axis varies fastest
+      if (++idx[a] < axes[a].values.size()) break;
+      idx[a] = 0;
+    }
+  }
+  return plan;
+}
+
+SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
+                     const std::atomic<bool>* cancel) {
+  const std::size_t total = plan.scenarios.size();
+  SweepResult result;
+  result.metrics.resize(total);
+  result.done.assign(total, false);
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(total, 1)));
+
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::vector<char> done(total, 0);
+  auto worker = [&] {
+    for (;;) {
+      if (cancel && cancel->load()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= total) return;
+      Metrics m = runScenario(plan.scenarios[i], [](const Sample&) {});
+      std::lock_guard lock(mutex);
+      result.metrics[i] = std::move(m);
+      done[i] = 1;
+      ++result.completed;
+      if (progress) progress(result.completed, total);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < total; ++i) result.done[i] = done[i] != 0;
+  result.cancelled = result.completed < total;
+  return result;
+}
+
+std::string sweepCsv(const SweepPlan& plan, const SweepResult& result) {
+  std::string out;
+  for (const auto& a : plan.axes) out += a.key + ",";
+  out += "status,diverged_at_s,steps,rms_error,max_abs_error,iae,ise,rms_u,max_abs_u,control_effort,reason\n";
+  auto cell = [&out](const std::optional<double>& v) {
+    if (v) out += formatValue(*v);
+    out += ',';
+  };
+  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
+    if (!result.done[i]) continue;
+    for (std::size_t a = 0; a < plan.axes.size(); ++a) {
+      std::string v = plan.axes[a].values[plan.index[i][a]];
+      if (v.find_first_of(",\"") != std::string::npos) {  // RFC 4180 quoting
+        std::string q = "\"";
+        for (char ch : v) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        v = q + "\"";
+      }
+      out += v + ",";
+    }
+    const Metrics& m = result.metrics[i];
+    out += std::string(toString(m.outcome.status)) + ",";
+    cell(m.outcome.divergedAt_s);
+    out += std::to_string(m.outcome.steps) + ",";
+    for (const auto* v : {&m.rmsError, &m.maxAbsError, &m.iae, &m.ise, &m.rmsU, &m.maxAbsU, &m.controlEffort}) cell(*v);
+    out += m.outcome.reason + "\n";
+  }
+  return out;
+}
+
+}  // namespace fpi

@@ -1,0 +1,55 @@
+#pragma once
+// Parameter sweeps: every combination of the swept values, run independently and in
+// parallel. Each combination is a whole run of its own scenario, so a sweep row equals
+// the single run with the same values, whatever the number of threads.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/metrics.h"
+#include "core/scenario.h"
+
+namespace fpi {
+
+// One swept key and its values, as JSON texts (taken as strings when not JSON, as --set does).
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+// KEY=START:STOP:STEP (values START + k·STEP while they do not pass STOP by more than
+// 1e-9·|STEP|) or KEY=V1,V2,...; throws ScenarioError naming the problem.
+SweepAxis parseSweepAxis(const std::string& spec);
+
+struct SweepPlan {
+  std::vector<SweepAxis> axes;
+  std::vector<Scenario> scenarios;             // one per combination, the last axis varying fastest
+  std::vector<std::vector<std::size_t>> index;  // per combination: the value index on each axis
+};
+
+// Builds and validates every combination; throws ScenarioError naming the combination.
+SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes);
+// The number of combinations (the product of the axes' sizes), saturating.
+std::uint64_t combinationCount(const std::vector<SweepAxis>& axes);
+
+struct SweepResult {
+  std::vector<Metrics> metrics;  // one per combination (steps = 0, status Running where not run)
+  std::vector<bool> done;
+  std::size_t completed = 0;
+  bool cancelled = false;
+};
+
+// Runs the plan on `jobs` threads (0: the number of cores). `progress(completed, total)`
+// is called from the worker threads, serialised. Stops taking new combinations as soon as
+// *cancel is true; combinations already running finish.
+SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
+                     const std::atomic<bool>* cancel = nullptr);
+
+// sweep.csv: the swept keys (named as given), status, diverged_at_s, steps, the metrics,
+// and the reason; one row per finished combination, in combination order.
+std::string sweepCsv(const SweepPlan& plan, const SweepResult& result);
+
+}  // namespace fpi

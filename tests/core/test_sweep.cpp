@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/run.h"
+#include "core/sweep.h"
+
+namespace fpi {
+namespace {
+
+std::string refusal(const std::string& spec) {
+  try {
+    parseSweepAxis(spec);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Scenario shortScenario() {
+  Scenario s;
+  s.duration_s = 0.5;
+  return s;
+}
+
+}  // namespace
+
+TEST(Sweep, RangesAreInclusiveWithinTheTolerance) {
+  EXPECT_EQ(parseSweepAxis("buffer_length=3:9:2").values, (std::vector<std::string>{"3", "5", "7", "9"}));
+  // 0.1 + 2·0.1 ≠ 0.3 in binary; SPEC.md's 1e-9·|STEP| tolerance keeps the last value.
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.1:0.3:0.1").values.size(), 3u);
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=1:0:-0.5").values, (std::vector<std::string>{"1", "0.5", "0"}));
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.2:0.2:0.1").values, (std::vector<std::string>{"0.20000000000000001"}));
+  EXPECT_EQ(parseSweepAxis("controller.kinematic=PID,PD").values, (std::vector<std::string>{"PID", "PD"}));
+}
+
+TEST(Sweep, BadSpecificationsNameTheProblem) {
+  EXPECT_EQ(refusal("controller.foo=1:2:1"), "--sweep controller.foo: unknown key 'controller.foo'");
+  EXPECT_EQ(refusal("buffer_length=3:9:0"), "--sweep buffer_length: STEP must not be 0");
+  EXPECT_EQ(refusal("buffer_length=9:3:1"), "--sweep buffer_length: the range 9:3:1 is empty");
+  EXPECT_EQ(refusal("buffer_length=3:x:1"), "--sweep buffer_length: STOP must be a finite number, got 'x'");
+  EXPECT_EQ(refusal("buffer_length=3:9"), "--sweep buffer_length: a range is START:STOP:STEP, got '3:9'");
+  EXPECT_EQ(refusal("buffer_length="), "--sweep buffer_length: no values given");
+  EXPECT_EQ(refusal("buffer_length=3,,5"), "--sweep buffer_length: empty value in '3,,5'");
+  EXPECT_EQ(refusal("buffer_length"), "--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got 'buffer_length'");
+  EXPECT_EQ(refusal("seed=0:1e9:1"), "--sweep seed: the range 0:1e9:1 has more than 1000000 values");
+}
+
+TEST(Sweep, PlanIsTheProductWithTheLastKeyFastest) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("buffer_length=3,4"), parseSweepAxis("seed=1:3:1")});
+  ASSERT_EQ(plan.scenarios.size(), 6u);
+  EXPECT_EQ(plan.scenarios[0].bufferLength, 3);
+  EXPECT_EQ(plan.scenarios[0].seed, 1u);
+  EXPECT_EQ(plan.scenarios[2].seed, 3u);
+  EXPECT_EQ(plan.scenarios[3].bufferLength, 4);
+  EXPECT_EQ(plan.scenarios[3].seed, 1u);
+}
+
+TEST(Sweep, InvalidCombinationIsRefusedBeforeAnythingRuns) {
+  try {
+    planSweep(shortScenario(), {parseSweepAxis("buffer_length=1:5:1")});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "--sweep combination buffer_length=1: buffer_length must be an integer >= 3, got 1");
+  }
+}
+
+// Each row equals the single run with the same values, and the CSV does not depend on
+// the number of threads.
+TEST(Sweep, RowsEqualSingleRunsForAnyNumberOfJobs) {
+  Scenario base = shortScenario();
+  base.noiseAmplitude = 0.01;
+  const auto plan = planSweep(base, {parseSweepAxis("buffer_length=3:12:1"), parseSweepAxis("controller.lambda_a=0.5,1")});
+  const auto one = runSweep(plan, 1, {});
+  const auto two = runSweep(plan, 2, {});
+  const auto three = runSweep(plan, 3, {});
+  EXPECT_EQ(sweepCsv(plan, one), sweepCsv(plan, two));
+  EXPECT_EQ(sweepCsv(plan, one), sweepCsv(plan, three));
+  ASSERT_EQ(one.completed, plan.scenarios.size());
+  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
+    const Metrics single = runScenario(plan.scenarios[i], [](const Sample&) {});
+    EXPECT_EQ(std::memcmp(&*single.rmsError, &*two.metrics[i].rmsError, sizeof(double)), 0) << i;
+    EXPECT_EQ(single.outcome.steps, two.metrics[i].outcome.steps);
+  }
+}
+
+TEST(Sweep, CsvHasTheKeysAsGivenThenStatusAndMetrics) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("controller.R=0.01,10000")});
+  const auto csv = sweepCsv(plan, runSweep(plan, 2, {}));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "controller.R,status,diverged_at_s,steps,rms_error,max_abs_error,iae,ise,rms_u,max_abs_u,control_effort,reason");
+  // The small R diverges: its row holds diverged_at_s = steps·δt.
+  const auto row = csv.find("\n0.01,diverged,");
+  ASSERT_NE(row, std::string::npos) << csv;
+  std::size_t at = row + std::strlen("\n0.01,diverged,"), used = 0;
+  const double divergedAt = std::stod(csv.substr(at), &used);
+  const long steps = std::stol(csv.substr(at + used + 1));
+  EXPECT_GT(steps, 0);
+  EXPECT_EQ(divergedAt, steps * 1e-3);
+  EXPECT_NE(csv.find(",buffer norm ≥ R\n"), std::string::npos);
+  EXPECT_NE(csv.find("\n10000,ok,,500,"), std::string::npos) << csv;
+}
+
+TEST(Sweep, CancelKeepsTheFinishedRows) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("seed=1:200:1")});
+  std::atomic<bool> cancel{false};
+  const auto result = runSweep(plan, 2, [&](std::size_t done, std::size_t) { if (done >= 10) cancel = true; }, &cancel);
+  EXPECT_TRUE(result.cancelled);
+  EXPECT_GE(result.completed, 10u);
+  EXPECT_LT(result.completed, 200u);
+  const auto csv = sweepCsv(plan, result);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), result.completed + 1);
+}
+
+}  // namespace fpi
