@@ -24,7 +24,7 @@ class AbstractRotation {
   double augmentedComponent() const { return augmented_; }
 
  private:
-  Eigen::VectorXd e1_, e2_, X_;  // workspace of size L+1
+  Eigen::VectorXd w_;  // w = â − c·e1, of size L+1 (e2 = w/‖w‖)
   double augmented_ = 0.0;
 };
 

@@ -11,8 +11,14 @@ namespace fpi {
 
 std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
   static std::atomic<unsigned> counter{0};
-  const auto name = "." + target.stem().string() + "." + std::to_string(::getpid()) + "." +
-                    std::to_string(counter.fetch_add(1)) + ".part" + target.extension().string();
+  std::string name = ".";
+  name += target.stem().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += '.';
+  name += std::to_string(counter.fetch_add(1));
+  name += ".part";
+  name += target.extension().string();
   return target.parent_path() / name;
 }
 

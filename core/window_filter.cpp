@@ -16,10 +16,19 @@ QuadraticWindowFilter::QuadraticWindowFilter(int length) : p1_(length), p2_(leng
 }
 
 void QuadraticWindowFilter::apply(const Eigen::VectorXd& window, Eigen::VectorXd& fitted) const {
-  const double c0 = window.sum() / norm0_;
-  const double c1 = p1_.dot(window) / norm1_;
-  const double c2 = p2_.dot(window) / norm2_;
-  fitted.array() = c0 + c1 * p1_.array() + c2 * p2_.array();
+  const Eigen::Index L = window.size();
+  const double* w = window.data();
+  const double* p1 = p1_.data();
+  const double* p2 = p2_.data();
+  double m0 = 0, m1 = 0, m2 = 0;  // the projections on the three basis polynomials
+  for (Eigen::Index k = 0; k < L; ++k) {
+    m0 += w[k];
+    m1 += p1[k] * w[k];
+    m2 += p2[k] * w[k];
+  }
+  const double c0 = m0 / norm0_, c1 = m1 / norm1_, c2 = m2 / norm2_;
+  double* f = fitted.data();
+  for (Eigen::Index k = 0; k < L; ++k) f[k] = c0 + c1 * p1[k] + c2 * p2[k];
 }
 
 }  // namespace fpi
