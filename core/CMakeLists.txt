@@ -11,6 +11,7 @@ add_library(fpi_core STATIC
   abstract_rotation.cpp
   channels.cpp
   controller.cpp
+  decimated_recording.cpp
   delayed_plant.cpp
   metrics.cpp
   output_file.cpp
