@@ -41,66 +41,6 @@ QString presetListing() {
   return out;
 }
 
-SweepAxis parseSweep(const std::string& spec) {
-  const auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ScenarioError("--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got '" + spec + "'");
-  SweepAxis axis;
-  axis.key = spec.substr(0, eq);
-  const std::string rest = spec.substr(eq + 1);
-  bool known = false;
-  for (const auto& k : scenarioKeys()) known = known || k == axis.key;
-  if (!known) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
-  if (rest.empty()) throw ScenarioError("--sweep " + axis.key + ": no values given");
-  if (rest.find(':') != std::string::npos) {
-    const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
-    if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
-      throw ScenarioError("--sweep " + axis.key + ": a range is START:STOP:STEP, got '" + rest + "'");
-    auto number = [&](const std::string& text, const char* what) {
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != text.size() || text.empty() || !std::isfinite(v))
-        throw ScenarioError("--sweep " + axis.key + ": " + what + " must be a finite number, got '" + text + "'");
-      return v;
-    };
-    const double start = number(rest.substr(0, c1), "START");
-    const double stop = number(rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
-    const double step = number(rest.substr(c2 + 1), "STEP");
-    if (step == 0.0) throw ScenarioError("--sweep " + axis.key + ": STEP must not be 0");
-    if ((stop - start) / step < -1e-9)
-      throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " is empty (STEP goes away from STOP)");
-    const double count = std::floor((stop - start) / step + 1e-9) + 1;
-    if (count > 1e6) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " has more than 10^6 values");
-    for (long k = 0; k < static_cast<long>(count); ++k) {
-      const double v = start + static_cast<double>(k) * step;
-      // Values START + k·STEP while they do not exceed STOP by more than 1e-9·|STEP|.
-      if (step > 0 ? v > stop + 1e-9 * std::abs(step) : v < stop - 1e-9 * std::abs(step)) break;
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.17g", v);
-      // Integral values print as integers so that integer keys accept them.
-      if (std::floor(v) == v && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-      axis.values.emplace_back(buf);
-    }
-  } else {
-    std::size_t begin = 0;
-    while (begin <= rest.size()) {
-      const auto comma = rest.find(',', begin);
-      const std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-      if (item.empty()) throw ScenarioError("--sweep " + axis.key + ": empty value in '" + rest + "'");
-      axis.values.push_back(item);
-      if (comma == std::string::npos) break;
-      begin = comma + 1;
-    }
-  }
-  if (axis.values.empty()) throw ScenarioError("--sweep " + axis.key + ": no values in '" + rest + "'");
-  return axis;
-}
-
 ParseOutcome parseCommandLine(const QStringList& args) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
@@ -126,8 +66,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                           "(repeatable: every combination).", "SPEC");
   const QCommandLineOption jobs("jobs", "Threads of --sweep (default: the number of cores).", "N");
   const QCommandLineOption yes("yes", "Allow a sweep of more than 10000 combinations.");
+  const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
+                                                       "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, sweep, jobs, yes});
+                     compare, sweep, jobs, yes, paperReport});
 
   if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
   if (!parser.positionalArguments().isEmpty())
@@ -156,7 +98,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
-  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize})
+  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize, &paperReport})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize})
@@ -181,7 +123,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       o.sourceDescription = "default scenario";
       o.scenarioGiven = !overrides.empty();
     }
-    for (const auto& s : parser.values(sweep)) o.sweeps.push_back(parseSweep(s.toStdString()));
+    for (const auto& s : parser.values(sweep)) o.sweeps.push_back(parseSweepAxis(s.toStdString()));
   } catch (const ScenarioError& e) {
     return usageError(QString::fromUtf8(e.what()));
   }
@@ -215,6 +157,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '" +
                         parser.value(imageSize) + "'");
     o.compare = parser.isSet(compare);
+    o.paperReport = parser.isSet(paperReport);
+    if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven))
+      return usageError("--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, "
+                        "--compare or --sweep");
     o.yes = parser.isSet(yes);
     if (o.compare && !o.sweeps.empty()) return usageError("--compare and --sweep exclude each other");
     if (parser.isSet(jobs)) {

@@ -9,6 +9,7 @@
 #include <QStringList>
 
 #include "core/scenario.h"
+#include "core/sweep.h"
 
 namespace fpi::app {
 
@@ -17,12 +18,6 @@ enum class Mode { Gui, Headless, Screenshot, ListPresets, Help, Version };
 struct OutputFormats {
   bool csv = true, json = true, png = true, svg = false, pdf = false;
   bool anyImage() const { return png || svg || pdf; }
-};
-
-// One --sweep: the key as given and the values it takes.
-struct SweepAxis {
-  std::string key;
-  std::vector<std::string> values;  // JSON texts, one per value
 };
 
 struct Options {
@@ -35,6 +30,7 @@ struct Options {
   int imageWidth = 1200, imageHeight = 800;
   QString screenshotPath;
   bool compare = false;
+  bool paperReport = false;
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores
   bool yes = false;
@@ -52,8 +48,5 @@ ParseOutcome parseCommandLine(const QStringList& args);
 
 // The text of --list-presets.
 QString presetListing();
-
-// Sweep specification KEY=START:STOP:STEP or KEY=V1,V2,...; throws ScenarioError.
-SweepAxis parseSweep(const std::string& spec);
 
 }  // namespace fpi::app

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -357,6 +358,11 @@ std::string scenarioToJson(const Scenario& s) { return scenarioToValue(s).dump(2
 
 Scenario loadScenarioFile(const std::string& path) {
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail("cannot read scenario file '" + path + "': it is a directory");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxScenarioFileBytes)
+    fail("scenario file '" + path + "' is " + std::to_string(size) + " bytes; at most " +
+         std::to_string(kMaxScenarioFileBytes) + " are read");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("cannot read scenario file '" + path + "'");
   std::ostringstream text;

@@ -84,6 +84,7 @@ inline constexpr int kMaxBufferLength = 100000;
 inline constexpr int kMaxSubsteps = 1000000;
 inline constexpr std::int64_t kMaxCycles = 1'000'000'000'000LL;
 inline constexpr std::int64_t kMaxDelaySteps = 10'000'000LL;
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = 1u << 20;  // a scenario is < 2 KiB
 
 // Raised for any invalid scenario: the message names the key and the rule.
 class ScenarioError : public std::runtime_error {

@@ -12,9 +12,18 @@ namespace fpi {
 
 namespace {
 
+// Metrics in sweep.csv: 17 significant digits, as in trajectory.csv.
 std::string formatValue(double v) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+  return std::string(buf, res.ptr);
+}
+
+// Swept values: the shortest text that reads back to the same double ("0.1", not
+// "0.10000000000000001"), so that the column shows the value the run used.
+std::string formatSweptValue(double v) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
 }
 
@@ -59,7 +68,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     for (std::int64_t k = 0;; ++k) {
       const double v = start + static_cast<double>(k) * step;
       if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
-      axis.values.push_back(formatValue(v));
+      axis.values.push_back(formatSweptValue(v));
     }
   } else {
     std::size_t begin = 0;

@@ -1,1 +1,732 @@
-// figures: being written
+#include "ui/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <span>
+#include <system_error>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QFontInfo>
+#include <QLocale>
+#include <QRegularExpression>
+#include <QSvgGenerator>
+#include <QThread>
+#include <QVariant>
+
+#include <qcustomplot.h>
+
+#include "core/output_file.h"
+
+namespace fpi::ui {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// What each figure draws
+
+enum class Value { Channel, TrackingError };  // TrackingError: e = qᴺ − q (SPEC.md §7)
+
+struct SeriesSpec {
+  Channel key;
+  Channel value;
+  Value kind = Value::Channel;
+  bool nominal = false;  // drawn once, from run 0, black
+  int shade = 0;         // colour within the run's family: 0 main, 1 second, 2 third
+  Qt::PenStyle style = Qt::SolidLine;
+  const char* role = "";  // word after the symbol in the legend ("nominal", "desired")
+  double widthFactor = 1.0;
+};
+
+struct FigureSpec {
+  std::string_view name;
+  const char* title;
+  bool parametric;  // phase portrait: QCPCurve of (key, value) instead of a time graph
+  const char* keyQuantity;
+  Channel keyUnitOf;
+  const char* valueQuantity;  // may name symbols; the unit is appended
+  Channel valueUnitOf;
+  std::span<const SeriesSpec> series;  // in drawing order (last on top)
+};
+
+using C = Channel;
+// The nominal is drawn last and dashed, so a realised curve that lies on it shows through.
+constexpr SeriesSpec kTrajectory[] = {
+    {C::t, C::q, Value::Channel, false, 0, Qt::SolidLine, "realised"},
+    {C::t, C::qN, Value::Channel, true, 0, Qt::DashLine, "nominal"},
+};
+// In the phase portrait the nominal ellipse repeats every period, so its dashes fill in:
+// it goes beneath, and the realised orbits stay visible where they reach it.
+constexpr SeriesSpec kPhase[] = {
+    {C::qN, C::qN_dot, Value::Channel, true, 0, Qt::DashLine, "nominal"},
+    {C::q, C::q_dot, Value::Channel, false, 0, Qt::SolidLine, "realised"},
+};
+// The realised q̈ is a wide band under the thin q̈ᴰᵉˢ: where the controller realises the
+// desired acceleration, both stay visible. q̈ᴰᵉˢ is solid, not dashed: with measurement
+// noise it is a dense zigzag, and dashing that is slow to draw and unreadable.
+constexpr SeriesSpec kAccelerations[] = {
+    {C::t, C::qdd_def, Value::Channel, false, 2, Qt::SolidLine, "deformed"},
+    {C::t, C::qdd, Value::Channel, false, 0, Qt::SolidLine, "realised", 2.0},
+    {C::t, C::qdd_des, Value::Channel, false, 1, Qt::SolidLine, "desired"},
+    {C::t, C::qN_ddot, Value::Channel, true, 0, Qt::DotLine, "nominal"},
+};
+constexpr SeriesSpec kControl[] = {{C::t, C::u}};
+constexpr SeriesSpec kRotation[] = {{C::t, C::phi}};
+constexpr SeriesSpec kError[] = {{C::t, C::q, Value::TrackingError}};
+
+const FigureSpec& spec(Figure f) {
+  static const FigureSpec specs[] = {
+      {"trajectory", "Trajectory and nominal", false, "time", C::t, "position", C::q, kTrajectory},
+      {"phase", "Phase portrait", true, "position q", C::q, "velocity q̇", C::q_dot, kPhase},
+      {"accelerations", "Nominal, desired, deformed and realised acceleration", false, "time", C::t,
+       "acceleration", C::qdd, kAccelerations},
+      {"control", "Control force", false, "time", C::t, "control force u", C::u, kControl},
+      {"rotation", "Angle of the abstract rotation", false, "time", C::t, "rotation angle φ", C::phi,
+       kRotation},
+      {"error", "Tracking error", false, "time", C::t, "tracking error e = qᴺ − q", C::q, kError},
+  };
+  return specs[static_cast<int>(f)];
+}
+
+QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+
+QString symbol(const SeriesSpec& s) {
+  return s.kind == Value::TrackingError ? QStringLiteral("e") : text(info(s.value).label);
+}
+
+QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, int run) {
+  QString name = symbol(s);
+  if (s.key != C::t)  // phase portrait: the pair of coordinates
+    name = QStringLiteral("(%1, %2)").arg(text(info(s.key).label), name);
+  if (*s.role) name += QLatin1Char(' ') + QString::fromUtf8(s.role);
+  if (!s.nominal && runLabels.size() > 1 && !runLabels[run].isEmpty())
+    name += QStringLiteral(" (%1)").arg(runLabels[run]);
+  return name;
+}
+
+QString axisLabel(const char* quantity, Channel unitOf) {
+  const QString q = QString::fromUtf8(quantity);
+  const QString sym = unitOf == C::t ? QStringLiteral(" ") + text(info(C::t).label) : QString();
+  return QStringLiteral("%1%2 (%3)").arg(q, sym, text(info(unitOf).unit));
+}
+
+// ---------------------------------------------------------------------------------------
+// Colours: Okabe & Ito (2008), "Color Universal Design".
+
+const QColor kBlack(0x00, 0x00, 0x00);
+const QColor kOrange(0xE6, 0x9F, 0x00);
+const QColor kSkyBlue(0x56, 0xB4, 0xE9);
+const QColor kBluishGreen(0x00, 0x9E, 0x73);
+const QColor kBlue(0x00, 0x72, 0xB2);
+const QColor kVermillion(0xD5, 0x5E, 0x00);
+const QColor kReddishPurple(0xCC, 0x79, 0xA7);
+
+QColor familyColor(int run, int shade) {
+  static const std::array<std::array<QColor, 3>, 2> families = {{
+      {kBlue, kBluishGreen, kSkyBlue},
+      {kVermillion, kReddishPurple, kOrange},
+  }};
+  return families[static_cast<std::size_t>(run % 2)][static_cast<std::size_t>(shade % 3)];
+}
+
+QPen seriesPen(const SeriesSpec& s, int run, double width) {
+  width *= s.widthFactor;
+  if (s.nominal) return QPen(kBlack, width, s.style);
+  // Runs beyond the first two reuse the families, told apart by dash-dotted lines.
+  const Qt::PenStyle style = run >= 2 && s.style == Qt::SolidLine ? Qt::DashDotLine : s.style;
+  return QPen(familyColor(run, s.shade), width, style);
+}
+
+// ---------------------------------------------------------------------------------------
+// Tick labels: every label of an axis has the same number of decimals (so labels keep
+// their width while a live plot grows), and very large or small values share one power
+// of ten ("1.5·10⁻⁵"), which QCustomPlot typesets from the "e" notation.
+
+class ReadableTicker : public QCPAxisTicker {
+ protected:
+  double getTickStep(const QCPRange& range) override {
+    step_ = QCPAxisTicker::getTickStep(range);
+    const double largest = std::max(std::abs(range.lower), std::abs(range.upper));
+    exponent_ = largest >= 1e5 || (largest < 1e-2 && largest > 0) ? static_cast<int>(std::floor(std::log10(largest))) : 0;
+    const double scaledStep = step_ / std::pow(10.0, exponent_);
+    decimals_ = 0;
+    while (decimals_ < 6) {
+      const double shifted = scaledStep * std::pow(10.0, decimals_);
+      if (std::abs(shifted - std::round(shifted)) < 1e-6 * std::max(1.0, shifted)) break;
+      ++decimals_;
+    }
+    return step_;
+  }
+
+  QString getTickLabel(double tick, const QLocale& locale, QChar, int) override {
+    if (std::abs(tick) < step_ * 1e-9) tick = 0.0;  // "-0.0" and "1e-17" of rounding
+    if (exponent_ == 0) return locale.toString(tick, 'f', decimals_);
+    if (tick == 0.0) return QStringLiteral("0");
+    const double mantissa = tick / std::pow(10.0, exponent_);
+    return locale.toString(mantissa, 'f', decimals_) + QStringLiteral("e%1").arg(exponent_);
+  }
+
+ private:
+  double step_ = 1.0;
+  int exponent_ = 0;
+  int decimals_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------
+// Bookkeeping on the plot: which plottable draws which series of which run.
+
+constexpr const char* kTitleName = "fpi-figure-title";
+constexpr const char* kStatusName = "fpi-figure-status";
+constexpr const char* kFigureProp = "fpiFigure";
+constexpr const char* kLabelsProp = "fpiRunLabels";
+constexpr const char* kStatusProp = "fpiRunStatus";
+constexpr const char* kDurationProp = "fpiRunDuration";
+constexpr const char* kRunProp = "fpiRun";
+constexpr const char* kSeriesProp = "fpiSeries";
+constexpr const char* kAxesBoxProp = "fpiAxesBox";
+constexpr const char* kBaseNameProp = "fpiBaseName";
+constexpr const char* kNominalProp = "fpiNominal";
+constexpr const char* kDivergedProp = "fpiRunDiverged";
+
+// The run a plottable or item of this module draws, or -1 for anything else on the plot.
+int runOf(const QObject* o) {
+  const QVariant v = o->property(kRunProp);
+  return v.isValid() ? v.toInt() : -1;
+}
+
+// The status line under the title: one "label — status" per run; vermillion when a run
+// diverged, so a stopped run cannot pass for a finished one.
+void updateStatusLine(QCustomPlot& plot) {
+  auto* line = plot.findChild<QCPTextElement*>(QLatin1String(kStatusName));
+  if (!line) return;
+  const QStringList labels = plot.property(kLabelsProp).toStringList();
+  const QStringList status = plot.property(kStatusProp).toStringList();
+  QStringList parts;
+  bool diverged = false;
+  for (int i = 0; i < status.size(); ++i) {
+    if (status[i].isEmpty()) continue;
+    diverged = diverged || status[i].startsWith(QLatin1String("diverged"));
+    parts << (labels.value(i).isEmpty() ? status[i] : labels[i] + QStringLiteral(" — ") + status[i]);
+  }
+  line->setText(parts.isEmpty() ? QStringLiteral(" ") : parts.join(QStringLiteral("     ·     ")));
+  line->setTextColor(diverged ? kVermillion.darker(115) : QColor(60, 60, 60));
+}
+
+QCPRange padded(QCPRange r) {
+  const double span = r.upper - r.lower;
+  const double size = std::max(std::abs(r.lower), std::abs(r.upper));
+  if (!(span > 1e-12 * size) || span <= 0) {  // constant (φ ≡ 0 without adaptation)
+    const double half = size > 0 ? 0.1 * size : 1.0;
+    return {r.center() - half, r.center() + half};
+  }
+  return {r.lower - 0.05 * span, r.upper + 0.05 * span};
+}
+
+// Value ranges fit the data. When some runs diverged and others did not, they fit the
+// nominal and the runs that did not: the blow-up of a diverged run (up to |q| = 1e6)
+// would flatten its twin to a line; its curve runs off the scale where its marker is.
+void updateRanges(QCustomPlot& plot, const FigureSpec& fs) {
+  const QVariantList diverged = plot.property(kDivergedProp).toList();
+  std::vector<QCPAbstractPlottable*> drawn;
+  bool someRunHealthy = false;
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    const int run = runOf(p);
+    if (run < 0 || p->interface1D() == nullptr || p->interface1D()->dataCount() == 0) continue;
+    drawn.push_back(p);
+    if (!p->property(kNominalProp).toBool() && !diverged.value(run).toBool()) someRunHealthy = true;
+  }
+  QCPRange keys, values;
+  bool haveKeys = false, haveValues = false;
+  for (const QCPAbstractPlottable* p : drawn) {
+    if (someRunHealthy && !p->property(kNominalProp).toBool() && diverged.value(runOf(p)).toBool()) continue;
+    bool found = false;
+    const QCPRange v = p->getValueRange(found);
+    if (found) {
+      values = haveValues ? QCPRange(std::min(values.lower, v.lower), std::max(values.upper, v.upper)) : v;
+      haveValues = true;
+    }
+    const QCPRange k = p->getKeyRange(found);
+    if (found) {
+      keys = haveKeys ? QCPRange(std::min(keys.lower, k.lower), std::max(keys.upper, k.upper)) : k;
+      haveKeys = true;
+    }
+  }
+  if (fs.parametric) {
+    plot.xAxis->setRange(haveKeys ? padded(keys) : QCPRange(-1, 1));
+  } else {
+    double duration = 0;
+    for (const QVariant& d : plot.property(kDurationProp).toList()) duration = std::max(duration, d.toDouble());
+    plot.xAxis->setRange(0, duration > 0 ? duration : 1.0);
+  }
+  plot.yAxis->setRange(haveValues ? padded(values) : QCPRange(-1, 1));
+}
+
+// A diverged run gets a vertical line where it stopped, so the early end cannot be missed.
+void markDivergence(QCustomPlot& plot, int index, const RunRecord& run, const QString& label, const QFont& font) {
+  if (run.outcome.status != RunStatus::Diverged || !run.outcome.divergedAt_s) return;
+  const double t = *run.outcome.divergedAt_s;
+  const QColor colour = runColor(index);
+
+  auto* line = new QCPItemStraightLine(&plot);
+  line->setProperty(kRunProp, index);
+  line->setPen(QPen(colour, 1.0, Qt::DashDotLine));
+  line->point1->setCoords(t, 0);
+  line->point2->setCoords(t, 1);
+  line->setClipToAxisRect(true);
+
+  // The note sits on the side of the line with more room, below the notes of earlier runs.
+  const bool rightOfLine = t < 0.6 * run.scenario.duration_s;
+  auto* note = new QCPItemText(&plot);
+  note->setProperty(kRunProp, index);
+  note->position->setTypeX(QCPItemPosition::ptPlotCoords);
+  note->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  note->position->setCoords(t, 0.02 + 0.06 * index);
+  note->setPositionAlignment(Qt::AlignTop | (rightOfLine ? Qt::AlignLeft : Qt::AlignRight));
+  note->setPadding(QMargins(6, 2, 6, 2));
+  const QString when = QStringLiteral("diverged at t = %1 s").arg(QString::number(t, 'g', 6));
+  note->setText(label.isEmpty() ? when : label + QLatin1Char(' ') + when);
+  note->setFont(font);
+  note->setColor(colour);
+  note->setBrush(QBrush(Qt::white));
+  note->setClipToAxisRect(true);
+}
+
+void store(QCPAbstractPlottable* p, const QVector<QCPGraphData>& points, bool replace) {
+  auto* graph = qobject_cast<QCPGraph*>(p);
+  if (!graph) return;
+  if (replace)
+    graph->data()->set(points, /*alreadySorted=*/true);
+  else
+    graph->data()->add(points, /*alreadySorted=*/true);
+}
+
+// The curve's sort key is the row number, so appended rows always come after.
+void store(QCPAbstractPlottable* p, const QVector<QCPCurveData>& points, bool replace) {
+  auto* curve = qobject_cast<QCPCurve*>(p);
+  if (!curve) return;
+  if (replace)
+    curve->data()->set(points, /*alreadySorted=*/true);
+  else
+    curve->data()->add(points, /*alreadySorted=*/true);
+}
+
+void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow, bool replace) {
+  if (plot.property(kFigureProp).toInt() != static_cast<int>(f) + 1) {
+    qWarning("fpi::ui: figure data for a plot that was set up for another figure");
+    return;
+  }
+  QStringList labels = plot.property(kLabelsProp).toStringList();
+  if (index < 0 || index >= labels.size()) {
+    qWarning("fpi::ui: figure data for run %d of %d", index, int(labels.size()));
+    return;
+  }
+  const FigureSpec& fs = spec(f);
+  const Recording& rec = run.recording;
+  const std::size_t rows = rec.size();
+  fromRow = replace ? 0 : std::min(fromRow, rows);
+
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    if (runOf(p) != index) continue;
+    const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];
+    const std::vector<double>& key = rec[s.key];
+    const std::vector<double>& value = rec[s.kind == Value::TrackingError ? C::qN : s.value];
+    const std::vector<double>& subtrahend = rec[C::q];
+    auto valueAt = [&](std::size_t r) {
+      return s.kind == Value::TrackingError ? value[r] - subtrahend[r] : value[r];
+    };
+    if (fs.parametric) {
+      QVector<QCPCurveData> points;
+      points.reserve(static_cast<qsizetype>(rows - fromRow));
+      for (std::size_t r = fromRow; r < rows; ++r) {
+        const double k = key[r], v = valueAt(r);
+        if (std::isfinite(k) && std::isfinite(v)) points.append(QCPCurveData(static_cast<double>(r), k, v));
+      }
+      store(p, points, replace);
+    } else {
+      QVector<QCPGraphData> points;
+      points.reserve(static_cast<qsizetype>(rows - fromRow));
+      for (std::size_t r = fromRow; r < rows; ++r) {
+        const double k = key[r], v = valueAt(r);
+        if (std::isfinite(k) && std::isfinite(v)) points.append(QCPGraphData(k, v));
+      }
+      store(p, points, replace);
+    }
+  }
+
+  QStringList status = plot.property(kStatusProp).toStringList();
+  status[index] = statusText(run);
+  plot.setProperty(kStatusProp, status);
+  QVariantList durations = plot.property(kDurationProp).toList();
+  durations[index] = run.scenario.duration_s;
+  plot.setProperty(kDurationProp, durations);
+  QVariantList diverged = plot.property(kDivergedProp).toList();
+  diverged[index] = run.outcome.status == RunStatus::Diverged;
+  plot.setProperty(kDivergedProp, diverged);
+
+  updateStatusLine(plot);
+  for (int i = plot.itemCount() - 1; i >= 0; --i)
+    if (runOf(plot.item(i)) == index) plot.removeItem(i);
+  const QString noteLabel = labels.size() > 1 ? labels[index] : QString();
+  const QFont noteFont = plot.legend ? plot.legend->font() : plot.font();
+  if (!fs.parametric) markDivergence(plot, index, run, noteLabel, noteFont);
+  if (f == Figure::Rotation) {  // a flat φ ≡ 0 is no drawing fault: the legend says why
+    const bool none = !run.scenario.controller.adaptive;
+    for (int i = 0; i < plot.plottableCount(); ++i) {
+      QCPAbstractPlottable* p = plot.plottable(i);
+      if (runOf(p) != index) continue;
+      const QString base = p->property(kBaseNameProp).toString();
+      p->setName(none ? base + QStringLiteral(" ≡ 0: no rotation without adaptation") : base);
+    }
+  }
+  updateRanges(plot, fs);
+}
+
+void styleAxis(QCPAxis* axis, const QFont& tickFont, const QFont& labelFont) {
+  axis->setTicker(QSharedPointer<ReadableTicker>::create());
+  axis->setNumberFormat(QStringLiteral("gbd"));
+  axis->setTickLabelFont(tickFont);
+  axis->setLabelFont(labelFont);
+  axis->grid()->setPen(QPen(QColor(215, 215, 215), 0, Qt::SolidLine));
+  axis->grid()->setZeroLinePen(QPen(QColor(150, 150, 150), 0, Qt::SolidLine));
+  axis->grid()->setSubGridVisible(false);
+}
+
+QString qtPath(const QString& p) { return QDir::toNativeSeparators(p); }
+
+bool writeSvg(QCustomPlot& plot, const QString& file, int width, int height, const QString& title) {
+  {
+    QSvgGenerator generator;
+    generator.setFileName(file);
+    generator.setSize(QSize(width, height));
+    generator.setViewBox(QRect(0, 0, width, height));
+    generator.setResolution(96);  // as the PNG, so text has the same size relative to the plot
+    generator.setTitle(title);
+    generator.setDescription(QStringLiteral("FPI Lab"));
+    QCPPainter painter;
+    if (!painter.begin(&generator)) return false;
+    painter.setMode(QCPPainter::pmVectorized);
+    plot.toPainter(&painter, width, height);
+    if (!painter.end()) return false;
+  }
+  // A viewer without the font falls back to its sans-serif rather than its default serif.
+  QFile svg(file);
+  if (!svg.open(QIODevice::ReadOnly)) return false;
+  QString text = QString::fromUtf8(svg.readAll());
+  svg.close();
+  if (!text.contains(QLatin1String("</svg>"))) return false;
+  text.replace(QRegularExpression(QStringLiteral("font-family=\"([^\",]*)\"")),
+               QStringLiteral("font-family=\"\\1, sans-serif\""));
+  if (!svg.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
+  const QByteArray bytes = text.toUtf8();
+  const bool ok = svg.write(bytes) == bytes.size();
+  svg.close();
+  return ok && svg.error() == QFileDevice::NoError;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+
+std::string_view figureName(Figure f) { return spec(f).name; }
+
+QString figureTitle(Figure f) { return QString::fromUtf8(spec(f).title); }
+
+std::string_view formatExtension(ImageFormat f) {
+  switch (f) {
+    case ImageFormat::Png: return "png";
+    case ImageFormat::Svg: return "svg";
+    case ImageFormat::Pdf: return "pdf";
+  }
+  return "png";
+}
+
+QColor runColor(int runIndex) { return familyColor(std::max(runIndex, 0), 0); }
+QColor nominalColor() { return kBlack; }
+
+QString statusText(const RunRecord& run) {
+  auto num = [](double x) { return QString::number(x, 'g', 6); };
+  const RunOutcome& o = run.outcome;
+  switch (o.status) {
+    case RunStatus::Running: {
+      const auto& t = run.recording[C::t];
+      return QStringLiteral("running: t = %1 s of %2 s").arg(num(t.empty() ? 0.0 : t.back()), num(run.scenario.duration_s));
+    }
+    case RunStatus::Ok:
+      return QStringLiteral("completed, T = %1 s (%2 cycles)").arg(num(run.scenario.duration_s)).arg(o.steps);
+    case RunStatus::Diverged: {
+      QString s = QStringLiteral("diverged at t = %1 s").arg(num(o.divergedAt_s.value_or(0.0)));
+      if (!o.reason.empty()) s += QStringLiteral(": ") + QString::fromStdString(o.reason);
+      return s;
+    }
+  }
+  return {};
+}
+
+void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLabels, double penWidth) {
+  const FigureSpec& fs = spec(f);
+  const int runs = std::max<int>(1, static_cast<int>(runLabels.size()));
+  std::vector<QString> labels = runLabels;
+  labels.resize(static_cast<std::size_t>(runs));
+
+  plot.clearPlottables();
+  plot.clearItems();
+  plot.setLocale(QLocale::c());
+  plot.setAutoAddPlottableToLegend(false);
+  plot.setBackground(QBrush(Qt::white));
+  // Stroke dense polylines segment by segment: Qt's wide antialiased polyline stroker
+  // takes seconds on a noisy 10 000-point curve (the u of a noisy adaptive run).
+  plot.setPlottingHint(QCP::phFastPolylines, true);
+
+  // Layout, top to bottom: title, status line, legend, axes. The legend sits outside the
+  // axes so it never hides a curve.
+  QCPAxisRect* rect = plot.axisRect();
+  if (!rect) {  // another drawing cleared the layout
+    rect = new QCPAxisRect(&plot);
+    plot.xAxis = rect->axis(QCPAxis::atBottom);
+    plot.yAxis = rect->axis(QCPAxis::atLeft);
+    plot.xAxis2 = rect->axis(QCPAxis::atTop);
+    plot.yAxis2 = rect->axis(QCPAxis::atRight);
+  }
+  if (!plot.legend) {
+    plot.legend = new QCPLegend;
+    plot.legend->setLayer(QStringLiteral("legend"));
+  }
+  QCPLayoutGrid* layout = plot.plotLayout();
+  if (plot.legend->layout()) plot.legend->layout()->take(plot.legend);
+  layout->take(rect);
+  layout->clear();  // deletes the previous title, status line and legend row
+  // Without shaping: HarfBuzz misplaces DejaVu Sans's combining dots (q̇, q̈) on Debian's
+  // Qt 6.4, and the plain placement puts them right; the labels are Latin text anyway.
+  QFont base = plot.font();
+  base.setFamily(QFontInfo(base).family());  // the real family ("DejaVu Sans"), named in SVG files
+  base.setStyleStrategy(QFont::PreferNoShaping);
+  plot.setFont(base);
+  QFont titleFont = base;
+  titleFont.setPointSizeF(12);
+  titleFont.setBold(true);
+  QFont statusFont = base;
+  statusFont.setPointSizeF(10);
+  auto* title = new QCPTextElement(&plot, figureTitle(f), titleFont);
+  title->setObjectName(QLatin1String(kTitleName));
+  title->setMargins(QMargins(8, 8, 8, 0));
+  auto* statusLine = new QCPTextElement(&plot, QStringLiteral(" "), statusFont);
+  statusLine->setObjectName(QLatin1String(kStatusName));
+  statusLine->setMargins(QMargins(8, 2, 8, 2));
+  // The legend is centred between two empty spacers that take the rest of the row.
+  auto* legendRow = new QCPLayoutGrid;
+  layout->addElement(0, 0, title);
+  layout->addElement(1, 0, statusLine);
+  layout->addElement(2, 0, legendRow);
+  layout->addElement(3, 0, rect);
+  legendRow->addElement(0, 0, new QCPLayoutElement(&plot));
+  legendRow->addElement(0, 1, plot.legend);
+  legendRow->addElement(0, 2, new QCPLayoutElement(&plot));
+  legendRow->setColumnStretchFactors({1.0, 0.001, 1.0});
+  layout->setRowSpacing(0);
+  layout->setRowStretchFactors({0.001, 0.001, 0.001, 1.0});
+  rect->setMinimumMargins(QMargins(16, 8, 24, 8));
+
+  QFont tickFont = base, labelFont = base, legendFont = base;
+  tickFont.setPointSizeF(10);
+  labelFont.setPointSizeF(11);
+  legendFont.setPointSizeF(10);
+
+  if (!rect->property(kAxesBoxProp).toBool()) {  // once: it connects the mirrored axes' ranges
+    rect->setupFullAxesBox(/*connectRanges=*/true);
+    rect->setProperty(kAxesBoxProp, true);
+  }
+  for (QCPAxis* axis : rect->axes()) styleAxis(axis, tickFont, labelFont);
+  plot.xAxis->setLabel(axisLabel(fs.keyQuantity, fs.keyUnitOf));
+  plot.yAxis->setLabel(axisLabel(fs.valueQuantity, fs.valueUnitOf));
+  plot.xAxis2->setTickLabels(false);
+  plot.yAxis2->setTickLabels(false);
+  plot.xAxis2->grid()->setVisible(false);
+  plot.yAxis2->grid()->setVisible(false);
+
+  QCPLegend* legend = plot.legend;
+  legend->setVisible(true);
+  legend->clearItems();
+  legend->setFont(legendFont);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setBrush(Qt::NoBrush);
+  legend->setIconSize(40, 14);
+  legend->setMargins(QMargins(8, 2, 8, 2));
+  legend->setColumnSpacing(24);
+  legend->setRowSpacing(0);
+
+  // Drawing order follows the spec, run after run; the legend lists the nominal first and
+  // then each run's quantities in the order a reader compares them.
+  std::vector<QCPAbstractPlottable*> legendOrder;
+  std::vector<QCPAbstractPlottable*> nominalEntries;
+  for (int run = 0; run < runs; ++run) {
+    for (std::size_t si = 0; si < fs.series.size(); ++si) {
+      const SeriesSpec& s = fs.series[si];
+      if (s.nominal && run > 0) continue;
+      QCPAbstractPlottable* p = nullptr;
+      if (fs.parametric) {
+        auto* curve = new QCPCurve(plot.xAxis, plot.yAxis);
+        curve->setLineStyle(QCPCurve::lsLine);
+        p = curve;
+      } else {
+        QCPGraph* graph = plot.addGraph(plot.xAxis, plot.yAxis);
+        graph->setAdaptiveSampling(true);
+        graph->setLineStyle(QCPGraph::lsLine);
+        p = graph;
+      }
+      p->setPen(seriesPen(s, run, penWidth));
+      p->setBrush(Qt::NoBrush);
+      p->setName(legendName(s, labels, run));
+      p->setProperty(kBaseNameProp, p->name());
+      p->setProperty(kRunProp, run);
+      p->setProperty(kSeriesProp, static_cast<uint>(si));
+      p->setProperty(kNominalProp, s.nominal);
+      (s.nominal ? nominalEntries : legendOrder).push_back(p);
+    }
+  }
+  // Within a run the legend reads nominal → desired → deformed → realised where present.
+  auto rank = [&](QCPAbstractPlottable* p) {
+    const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];
+    const QString role = QString::fromUtf8(s.role);
+    if (role == QLatin1String("desired")) return 0;
+    if (role == QLatin1String("deformed")) return 1;
+    return 2;
+  };
+  std::stable_sort(legendOrder.begin(), legendOrder.end(), [&](auto* a, auto* b) {
+    const int ra = a->property(kRunProp).toInt(), rb = b->property(kRunProp).toInt();
+    return ra != rb ? ra < rb : rank(a) < rank(b);
+  });
+  // One legend row when it fits; otherwise the nominal and run 0 on the first row and
+  // each further run on a row of its own.
+  const int total = static_cast<int>(nominalEntries.size() + legendOrder.size());
+  const int perRun = static_cast<int>(legendOrder.size()) / runs;
+  const int columns = total <= 4 ? total : std::min(4, static_cast<int>(nominalEntries.size()) + perRun);
+  legend->setWrap(std::max(columns, 1));
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+  for (QCPAbstractPlottable* p : nominalEntries) p->addToLegend(legend);
+  for (QCPAbstractPlottable* p : legendOrder) p->addToLegend(legend);
+
+  plot.setProperty(kFigureProp, static_cast<int>(f) + 1);
+  QStringList labelList, status;
+  QVariantList durations, diverged;
+  for (const QString& l : labels) {
+    labelList << l;
+    status << QString();
+    durations << 0.0;
+    diverged << false;
+  }
+  plot.setProperty(kLabelsProp, labelList);
+  plot.setProperty(kStatusProp, status);
+  plot.setProperty(kDurationProp, durations);
+  plot.setProperty(kDivergedProp, diverged);
+  updateStatusLine(plot);
+  updateRanges(plot, fs);
+}
+
+void setFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run) {
+  fill(plot, f, index, run, 0, /*replace=*/true);
+}
+
+void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow) {
+  fill(plot, f, index, run, fromRow, /*replace=*/false);
+}
+
+// Qt strokes pens wider than one pixel as outlines of the whole polyline; for a noisy
+// curve (thousands of segments that each cross the plot, as u and q̈ of a noisy adaptive
+// run, or its phase portrait) that takes seconds per figure, while a one-pixel pen takes
+// milliseconds. Lines whose drawn length exceeds 40 plot sizes get a one-pixel pen.
+template <typename Data>
+double drawnLength(const QCPAbstractPlottable& p, const Data& data, double limit) {
+  double length = 0, px = 0, py = 0;
+  bool first = true;
+  for (auto it = data.constBegin(); it != data.constEnd() && length <= limit; ++it) {
+    const double x = p.keyAxis()->coordToPixel(it->mainKey()), y = p.valueAxis()->coordToPixel(it->mainValue());
+    if (!first) length += std::abs(x - px) + std::abs(y - py);
+    px = x, py = y, first = false;
+  }
+  return length;
+}
+
+void thinNoisyLines(QCustomPlot& plot) {
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    if (p->pen().widthF() <= 1.0) continue;
+    const QRect r = p->keyAxis()->axisRect()->rect();
+    const double limit = 40.0 * std::max(1, r.width() + r.height()) / 2.0;
+    double length = 0;
+    if (auto* g = qobject_cast<QCPGraph*>(p)) length = drawnLength(*p, *g->data(), limit);
+    else if (auto* c = qobject_cast<QCPCurve*>(p)) length = drawnLength(*p, *c->data(), limit);
+    if (length > limit) {
+      QPen pen = p->pen();
+      pen.setWidthF(1.0);
+      p->setPen(pen);
+    }
+  }
+}
+
+bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int width, int height, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = QStringLiteral("cannot write '%1': %2").arg(qtPath(path), why);
+    return false;
+  };
+  if (width <= 0 || height <= 0) return fail(QStringLiteral("invalid image size %1 × %2").arg(width).arg(height));
+  if (QThread::currentThread() != plot.thread())
+    return fail(QStringLiteral("a plot can only be drawn in the GUI thread"));
+  const QFileInfo target(path);
+  const QDir dir = target.absoluteDir();
+  if (!dir.exists()) return fail(QStringLiteral("the directory '%1' does not exist").arg(qtPath(dir.path())));
+  if (target.isDir()) return fail(QStringLiteral("it is a directory"));
+
+  // Hidden temporary in the same directory (same file system, so the rename is atomic);
+  // the image format is passed explicitly, never guessed from this name.
+  const std::filesystem::path finalPath(QFile::encodeName(target.absoluteFilePath()).toStdString());
+  const std::filesystem::path partPath = temporaryNameFor(finalPath);
+  const QString part = QFile::decodeName(QByteArray::fromStdString(partPath.string()));
+  const QString title = plot.property(kFigureProp).isValid()
+                            ? figureTitle(static_cast<Figure>(plot.property(kFigureProp).toInt() - 1))
+                            : QFileInfo(path).completeBaseName();
+  // The pixel lengths need a laid-out plot; a plot that was never drawn is laid out first.
+  if (plot.axisRect() && plot.axisRect()->height() <= 1) plot.replot(QCustomPlot::rpImmediateRefresh);
+  thinNoisyLines(plot);
+  bool written = false;
+  switch (format) {
+    case ImageFormat::Png: written = plot.savePng(part, width, height, 1.0); break;
+    case ImageFormat::Pdf:
+      written = plot.savePdf(part, width, height, QCP::epAllowCosmetic, QStringLiteral("FPI Lab"), title);
+      break;
+    case ImageFormat::Svg: written = writeSvg(plot, part, width, height, title); break;
+  }
+  if (!written || QFileInfo(part).size() <= 0) {
+    QFile::remove(part);
+    return fail(QFileInfo(dir.path()).isWritable() ? QStringLiteral("the image could not be written")
+                                                   : QStringLiteral("the directory is not writable"));
+  }
+  std::error_code ec;
+  std::filesystem::rename(partPath, finalPath, ec);  // replaces an existing file atomically
+  if (ec) {
+    QFile::remove(part);
+    return fail(QString::fromStdString(ec.message()));
+  }
+  return true;
+}
+
+bool saveFigure(Figure f, const std::vector<RunView>& runs, ImageFormat format, const QString& path, int width,
+                int height, QString* error) {
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+    if (error) *error = QStringLiteral("cannot write '%1': drawing a figure needs a QApplication").arg(qtPath(path));
+    return false;
+  }
+  QCustomPlot plot;
+  plot.resize(std::max(width, 1), std::max(height, 1));
+  std::vector<QString> labels;
+  for (const RunView& r : runs) labels.push_back(r.label);
+  setupFigure(plot, f, labels, kExportPenWidth);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (runs[i].run) setFigureData(plot, f, static_cast<int>(i), *runs[i].run);
+  return savePlot(plot, format, path, width, height, error);
+}
+
+}  // namespace fpi::ui

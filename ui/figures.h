@@ -51,8 +51,10 @@ QColor runColor(int runIndex);
 QColor nominalColor();
 
 // Prepares `plot` for figure `f` with `runLabels.size()` overlaid runs: axes with labels and
-// units, grid, legend, title, one graph (or curve, for the phase portrait) per drawn
-// quantity and run, in colour-blind-safe colours. Clears what was there before.
+// units, grid, legend, title and status line, one graph (or curve, for the phase
+// portrait) per drawn quantity and run, in colour-blind-safe colours. Clears what was
+// there before: the plottables, the items and the whole plot layout (title, status line
+// and legend above the one axis rect), so add own layout elements after this call.
 // Quantities of the nominal trajectory (qᴺ, q̈ᴺ, the nominal phase curve) are drawn once,
 // from run 0: overlaid runs share their nominal, as twin runs do. With more than one run
 // each run's legend entries carry its label ("q (adaptive)").
@@ -60,8 +62,10 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
                  double penWidth = kLivePenWidth);
 
 // Replaces the data of run `index` (as given to setupFigure) with the run's recording,
-// skipping non-finite samples; sets the title's status line (diverged at t = … s: reason)
-// and the axis ranges (time axes span the scenario's duration). Does not replot.
+// skipping non-finite samples; sets the title's status line (diverged at t = … s: reason),
+// marks where a diverged run stopped, and sets the axis ranges: time axes span the
+// scenario's duration; value axes fit the data, leaving out diverged runs when another
+// run did not diverge (so a blow-up does not flatten its twin). Does not replot.
 void setFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run);
 
 // Live plots: appends rows [fromRow, run.recording.size()) of run `index` to what the plot
@@ -72,6 +76,12 @@ void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& r
 // The status of a run in one line, as the title shows it: "running: t = 1.2 s of 10 s",
 // "completed: T = 10 s, 10000 cycles", "diverged at t = 1.234 s: buffer norm ≥ R".
 QString statusText(const RunRecord& run);
+
+// Writes an already drawn plot (a figure, the sweep plot, a plot on screen — its widget is
+// not resized) to `path` at width × height pixels, as saveFigure does. Returns false and
+// sets *error (naming the path) on failure.
+bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int width, int height,
+              QString* error = nullptr);
 
 // Sets up the figure, fills it with the runs, and writes it to `path` at width × height
 // pixels (PNG, SVG or PDF). Returns false and sets *error (naming the path) on failure.

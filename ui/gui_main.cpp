@@ -1,15 +1,93 @@
-// Placeholder until the main window lands: reports that the GUI is not built yet.
+// The window's entry point (ui/gui_main.h) and screenshot mode (ui/screenshot.h).
 #include "ui/gui_main.h"
 
 #include <cstdio>
 
 #include <QApplication>
+#include <QFileInfo>
+#include <QSaveFile>
+#include <QTimer>
+
+#include "ui/main_window.h"
+#include "ui/parameter_panel.h"
+#include "ui/plot_panel.h"
+#include "ui/screenshot.h"
 
 namespace fpi::ui {
 
-int runGui(QApplication&, const Scenario&, const GuiOptions&) {
-  std::fprintf(stderr, "fpisim: the interactive window is not available in this build\n");
-  return 1;
+bool grabToPng(QWidget& window, const QString& path, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = QStringLiteral("cannot write screenshot '%1': %2").arg(path, why);
+    return false;
+  };
+  const QPixmap pixmap = window.grab();
+  if (pixmap.isNull()) return fail(QStringLiteral("the window could not be rendered"));
+  QSaveFile file(path);  // a temporary next to the target, renamed on commit
+  if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
+  if (!pixmap.save(&file, "PNG")) {
+    file.cancelWriting();
+    return fail(QStringLiteral("PNG encoding failed"));
+  }
+  if (!file.commit()) return fail(file.errorString());
+  return true;
+}
+
+int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
+                  const QString& path, QSize size) {
+  MainWindow window(MainWindow::Options{/*useSettings=*/false});
+  window.setAttribute(Qt::WA_DontShowOnScreen);  // rendered, never flashed on a real display
+  window.resize(size);
+  window.setSpeed(0.0);
+  window.show();
+
+  int status = 1;
+  bool finished = false;
+  QObject::connect(&window, &MainWindow::runFinished, &window, [&] {
+    if (finished) return;
+    finished = true;
+    // Let the layout and the queued replots settle, then draw everything once more.
+    QTimer::singleShot(0, &window, [&] {
+      window.plotPanel()->replot(true);
+      QString error;
+      if (grabToPng(window, path, &error)) status = 0;
+      else std::fprintf(stderr, "fpisim: %s\n", error.toLocal8Bit().constData());
+      app.quit();
+    });
+  });
+  if (!window.setScenario(scenario, sourceDescription)) {
+    std::fprintf(stderr, "fpisim: cannot take the screenshot '%s': the window cannot run this scenario\n",
+                 path.toLocal8Bit().constData());
+    return 1;
+  }
+  app.exec();
+  if (!finished) {
+    std::fprintf(stderr, "fpisim: cannot take the screenshot '%s': the window closed before the run ended\n",
+                 path.toLocal8Bit().constData());
+    return 1;
+  }
+  return status;
+}
+
+int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options) {
+  if (!options.screenshotPath.isEmpty())
+    return runScreenshot(app, initial, options.sourceDescription, options.screenshotPath);
+
+  MainWindow window;
+  window.show();
+  Scenario start = initial;
+  QString source = options.sourceDescription;
+  if (!options.scenarioGiven)
+    if (auto saved = window.savedSessionScenario()) {
+      start = *saved;
+      source = QObject::tr("last session");
+    }
+  if (!window.setScenario(start, source)) {
+    // Keep the reason on screen: the window runs the default scenario instead.
+    const QString why = window.parameterPanel()->error();
+    window.setScenario(Scenario{}, QObject::tr("default scenario"));
+    window.parameterPanel()->setError(QObject::tr("%1 — %2 is not shown; this is the default scenario.").arg(why, source));
+  }
+  return app.exec();
 }
 
 }  // namespace fpi::ui

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 namespace fpi::ui {
 
@@ -55,6 +56,18 @@ void RunWorker::stop() {
   wake_.notify_all();
 }
 
+void RunWorker::cancel() {
+  {
+    std::lock_guard lock(mutex_);
+    generation_ = generation_.load() + 1;
+    request_.reset();
+    pending_ = RunBatch{};
+    pending_.generation = generation_.load();
+  }
+  wake_.notify_all();
+  spaceFreed_.notify_all();
+}
+
 void RunWorker::setPaused(bool paused) {
   {
     std::lock_guard lock(mutex_);
@@ -94,7 +107,15 @@ void RunWorker::threadMain() {
       request = std::move(*request_);
       request_.reset();
     }
-    compute(request);
+    try {
+      compute(request);
+    } catch (const std::exception& e) {  // e.g. out of memory: end the run, never the program
+      std::lock_guard lock(mutex_);
+      if (!cancelled(request.generation)) {
+        pending_.finished = pending_.stopped = true;
+        pending_.error = e.what();
+      }
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct RunBatch {
   std::array<std::optional<RunOutcome>, kMaxSides> ended;
   bool finished = false;                   // every side ended, or the run was stopped
   bool stopped = false;                    // ended by stop() before its last cycle
+  std::string error;                       // set when the run could not be computed
   bool empty() const { return rows[0].empty() && rows[1].empty() && !finished; }
 };
 
@@ -55,6 +57,8 @@ class RunWorker {
   std::uint64_t start(std::vector<Scenario> sides, double speed, bool paused = false);
   // Ends the current run after the cycle being computed; what was computed stays.
   void stop();
+  // Abandons the current run at once; nothing more of it is handed out.
+  void cancel();
   void setPaused(bool paused);
   void setSpeed(double speed);
 

@@ -28,9 +28,10 @@ Scenario shortScenario() {
 TEST(Sweep, RangesAreInclusiveWithinTheTolerance) {
   EXPECT_EQ(parseSweepAxis("buffer_length=3:9:2").values, (std::vector<std::string>{"3", "5", "7", "9"}));
   // 0.1 + 2·0.1 ≠ 0.3 in binary; SPEC.md's 1e-9·|STEP| tolerance keeps the last value.
-  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.1:0.3:0.1").values.size(), 3u);
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.1:0.3:0.1").values,
+            (std::vector<std::string>{"0.1", "0.2", "0.30000000000000004"}));
   EXPECT_EQ(parseSweepAxis("controller.lambda_a=1:0:-0.5").values, (std::vector<std::string>{"1", "0.5", "0"}));
-  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.2:0.2:0.1").values, (std::vector<std::string>{"0.20000000000000001"}));
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.2:0.2:0.1").values, (std::vector<std::string>{"0.2"}));
   EXPECT_EQ(parseSweepAxis("controller.kinematic=PID,PD").values, (std::vector<std::string>{"PID", "PD"}));
 }
 

@@ -1,0 +1,10 @@
+# Command-line tests: run the real fpisim executable and check exit status, stdout,
+# stderr and the files it writes.
+add_executable(fpi_cli_tests test_cli.cpp ../core/test_support.cpp)
+target_link_libraries(fpi_cli_tests PRIVATE fpi_core Qt6::Core Qt6::Gui GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(fpi_cli_tests PRIVATE ../core)
+target_compile_definitions(fpi_cli_tests PRIVATE
+  FPISIM_PATH="$<TARGET_FILE:fpisim>"
+  FPI_TEST_DATA_DIR="${FPI_TEST_DATA_DIR}")
+add_dependencies(fpi_cli_tests fpisim)
+gtest_discover_tests(fpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS cli)

@@ -1,0 +1,54 @@
+# Offscreen tests of the Qt side. Every test runs under QT_QPA_PLATFORM=offscreen, so it
+# needs no display.
+
+# ---- figures (ui/figures.h): drawing and exporting the six figures -------------------
+add_executable(fpi_figures_tests test_figures.cpp)
+target_link_libraries(fpi_figures_tests PRIVATE fpi_figures fpi_core Qt6::Widgets Qt6::Svg
+  QCustomPlotQt6::QCustomPlotQt6 GTest::gtest)
+target_compile_options(fpi_figures_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(fpi_figures_tests
+  TEST_PREFIX ui.figures.
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# ---- end of figures -----------------------------------------------------------------
+
+# ---- the interactive window (ui/main_window.h): Qt Test, one CTest test per function,
+# each bounded by its own TIMEOUT; settings go to a directory of the build tree.
+add_executable(fpi_gui_tests test_main_window.cpp)
+set_target_properties(fpi_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_gui_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_gui_tests PRIVATE -Wall -Wextra)
+set(FPI_GUI_TEST_ENV
+  "QT_QPA_PLATFORM=offscreen"
+  "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config"
+  "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-home"
+  "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan-qt.supp")
+foreach(case IN ITEMS
+    presetRunCompletesAndCurvesHoldTheRecording
+    lSliderRestartsWithADifferentTrajectory
+    twinModeDrawsBothControllersFromOneNoiseSequence
+    divergingPresetShowsBannerAndKeepsComputedPart
+    invalidScenarioFileShowsErrorAndKeepsPrevious
+    invalidParameterIsShownInlineWithoutRestart
+    pauseResumeAndStop
+    closingDuringARunIsClean
+    screenshotIsNotBlankAndHasTheWindowSize
+    sessionIsRememberedBetweenWindows
+    exportsWriteFiles
+    plotsZoomPanResetHideCurvesAndReadOut)
+  add_test(NAME ui.window.${case} COMMAND fpi_gui_tests ${case})
+  set_tests_properties(ui.window.${case} PROPERTIES
+    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+endforeach()
+
+# The real executable's --screenshot (SPEC.md §7), offscreen.
+if(TARGET fpisim)
+  add_test(NAME ui.window.screenshotCommandLine
+    COMMAND ${CMAKE_COMMAND} -DFPISIM=$<TARGET_FILE:fpisim>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-cli.png
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_cli.cmake)
+  set_tests_properties(ui.window.screenshotCommandLine PROPERTIES
+    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+endif()
+# ---- end of the interactive window --------------------------------------------------

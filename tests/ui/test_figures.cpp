@@ -1,0 +1,425 @@
+// The six figures drawn and exported headless (QT_QPA_PLATFORM=offscreen): what a user
+// sees in the files — size, curves in their colours, the title's status line — and that
+// a failing export leaves nothing behind.
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+
+#include <qcustomplot.h>
+
+#include <unistd.h>
+
+#include "core/presets.h"
+#include "core/recording.h"
+#include "core/scenario.h"
+#include "core/simulation.h"
+#include "ui/figures.h"
+
+namespace fpi::ui {
+
+// Parameterised test names and messages show the figure's name.
+void PrintTo(Figure f, std::ostream* os) { *os << figureName(f); }
+
+namespace {
+
+RunRecord simulate(const Scenario& s) {
+  RunRecord run;
+  run.scenario = s;
+  Simulation sim(s);
+  Sample row;
+  while (sim.step(row)) run.recording.append(row);
+  run.outcome = sim.outcome();
+  return run;
+}
+
+RunRecord presetRun(const char* preset, const std::vector<Override>& overrides = {{"duration_s", "2"}}) {
+  return simulate(applyOverrides(presetScenario(preset), overrides));
+}
+
+const RunRecord& adaptiveRun() {
+  static const RunRecord run = presetRun("paper-L5-adaptive");
+  return run;
+}
+const RunRecord& nonAdaptiveRun() {
+  static const RunRecord run = presetRun("paper-L5-nonadaptive");
+  return run;
+}
+// R = 2 is below the norm of a buffer of five positions near 1: the rotation ceases to
+// exist within the first second.
+const RunRecord& divergedRun() {
+  static const RunRecord run = presetRun("paper-L5-adaptive", {{"duration_s", "2"}, {"controller.R", "2"}});
+  return run;
+}
+
+QString titleOf(QCustomPlot& plot) {
+  QString text;
+  for (QCPLayoutElement* e : plot.plotLayout()->elements(true))
+    if (auto* t = qobject_cast<QCPTextElement*>(e)) text += t->text() + QLatin1Char('\n');
+  return text;
+}
+
+QCPAbstractPlottable* plottableNamed(QCustomPlot& plot, const QString& name) {
+  for (int i = 0; i < plot.plottableCount(); ++i)
+    if (plot.plottable(i)->name() == name) return plot.plottable(i);
+  return nullptr;
+}
+
+int dataCount(QCPAbstractPlottable* p) {
+  if (auto* g = qobject_cast<QCPGraph*>(p)) return g->dataCount();
+  if (auto* c = qobject_cast<QCPCurve*>(p)) return c->dataCount();
+  return -1;
+}
+
+// Pixels within a small distance of `colour` (antialiased edges are mixed with white).
+int pixelsNear(const QImage& image, QColor colour, int tolerance = 40) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) <
+          tolerance)
+        ++n;
+    }
+  return n;
+}
+
+TEST(FigureNames, StemsExtensionsAndTitlesAreDistinct) {
+  std::set<std::string_view> stems;
+  std::set<QString> titles;
+  for (Figure f : kFigures) {
+    stems.insert(figureName(f));
+    titles.insert(figureTitle(f));
+  }
+  EXPECT_EQ(stems, (std::set<std::string_view>{"trajectory", "phase", "accelerations", "control", "rotation", "error"}));
+  EXPECT_EQ(titles.size(), kFigures.size());
+  EXPECT_EQ(formatExtension(ImageFormat::Png), "png");
+  EXPECT_EQ(formatExtension(ImageFormat::Svg), "svg");
+  EXPECT_EQ(formatExtension(ImageFormat::Pdf), "pdf");
+}
+
+TEST(FigureData, EveryFigureGetsTheRunsRowsWithUnitsOnTheAxes) {
+  const RunRecord& run = adaptiveRun();
+  ASSERT_EQ(run.outcome.status, RunStatus::Ok);
+  const int rows = static_cast<int>(run.recording.size());
+  ASSERT_EQ(rows, 2000);
+  for (Figure f : kFigures) {
+    SCOPED_TRACE(std::string(figureName(f)));
+    QCustomPlot plot;
+    setupFigure(plot, f, {"adaptive"});
+    setFigureData(plot, f, 0, run);
+    ASSERT_GT(plot.plottableCount(), 0);
+    for (int i = 0; i < plot.plottableCount(); ++i) EXPECT_EQ(dataCount(plot.plottable(i)), rows) << i;
+    EXPECT_TRUE(plot.legend->visible());
+    EXPECT_EQ(plot.legend->itemCount(), plot.plottableCount());
+    EXPECT_TRUE(plot.xAxis->label().contains("(")) << plot.xAxis->label().toStdString();
+    EXPECT_TRUE(plot.yAxis->label().contains("(")) << plot.yAxis->label().toStdString();
+    if (f != Figure::Phase) {
+      EXPECT_EQ(plot.xAxis->range().lower, 0.0);
+      EXPECT_EQ(plot.xAxis->range().upper, run.scenario.duration_s);
+    }
+    EXPECT_TRUE(titleOf(plot).contains("completed")) << titleOf(plot).toStdString();
+  }
+}
+
+TEST(FigureData, UnitsComeFromTheChannelList) {
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Accelerations, {"adaptive"});
+  EXPECT_TRUE(plot.yAxis->label().endsWith(QString::fromUtf8("(m/s²)"))) << plot.yAxis->label().toStdString();
+  setupFigure(plot, Figure::Control, {"adaptive"});
+  EXPECT_TRUE(plot.yAxis->label().endsWith("(N)"));
+  setupFigure(plot, Figure::Rotation, {"adaptive"});
+  EXPECT_TRUE(plot.yAxis->label().endsWith("(rad)"));
+  setupFigure(plot, Figure::Trajectory, {"adaptive"});
+  EXPECT_TRUE(plot.xAxis->label().endsWith("(s)"));
+  EXPECT_TRUE(plot.yAxis->label().endsWith("(m)"));
+}
+
+TEST(FigureData, ErrorIsNominalMinusRealisedPosition) {
+  const RunRecord& run = adaptiveRun();
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Error, {"adaptive"});
+  setFigureData(plot, Figure::Error, 0, run);
+  auto* graph = qobject_cast<QCPGraph*>(plot.plottable(0));
+  ASSERT_NE(graph, nullptr);
+  ASSERT_EQ(graph->dataCount(), static_cast<int>(run.recording.size()));
+  for (int i : {0, 500, 1999}) {
+    const auto row = static_cast<std::size_t>(i);
+    EXPECT_EQ(graph->data()->at(i)->key, run.recording[Channel::t][row]);
+    EXPECT_EQ(graph->data()->at(i)->value, run.recording[Channel::qN][row] - run.recording[Channel::q][row]);
+  }
+}
+
+TEST(FigureData, NonFiniteSamplesAreDroppedAndDoNotReachTheRanges) {
+  RunRecord run = adaptiveRun();
+  Recording broken;
+  for (std::size_t i = 0; i < run.recording.size(); ++i) {
+    Sample s = run.recording.row(i);
+    if (i == 100) s.q = std::numeric_limits<double>::quiet_NaN();
+    if (i == 200) s.q = std::numeric_limits<double>::infinity();
+    broken.append(s);
+  }
+  run.recording = broken;
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Trajectory, {"adaptive"});
+  setFigureData(plot, Figure::Trajectory, 0, run);
+  QCPAbstractPlottable* q = plottableNamed(plot, "q realised");
+  QCPAbstractPlottable* qN = plottableNamed(plot, QString::fromUtf8("qᴺ nominal"));
+  ASSERT_NE(q, nullptr);
+  ASSERT_NE(qN, nullptr);
+  EXPECT_EQ(dataCount(q), static_cast<int>(run.recording.size()) - 2);
+  EXPECT_EQ(dataCount(qN), static_cast<int>(run.recording.size()));
+  EXPECT_TRUE(std::isfinite(plot.yAxis->range().upper));
+  EXPECT_LT(plot.yAxis->range().upper, 10.0);
+}
+
+TEST(FigureData, AppendingInBatchesGivesTheSameDataAsSettingAtOnce) {
+  const RunRecord& run = adaptiveRun();
+  for (Figure f : {Figure::Trajectory, Figure::Phase}) {
+    QCustomPlot whole, live;
+    setupFigure(whole, f, {"adaptive"});
+    setupFigure(live, f, {"adaptive"});
+    setFigureData(whole, f, 0, run);
+    RunRecord partial;
+    partial.scenario = run.scenario;
+    std::size_t given = 0;
+    for (std::size_t end : {std::size_t{1}, std::size_t{700}, std::size_t{701}, run.recording.size()}) {
+      for (std::size_t i = partial.recording.size(); i < end; ++i) partial.recording.append(run.recording.row(i));
+      partial.outcome.status = end == run.recording.size() ? RunStatus::Ok : RunStatus::Running;
+      partial.outcome.steps = static_cast<std::int64_t>(end);
+      appendFigureData(live, f, 0, partial, given);
+      given = end;
+      if (end == 700) {
+        EXPECT_TRUE(titleOf(live).contains("running")) << titleOf(live).toStdString();
+      }
+    }
+    ASSERT_EQ(whole.plottableCount(), live.plottableCount());
+    for (int i = 0; i < whole.plottableCount(); ++i) {
+      ASSERT_EQ(dataCount(whole.plottable(i)), dataCount(live.plottable(i)));
+      bool found = false;
+      EXPECT_EQ(whole.plottable(i)->getValueRange(found), live.plottable(i)->getValueRange(found));
+    }
+    EXPECT_EQ(whole.yAxis->range(), live.yAxis->range());
+    EXPECT_EQ(titleOf(whole), titleOf(live));
+  }
+}
+
+TEST(FigureOverlay, EachRunIsNamedInTheLegendAndTheNominalIsDrawnOnce) {
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Trajectory, {"adaptive", "non-adaptive"});
+  setFigureData(plot, Figure::Trajectory, 0, adaptiveRun());
+  setFigureData(plot, Figure::Trajectory, 1, nonAdaptiveRun());
+  EXPECT_EQ(plot.plottableCount(), 3);
+  QCPAbstractPlottable* a = plottableNamed(plot, "q realised (adaptive)");
+  QCPAbstractPlottable* n = plottableNamed(plot, "q realised (non-adaptive)");
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(n, nullptr);
+  EXPECT_NE(a->pen().color(), n->pen().color());
+  EXPECT_EQ(a->pen().color(), runColor(0));
+  EXPECT_EQ(n->pen().color(), runColor(1));
+  QCPAbstractPlottable* nominal = plottableNamed(plot, QString::fromUtf8("qᴺ nominal"));
+  ASSERT_NE(nominal, nullptr);
+  EXPECT_EQ(nominal->pen().style(), Qt::DashLine);
+  EXPECT_EQ(nominal->pen().color(), nominalColor());
+  const QString title = titleOf(plot);
+  EXPECT_TRUE(title.contains(QString::fromUtf8("adaptive — completed"))) << title.toStdString();
+  EXPECT_TRUE(title.contains(QString::fromUtf8("non-adaptive — completed"))) << title.toStdString();
+
+  // Setting the figure up again starts from scratch.
+  setupFigure(plot, Figure::Control, {"adaptive"});
+  EXPECT_EQ(plot.plottableCount(), 1);
+  EXPECT_EQ(plot.legend->itemCount(), 1);
+  EXPECT_EQ(dataCount(plot.plottable(0)), 0);
+  EXPECT_EQ(titleOf(plot).trimmed(), figureTitle(Figure::Control));
+}
+
+TEST(FigureStatus, ADivergedRunSaysSoAndWhenInTheTitle) {
+  const RunRecord& run = divergedRun();
+  ASSERT_EQ(run.outcome.status, RunStatus::Diverged);
+  ASSERT_TRUE(run.outcome.divergedAt_s.has_value());
+  ASSERT_LT(*run.outcome.divergedAt_s, run.scenario.duration_s);
+  for (Figure f : kFigures) {
+    SCOPED_TRACE(std::string(figureName(f)));
+    QCustomPlot plot;
+    setupFigure(plot, f, {"adaptive"});
+    EXPECT_FALSE(titleOf(plot).contains("diverged"));
+    setFigureData(plot, f, 0, run);
+    const QString title = titleOf(plot);
+    EXPECT_TRUE(title.contains(QStringLiteral("diverged at t = %1 s").arg(*run.outcome.divergedAt_s, 0, 'g', 6)))
+        << title.toStdString();
+    EXPECT_TRUE(title.contains(QString::fromStdString(run.outcome.reason))) << title.toStdString();
+    if (f != Figure::Phase) {  // the time axis still spans the whole scenario
+      EXPECT_EQ(plot.xAxis->range().upper, run.scenario.duration_s);
+      EXPECT_GT(plot.itemCount(), 0);  // the divergence marker
+    }
+  }
+  EXPECT_EQ(statusText(adaptiveRun()), "completed, T = 2 s (2000 cycles)");
+}
+
+TEST(FigureStatus, ABlowUpDoesNotFlattenTheRunThatDidNotDiverge) {
+  const RunRecord blownUp = presetRun("paper-L10-adaptive");  // diverges near t = 0.5 s
+  ASSERT_EQ(blownUp.outcome.status, RunStatus::Diverged);
+  QCustomPlot alone, overlay;
+  setupFigure(alone, Figure::Error, {"adaptive"});
+  setFigureData(alone, Figure::Error, 0, blownUp);
+  EXPECT_GT(alone.yAxis->range().size(), 100.0);  // alone, the blow-up is shown in full
+  setupFigure(overlay, Figure::Error, {"adaptive", "non-adaptive"});
+  setFigureData(overlay, Figure::Error, 0, blownUp);
+  setFigureData(overlay, Figure::Error, 1, nonAdaptiveRun());
+  EXPECT_LT(overlay.yAxis->range().size(), 3.0);  // the twin's error (~0.5) stays readable
+  EXPECT_GT(overlay.yAxis->range().size(), 0.5);
+}
+
+// Save every figure in every format and look at what was written.
+class SaveEveryFigure : public testing::TestWithParam<Figure> {};
+
+TEST_P(SaveEveryFigure, PngSvgAndPdfAreCompleteImages) {
+  const Figure f = GetParam();
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const std::vector<RunView> runs = {{&adaptiveRun(), "adaptive"}};
+  const QString stem = dir.filePath(QString::fromUtf8(figureName(f).data()));
+  QString error;
+
+  ASSERT_TRUE(saveFigure(f, runs, ImageFormat::Png, stem + ".png", 900, 600, &error)) << error.toStdString();
+  QImage png(stem + ".png");
+  ASSERT_FALSE(png.isNull());
+  EXPECT_EQ(png.size(), QSize(900, 600));
+  std::set<QRgb> colours;
+  int nonWhite = 0;
+  for (int y = 0; y < png.height(); ++y)
+    for (int x = 0; x < png.width(); ++x) {
+      const QRgb c = png.pixel(x, y);
+      colours.insert(c);
+      if (qRed(c) < 245 || qGreen(c) < 245 || qBlue(c) < 245) ++nonWhite;
+    }
+  EXPECT_GT(colours.size(), 50u);
+  EXPECT_GT(nonWhite, png.width() * png.height() / 50);
+  EXPECT_GT(pixelsNear(png, runColor(0)), 200) << "no curve in the run's colour";
+
+  ASSERT_TRUE(saveFigure(f, runs, ImageFormat::Svg, stem + ".svg", 900, 600, &error)) << error.toStdString();
+  QSvgRenderer svg(stem + ".svg");
+  EXPECT_TRUE(svg.isValid());
+  QFile svgFile(stem + ".svg");
+  ASSERT_TRUE(svgFile.open(QIODevice::ReadOnly));
+  const QByteArray svgText = svgFile.readAll();
+  EXPECT_TRUE(svgText.contains("<svg"));
+  EXPECT_TRUE(svgText.contains("</svg>"));
+  EXPECT_TRUE(svgText.contains(", sans-serif\""));  // a fallback for viewers without the font
+
+  ASSERT_TRUE(saveFigure(f, runs, ImageFormat::Pdf, stem + ".pdf", 900, 600, &error)) << error.toStdString();
+  QFile pdf(stem + ".pdf");
+  ASSERT_TRUE(pdf.open(QIODevice::ReadOnly));
+  const QByteArray pdfBytes = pdf.readAll();
+  EXPECT_TRUE(pdfBytes.startsWith("%PDF"));
+  EXPECT_TRUE(pdfBytes.trimmed().endsWith("%%EOF"));
+
+  // Only the three images, no temporary left over.
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Figures, SaveEveryFigure, testing::ValuesIn(kFigures),
+                         [](const testing::TestParamInfo<Figure>& info) { return std::string(figureName(info.param)); });
+
+TEST(SaveFigure, OverlayShowsBothRunsInTheirColours) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("compare-trajectory.png");
+  QString error;
+  ASSERT_TRUE(saveFigure(Figure::Trajectory, {{&adaptiveRun(), "adaptive"}, {&nonAdaptiveRun(), "non-adaptive"}},
+                         ImageFormat::Png, path, 1200, 800, &error))
+      << error.toStdString();
+  const QImage png(path);
+  ASSERT_EQ(png.size(), QSize(1200, 800));
+  EXPECT_GT(pixelsNear(png, runColor(0)), 300);
+  EXPECT_GT(pixelsNear(png, runColor(1)), 300);
+}
+
+TEST(SaveFigure, ReplacesAnExistingFile) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("control.png");
+  {
+    QFile old(path);
+    ASSERT_TRUE(old.open(QIODevice::WriteOnly));
+    old.write("not an image");
+  }
+  QString error;
+  ASSERT_TRUE(saveFigure(Figure::Control, {{&adaptiveRun(), "adaptive"}}, ImageFormat::Png, path, 640, 480, &error))
+      << error.toStdString();
+  EXPECT_EQ(QImage(path).size(), QSize(640, 480));
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 1);
+}
+
+TEST(SaveFigure, MissingDirectoryFailsNamingThePath) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("no/such/dir/trajectory.png");
+  for (ImageFormat format : {ImageFormat::Png, ImageFormat::Svg, ImageFormat::Pdf}) {
+    QString error;
+    EXPECT_FALSE(saveFigure(Figure::Trajectory, {{&adaptiveRun(), "adaptive"}}, format, path, 400, 300, &error));
+    EXPECT_TRUE(error.contains(path)) << error.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(path));
+  }
+  EXPECT_TRUE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+}
+
+TEST(SaveFigure, TargetThatIsADirectoryFailsAndLeavesNoPartialFile) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("phase.svg");
+  ASSERT_TRUE(QDir(dir.path()).mkdir("phase.svg"));
+  for (ImageFormat format : {ImageFormat::Png, ImageFormat::Svg, ImageFormat::Pdf}) {
+    QString error;
+    EXPECT_FALSE(saveFigure(Figure::Phase, {{&adaptiveRun(), "adaptive"}}, format, path, 400, 300, &error));
+    EXPECT_TRUE(error.contains(path)) << error.toStdString();
+  }
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+            QStringList{"phase.svg"});
+  EXPECT_TRUE(QFileInfo(path).isDir());
+}
+
+TEST(SaveFigure, ReadOnlyDirectoryFailsAndLeavesNoPartialFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories";
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  ASSERT_TRUE(QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+  const QString path = dir.filePath("error.pdf");
+  for (ImageFormat format : {ImageFormat::Png, ImageFormat::Svg, ImageFormat::Pdf}) {
+    QString error;
+    EXPECT_FALSE(saveFigure(Figure::Error, {{&adaptiveRun(), "adaptive"}}, format, path, 400, 300, &error));
+    EXPECT_TRUE(error.contains(path)) << error.toStdString();
+  }
+  EXPECT_TRUE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+  QFile::setPermissions(dir.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+}
+
+TEST(SaveFigure, InvalidSizeFails) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("u.png");
+  QString error;
+  EXPECT_FALSE(saveFigure(Figure::Control, {{&adaptiveRun(), "adaptive"}}, ImageFormat::Png, path, 0, 300, &error));
+  EXPECT_TRUE(error.contains(path));
+  EXPECT_FALSE(QFileInfo::exists(path));
+}
+
+}  // namespace
+}  // namespace fpi::ui
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,825 @@
+#include "ui/main_window.h"
+
+#include <algorithm>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScreen>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <QWindow>
+
+#include <qcustomplot.h>
+
+#include "core/output_file.h"
+#include "core/presets.h"
+#include "core/trajectory_csv.h"
+#include "ui/help_panel.h"
+#include "ui/metrics_panel.h"
+#include "ui/parameter_panel.h"
+#include "ui/parameter_widgets.h"
+#include "ui/plot_panel.h"
+#include "ui/run_worker.h"
+
+// Resources of a static library must be registered by hand (outside any namespace).
+static void initFpisimResources() { Q_INIT_RESOURCE(fpisim); }
+
+namespace fpi::ui {
+
+namespace {
+
+constexpr int kFrameInterval_ms = 33;   // ~30 replots per second at most
+constexpr int kDebounce_ms = 80;        // a slider drag restarts once it rests
+const char* const kOrganization = "FPI Lab";
+const char* const kApplication = "fpisim";
+
+QString utf8(const std::string& s) { return QString::fromStdString(s); }
+
+QString capitalised(QString s) {
+  if (!s.isEmpty()) s[0] = s[0].toUpper();
+  return s;
+}
+
+QString seconds(double t) { return QString::number(t, 'g', 6); }
+
+struct SpeedChoice {
+  const char* text;
+  double speed;
+};
+constexpr SpeedChoice kSpeeds[] = {{"0.1× real time", 0.1}, {"0.2× real time", 0.2}, {"0.5× real time", 0.5},
+                                   {"1× real time", 1.0},   {"2× real time", 2.0},   {"5× real time", 5.0},
+                                   {"10× real time", 10.0}, {"As fast as possible", 0.0}};
+
+}  // namespace
+
+QString modeName(RunMode mode) {
+  switch (mode) {
+    case RunMode::Adaptive: return QStringLiteral("adaptive");
+    case RunMode::NonAdaptive: return QStringLiteral("non-adaptive");
+    case RunMode::Both: return QStringLiteral("both");
+  }
+  return {};
+}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+    : QMainWindow(parent), options_(options), worker_(std::make_unique<RunWorker>()) {
+  initFpisimResources();
+  setObjectName(QStringLiteral("mainWindow"));
+  setWindowIcon(QIcon(QStringLiteral(":/fpisim/fpisim.svg")));
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+
+  // Central area: the divergence banner above the plots.
+  auto* central = new QWidget(this);
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(4, 4, 4, 0);
+  column->setSpacing(4);
+  banner_ = new QLabel(central);
+  banner_->setObjectName(QStringLiteral("banner"));
+  banner_->setWordWrap(true);
+  banner_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  banner_->setStyleSheet(QStringLiteral(
+      "QLabel { background: #b00020; color: white; font-weight: bold; padding: 6px 10px; border-radius: 3px; }"));
+  banner_->setVisible(false);
+  column->addWidget(banner_);
+  plots_ = new PlotPanel(central);
+  column->addWidget(plots_, 1);
+  setCentralWidget(central);
+
+  buildActions();
+  buildToolBar();
+  buildDocks();
+  buildMenus();
+
+  // Status bar: cursor readout, state, progress of simulated time.
+  readoutLabel_ = new QLabel(this);
+  readoutLabel_->setObjectName(QStringLiteral("readout"));
+  readoutLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  readoutLabel_->setToolTip(tr("Values under the mouse cursor"));
+  stateLabel_ = new QLabel(this);
+  stateLabel_->setObjectName(QStringLiteral("runState"));
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName(QStringLiteral("progress"));
+  progress_->setRange(0, 1000);
+  progress_->setFixedWidth(240);
+  progress_->setTextVisible(true);
+  progress_->setToolTip(tr("Simulated time of the run so far, of its duration T"));
+  statusBar()->addWidget(readoutLabel_, 1);
+  statusBar()->addPermanentWidget(stateLabel_);
+  statusBar()->addPermanentWidget(progress_);
+
+  frameTimer_.setInterval(kFrameInterval_ms);
+  connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::onFrame);
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(kDebounce_ms);
+  connect(&debounce_, &QTimer::timeout, this, &MainWindow::applyParameters);
+
+  connect(params_, &ParameterPanel::edited, this, &MainWindow::onParametersEdited);
+  connect(params_, &ParameterPanel::presetChosen, this, &MainWindow::onPresetChosen);
+  connect(plots_, &PlotPanel::readout, readoutLabel_, &QLabel::setText);
+  connect(plots_, &PlotPanel::exportRequested, this, [this](Figure f) { exportFiguresDialog(f); });
+
+  resize(1280, 800);
+  if (options_.useSettings) restoreSettings();
+  params_->setScenario(current_);
+  updatePresetSelection();
+  updateTitle();
+  updateStatus();
+  updateActions();
+}
+
+MainWindow::~MainWindow() {
+  frameTimer_.stop();
+  worker_.reset();  // cancels the run and joins the thread before the widgets go
+}
+
+// ---- construction --------------------------------------------------------------------
+
+void MainWindow::buildActions() {
+  auto make = [this](const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
+    auto* a = new QAction(text, this);
+    if (!key.isEmpty()) a->setShortcut(key);
+    a->setToolTip(key.isEmpty() ? tip : QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+    a->setStatusTip(tip);
+    connect(a, &QAction::triggered, this, slot);
+    addAction(a);  // shortcuts work while the menu bar is hidden too
+    return a;
+  };
+  actOpen_ = make(tr("&Open scenario…"), QKeySequence::Open, tr("Load a scenario file (JSON, SPEC.md §6)"),
+                  [this] { openScenarioDialog(); });
+  actSave_ = make(tr("&Save scenario…"), QKeySequence::Save, tr("Save the current scenario as JSON"),
+                  [this] { saveScenarioDialog(); });
+  actExportData_ = make(tr("&Export data (CSV)…"), QKeySequence(Qt::CTRL | Qt::Key_E),
+                        tr("Write the recorded channels of the run as trajectory CSV (SPEC.md §7)"),
+                        [this] { exportDataDialog(); });
+  actExportFigures_ = make(tr("Export &figures…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+                           tr("Save one plot or all six as PNG, SVG or PDF"), [this] { exportFiguresDialog(); });
+  actQuit_ = make(tr("&Quit"), QKeySequence::Quit, tr("Close the window"), [this] { close(); });
+
+  actRun_ = make(tr("Run"), {}, tr("Start the run from t = 0, or resume a paused run"), [this] {
+    if (isPaused()) setPaused(false);
+    else if (!isRunActive()) startRun();
+  });
+  actRun_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  actPause_ = make(tr("Pause"), {}, tr("Pause or resume the run"), [this](bool on) { setPaused(on); });
+  actPause_->setCheckable(true);
+  actPause_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+  actRunPause_ = make(tr("Run / pause"), QKeySequence(Qt::Key_Space), tr("Pause a running run, otherwise run"), [this] {
+    if (isRunActive()) setPaused(!isPaused());
+    else startRun();
+  });
+  actStop_ = make(tr("Stop"), {}, tr("End the run here; the plots keep what was computed"), [this] { stopRun(); });
+  actStop_->setIcon(style()->standardIcon(QStyle::SP_MediaStop));
+  actReset_ = make(tr("Reset"), QKeySequence(Qt::CTRL | Qt::Key_R),
+                   tr("Restart the run from t = 0 and reset the plot views"), [this] { resetRun(); });
+  actReset_->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+  actResetViews_ = make(tr("Reset plot &views"), QKeySequence(Qt::CTRL | Qt::Key_0),
+                        tr("Undo zoom and pan in every plot"), [this] { plots_->resetViews(); });
+  actAbout_ = make(tr("&About FPI Lab"), {}, tr("Version and reference"), [this] {
+    QMessageBox::about(this, tr("About FPI Lab"),
+                       tr("<b>FPI Lab %1</b><p>Simulator of the fixed point iteration-based adaptive controller in its "
+                          "multiple-components form (abstract rotation), controlling a time-delayed van der Pol "
+                          "oscillator through an imprecise model.</p><p>Method: “Multiple Components Fixed Point "
+                          "Iteration in the Adaptive Control of Single Variable 2nd Order Systems”, J. K. Tar’s "
+                          "school, Óbuda University.</p>")
+                           .arg(QCoreApplication::applicationVersion()));
+  });
+}
+
+void MainWindow::buildToolBar() {
+  QToolBar* bar = addToolBar(tr("Run"));
+  bar->setObjectName(QStringLiteral("runToolBar"));
+  bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->addAction(actRun_);
+  bar->addAction(actPause_);
+  bar->addAction(actStop_);
+  bar->addAction(actReset_);
+  bar->addSeparator();
+
+  auto* speedLabel = new QLabel(tr(" Speed "), bar);
+  bar->addWidget(speedLabel);
+  speedCombo_ = new QComboBox(bar);
+  speedCombo_->setObjectName(QStringLiteral("speedCombo"));
+  for (const SpeedChoice& s : kSpeeds) speedCombo_->addItem(tr(s.text), s.speed);
+  speedCombo_->setCurrentIndex(speedCombo_->count() - 1);
+  const QString speedTip =
+      tr("<b>Speed</b><br>Simulated time per wall-clock time. \"As fast as possible\" computes a whole run at once "
+         "(a default run of 10 000 cycles takes milliseconds), so a parameter change shows its effect immediately; "
+         "the real-time speeds let you watch a run unfold. Changing the speed does not restart the run.");
+  speedCombo_->setToolTip(speedTip);
+  speedLabel->setToolTip(speedTip);
+  connect(speedCombo_, &QComboBox::activated, this,
+          [this](int index) { setSpeed(speedCombo_->itemData(index).toDouble()); });
+  bar->addWidget(speedCombo_);
+
+  auto* modeLabel = new QLabel(tr("  Controller "), bar);
+  bar->addWidget(modeLabel);
+  modeCombo_ = new QComboBox(bar);
+  modeCombo_->setObjectName(QStringLiteral("modeCombo"));
+  modeCombo_->addItem(tr("Adaptive"), static_cast<int>(RunMode::Adaptive));
+  modeCombo_->addItem(tr("Non-adaptive"), static_cast<int>(RunMode::NonAdaptive));
+  modeCombo_->addItem(tr("Both (twins, same noise)"), static_cast<int>(RunMode::Both));
+  const QString modeTip = tr(
+      "<b>Controller</b> (controller.adaptive)<br>Adaptive: the abstract rotation deforms the desired acceleration. "
+      "Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same "
+      "measurement noise and are overlaid in every plot.");
+  modeCombo_->setToolTip(withMathFont(modeTip));
+  modeLabel->setToolTip(withMathFont(modeTip));
+  connect(modeCombo_, &QComboBox::activated, this,
+          [this](int index) { setMode(static_cast<RunMode>(modeCombo_->itemData(index).toInt())); });
+  bar->addWidget(modeCombo_);
+}
+
+void MainWindow::buildDocks() {
+  paramDock_ = new QDockWidget(tr("Parameters"), this);
+  paramDock_->setObjectName(QStringLiteral("parameterDock"));
+  paramDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  auto* side = new QWidget(paramDock_);
+  auto* layout = new QVBoxLayout(side);
+  layout->setContentsMargins(2, 0, 2, 2);
+  params_ = new ParameterPanel(side);
+  params_->setObjectName(QStringLiteral("parameterPanel"));
+  layout->addWidget(params_, 1);
+  auto* metricsBox = new QGroupBox(tr("Metrics"), side);
+  metricsBox->setToolTip(tr("SPEC.md §7 metrics of each run so far, side by side for twins"));
+  auto* metricsLayout = new QVBoxLayout(metricsBox);
+  metricsLayout->setContentsMargins(4, 2, 4, 4);
+  metrics_ = new MetricsPanel(metricsBox);
+  metricsLayout->addWidget(metrics_);
+  layout->addWidget(metricsBox, 0);
+  side->setMinimumWidth(300);
+  paramDock_->setWidget(side);
+  addDockWidget(Qt::LeftDockWidgetArea, paramDock_);
+
+  helpDock_ = new QDockWidget(tr("Help"), this);
+  helpDock_->setObjectName(QStringLiteral("helpDock"));
+  help_ = new HelpPanel(helpDock_);
+  helpDock_->setWidget(help_);
+  helpDock_->setMinimumWidth(380);
+  addDockWidget(Qt::RightDockWidgetArea, helpDock_);
+  helpDock_->hide();
+
+  actHelp_ = helpDock_->toggleViewAction();
+  actHelp_->setText(tr("&Help"));
+  actHelp_->setShortcut(QKeySequence::HelpContents);
+  actHelp_->setToolTip(tr("Show the explanation of the method, the plots and the symbols (F1)"));
+  actHelp_->setIcon(style()->standardIcon(QStyle::SP_DialogHelpButton));
+  addAction(actHelp_);
+  if (QToolBar* bar = findChild<QToolBar*>(QStringLiteral("runToolBar"))) {
+    bar->addSeparator();
+    bar->addAction(actHelp_);
+  }
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(actOpen_);
+  file->addAction(actSave_);
+  file->addSeparator();
+  file->addAction(actExportData_);
+  file->addAction(actExportFigures_);
+  file->addSeparator();
+  file->addAction(actQuit_);
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addAction(actRunPause_);
+  run->addAction(actRun_);
+  run->addAction(actPause_);
+  run->addAction(actStop_);
+  run->addAction(actReset_);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(actResetViews_);
+  view->addAction(paramDock_->toggleViewAction());
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(actHelp_);
+  help->addAction(actAbout_);
+}
+
+// ---- settings ------------------------------------------------------------------------
+
+void MainWindow::restoreSettings() {
+  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
+  if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  const QString mode = settings.value(QStringLiteral("run/mode")).toString();
+  for (RunMode m : {RunMode::Adaptive, RunMode::NonAdaptive, RunMode::Both})
+    if (mode == modeName(m)) mode_ = m;
+  modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+  lastDir_ = settings.value(QStringLiteral("files/lastDirectory")).toString();
+}
+
+std::optional<Scenario> MainWindow::savedSessionScenario() const {
+  if (!options_.useSettings) return std::nullopt;
+  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
+  const QString json = settings.value(QStringLiteral("session/scenario")).toString();
+  if (json.isEmpty()) return std::nullopt;
+  try {
+    Scenario s = scenarioFromJson(json.toStdString());
+    if (whyNotRunnable(s).isEmpty()) return s;
+  } catch (const ScenarioError&) {
+  }
+  return std::nullopt;
+}
+
+void MainWindow::saveSettings() {
+  if (!options_.useSettings) return;
+  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("run/mode"), modeName(mode_));
+  settings.setValue(QStringLiteral("files/lastDirectory"), lastDir_);
+  if (haveRun_) settings.setValue(QStringLiteral("session/scenario"), utf8(scenarioToJson(current_)));
+}
+
+// ---- parameters ----------------------------------------------------------------------
+
+QString MainWindow::whyNotRunnable(const Scenario& s) {
+  try {
+    validate(s);
+  } catch (const ScenarioError& e) {
+    return QString::fromUtf8(e.what());
+  }
+  if (s.cycleCount() > kMaxWindowCycles)
+    return tr("duration_s / cycle_time_s gives %1 control cycles; the window runs at most %2 per run (it keeps "
+              "every cycle for the plots) — shorten the run, lengthen δt, or use fpisim --headless")
+        .arg(s.cycleCount())
+        .arg(kMaxWindowCycles);
+  return {};
+}
+
+Scenario MainWindow::withMode(Scenario s) const {
+  s.controller.adaptive = mode_ != RunMode::NonAdaptive;
+  return s;
+}
+
+void MainWindow::onParametersEdited() { debounce_.start(); }
+
+void MainWindow::applyParameters() {
+  Scenario s;
+  QString why;
+  try {
+    s = withMode(params_->scenario());
+    why = whyNotRunnable(s);
+  } catch (const ScenarioError& e) {
+    why = QString::fromUtf8(e.what());
+  }
+  if (!why.isEmpty()) {
+    params_->setError(tr("Not run: %1").arg(why));
+    stateLabel_->setText(tr("Invalid parameters — the plots show the last valid run"));
+    return;
+  }
+  params_->setError({});
+  if (haveRun_ && s == current_) return;
+  current_ = s;
+  updatePresetSelection();
+  updateTitle();
+  startRun();
+}
+
+bool MainWindow::setScenario(const Scenario& s, const QString& sourceDescription) {
+  const QString why = whyNotRunnable(s);
+  if (!why.isEmpty()) {
+    showError(tr("Not run: %1").arg(why));
+    return false;
+  }
+  if (mode_ != RunMode::Both) {
+    mode_ = s.controller.adaptive ? RunMode::Adaptive : RunMode::NonAdaptive;
+    modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+  }
+  debounce_.stop();
+  params_->setScenario(s);
+  params_->setError({});
+  current_ = withMode(s);
+  source_ = sourceDescription;
+  sourceScenario_ = s;
+  updatePresetSelection();
+  updateTitle();
+  startRun();
+  return true;
+}
+
+void MainWindow::onPresetChosen(const QString& name) {
+  try {
+    setScenario(presetScenario(name.toStdString()), tr("preset %1").arg(name));
+  } catch (const ScenarioError& e) {
+    showError(QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::updatePresetSelection() {
+  // The preset equal to the current scenario; in the twin mode also one that differs only
+  // in the controller it names. The selected preset wins a tie.
+  auto matches = [this](const std::string& name, bool anyController) {
+    try {
+      const Scenario preset = presetScenario(name);
+      return (anyController ? withMode(preset) : preset) == current_;
+    } catch (const ScenarioError&) {
+      return false;
+    }
+  };
+  const QString selected = params_->presetName();
+  QString name;
+  for (bool anyController : {false, true}) {
+    if (anyController && mode_ != RunMode::Both) break;
+    if (!selected.isEmpty() && matches(selected.toStdString(), anyController)) name = selected;
+    for (const Preset& p : presets())
+      if (name.isEmpty() && matches(p.name, anyController)) name = QString::fromStdString(p.name);
+    if (!name.isEmpty()) break;
+  }
+  params_->setPresetName(name);
+}
+
+void MainWindow::updateTitle() {
+  QString what = tr("custom scenario");
+  if (!params_->presetName().isEmpty()) what = tr("preset %1").arg(params_->presetName());
+  else if (!source_.isEmpty() && withMode(sourceScenario_) == current_) what = source_;
+  setWindowTitle(tr("FPI Lab — %1 (%2)").arg(what, modeName(mode_)));
+}
+
+void MainWindow::showError(const QString& message) {
+  params_->setError(message);
+  statusBar()->showMessage(message, 10000);
+}
+
+// ---- running -------------------------------------------------------------------------
+
+void MainWindow::startRun() {
+  debounce_.stop();
+  std::vector<Scenario> sides;
+  std::vector<QString> labels;
+  if (mode_ == RunMode::Both) {
+    Scenario adaptive = current_;
+    adaptive.controller.adaptive = true;
+    sides = {adaptive, twinOf(adaptive)};
+    labels = {modeName(RunMode::Adaptive), modeName(RunMode::NonAdaptive)};
+  } else {
+    sides = {current_};
+    labels = {modeName(current_.controller.adaptive ? RunMode::Adaptive : RunMode::NonAdaptive)};
+  }
+  const std::uint64_t generation = worker_->start(sides, speed_);
+  live_.reset(generation, sides, labels);
+  haveRun_ = true;
+  plots_->beginRun(labels);
+  plots_->replot(false);
+  metrics_->setSides(labels);
+  banner_->hide();
+  runClock_.restart();
+  plotPending_ = false;
+  actPause_->setChecked(false);
+  frameTimer_.start();
+  updateStatus();
+  updateActions();
+  emit runStarted(generation);
+}
+
+bool MainWindow::isPaused() const { return live_.active() && worker_->paused(); }
+
+void MainWindow::setPaused(bool paused) {
+  if (!live_.active()) {
+    actPause_->setChecked(false);
+    return;
+  }
+  worker_->setPaused(paused);
+  actPause_->setChecked(paused);
+  updateStatus();
+  updateActions();
+}
+
+void MainWindow::stopRun() {
+  if (live_.active()) worker_->stop();
+}
+
+void MainWindow::resetRun() {
+  plots_->resetViews();
+  startRun();
+}
+
+void MainWindow::setSpeed(double speed) {
+  speed_ = std::max(0.0, speed);
+  worker_->setSpeed(speed_);
+  int index = speedCombo_->count() - 1;
+  for (int i = 0; i < speedCombo_->count(); ++i)
+    if (speedCombo_->itemData(i).toDouble() == speed_) index = i;
+  speedCombo_->setCurrentIndex(index);
+  updateStatus();
+}
+
+void MainWindow::setMode(RunMode mode) {
+  mode_ = mode;
+  modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+  current_ = withMode(current_);
+  updatePresetSelection();
+  updateTitle();
+  if (haveRun_) startRun();
+}
+
+void MainWindow::onFrame() {
+  RunBatch batch = worker_->take();
+  const bool changed = live_.append(batch);  // drops the rows of a cancelled run
+  if (live_.finished()) {
+    finishRun();
+    return;
+  }
+  // The plots pace themselves (a plot that is slow to draw is updated less often); rows
+  // they have not taken yet are offered again on the next frame.
+  if (changed || plotPending_) plotPending_ = !plots_->showRuns(live_.records(), false);
+  if (changed) updateStatus();
+}
+
+void MainWindow::finishRun() {
+  frameTimer_.stop();
+  wallTime_ms_ = runClock_.elapsed();
+  plotPending_ = false;
+  updateStatus();
+  updateBanner();
+  updateActions();
+  finishPlots(live_.generation(), 0);
+}
+
+// The last update of each plot (all rows, axes fitted as in the exports, redrawn) in an
+// event loop turn of its own, so that even a long run's last frame does not freeze the
+// window for the six plots at once.
+void MainWindow::finishPlots(std::uint64_t generation, std::size_t next) {
+  if (generation != live_.generation()) return;  // a new run has started meanwhile
+  if (next < kFigures.size()) {
+    plots_->finishPlot(kFigures[next], live_.records());
+    QTimer::singleShot(0, this, [this, generation, next] { finishPlots(generation, next + 1); });
+    return;
+  }
+  shownGeneration_ = generation;
+  emit runFinished();
+}
+
+void MainWindow::updateStatus() {
+  const double duration = live_.duration_s();
+  const double t = live_.simulatedTime_s();
+  progress_->setValue(duration > 0 ? static_cast<int>(std::clamp(t / duration, 0.0, 1.0) * 1000) : 0);
+  progress_->setFormat(tr("t = %1 s of %2 s").arg(QString::number(t, 'f', t < 10 ? 3 : 2), seconds(duration)));
+  for (int i = 0; i < live_.sideCount(); ++i)
+    metrics_->setMetrics(i, live_.metrics(i), live_.active(), live_.stopped());
+
+  QString state;
+  if (live_.sideCount() == 0) state = tr("Ready");
+  else if (isPaused()) state = tr("Paused");
+  else if (live_.active())
+    state = speed_ > 0 ? tr("Running at %1× real time").arg(speed_) : tr("Running as fast as possible");
+  else if (!live_.error().empty()) state = tr("The run failed: %1").arg(utf8(live_.error()));
+  else if (live_.stopped()) state = tr("Stopped at t = %1 s").arg(seconds(t));
+  else {
+    bool diverged = false;
+    for (int i = 0; i < live_.sideCount(); ++i)
+      diverged = diverged || live_.record(i).outcome.status == RunStatus::Diverged;
+    state = diverged ? tr("Ended (diverged) after %1 ms").arg(wallTime_ms_)
+                     : tr("Completed in %1 ms").arg(wallTime_ms_);
+  }
+  stateLabel_->setText(state);
+}
+
+void MainWindow::updateBanner() {
+  QStringList lines;
+  for (int i = 0; i < live_.sideCount(); ++i) {
+    const RunRecord& r = live_.record(i);
+    if (r.outcome.status != RunStatus::Diverged) continue;
+    lines << tr("%1 run diverged at t = %2 s: %3 — the plots show the %4 computed cycles.")
+                 .arg(capitalised(live_.label(i)), seconds(r.outcome.divergedAt_s.value_or(0.0)),
+                      utf8(r.outcome.reason))
+                 .arg(r.outcome.steps);
+  }
+  banner_->setText(lines.join(QLatin1Char('\n')));
+  banner_->setVisible(!lines.isEmpty());
+}
+
+void MainWindow::updateActions() {
+  const bool active = live_.active();
+  actPause_->setEnabled(active);
+  actStop_->setEnabled(active);
+  actRun_->setText(isPaused() ? tr("Resume") : tr("Run"));
+  actRun_->setEnabled(!active || isPaused());
+}
+
+// ---- files ---------------------------------------------------------------------------
+
+bool MainWindow::openScenarioFile(const QString& path, QString* error) {
+  Scenario s;
+  QString why;
+  try {
+    s = loadScenarioFile(QFile::encodeName(path).toStdString());
+    why = whyNotRunnable(s);
+  } catch (const ScenarioError& e) {
+    why = QString::fromUtf8(e.what());
+  }
+  if (!why.isEmpty()) {
+    const QString message = tr("Not loaded: %1. The previous scenario is kept.").arg(why);
+    showError(message);
+    if (error) *error = message;
+    return false;
+  }
+  lastDir_ = QFileInfo(path).absolutePath();
+  return setScenario(s, QFileInfo(path).fileName());
+}
+
+bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
+  try {
+    writeFileAtomically(QFile::encodeName(path).toStdString(), scenarioToJson(current_));
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  lastDir_ = QFileInfo(path).absolutePath();
+  statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)), 5000);
+  return true;
+}
+
+bool MainWindow::exportData(const QString& path, QString* error) {
+  if (live_.sideCount() == 0) {
+    if (error) *error = tr("there is no run to export yet");
+    return false;
+  }
+  const QFileInfo info(path);
+  QStringList written;
+  try {
+    for (int i = 0; i < live_.sideCount(); ++i) {
+      QString target = path;
+      if (live_.sideCount() > 1) {
+        const QString suffix = info.suffix().isEmpty() ? QStringLiteral("csv") : info.suffix();
+        const QString tag = live_.record(i).scenario.controller.adaptive ? QStringLiteral("adaptive")
+                                                                         : QStringLiteral("nonadaptive");
+        target = info.dir().filePath(QStringLiteral("%1-%2.%3").arg(info.completeBaseName(), tag, suffix));
+      }
+      TrajectoryCsvWriter writer(QFile::encodeName(target).toStdString());
+      const Recording& rec = live_.record(i).recording;
+      for (std::size_t r = 0; r < rec.size(); ++r) writer.append(rec.row(r));
+      writer.commit();
+      written << QDir::toNativeSeparators(target);
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  lastDir_ = info.absolutePath();
+  statusBar()->showMessage(tr("Data written to %1").arg(written.join(QStringLiteral(", "))), 8000);
+  return true;
+}
+
+bool MainWindow::exportFigures(std::optional<Figure> figure, ImageFormat format, const QString& path, int width,
+                               int height, QString* error) {
+  if (live_.sideCount() == 0) {
+    if (error) *error = tr("there is no run to export yet");
+    return false;
+  }
+  std::vector<RunView> runs;
+  for (int i = 0; i < live_.sideCount(); ++i) runs.push_back({&live_.record(i), live_.label(i)});
+  const QString ext = QString::fromLatin1(formatExtension(format).data());
+  if (figure) {
+    if (!saveFigure(*figure, runs, format, path, width, height, error)) return false;
+    lastDir_ = QFileInfo(path).absolutePath();
+    statusBar()->showMessage(tr("Figure written to %1").arg(QDir::toNativeSeparators(path)), 8000);
+    return true;
+  }
+  const QDir dir(path);
+  if (!dir.exists()) {
+    if (error) *error = tr("cannot write figures into '%1': the directory does not exist").arg(QDir::toNativeSeparators(path));
+    return false;
+  }
+  for (Figure f : kFigures) {
+    const QString file = dir.filePath(QString::fromLatin1(figureName(f).data()) + QLatin1Char('.') + ext);
+    if (!saveFigure(f, runs, format, file, width, height, error)) return false;
+  }
+  lastDir_ = dir.absolutePath();
+  statusBar()->showMessage(tr("Six figures written to %1").arg(QDir::toNativeSeparators(dir.absolutePath())), 8000);
+  return true;
+}
+
+void MainWindow::openScenarioDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), lastDir_,
+                                                    tr("Scenario (*.json);;All files (*)"));
+  if (!path.isEmpty()) openScenarioFile(path);
+}
+
+void MainWindow::saveScenarioDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QDir(lastDir_).filePath(QStringLiteral("scenario.json")),
+                                                    tr("Scenario (*.json)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!saveScenarioFile(path, &error)) QMessageBox::warning(this, tr("Save scenario"), error);
+}
+
+void MainWindow::exportDataDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export data"), QDir(lastDir_).filePath(QStringLiteral("trajectory.csv")),
+                                                    tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!exportData(path, &error)) QMessageBox::warning(this, tr("Export data"), error);
+}
+
+void MainWindow::exportFiguresDialog(std::optional<Figure> preselected) {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Export figures"));
+  auto* form = new QFormLayout(&dialog);
+  auto* which = new QComboBox(&dialog);
+  which->addItem(tr("All six plots (into a folder)"), -1);
+  for (Figure f : kFigures) which->addItem(figureTitle(f), static_cast<int>(f));
+  if (preselected) which->setCurrentIndex(which->findData(static_cast<int>(*preselected)));
+  auto* format = new QComboBox(&dialog);
+  format->addItem(QStringLiteral("PNG"), static_cast<int>(ImageFormat::Png));
+  format->addItem(QStringLiteral("SVG"), static_cast<int>(ImageFormat::Svg));
+  format->addItem(QStringLiteral("PDF"), static_cast<int>(ImageFormat::Pdf));
+  auto* width = new QSpinBox(&dialog);
+  width->setRange(200, 10000);
+  width->setValue(1200);
+  auto* height = new QSpinBox(&dialog);
+  height->setRange(150, 10000);
+  height->setValue(800);
+  auto* size = new QHBoxLayout;
+  size->addWidget(width);
+  size->addWidget(new QLabel(QStringLiteral("×"), &dialog));
+  size->addWidget(height);
+  auto* target = new QLineEdit(&dialog);
+  auto* browse = new QPushButton(tr("Browse…"), &dialog);
+  auto* targetRow = new QHBoxLayout;
+  targetRow->addWidget(target, 1);
+  targetRow->addWidget(browse);
+  form->addRow(tr("Plot"), which);
+  form->addRow(tr("Format"), format);
+  form->addRow(tr("Size (px)"), size);
+  form->addRow(tr("Save to"), targetRow);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+
+  auto ext = [format] {
+    return QString::fromLatin1(formatExtension(static_cast<ImageFormat>(format->currentData().toInt())).data());
+  };
+  auto suggest = [&] {
+    const int f = which->currentData().toInt();
+    const QString dir = lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
+    target->setText(f < 0 ? dir : QDir(dir).filePath(QString::fromLatin1(figureName(static_cast<Figure>(f)).data()) + QLatin1Char('.') + ext()));
+  };
+  suggest();
+  connect(which, &QComboBox::activated, &dialog, suggest);
+  connect(format, &QComboBox::activated, &dialog, suggest);
+  connect(browse, &QPushButton::clicked, &dialog, [&] {
+    const QString chosen = which->currentData().toInt() < 0
+                               ? QFileDialog::getExistingDirectory(&dialog, tr("Folder for the figures"), target->text())
+                               : QFileDialog::getSaveFileName(&dialog, tr("Export figure"), target->text(),
+                                                              tr("Image (*.%1)").arg(ext()));
+    if (!chosen.isEmpty()) target->setText(chosen);
+  });
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, [&] {
+    const int f = which->currentData().toInt();
+    QString error;
+    const bool ok = exportFigures(f < 0 ? std::nullopt : std::optional<Figure>(static_cast<Figure>(f)),
+                                  static_cast<ImageFormat>(format->currentData().toInt()), target->text(),
+                                  width->value(), height->value(), &error);
+    if (ok) dialog.accept();
+    else QMessageBox::warning(&dialog, tr("Export figures"), error);
+  });
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  dialog.exec();
+}
+
+// ---- window events -------------------------------------------------------------------
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  frameTimer_.stop();
+  debounce_.stop();
+  worker_->cancel();  // the worker gives up within one control cycle
+  saveSettings();
+  event->accept();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // Moving to a screen of another pixel density: redraw the plots at its resolution.
+  if (QWindow* handle = windowHandle(); handle && !property("fpiScreenHooked").toBool()) {
+    setProperty("fpiScreenHooked", true);
+    connect(handle, &QWindow::screenChanged, this, [this] {
+      for (Figure f : kFigures) {
+        QCustomPlot* plot = plots_->plot(f);
+        plot->setBufferDevicePixelRatio(plot->devicePixelRatioF());
+      }
+      plots_->replot(false);
+    });
+  }
+}
+
+}  // namespace fpi::ui

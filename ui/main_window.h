@@ -1,0 +1,186 @@
+#pragma once
+// The interactive window: parameter panel on the left, the six live plots on the right,
+// a toolbar to run, pause, stop and restart, the divergence banner, live metrics, and
+// the files (scenario JSON, trajectory CSV, figures).
+//
+// Threads: the GUI thread never computes a simulation — a RunWorker does, and this window
+// takes its batches on a ~30 Hz timer, keeps them in a LiveRun and appends them to the
+// plots. Every parameter change (debounced) validates the scenario, shows an error
+// inline or restarts the run from t = 0.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+
+#include "core/scenario.h"
+#include "ui/figures.h"
+#include "ui/live_run.h"
+
+class QAction;
+class QComboBox;
+class QDockWidget;
+class QLabel;
+class QProgressBar;
+
+namespace fpi::ui {
+
+class HelpPanel;
+class MetricsPanel;
+class ParameterPanel;
+class PlotPanel;
+class RunWorker;
+
+enum class RunMode { Adaptive, NonAdaptive, Both };
+
+// The window refuses runs longer than this: it keeps every row of a run in memory for the
+// plots and exports, and drawing 400 000 points of a phase curve already takes ~0.2 s
+// (an hour at δt = 10 ms, 400 s at 1 ms; longer runs: fpisim --headless, which streams
+// to disk). Decimation in LiveRun::append would lift this.
+inline constexpr std::int64_t kMaxWindowCycles = 400'000;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  struct Options {
+    bool useSettings = true;  // read and write QSettings ("FPI Lab", "fpisim")
+  };
+
+  explicit MainWindow(QWidget* parent = nullptr) : MainWindow(Options{}, parent) {}
+  explicit MainWindow(const Options& options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Shows `s` in the panel and restarts the run. Returns false (and shows why, keeping
+  // the current scenario) when the window cannot run it.
+  bool setScenario(const Scenario& s, const QString& sourceDescription = {});
+  // The scenario of the last session, if one was saved and is still valid.
+  std::optional<Scenario> savedSessionScenario() const;
+
+  // Files. Each returns false with *error set (naming the path) on failure; open also
+  // shows the error in the parameter panel and keeps the current scenario.
+  bool openScenarioFile(const QString& path, QString* error = nullptr);
+  bool saveScenarioFile(const QString& path, QString* error = nullptr);
+  // The trajectory CSV of SPEC.md §7; with twins one file per side, named
+  // "<stem>-adaptive.csv" and "<stem>-nonadaptive.csv".
+  bool exportData(const QString& path, QString* error = nullptr);
+  // One figure to `path`, or (figure = nullopt) all six into the directory `path` as
+  // "<figure>.<format>".
+  bool exportFigures(std::optional<Figure> figure, ImageFormat format, const QString& path, int width, int height,
+                     QString* error = nullptr);
+
+  // Run control.
+  void startRun();               // from t = 0 with the current scenario
+  void setPaused(bool paused);
+  void stopRun();                // keeps what was computed
+  void resetRun();               // restart from t = 0 and reset the plot views
+  void setSpeed(double speed);   // simulated s per wall-clock s; 0 = as fast as possible
+  double speed() const { return speed_; }
+  void setMode(RunMode mode);
+  RunMode mode() const { return mode_; }
+
+  // What tests (and screenshots) look at.
+  const Scenario& scenario() const { return current_; }  // the scenario of the current run
+  const LiveRun& liveRun() const { return live_; }
+  bool isRunActive() const { return live_.active(); }     // streaming (also while paused)
+  // The run has ended and every plot shows all of it (runFinished has been emitted).
+  bool isRunShown() const { return live_.finished() && shownGeneration_ == live_.generation(); }
+  bool isPaused() const;
+  PlotPanel* plotPanel() const { return plots_; }
+  ParameterPanel* parameterPanel() const { return params_; }
+  MetricsPanel* metricsPanel() const { return metrics_; }
+  QLabel* banner() const { return banner_; }
+  QProgressBar* progressBar() const { return progress_; }
+  HelpPanel* helpPanel() const { return help_; }
+  QDockWidget* helpDock() const { return helpDock_; }
+
+ signals:
+  void runStarted(quint64 generation);
+  // The run ended (completed, diverged, or stopped) and the plots show all of it.
+  void runFinished();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildToolBar();
+  void buildMenus();
+  void buildDocks();
+  void restoreSettings();
+  void saveSettings();
+
+  void onParametersEdited();
+  void applyParameters();
+  void onPresetChosen(const QString& name);
+  void onFrame();
+  void finishRun();
+  void finishPlots(std::uint64_t generation, std::size_t next);
+  void updateStatus();
+  void updateBanner();
+  void updatePresetSelection();
+  void updateTitle();
+  void updateActions();
+  void showError(const QString& message);
+
+  // validate() plus the window's own limit; an empty string when `s` can run here.
+  static QString whyNotRunnable(const Scenario& s);
+  Scenario withMode(Scenario s) const;
+
+  void openScenarioDialog();
+  void saveScenarioDialog();
+  void exportDataDialog();
+  void exportFiguresDialog(std::optional<Figure> preselected = std::nullopt);
+
+  Options options_;
+  std::unique_ptr<RunWorker> worker_;
+  LiveRun live_;
+  Scenario current_;
+  bool haveRun_ = false;
+  RunMode mode_ = RunMode::Adaptive;
+  double speed_ = 0.0;
+  QString source_;       // where the scenario came from: "preset paper-L5-adaptive", "run.json"
+  Scenario sourceScenario_;
+  QString lastDir_;
+
+  QTimer frameTimer_;    // takes the worker's batches and updates the plots, ~30 Hz
+  QTimer debounce_;      // parameter edits → one restart
+  QElapsedTimer runClock_;
+  bool plotPending_ = false;  // rows the plots have not taken yet
+  std::uint64_t shownGeneration_ = 0;
+  qint64 wallTime_ms_ = 0;
+
+  ParameterPanel* params_ = nullptr;
+  PlotPanel* plots_ = nullptr;
+  MetricsPanel* metrics_ = nullptr;
+  HelpPanel* help_ = nullptr;
+  QDockWidget* paramDock_ = nullptr;
+  QDockWidget* helpDock_ = nullptr;
+  QLabel* banner_ = nullptr;
+  QLabel* stateLabel_ = nullptr;
+  QLabel* readoutLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QComboBox* speedCombo_ = nullptr;
+  QComboBox* modeCombo_ = nullptr;
+
+  QAction* actOpen_ = nullptr;
+  QAction* actSave_ = nullptr;
+  QAction* actExportData_ = nullptr;
+  QAction* actExportFigures_ = nullptr;
+  QAction* actQuit_ = nullptr;
+  QAction* actRun_ = nullptr;
+  QAction* actPause_ = nullptr;
+  QAction* actRunPause_ = nullptr;
+  QAction* actStop_ = nullptr;
+  QAction* actReset_ = nullptr;
+  QAction* actResetViews_ = nullptr;
+  QAction* actHelp_ = nullptr;
+  QAction* actAbout_ = nullptr;
+};
+
+QString modeName(RunMode mode);  // "adaptive", "non-adaptive", "both"
+
+}  // namespace fpi::ui

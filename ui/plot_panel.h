@@ -1,0 +1,99 @@
+#pragma once
+// The six live plots of SPEC.md §7 in a 3 × 2 grid, paired as in the seed paper's figures
+// (trajectory | phase portrait, accelerations | control force, rotation angle | error).
+// The figures are drawn by ui/figures.h, so the window looks like the exports; this panel
+// adds what only a live window needs: streaming, steady axes while a run grows, zoom and
+// pan with the mouse, reset view, legend clicks that hide a curve, and a readout of the
+// values under the cursor.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <QElapsedTimer>
+#include <QSet>
+#include <qcustomplot.h>
+#include <QString>
+#include <QWidget>
+
+#include "core/recording.h"
+#include "ui/figures.h"
+
+class QCustomPlot;
+class QCPAbstractLegendItem;
+class QMouseEvent;
+
+namespace fpi::ui {
+
+class PlotPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotPanel(QWidget* parent = nullptr);
+
+  QCustomPlot* plot(Figure f) const { return plots_[static_cast<std::size_t>(f)].plot; }
+
+  // Clears the plots for a new run drawn with these labels (one per overlaid run). A view
+  // the user zoomed or panned and the curves they hid stay as they were.
+  void beginRun(const std::vector<QString>& labels);
+  // Shows the rows of each run not shown yet and redraws, while a run streams in. The
+  // value axes only widen (in steps, so they do not move every frame), and each plot
+  // keeps its updates below a third of the time (a plot that takes 50 ms to draw waits
+  // 100 ms before the next update). Returns false when a plot left rows for a later call.
+  bool showRuns(const std::vector<const RunRecord*>& runs, bool final = false);
+  // The last update of one plot after its run ended: all rows, the axes fitted to the
+  // data as the exported figure does, redrawn at once.
+  void finishPlot(Figure f, const std::vector<const RunRecord*>& runs);
+  // Back to the automatic view (all plots, or one).
+  void resetViews();
+  void resetView(Figure f);
+  void replot(bool immediately);
+
+  bool userView(Figure f) const { return plots_[static_cast<std::size_t>(f)].userView; }
+
+ signals:
+  void readout(const QString& text);       // values under the cursor; empty when it left
+  void exportRequested(Figure f);          // "Export this plot…" of the context menu
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct PlotState {
+    QCustomPlot* plot = nullptr;
+    Figure figure = Figure::Trajectory;
+    bool userView = false;        // zoomed or panned by the user: streaming leaves it alone
+    bool haveAuto = false;        // the automatic view of the current run exists
+    double autoX[2] = {0, 1}, autoY[2] = {0, 1};  // the automatic view while streaming
+    double figureX[2] = {0, 1};   // the key range the figure code chose (time: 0 … T)
+    std::vector<std::size_t> shown;  // rows given to the plot, per run
+    QSet<QString> hidden;         // names of the curves hidden from the legend
+    struct Extent {
+      int seen = 0;               // data points already looked at
+      bool found = false;
+      double keyMin = 0, keyMax = 0, valueMin = 0, valueMax = 0;
+    };
+    std::vector<Extent> extents;  // per plottable, grown with the data (O(new points))
+    qint64 nextUpdateAt_ms = 0;   // on the panel's clock
+    // The figure's own sizes, before fitting the text to a small plot.
+    double titlePt = 12, legendPt = 10, labelPt = 11;
+    int legendColumns = 1;
+    QSize legendIcon{40, 14};
+    int legendSpacing = 24;
+  };
+
+  void applyRanges(PlotState& s, bool final);
+  void update(PlotState& s, const std::vector<const RunRecord*>& runs, bool final);
+  static bool visibleRanges(PlotState& s, QCPRange& keys, QCPRange& values);
+  void applyHidden(PlotState& s);
+  void fitText(PlotState& s);
+  static void hideStatusLine(QCustomPlot& plot);
+  void onLegendClick(PlotState& s, QCPAbstractLegendItem* item);
+  void onMouseMove(PlotState& s, QMouseEvent* event);
+  void showContextMenu(PlotState& s, const QPoint& pos);
+
+  std::array<PlotState, kFigures.size()> plots_;
+  QElapsedTimer clock_;
+  bool final_ = false;
+};
+
+}  // namespace fpi::ui

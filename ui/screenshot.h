@@ -1,0 +1,28 @@
+#pragma once
+// Screenshot mode (SPEC.md §7 --screenshot): open the main window at a fixed size, let the
+// run finish, grab the whole window into a PNG file.
+
+#include <QSize>
+#include <QString>
+
+#include "core/scenario.h"
+
+class QApplication;
+class QWidget;
+
+namespace fpi::ui {
+
+// The size of the window in screenshot mode (logical pixels; the image has this size
+// times the screen's device pixel ratio, 1 on the offscreen platform).
+inline constexpr QSize kScreenshotSize{1600, 1000};
+
+// Renders `window` (QWidget::grab) into the PNG file `path`, written under a temporary
+// name and renamed when complete. False with *error (naming the path) on failure.
+bool grabToPng(QWidget& window, const QString& path, QString* error);
+
+// Runs the window on `scenario` at `size` until its run has finished, then grabs it into
+// `path`. Returns the process exit status (0, or 1 with a message on stderr).
+int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
+                  const QString& path, QSize size = kScreenshotSize);
+
+}  // namespace fpi::ui
