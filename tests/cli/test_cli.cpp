@@ -6,6 +6,8 @@
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QRegularExpression>
+#include <QThread>
 
 #include <nlohmann/json.hpp>
 
@@ -233,4 +235,133 @@ TEST(Cli, UnwritableOutputIsStatusOneAndNamesThePath) {
   const Result r = fpisim({"--headless", "--set", "duration_s=0.1", "--out", "/proc/fpisim-cannot-be-here/out"});
   EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
   EXPECT_TRUE(r.err.contains("/proc/fpisim-cannot-be-here/out")) << r.err.toStdString();
+}
+
+// A killed export never leaves a truncated file under a final name: the CSV is written
+// under a hidden temporary name and renamed only when complete, so the complete file of
+// an earlier export into the same directory stays intact.
+TEST(Cli, KilledExportLeavesEarlierOutputsIntact) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("kill");
+  ASSERT_EQ(fpisim({"--headless", "--set", "duration_s=0.5", "--out", out, "--formats", "csv,json"}).exitCode, 0);
+  const QString before = readText(out + "/trajectory.csv");
+  ASSERT_EQ(before.count('\n'), 501);
+
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove("DISPLAY");
+  p.setProcessEnvironment(env);
+  // 5 million cycles: ~1.5 GB of CSV, far more than can be written before the kill.
+  p.start(FPISIM_PATH, {"--headless", "--set", "duration_s=5000", "--out", out, "--formats", "csv,json"});
+  ASSERT_TRUE(p.waitForStarted(10000));
+  // Wait until the temporary CSV exists and has grown, then kill without warning.
+  QString part;
+  for (int i = 0; i < 200 && part.isEmpty(); ++i) {
+    QThread::msleep(25);
+    const auto found = QDir(out).entryList({".trajectory.*.part.csv"}, QDir::Files | QDir::Hidden);
+    if (!found.isEmpty() && QFileInfo(out + "/" + found.first()).size() > (1 << 20)) part = found.first();
+  }
+  ASSERT_FALSE(part.isEmpty()) << "the export never started writing";
+  p.kill();
+  ASSERT_TRUE(p.waitForFinished(10000));
+  EXPECT_EQ(p.exitStatus(), QProcess::CrashExit);
+
+  EXPECT_EQ(readText(out + "/trajectory.csv"), before) << "the earlier complete CSV was touched";
+  EXPECT_EQ(readJson(out + "/metrics.json")["steps"], 500);
+  const QFileInfo leftover(out + "/" + part);
+  EXPECT_TRUE(leftover.isHidden());
+  std::printf("[kill test] killed after %lld bytes of the temporary %s; trajectory.csv still holds the earlier %lld bytes\n",
+              static_cast<long long>(leftover.size()), part.toUtf8().constData(), static_cast<long long>(before.size()));
+}
+
+// --compare: both controllers with one noise sequence, overlay figures and both metric sets.
+TEST(Cli, CompareRunsBothControllersWithTheSameNoise) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("cmp");
+  const Result r = fpisim({"--headless", "--preset", "paper-L5-noise-adaptive", "--set", "duration_s=1", "--compare",
+                           "--out", out, "--formats", "csv,json,png"});
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  const auto a = fpi::test::readCsv((out + "/adaptive/trajectory.csv").toStdString());
+  const auto b = fpi::test::readCsv((out + "/nonadaptive/trajectory.csv").toStdString());
+  ASSERT_EQ(a.rows.size(), 1000u);
+  ASSERT_EQ(b.rows.size(), 1000u);
+  bool differ = false;
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    ASSERT_NEAR(a.rows[i][6] - a.rows[i][4], b.rows[i][6] - b.rows[i][4], 1e-15) << "noise of cycle " << i;  // q_meas − q
+    differ = differ || a.rows[i][4] != b.rows[i][4];
+  }
+  EXPECT_TRUE(differ);
+  for (const char* fig : {"trajectory", "phase", "accelerations", "control", "rotation", "error"})
+    EXPECT_EQ(QImage(out + "/compare-" + fig + ".png").size(), QSize(1200, 800)) << fig;
+  const auto m = readJson(out + "/metrics.json");
+  EXPECT_EQ(m["adaptive"]["status"], "ok");
+  EXPECT_EQ(m["nonadaptive"]["status"], "ok");
+  EXPECT_DOUBLE_EQ(m["ratio_adaptive_to_nonadaptive"]["rms_error"].get<double>(),
+                   m["adaptive"]["rms_error"].get<double>() / m["nonadaptive"]["rms_error"].get<double>());
+  EXPECT_EQ(readJson(out + "/adaptive/scenario.json")["controller"]["adaptive"], true);
+  EXPECT_EQ(readJson(out + "/nonadaptive/scenario.json")["controller"]["adaptive"], false);
+}
+
+TEST(Cli, SweepCsvIsTheSameForAnyNumberOfJobs) {
+  QTemporaryDir tmp;
+  const QStringList common = {"--headless", "--set", "duration_s=1", "--sweep", "buffer_length=3:12:1", "--sweep",
+                              "controller.lambda_a=0.5,0.9", "--formats", "csv,png"};
+  const Result one = fpisim(common + QStringList{"--jobs", "1", "--out", tmp.filePath("j1")});
+  const Result two = fpisim(common + QStringList{"--jobs", "2", "--out", tmp.filePath("j2")});
+  ASSERT_EQ(one.exitCode, 0) << one.err.toStdString();
+  ASSERT_EQ(two.exitCode, 0) << two.err.toStdString();
+  const QString csv = readText(tmp.filePath("j1/sweep.csv"));
+  EXPECT_EQ(csv, readText(tmp.filePath("j2/sweep.csv")));
+  EXPECT_EQ(csv.count('\n'), 21);
+  EXPECT_TRUE(csv.startsWith("buffer_length,controller.lambda_a,status,diverged_at_s,steps,rms_error,"));
+  EXPECT_TRUE(csv.contains("\n3,0.5,ok,,1000,"));
+  EXPECT_EQ(QImage(tmp.filePath("j1/sweep.png")).size(), QSize(1200, 800));
+  // A sweep row equals the single run with the same values.
+  ASSERT_EQ(fpisim({"--headless", "--set", "duration_s=1", "--set", "buffer_length=3", "--set", "controller.lambda_a=0.5",
+                    "--out", tmp.filePath("single"), "--formats", "json"}).exitCode, 0);
+  const auto single = readJson(tmp.filePath("single/metrics.json"));
+  const QString row = csv.split('\n')[1];
+  EXPECT_EQ(row.split(',')[5].toDouble(), single["rms_error"].get<double>()) << row.toStdString();
+}
+
+TEST(Cli, BadSweepsAreRefusedWithStatusTwo) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("out");
+  const std::pair<QStringList, const char*> cases[] = {
+      {{"--sweep", "controller.nope=1:2:1"}, "unknown key 'controller.nope'"},
+      {{"--sweep", "buffer_length=3:9:0"}, "STEP must not be 0"},
+      {{"--sweep", "buffer_length=9:3:1"}, "is empty"},
+      {{"--sweep", "buffer_length=1:4:1"}, "buffer_length must be an integer >= 3"},
+      {{"--sweep", "seed=1:200:1", "--sweep", "buffer_length=3:102:1"}, "add --yes"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = fpisim(QStringList{"--headless", "--out", out} + args);
+    EXPECT_EQ(r.exitCode, 2) << message;
+    EXPECT_TRUE(r.err.contains(message)) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(out)) << message;
+  }
+}
+
+TEST(Cli, PaperReportHasEveryPresetTheClaimsAndTheStabilityMap) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("report");
+  const Result r = fpisim({"--headless", "--paper-report", "--out", out}, {}, 280000);
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  const QString page = readText(out + "/index.html");
+  ASSERT_FALSE(page.isEmpty());
+  for (int fig = 2; fig <= 22; ++fig) EXPECT_TRUE(page.contains(QString("id=\"fig%1\"").arg(fig))) << fig;
+  // Every image the page shows exists.
+  QRegularExpression img("<img src=\"([^\"]+)\"");
+  int images = 0;
+  for (auto it = img.globalMatch(page); it.hasNext(); ++images) {
+    const QString src = it.next().captured(1);
+    EXPECT_FALSE(QImage(out + "/" + src).isNull()) << src.toStdString();
+  }
+  EXPECT_EQ(images, 1 + 2 * 21);
+  EXPECT_TRUE(page.contains("paper-L10-adaptive"));
+  EXPECT_TRUE(page.contains("In one sentence:"));
+  EXPECT_GE(page.count("<span class=ok>yes</span>"), 4);
+  EXPECT_TRUE(QFileInfo::exists(out + "/stability-L-lambda_a.csv"));
+  EXPECT_EQ(readJson(out + "/paper-L10-adaptive/metrics.json")["status"], "diverged");
+  EXPECT_EQ(readJson(out + "/paper-L5-adaptive/metrics.json")["status"], "ok");
 }

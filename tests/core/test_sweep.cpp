@@ -113,4 +113,19 @@ TEST(Sweep, CancelKeepsTheFinishedRows) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), result.completed + 1);
 }
 
+// A cancel stops a combination that is already running, within 1024 cycles, and that
+// combination counts as not run (without it, this test would compute 10⁸ cycles).
+TEST(Sweep, CancelStopsRunningCombinations) {
+  Scenario base = shortScenario();
+  const auto plan = planSweep(base, {parseSweepAxis("duration_s=1,100000")});
+  ASSERT_EQ(plan.scenarios[1].cycleCount(), 100'000'000);
+  std::atomic<bool> cancel{false};
+  const auto result = runSweep(plan, 2, [&](std::size_t, std::size_t) { cancel = true; }, &cancel);
+  EXPECT_TRUE(result.cancelled);
+  EXPECT_EQ(result.completed, 1u);
+  EXPECT_TRUE(result.done[0]);
+  EXPECT_FALSE(result.done[1]);
+  EXPECT_EQ(result.metrics[1].outcome.steps, 0);
+}
+
 }  // namespace fpi
