@@ -32,7 +32,8 @@ std::string formatNumber(double v) {
 
 std::string describe(const Json& v) {
   if (v.is_number_float()) return formatNumber(v.get<double>());
-  std::string text = v.dump();
+  // replace: a value given on the command line may hold bytes that are not UTF-8.
+  std::string text = v.dump(-1, ' ', false, Json::error_handler_t::replace);
   if (text.size() > 60) text = text.substr(0, 57) + "...";
   return text;
 }

@@ -139,7 +139,8 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
       if (cancel && cancel->load()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= total) return;
-      Metrics m = runScenario(plan.scenarios[i], [](const Sample&) {});
+      Metrics m = runScenario(plan.scenarios[i], [](const Sample&) {}, cancel);
+      if (m.outcome.status == RunStatus::Running) return;  // cut short by *cancel: no result
       std::lock_guard lock(mutex);
       result.metrics[i] = std::move(m);
       done[i] = 1;

@@ -189,3 +189,20 @@ TEST(Scenario, FilesThatCannotBeReadAreNamed) {
 }
 
 }  // namespace fpi
+
+namespace fpi {
+
+// Found by fuzzing: a --set value that is not UTF-8 was taken as a string and then made
+// the error message's JSON serialisation throw.
+TEST(Scenario, ValuesThatAreNotUtf8AreRefusedNotThrown) {
+  try {
+    applyOverrides(Scenario{}, {{"plant.k", std::string("\xff\xfe", 2)}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set plant.k=", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plant.k must be a finite number, got \""), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(scenarioFromJson("{\"plant\": {\"integrator\": \"\xff\"}}"), ScenarioError);
+}
+
+}  // namespace fpi
