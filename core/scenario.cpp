@@ -401,7 +401,7 @@ Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Over
     Json value;
     try {
       value = Json::parse(o.value);
-    } catch (const Json::parse_error&) {
+    } catch (const Json::exception&) {  // parse_error, or out_of_range for a number overflow
       value = o.value;  // not JSON: taken as a string, validated like any other value
     }
     Json* node = &root;

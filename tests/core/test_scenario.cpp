@@ -205,4 +205,15 @@ TEST(Scenario, ValuesThatAreNotUtf8AreRefusedNotThrown) {
   EXPECT_THROW(scenarioFromJson("{\"plant\": {\"integrator\": \"\xff\"}}"), ScenarioError);
 }
 
+// Found by fuzzing: a --set number too large for a double made the JSON parser throw an
+// exception of another kind than a parse error.
+TEST(Scenario, OverrideNumberOverflowIsRefusedByName) {
+  try {
+    applyOverrides(Scenario{}, {{"plant.k", "1e999"}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "--set plant.k=1e999: plant.k must be a finite number, got \"1e999\"");
+  }
+}
+
 }  // namespace fpi
