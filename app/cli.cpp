@@ -61,6 +61,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption listPresets("list-presets", "List the presets with a line of description each.");
   const QCommandLineOption screenshot("screenshot", "Open the window, let the run finish, save the window to FILE.png, "
                                                     "exit.", "FILE.png");
+  const QCommandLineOption twin("twin", "The window: start with the adaptive controller and its non-adaptive twin "
+                                        "overlaid (same noise).");
   const QCommandLineOption compare("compare", "With --headless: run adaptive and non-adaptive with the same noise.");
   const QCommandLineOption sweep("sweep", "With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
                                           "(repeatable: every combination).", "SPEC");
@@ -69,7 +71,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, sweep, jobs, yes, paperReport});
+                     compare, sweep, jobs, yes, paperReport, twin});
 
   if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
   if (!parser.positionalArguments().isEmpty())
@@ -128,6 +130,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     return usageError(QString::fromUtf8(e.what()));
   }
 
+  if (parser.isSet(twin) && isHeadless) return usageError("--twin is for the window; use --compare with --headless");
+  o.twin = parser.isSet(twin);
   if (isScreenshot) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))

@@ -30,6 +30,7 @@ struct Options {
   int imageWidth = 1200, imageHeight = 800;
   QString screenshotPath;
   bool compare = false;
+  bool twin = false;  // the window: both controllers overlaid
   bool paperReport = false;
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores

@@ -12,6 +12,15 @@
 
 namespace {
 
+QtMessageHandler defaultHandler = nullptr;
+
+// Without a session (CI, ssh) Qt warns on every start that XDG_RUNTIME_DIR is unset and
+// then uses a fallback; that line says nothing about the run, so it is not passed on.
+void filterMessages(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set"))) return;
+  if (defaultHandler) defaultHandler(type, context, message);
+}
+
 bool hasDisplay() { return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY"); }
 
 }  // namespace
@@ -43,6 +52,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  defaultHandler = qInstallMessageHandler(filterMessages);
   QApplication app(argc, argv);
   if (options.mode == fpi::app::Mode::Headless) return fpi::app::runHeadless(options);
 
@@ -50,5 +60,6 @@ int main(int argc, char** argv) {
   gui.screenshotPath = options.screenshotPath;
   gui.sourceDescription = options.sourceDescription;
   gui.scenarioGiven = options.scenarioGiven;
+  gui.twin = options.twin;
   return fpi::ui::runGui(app, options.scenario, gui);
 }

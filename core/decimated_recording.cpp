@@ -5,17 +5,23 @@
 namespace fpi {
 namespace {
 
-// Marks in `keep` the rows of [first, last) at which a channel other than t is extreme.
+// Marks in `keep` the rows of [first, last) at which a channel other than t, or the
+// tracking error qᴺ − q that the error plot draws, is extreme.
 template <typename Value>
 void markExtremes(std::size_t first, std::size_t last, Value value, std::vector<char>& keep) {
-  for (std::size_t c = 1; c < kChannelCount; ++c) {
+  auto mark = [&](auto get) {
     std::size_t lo = first, hi = first;
+    double vlo = get(first), vhi = vlo;
     for (std::size_t r = first + 1; r < last; ++r) {
-      if (value(r, c) < value(lo, c)) lo = r;
-      if (value(r, c) > value(hi, c)) hi = r;
+      const double v = get(r);
+      if (v < vlo) vlo = v, lo = r;
+      if (v > vhi) vhi = v, hi = r;
     }
     keep[lo] = keep[hi] = 1;
-  }
+  };
+  for (std::size_t c = 1; c < kChannelCount; ++c) mark([&](std::size_t r) { return value(r, c); });
+  constexpr auto qN = static_cast<std::size_t>(Channel::qN), q = static_cast<std::size_t>(Channel::q);
+  mark([&](std::size_t r) { return value(r, qN) - value(r, q); });
 }
 
 }  // namespace
@@ -63,11 +69,10 @@ void DecimatedRecording::closeBucket() {
 // extremes of a merged bucket are among the extremes kept for its halves, so this is
 // the same selection as decimating the whole run with the larger buckets.
 void DecimatedRecording::coarsen() {
+  std::vector<char> keep;
   while (kept_.size() > capacity_ / 2) {
     bucket_ *= 2;
-    Recording merged;
-    std::vector<std::int64_t> mergedCycle;
-    std::vector<char> keep(kept_.size(), 0);
+    keep.assign(kept_.size(), 0);
     std::size_t first = 0;
     while (first < kept_.size()) {
       const std::int64_t b = keptCycle_[first] / bucket_;
@@ -76,13 +81,11 @@ void DecimatedRecording::coarsen() {
       markExtremes(first, last, [&](std::size_t r, std::size_t c) { return kept_[static_cast<Channel>(c)][r]; }, keep);
       first = last;
     }
-    for (std::size_t r = 0; r < kept_.size(); ++r)
-      if (keep[r]) {
-        merged.append(kept_.row(r));
-        mergedCycle.push_back(keptCycle_[r]);
-      }
-    kept_ = std::move(merged);
-    keptCycle_ = std::move(mergedCycle);
+    kept_.compact(keep);  // in place, column by column
+    std::size_t out = 0;
+    for (std::size_t r = 0; r < keep.size(); ++r)
+      if (keep[r]) keptCycle_[out++] = keptCycle_[r];
+    keptCycle_.resize(out);
   }
   ++generation_;
 }

@@ -22,6 +22,15 @@ class Recording {
     for (auto& c : columns_) c.clear();
   }
   std::size_t size() const { return columns_[0].size(); }
+  // Keeps the rows i with keep[i] != 0, in order, without reallocating.
+  void compact(const std::vector<char>& keep) {
+    for (auto& column : columns_) {
+      std::size_t out = 0;
+      for (std::size_t r = 0; r < column.size(); ++r)
+        if (keep[r]) column[out++] = column[r];
+      column.resize(out);
+    }
+  }
   bool empty() const { return size() == 0; }
   const std::vector<double>& operator[](Channel c) const { return columns_[static_cast<std::size_t>(c)]; }
   Sample row(std::size_t i) const {

@@ -12,6 +12,7 @@ add_library(fpi_gui STATIC
   help_panel.cpp help_panel.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
+  map_view.cpp map_view.h
   metrics_panel.cpp metrics_panel.h
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h

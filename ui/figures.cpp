@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <system_error>
@@ -175,6 +176,123 @@ class ReadableTicker : public QCPAxisTicker {
 };
 
 // ---------------------------------------------------------------------------------------
+// The phase portrait of a long run retraces its orbit hundreds of times, and a QCPCurve
+// has no adaptive sampling: it strokes every segment (~0.5 s for a million points, the
+// dashed nominal worst of all). Drawn segments that add nothing are skipped: steps shorter
+// than half a pixel, and segments along pixels the curve has already covered.
+// The data stay complete (a reader's zoom or a test sees every point); only the drawing
+// is thinned, and only for curves of many points.
+
+class ThinnedCurve : public QCPCurve {
+ public:
+  using QCPCurve::QCPCurve;
+  static constexpr int kThinFrom = 20000;  // points; smaller curves are drawn as they are
+
+ protected:
+  void draw(QCPPainter* painter) override {
+    if (mDataContainer->size() < kThinFrom || mLineStyle != lsLine || !mKeyAxis || !mValueAxis) {
+      QCPCurve::draw(painter);
+      return;
+    }
+    QVector<QPointF> lines = thinnedLines();
+    painter->setPen(mPen);
+    painter->setBrush(Qt::NoBrush);
+    drawCurveLine(painter, lines);  // NaN points separate the polylines
+  }
+
+ private:
+  QVector<QPointF> thinnedLines() const {
+    const QRect rect = mKeyAxis->axisRect()->rect();
+    const int w = std::max(1, rect.width() + 8), h = std::max(1, rect.height() + 8);
+    const QRectF box(rect.left() - 4, rect.top() - 4, w, h);  // drawn area, with margin for the pen
+    std::vector<std::uint8_t> covered(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+    auto cell = [&](const QPointF& p) -> std::uint8_t& {
+      const int x = std::clamp(static_cast<int>(p.x() - box.left()), 0, w - 1);
+      const int y = std::clamp(static_cast<int>(p.y() - box.top()), 0, h - 1);
+      return covered[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+    };
+    auto cover = [&](const QPointF& a, const QPointF& b) {
+      const int steps = static_cast<int>(std::abs(b.x() - a.x()) + std::abs(b.y() - a.y())) + 1;
+      for (int k = 0; k <= steps; ++k) cell(a + (b - a) * (static_cast<double>(k) / steps)) = 1;
+    };
+    // Every pixel along a–b (sampled at most one pixel apart) is drawn already.
+    auto coveredAlong = [&](const QPointF& a, const QPointF& b) {
+      const int steps = static_cast<int>(std::abs(b.x() - a.x()) + std::abs(b.y() - a.y())) + 1;
+      for (int k = 0; k <= steps; ++k)
+        if (!cell(a + (b - a) * (static_cast<double>(k) / steps))) return false;
+      return true;
+    };
+    const QPointF gap(qQNaN(), qQNaN());
+    QVector<QPointF> out;
+    out.reserve(std::min<int>(mDataContainer->size(), 4 * (w + h) * 8));
+    bool open = false;  // `out` ends with a polyline the next point may continue
+    QPointF last;       // where the pen is: the last point kept, or skipped over
+    bool haveLast = false;
+    // Linear axes map (key, value) to pixels affinely: three points give the map.
+    const bool linear = mKeyAxis->scaleType() == QCPAxis::stLinear && mValueAxis->scaleType() == QCPAxis::stLinear;
+    const QPointF origin = coordsToPixels(0.0, 0.0);
+    const QPointF perKey = coordsToPixels(1.0, 0.0) - origin, perValue = coordsToPixels(0.0, 1.0) - origin;
+    for (auto it = mDataContainer->constBegin(); it != mDataContainer->constEnd(); ++it) {
+      const QPointF p = linear ? origin + it->key * perKey + it->value * perValue : coordsToPixels(it->key, it->value);
+      if (!haveLast) {
+        last = p, haveLast = true;
+        continue;
+      }
+      QPointF a = last, b = p;
+      if (!clip(box, a, b)) {  // the segment lies outside the plot
+        if (open) out.append(gap), open = false;
+        last = p;
+        continue;
+      }
+      const double dx = b.x() - a.x(), dy = b.y() - a.y();
+      const double length2 = dx * dx + dy * dy;
+      if (open && a == last && length2 < 0.25) continue;  // under half a pixel: wait for more
+      if (cell(a) && cell(b) && coveredAlong(a, b)) {       // already drawn there
+        if (open) out.append(gap), open = false;
+        last = p;
+        continue;
+      }
+      if (!open || a != last) {
+        if (open) out.append(gap);
+        out.append(a);
+        open = true;
+      }
+      out.append(b);
+      cover(a, b);
+      last = p;
+      if (b != p) {  // left the plot: the next segment starts a new polyline
+        out.append(gap);
+        open = false;
+      }
+    }
+    return out;
+  }
+
+  // Liang–Barsky: clips the segment a–b to `box`; false when nothing of it is inside.
+  static bool clip(const QRectF& box, QPointF& a, QPointF& b) {
+    if (box.contains(a) && box.contains(b)) return true;
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    double t0 = 0, t1 = 1;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x() - box.left(), box.right() - a.x(), a.y() - box.top(), box.bottom() - a.y()};
+    for (int i = 0; i < 4; ++i) {
+      if (p[i] == 0) {
+        if (q[i] < 0) return false;
+        continue;
+      }
+      const double t = q[i] / p[i];
+      if (p[i] < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return false;
+    }
+    const QPointF a0 = a;
+    if (t1 < 1) b = a0 + QPointF(dx, dy) * t1;
+    if (t0 > 0) a = a0 + QPointF(dx, dy) * t0;
+    return std::isfinite(a.x()) && std::isfinite(a.y()) && std::isfinite(b.x()) && std::isfinite(b.y());
+  }
+};
+
+// ---------------------------------------------------------------------------------------
 // Bookkeeping on the plot: which plottable draws which series of which run.
 
 constexpr const char* kTitleName = "fpi-figure-title";
@@ -189,6 +307,9 @@ constexpr const char* kAxesBoxProp = "fpiAxesBox";
 constexpr const char* kBaseNameProp = "fpiBaseName";
 constexpr const char* kNominalProp = "fpiNominal";
 constexpr const char* kDivergedProp = "fpiRunDiverged";
+// The key and value ranges of a plottable's data (QCPRange), extended as fill() adds points.
+constexpr const char* kKeyRangeProp = "fpiKeyRange";
+constexpr const char* kValueRangeProp = "fpiValueRange";
 
 // The run a plottable or item of this module draws, or -1 for anything else on the plot.
 int runOf(const QObject* o) {
@@ -243,12 +364,18 @@ void updateRanges(QCustomPlot& plot, const FigureSpec& fs) {
   for (const QCPAbstractPlottable* p : drawn) {
     if (someRunHealthy && !p->property(kNominalProp).toBool() && diverged.value(runOf(p)).toBool()) continue;
     bool found = false;
-    const QCPRange v = p->getValueRange(found);
+    QCPRange k, v;
+    if (const QVariant kr = p->property(kKeyRangeProp), vr = p->property(kValueRangeProp); kr.isValid() && vr.isValid()) {
+      k = kr.value<QCPRange>(), v = vr.value<QCPRange>();  // kept up to date by fill(): no rescan
+      found = true;
+    } else {
+      v = p->getValueRange(found);
+    }
     if (found) {
       values = haveValues ? QCPRange(std::min(values.lower, v.lower), std::max(values.upper, v.upper)) : v;
       haveValues = true;
     }
-    const QCPRange k = p->getKeyRange(found);
+    if (!p->property(kKeyRangeProp).isValid()) k = p->getKeyRange(found);
     if (found) {
       keys = haveKeys ? QCPRange(std::min(keys.lower, k.lower), std::max(keys.upper, k.upper)) : k;
       haveKeys = true;
@@ -338,12 +465,28 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
     auto valueAt = [&](std::size_t r) {
       return s.kind == Value::TrackingError ? value[r] - subtrahend[r] : value[r];
     };
+    // The ranges grow with the appended points only (O(new points) per append).
+    QCPRange keys, values;
+    bool have = !replace && p->property(kKeyRangeProp).isValid() && p->property(kValueRangeProp).isValid();
+    if (have) keys = p->property(kKeyRangeProp).value<QCPRange>(), values = p->property(kValueRangeProp).value<QCPRange>();
+    auto extend = [&](double k, double v) {
+      if (!have) {
+        keys = {k, k}, values = {v, v};
+        have = true;
+        return;
+      }
+      keys.lower = std::min(keys.lower, k), keys.upper = std::max(keys.upper, k);
+      values.lower = std::min(values.lower, v), values.upper = std::max(values.upper, v);
+    };
     if (fs.parametric) {
       QVector<QCPCurveData> points;
       points.reserve(static_cast<qsizetype>(rows - fromRow));
       for (std::size_t r = fromRow; r < rows; ++r) {
         const double k = key[r], v = valueAt(r);
-        if (std::isfinite(k) && std::isfinite(v)) points.append(QCPCurveData(static_cast<double>(r), k, v));
+        if (std::isfinite(k) && std::isfinite(v)) {
+          points.append(QCPCurveData(static_cast<double>(r), k, v));
+          extend(k, v);
+        }
       }
       store(p, points, replace);
     } else {
@@ -351,10 +494,15 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
       points.reserve(static_cast<qsizetype>(rows - fromRow));
       for (std::size_t r = fromRow; r < rows; ++r) {
         const double k = key[r], v = valueAt(r);
-        if (std::isfinite(k) && std::isfinite(v)) points.append(QCPGraphData(k, v));
+        if (std::isfinite(k) && std::isfinite(v)) {
+          points.append(QCPGraphData(k, v));
+          extend(k, v);
+        }
       }
       store(p, points, replace);
     }
+    p->setProperty(kKeyRangeProp, have ? QVariant::fromValue(keys) : QVariant());
+    p->setProperty(kValueRangeProp, have ? QVariant::fromValue(values) : QVariant());
   }
 
   QStringList status = plot.property(kStatusProp).toStringList();
@@ -568,7 +716,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
       if (s.nominal && run > 0) continue;
       QCPAbstractPlottable* p = nullptr;
       if (fs.parametric) {
-        auto* curve = new QCPCurve(plot.xAxis, plot.yAxis);
+        auto* curve = new ThinnedCurve(plot.xAxis, plot.yAxis);
         curve->setLineStyle(QCPCurve::lsLine);
         p = curve;
       } else {

@@ -18,6 +18,8 @@ struct GuiOptions {
   // True when the initial scenario was given on the command line (a preset or a file);
   // otherwise the window may restore the last session's scenario.
   bool scenarioGiven = false;
+  // Start with both controllers overlaid (twin runs with the same noise).
+  bool twin = false;
 };
 
 // Opens the main window on `initial` and runs the event loop. Returns the exit status.

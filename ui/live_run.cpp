@@ -6,45 +6,110 @@ namespace fpi::ui {
 
 void LiveRun::reset(std::uint64_t generation, const std::vector<Scenario>& sides, const std::vector<QString>& labels) {
   generation_ = generation;
+  backlog_ = RunBatch{};
+  haveBacklog_ = false;
   finished_ = false;
   stopped_ = false;
   error_.clear();
   sides_.clear();
   sides_.reserve(sides.size());
   for (std::size_t i = 0; i < sides.size(); ++i) {
-    Side side;
+    Side side(capacity_);
     side.record.scenario = sides[i];
     side.metrics = MetricsAccumulator(sides[i].metricsFrom_s, sides[i].cycleTime_s);
     side.label = i < labels.size() ? labels[i] : QString();
+    side.mirrored = side.rows.generation();
+    side.rowsGeneration = ++rowsGenerationCounter_;
     const auto cycles = sides[i].cycleCount();
-    side.record.recording.reserve(static_cast<std::size_t>(std::clamp<std::int64_t>(cycles, 0, 1 << 20)));
+    side.record.recording.reserve(static_cast<std::size_t>(std::clamp<std::int64_t>(cycles, 0, 1 << 14)));
     sides_.push_back(std::move(side));
   }
 }
 
-bool LiveRun::append(RunBatch& batch) {
-  if (batch.generation != generation_ || finished_) return false;
-  bool changed = false;
-  for (std::size_t i = 0; i < sides_.size() && i < batch.rows.size(); ++i) {
-    Side& side = sides_[i];
-    for (const Sample& row : batch.rows[i]) {
-      side.record.recording.append(row);
-      side.metrics.add(row);
+// The record follows the kept rows: appended while the decimation keeps its buckets,
+// copied anew (at most capacity rows, a few times per run) when it coarsened them.
+void LiveRun::mirror(Side& side) {
+  const Recording& kept = side.rows.rows();
+  Recording& shown = side.record.recording;
+  if (side.mirrored != side.rows.generation()) {
+    shown = kept;
+    side.mirrored = side.rows.generation();
+    side.rowsGeneration = ++rowsGenerationCounter_;
+    return;
+  }
+  for (std::size_t r = shown.size(); r < kept.size(); ++r) shown.append(kept.row(r));
+}
+
+bool LiveRun::append(RunBatch& batch, std::chrono::steady_clock::duration budget) {
+  if (finished_) return false;
+  const bool content = !batch.empty() || batch.ended[0] || batch.ended[1];
+  if (batch.generation == generation_ && content) {
+    if (!haveBacklog_) {
+      backlog_ = std::move(batch);
+      consumed_ = {};
+      haveBacklog_ = true;
+    } else {  // a caller that took another batch meanwhile: keep it too
+      for (int i = 0; i < kMaxSides; ++i) {
+        backlog_.rows[i].insert(backlog_.rows[i].end(), batch.rows[i].begin(), batch.rows[i].end());
+        if (batch.ended[i]) backlog_.ended[i] = batch.ended[i];
+      }
+      backlog_.finished = backlog_.finished || batch.finished;
+      backlog_.stopped = backlog_.stopped || batch.stopped;
+      if (!batch.error.empty()) backlog_.error = batch.error;
     }
-    changed = changed || !batch.rows[i].empty();
-    if (batch.ended[i]) {
-      side.record.outcome = *batch.ended[i];
+    batch = RunBatch{};
+  }
+  if (!haveBacklog_) return false;
+
+  using Clock = std::chrono::steady_clock;
+  const auto now = Clock::now();
+  const auto deadline = budget >= Clock::time_point::max() - now ? Clock::time_point::max() : now + budget;
+  constexpr std::size_t kChunk = 2048;  // rows per side between two looks at the clock
+  bool changed = false, more = true;
+  while (more) {
+    more = false;
+    for (std::size_t i = 0; i < sides_.size() && i < backlog_.rows.size(); ++i) {
+      Side& side = sides_[i];
+      const auto& rows = backlog_.rows[i];
+      const std::size_t last = std::min(rows.size(), consumed_[i] + kChunk);
+      for (std::size_t r = consumed_[i]; r < last; ++r) {
+        side.rows.append(rows[r]);
+        side.metrics.add(rows[r]);
+      }
+      changed = changed || last > consumed_[i];
+      consumed_[i] = last;
+      more = more || last < rows.size();
+      // Looked at after each side: twins coarsen at the same cycle, not in the same frame.
+      if (more && Clock::now() >= deadline) break;
+    }
+    if (more && Clock::now() >= deadline) break;
+  }
+
+  bool all = true;
+  for (std::size_t i = 0; i < sides_.size() && i < backlog_.rows.size(); ++i) {
+    Side& side = sides_[i];
+    const bool done = consumed_[i] == backlog_.rows[i].size();
+    all = all && done;
+    if (done && backlog_.ended[i]) {
+      side.rows.flush();
+      side.record.outcome = *backlog_.ended[i];
+      backlog_.ended[i].reset();
       changed = true;
     } else if (side.record.outcome.status == RunStatus::Running) {
-      side.record.outcome.steps = static_cast<std::int64_t>(side.record.recording.size());
+      if (done && backlog_.finished) side.rows.flush();  // stopped: what was computed stays
+      side.record.outcome.steps = side.rows.cyclesSeen();
     }
+    mirror(side);
   }
-  if (batch.finished) {
+  if (!all) return changed;
+  if (backlog_.finished) {
     finished_ = true;
-    stopped_ = batch.stopped;
-    error_ = batch.error;
+    stopped_ = backlog_.stopped;
+    error_ = backlog_.error;
     changed = true;
   }
+  backlog_ = RunBatch{};
+  haveBacklog_ = false;
   return changed;
 }
 
@@ -59,10 +124,21 @@ std::vector<const RunRecord*> LiveRun::records() const {
   return out;
 }
 
+std::vector<std::uint64_t> LiveRun::rowsGenerations() const {
+  std::vector<std::uint64_t> out;
+  for (const Side& s : sides_) out.push_back(s.rowsGeneration);
+  return out;
+}
+
+bool LiveRun::decimated(int side) const {
+  const Side& s = sides_[static_cast<std::size_t>(side)];
+  return s.rows.bucketSize() > 1 || static_cast<std::int64_t>(s.record.recording.size()) != s.rows.cyclesSeen();
+}
+
 double LiveRun::simulatedTime_s() const {
   double t = 0.0;
   for (const Side& s : sides_) {
-    const auto n = s.record.recording.size();
+    const auto n = s.rows.cyclesSeen();
     if (s.record.outcome.status == RunStatus::Ok) t = std::max(t, s.record.scenario.duration_s);
     else if (n > 0) t = std::max(t, static_cast<double>(n) * s.record.scenario.cycleTime_s);
   }

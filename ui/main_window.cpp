@@ -1,6 +1,11 @@
 #include "ui/main_window.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
 
 #include <QAction>
 #include <QApplication>
@@ -20,6 +25,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
@@ -34,8 +40,10 @@
 
 #include "core/output_file.h"
 #include "core/presets.h"
+#include "core/simulation.h"
 #include "core/trajectory_csv.h"
 #include "ui/help_panel.h"
+#include "ui/map_view.h"
 #include "ui/metrics_panel.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
@@ -51,6 +59,12 @@ namespace {
 
 constexpr int kFrameInterval_ms = 33;   // ~30 replots per second at most
 constexpr int kDebounce_ms = 80;        // a slider drag restarts once it rests
+// Time per frame for taking rows into the LiveRun (decimation, metrics): the rest of a
+// large batch waits for the next frame, so the event loop keeps running.
+constexpr auto kAppendBudget = std::chrono::milliseconds(8);
+// Early looks at the worker after a start: a short run (the default one takes ~3 ms)
+// is shown without waiting for the first frame.
+constexpr int kEarlyFrames_ms[] = {3, 8, 16};
 const char* const kOrganization = "FPI Lab";
 const char* const kApplication = "fpisim";
 
@@ -70,6 +84,60 @@ struct SpeedChoice {
 constexpr SpeedChoice kSpeeds[] = {{"0.1× real time", 0.1}, {"0.2× real time", 0.2}, {"0.5× real time", 0.5},
                                    {"1× real time", 1.0},   {"2× real time", 2.0},   {"5× real time", 5.0},
                                    {"10× real time", 10.0}, {"As fast as possible", 0.0}};
+
+// A side of a run whose rows the window decimated: its first `cycles` cycles, computed
+// again from its scenario (runs are deterministic, so these are the rows it had).
+struct Recompute {
+  Scenario scenario;
+  std::int64_t cycles = 0;
+  std::filesystem::path target;
+};
+
+// Computes the sides on a thread of their own and streams them to their CSV files while
+// a progress dialog waits (~1 s per 3 million cycles, plus the formatting). Returns the
+// error, empty when every file was written; cancelling leaves no file behind.
+QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
+  std::int64_t total = 0;
+  for (const Recompute& r : sides) total += r.cycles;
+  std::atomic<std::int64_t> done{0};
+  std::atomic<bool> cancel{false}, finished{false};
+  std::string error;
+  std::thread thread([&] {
+    try {
+      for (const Recompute& r : sides) {
+        TrajectoryCsvWriter writer(r.target);
+        Simulation sim(r.scenario);
+        Sample row;
+        for (std::int64_t i = 0; i < r.cycles && sim.step(row); ++i) {
+          writer.append(row);
+          if ((i & 4095) == 4095) {
+            done.fetch_add(4096, std::memory_order_relaxed);
+            if (cancel.load(std::memory_order_relaxed)) throw std::runtime_error("the export was cancelled");
+          }
+        }
+        writer.commit();
+      }
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    finished = true;
+  });
+  QProgressDialog progress(QObject::tr("Computing the run again for its full trajectory…"), QObject::tr("Cancel"), 0,
+                           1000, parent);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  QApplication::setOverrideCursor(Qt::BusyCursor);
+  while (!finished.load()) {
+    progress.setValue(static_cast<int>(1000.0 * static_cast<double>(done.load()) / static_cast<double>(std::max<std::int64_t>(total, 1))));
+    if (progress.wasCanceled()) cancel = true;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 30);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  thread.join();
+  QApplication::restoreOverrideCursor();
+  progress.reset();
+  return QString::fromStdString(error);
+}
 
 }  // namespace
 
@@ -280,6 +348,17 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::RightDockWidgetArea, helpDock_);
   helpDock_->hide();
 
+  mapDock_ = new QDockWidget(tr("Stability map"), this);
+  mapDock_->setObjectName(QStringLiteral("mapDock"));
+  map_ = new MapView(mapDock_);
+  map_->setScenarioSource([this] { return current_; });
+  mapDock_->setWidget(map_);
+  mapDock_->setMinimumWidth(440);
+  addDockWidget(Qt::RightDockWidgetArea, mapDock_);
+  mapDock_->hide();
+  connect(map_, &MapView::cellChosen, this, &MainWindow::loadMapCell);
+  connect(this, &MainWindow::runStarted, map_, &MapView::updateOperatingPoint);
+
   actHelp_ = helpDock_->toggleViewAction();
   actHelp_->setText(tr("&Help"));
   actHelp_->setShortcut(QKeySequence::HelpContents);
@@ -310,6 +389,10 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(actResetViews_);
   view->addAction(paramDock_->toggleViewAction());
+  QAction* map = mapDock_->toggleViewAction();
+  map->setText(tr("Stability &map…"));
+  map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
+  view->addAction(map);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
@@ -359,12 +442,7 @@ QString MainWindow::whyNotRunnable(const Scenario& s) {
   } catch (const ScenarioError& e) {
     return QString::fromUtf8(e.what());
   }
-  if (s.cycleCount() > kMaxWindowCycles)
-    return tr("duration_s / cycle_time_s gives %1 control cycles; the window runs at most %2 per run (it keeps "
-              "every cycle for the plots) — shorten the run, lengthen δt, or use fpisim --headless")
-        .arg(s.cycleCount())
-        .arg(kMaxWindowCycles);
-  return {};
+  return {};  // any length: the window decimates what it keeps (LiveRun), the core bounds the cycles
 }
 
 Scenario MainWindow::withMode(Scenario s) const {
@@ -456,6 +534,24 @@ void MainWindow::updateTitle() {
   setWindowTitle(tr("FPI Lab — %1 (%2)").arg(what, modeName(mode_)));
 }
 
+void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY) {
+  const std::vector<Override> values = {{keyX.toStdString(), valueX.toStdString()},
+                                        {keyY.toStdString(), valueY.toStdString()}};
+  Scenario s;
+  try {
+    s = applyOverrides(params_->scenario(), values);
+  } catch (const ScenarioError&) {
+    try {  // the panel holds an invalid edit: take the cell over the current run instead
+      s = applyOverrides(current_, values);
+    } catch (const ScenarioError& e) {
+      showError(tr("Not loaded from the map: %1").arg(QString::fromUtf8(e.what())));
+      return;
+    }
+  }
+  params_->setScenario(s);
+  applyParameters();
+}
+
 void MainWindow::showError(const QString& message) {
   params_->setError(message);
   statusBar()->showMessage(message, 10000);
@@ -487,6 +583,10 @@ void MainWindow::startRun() {
   plotPending_ = false;
   actPause_->setChecked(false);
   frameTimer_.start();
+  for (int ms : kEarlyFrames_ms)
+    QTimer::singleShot(ms, this, [this, generation] {
+      if (live_.generation() == generation && live_.active()) onFrame();
+    });
   updateStatus();
   updateActions();
   emit runStarted(generation);
@@ -534,15 +634,16 @@ void MainWindow::setMode(RunMode mode) {
 }
 
 void MainWindow::onFrame() {
-  RunBatch batch = worker_->take();
-  const bool changed = live_.append(batch);  // drops the rows of a cancelled run
+  // Rows the last frame had no time for come first; the worker waits for them.
+  RunBatch batch = live_.hasBacklog() ? RunBatch{} : worker_->take();
+  const bool changed = live_.append(batch, kAppendBudget);  // drops the rows of a cancelled run
   if (live_.finished()) {
     finishRun();
     return;
   }
   // The plots pace themselves (a plot that is slow to draw is updated less often); rows
   // they have not taken yet are offered again on the next frame.
-  if (changed || plotPending_) plotPending_ = !plots_->showRuns(live_.records(), false);
+  if (changed || plotPending_) plotPending_ = !plots_->showRuns(live_.records(), false, live_.rowsGenerations());
   if (changed) updateStatus();
 }
 
@@ -562,8 +663,9 @@ void MainWindow::finishRun() {
 void MainWindow::finishPlots(std::uint64_t generation, std::size_t next) {
   if (generation != live_.generation()) return;  // a new run has started meanwhile
   if (next < kFigures.size()) {
-    plots_->finishPlot(kFigures[next], live_.records());
-    QTimer::singleShot(0, this, [this, generation, next] { finishPlots(generation, next + 1); });
+    plots_->finishPlot(kFigures[next], live_.records(), live_.rowsGenerations());
+    // A timer, not a posted call: input and paint events get their turn between plots.
+    QTimer::singleShot(1, this, [this, generation, next] { finishPlots(generation, next + 1); });
     return;
   }
   shownGeneration_ = generation;
@@ -657,6 +759,7 @@ bool MainWindow::exportData(const QString& path, QString* error) {
   }
   const QFileInfo info(path);
   QStringList written;
+  std::vector<Recompute> recompute;  // the decimated sides: computed again below
   try {
     for (int i = 0; i < live_.sideCount(); ++i) {
       QString target = path;
@@ -666,15 +769,26 @@ bool MainWindow::exportData(const QString& path, QString* error) {
                                                                          : QStringLiteral("nonadaptive");
         target = info.dir().filePath(QStringLiteral("%1-%2.%3").arg(info.completeBaseName(), tag, suffix));
       }
+      written << QDir::toNativeSeparators(target);
+      if (live_.decimated(i)) {
+        recompute.push_back({live_.record(i).scenario, live_.cycles(i), QFile::encodeName(target).toStdString()});
+        continue;
+      }
       TrajectoryCsvWriter writer(QFile::encodeName(target).toStdString());
       const Recording& rec = live_.record(i).recording;
       for (std::size_t r = 0; r < rec.size(); ++r) writer.append(rec.row(r));
       writer.commit();
-      written << QDir::toNativeSeparators(target);
     }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
+  }
+  if (!recompute.empty()) {
+    const QString why = writeRecomputed(this, recompute);
+    if (!why.isEmpty()) {
+      if (error) *error = why;
+      return false;
+    }
   }
   lastDir_ = info.absolutePath();
   statusBar()->showMessage(tr("Data written to %1").arg(written.join(QStringLiteral(", "))), 8000);
@@ -803,6 +917,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   frameTimer_.stop();
   debounce_.stop();
   worker_->cancel();  // the worker gives up within one control cycle
+  map_->cancel();     // its thread is joined when the view is destroyed
   saveSettings();
   event->accept();
 }

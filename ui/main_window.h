@@ -29,18 +29,13 @@ class QProgressBar;
 namespace fpi::ui {
 
 class HelpPanel;
+class MapView;
 class MetricsPanel;
 class ParameterPanel;
 class PlotPanel;
 class RunWorker;
 
 enum class RunMode { Adaptive, NonAdaptive, Both };
-
-// The window refuses runs longer than this: it keeps every row of a run in memory for the
-// plots and exports, and drawing 400 000 points of a phase curve already takes ~0.2 s
-// (an hour at δt = 10 ms, 400 s at 1 ms; longer runs: fpisim --headless, which streams
-// to disk). Decimation in LiveRun::append would lift this.
-inline constexpr std::int64_t kMaxWindowCycles = 400'000;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -64,7 +59,9 @@ class MainWindow : public QMainWindow {
   bool openScenarioFile(const QString& path, QString* error = nullptr);
   bool saveScenarioFile(const QString& path, QString* error = nullptr);
   // The trajectory CSV of SPEC.md §7; with twins one file per side, named
-  // "<stem>-adaptive.csv" and "<stem>-nonadaptive.csv".
+  // "<stem>-adaptive.csv" and "<stem>-nonadaptive.csv". Every computed row: a side whose
+  // rows the window decimated is computed again (deterministically) on a thread of its
+  // own and streamed to the file, while a progress dialog waits.
   bool exportData(const QString& path, QString* error = nullptr);
   // One figure to `path`, or (figure = nullopt) all six into the directory `path` as
   // "<figure>.<format>".
@@ -95,6 +92,8 @@ class MainWindow : public QMainWindow {
   QProgressBar* progressBar() const { return progress_; }
   HelpPanel* helpPanel() const { return help_; }
   QDockWidget* helpDock() const { return helpDock_; }
+  MapView* mapView() const { return map_; }
+  QDockWidget* mapDock() const { return mapDock_; }
 
  signals:
   void runStarted(quint64 generation);
@@ -125,8 +124,10 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void updateActions();
   void showError(const QString& message);
+  // A click on a cell of the stability map: its two values go into the panel and the run restarts.
+  void loadMapCell(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY);
 
-  // validate() plus the window's own limit; an empty string when `s` can run here.
+  // validate(); an empty string when `s` can run here.
   static QString whyNotRunnable(const Scenario& s);
   Scenario withMode(Scenario s) const;
 
@@ -159,6 +160,8 @@ class MainWindow : public QMainWindow {
   HelpPanel* help_ = nullptr;
   QDockWidget* paramDock_ = nullptr;
   QDockWidget* helpDock_ = nullptr;
+  MapView* map_ = nullptr;
+  QDockWidget* mapDock_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;

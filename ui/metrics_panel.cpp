@@ -1,5 +1,8 @@
 #include "ui/metrics_panel.h"
 
+#include <algorithm>
+#include <array>
+
 #include <QHeaderView>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -31,7 +34,15 @@ std::vector<Row> rows() {
       {MetricsPanel::tr("rms u"), n, MetricsPanel::tr("root mean square of the control force")},
       {MetricsPanel::tr("max |u|"), n, MetricsPanel::tr("largest control force")},
       {MetricsPanel::tr("control effort"), n + QStringLiteral("²·") + s, MetricsPanel::tr("Σu²·δt")},
+      {MetricsPanel::tr("diverged at"), s, MetricsPanel::tr("t of the cycle that broke a rule of SPEC.md §5")},
   };
+}
+
+// Per row of rows(): the number a ratio column divides (none for status, cycles, diverged at).
+constexpr std::size_t kRatioRows = 10;
+std::array<std::optional<double>, kRatioRows> ratioOperands(const Metrics& m) {
+  return {std::nullopt, std::nullopt, m.rmsError, m.maxAbsError, m.iae, m.ise, m.rmsU, m.maxAbsU, m.controlEffort,
+          std::nullopt};
 }
 
 QString value(const std::optional<double>& v) { return v ? QString::number(*v, 'g', 4) : QStringLiteral("—"); }
@@ -73,10 +84,19 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void MetricsPanel::setSides(const std::vector<QString>& labels) {
-  table_->setColumnCount(static_cast<int>(labels.size()));
-  for (int c = 0; c < static_cast<int>(labels.size()); ++c) {
-    auto* header = new QTableWidgetItem(labels[static_cast<std::size_t>(c)]);
-    header->setForeground(runColor(c));
+  sides_ = static_cast<int>(labels.size());
+  shown_.assign(labels.size(), Metrics{});
+  const bool ratio = sides_ == 2;
+  table_->setColumnCount(sides_ + (ratio ? 1 : 0));
+  for (int c = 0; c < table_->columnCount(); ++c) {
+    QTableWidgetItem* header = nullptr;
+    if (c < sides_) {
+      header = new QTableWidgetItem(labels[static_cast<std::size_t>(c)]);
+      header->setForeground(runColor(c));
+    } else {
+      header = new QTableWidgetItem(tr("ratio"));
+      header->setToolTip(tr("%1 ÷ %2: below 1 where the %1 run has the smaller value").arg(labels[0], labels[1]));
+    }
     table_->setHorizontalHeaderItem(c, header);
     for (int r = 0; r < table_->rowCount(); ++r) {
       auto* item = new QTableWidgetItem(QStringLiteral("—"));
@@ -84,10 +104,20 @@ void MetricsPanel::setSides(const std::vector<QString>& labels) {
       table_->setItem(r, c, item);
     }
   }
+  // Wide enough for the longest number ("9.565e+04") and each header: the columns stretch
+  // and would elide them otherwise (three columns in a narrow dock).
+  const QFontMetrics fm = table_->fontMetrics();
+  int width = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth() + 4;
+  for (int c = 0; c < table_->columnCount(); ++c)
+    width += std::max(fm.horizontalAdvance(QStringLiteral("-9.999e+99")),
+                      fm.horizontalAdvance(table_->horizontalHeaderItem(c)->text())) +
+             14;
+  table_->setMinimumWidth(width);
 }
 
 void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool stopped) {
-  if (side < 0 || side >= table_->columnCount()) return;
+  if (side < 0 || side >= sides_) return;
+  shown_[static_cast<std::size_t>(side)] = m;
   QString status;
   switch (m.outcome.status) {
     case RunStatus::Running: status = stopped ? tr("stopped") : running ? tr("running") : tr("—"); break;
@@ -95,7 +125,8 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
     case RunStatus::Diverged: status = tr("diverged"); break;
   }
   const QString values[] = {status,        QString::number(m.outcome.steps), value(m.rmsError), value(m.maxAbsError),
-                            value(m.iae),  value(m.ise),  value(m.rmsU),  value(m.maxAbsU), value(m.controlEffort)};
+                            value(m.iae),  value(m.ise),  value(m.rmsU),  value(m.maxAbsU), value(m.controlEffort),
+                            value(m.outcome.divergedAt_s)};
   for (int r = 0; r < table_->rowCount() && r < static_cast<int>(std::size(values)); ++r) {
     QTableWidgetItem* item = table_->item(r, side);
     item->setText(values[r]);
@@ -107,6 +138,20 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
                                       QString::fromStdString(m.outcome.reason))
                            : QString());
   }
+  if (sides_ == 2) updateRatios();
+}
+
+void MetricsPanel::updateRatios() {
+  for (int r = 0; r < table_->rowCount(); ++r) table_->item(r, 2)->setText(value(ratio(r)));
+}
+
+std::optional<double> MetricsPanel::ratio(int row) const {
+  if (sides_ != 2 || row < 0 || row >= static_cast<int>(kRatioRows)) return std::nullopt;
+  const auto a = ratioOperands(shown_[0]), b = ratioOperands(shown_[1]);
+  const auto& x = a[static_cast<std::size_t>(row)];
+  const auto& y = b[static_cast<std::size_t>(row)];
+  if (!x || !y || *y == 0.0) return std::nullopt;
+  return *x / *y;
 }
 
 QString MetricsPanel::text(int row, int side) const {

@@ -144,6 +144,7 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
     s.legendSpacing = s.plot->legend->columnSpacing();
     fitText(s);
     s.shown.assign(labels.size(), 0);
+    s.shownRows.assign(labels.size(), 0);
     s.extents.clear();
     s.nextUpdateAt_ms = 0;
     s.haveAuto = false;
@@ -155,41 +156,65 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
   }
 }
 
-bool PlotPanel::showRuns(const std::vector<const RunRecord*>& runs, bool final) {
+bool PlotPanel::behind(const PlotState& s, const std::vector<const RunRecord*>& runs,
+                       const std::vector<std::uint64_t>& rowsGenerations) {
+  for (std::size_t r = 0; r < runs.size() && r < s.shown.size(); ++r) {
+    if (!runs[r]) continue;
+    if (runs[r]->recording.size() != s.shown[r]) return true;
+    if (r < rowsGenerations.size() && rowsGenerations[r] != s.shownRows[r]) return true;
+  }
+  return false;
+}
+
+bool PlotPanel::showRuns(const std::vector<const RunRecord*>& runs, bool final,
+                         const std::vector<std::uint64_t>& rowsGenerations) {
   final_ = final;
   bool complete = true;
-  for (PlotState& s : plots_) {
-    bool behind = false;
-    for (std::size_t r = 0; r < runs.size() && r < s.shown.size(); ++r)
-      behind = behind || (runs[r] && runs[r]->recording.size() != s.shown[r]);
-    if (!behind && !final) continue;
-    if (!final && clock_.elapsed() < s.nextUpdateAt_ms) {
+  QElapsedTimer frame;
+  frame.start();
+  const std::size_t first = nextPlot_;
+  for (std::size_t k = 0; k < plots_.size(); ++k) {
+    const std::size_t i = (first + k) % plots_.size();
+    PlotState& s = plots_[i];
+    if (!behind(s, runs, rowsGenerations) && !final) continue;
+    if (!final && (clock_.elapsed() < s.nextUpdateAt_ms || frame.elapsed() >= kFrameBudget_ms)) {
       complete = false;
       continue;
     }
     QElapsedTimer cost;
     cost.start();
-    update(s, runs, final);
+    update(s, runs, final, rowsGenerations);
     if (!final) s.plot->replot(QCustomPlot::rpImmediateRefresh);
     s.nextUpdateAt_ms = clock_.elapsed() + 2 * cost.elapsed();
+    nextPlot_ = (i + 1) % plots_.size();
   }
   return complete;
 }
 
-void PlotPanel::finishPlot(Figure f, const std::vector<const RunRecord*>& runs) {
+void PlotPanel::finishPlot(Figure f, const std::vector<const RunRecord*>& runs,
+                           const std::vector<std::uint64_t>& rowsGenerations) {
   final_ = true;
   PlotState& s = plots_[static_cast<std::size_t>(f)];
-  update(s, runs, true);
+  update(s, runs, true, rowsGenerations);
   s.plot->replot(QCustomPlot::rpImmediateRefresh);
 }
 
-void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, bool final) {
+void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, bool final,
+                       const std::vector<std::uint64_t>& rowsGenerations) {
   const QCPRange x = s.plot->xAxis->range(), y = s.plot->yAxis->range();
+  s.shownRows.resize(s.shown.size(), 0);
   for (std::size_t r = 0; r < runs.size() && r < s.shown.size(); ++r) {
     if (!runs[r]) continue;
     const std::size_t rows = runs[r]->recording.size();
-    if (rows == s.shown[r] && !final) continue;
-    appendFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r], s.shown[r]);  // also the status
+    const std::uint64_t generation = r < rowsGenerations.size() ? rowsGenerations[r] : s.shownRows[r];
+    if (generation != s.shownRows[r]) {  // rows rebuilt (coarser buckets): redraw this run
+      setFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r]);
+      s.shownRows[r] = generation;
+      s.extents.clear();
+    } else {
+      if (rows == s.shown[r] && !final) continue;
+      appendFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r], s.shown[r]);  // also the status
+    }
     s.shown[r] = rows;
   }
   fitText(s);

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <QElapsedTimer>
@@ -38,11 +39,18 @@ class PlotPanel : public QWidget {
   // Shows the rows of each run not shown yet and redraws, while a run streams in. The
   // value axes only widen (in steps, so they do not move every frame), and each plot
   // keeps its updates below a third of the time (a plot that takes 50 ms to draw waits
-  // 100 ms before the next update). Returns false when a plot left rows for a later call.
-  bool showRuns(const std::vector<const RunRecord*>& runs, bool final = false);
+  // 100 ms before the next update), and one call draws plots for about kFrameBudget_ms
+  // at most, so the event loop keeps running. Returns false when a plot left rows for a
+  // later call. `rowsGenerations` (one per run, LiveRun::rowsGenerations) tells when a
+  // run's rows were rebuilt (coarser decimation): that run is then redrawn from row 0.
+  bool showRuns(const std::vector<const RunRecord*>& runs, bool final = false,
+                const std::vector<std::uint64_t>& rowsGenerations = {});
   // The last update of one plot after its run ended: all rows, the axes fitted to the
   // data as the exported figure does, redrawn at once.
-  void finishPlot(Figure f, const std::vector<const RunRecord*>& runs);
+  void finishPlot(Figure f, const std::vector<const RunRecord*>& runs,
+                  const std::vector<std::uint64_t>& rowsGenerations = {});
+
+  static constexpr int kFrameBudget_ms = 12;
   // Back to the automatic view (all plots, or one).
   void resetViews();
   void resetView(Figure f);
@@ -66,6 +74,7 @@ class PlotPanel : public QWidget {
     double autoX[2] = {0, 1}, autoY[2] = {0, 1};  // the automatic view while streaming
     double figureX[2] = {0, 1};   // the key range the figure code chose (time: 0 … T)
     std::vector<std::size_t> shown;  // rows given to the plot, per run
+    std::vector<std::uint64_t> shownRows;  // the rows generation they belong to, per run
     QSet<QString> hidden;         // names of the curves hidden from the legend
     struct Extent {
       int seen = 0;               // data points already looked at
@@ -82,7 +91,10 @@ class PlotPanel : public QWidget {
   };
 
   void applyRanges(PlotState& s, bool final);
-  void update(PlotState& s, const std::vector<const RunRecord*>& runs, bool final);
+  void update(PlotState& s, const std::vector<const RunRecord*>& runs, bool final,
+              const std::vector<std::uint64_t>& rowsGenerations);
+  static bool behind(const PlotState& s, const std::vector<const RunRecord*>& runs,
+                     const std::vector<std::uint64_t>& rowsGenerations);
   static bool visibleRanges(PlotState& s, QCPRange& keys, QCPRange& values);
   void applyHidden(PlotState& s);
   void fitText(PlotState& s);
@@ -94,6 +106,7 @@ class PlotPanel : public QWidget {
   std::array<PlotState, kFigures.size()> plots_;
   QElapsedTimer clock_;
   bool final_ = false;
+  std::size_t nextPlot_ = 0;  // where the next showRuns starts, so every plot gets its turn
 };
 
 }  // namespace fpi::ui

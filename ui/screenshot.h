@@ -22,7 +22,7 @@ bool grabToPng(QWidget& window, const QString& path, QString* error);
 
 // Runs the window on `scenario` at `size` until its run has finished, then grabs it into
 // `path`. Returns the process exit status (0, or 1 with a message on stderr).
-int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
+int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription, bool twin,
                   const QString& path, QSize size = kScreenshotSize);
 
 }  // namespace fpi::ui

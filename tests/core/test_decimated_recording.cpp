@@ -51,6 +51,18 @@ TEST(DecimatedRecording, StaysBoundedAndKeepsEveryChannelsExtremes) {
     EXPECT_EQ(*std::min_element(col.begin(), col.end()), lo[c]) << kChannels[c].csvName;
     EXPECT_EQ(*std::max_element(col.begin(), col.end()), hi[c]) << kChannels[c].csvName;
   }
+  // So are the tracking error's, which the error plot draws.
+  double eLo = INFINITY, eHi = -INFINITY, keptLo = INFINITY, keptHi = -INFINITY;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Sample s = synthetic(i);
+    eLo = std::min(eLo, s.qN - s.q), eHi = std::max(eHi, s.qN - s.q);
+  }
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const double e = rec.rows()[Channel::qN][k] - rec.rows()[Channel::q][k];
+    keptLo = std::min(keptLo, e), keptHi = std::max(keptHi, e);
+  }
+  EXPECT_EQ(keptLo, eLo);
+  EXPECT_EQ(keptHi, eHi);
   // The spike survives, with its own time.
   const auto& u = rec.rows()[Channel::u];
   const auto at = std::max_element(u.begin(), u.end()) - u.begin();

@@ -41,6 +41,11 @@ foreach(case IN ITEMS
   set_tests_properties(ui.window.${case} PROPERTIES
     TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 endforeach()
+# 300 000 cycles, decimated in the window, then computed again for the CSV export.
+add_test(NAME ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow
+  COMMAND fpi_gui_tests longRunIsDecimatedKeepsPeaksAndExportsEveryRow)
+set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES
+  TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 
 # The real executable's --screenshot (SPEC.md §7), offscreen.
 if(TARGET fpisim)
@@ -52,3 +57,36 @@ if(TARGET fpisim)
     TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 endif()
 # ---- end of the interactive window --------------------------------------------------
+
+# ---- the stability map in the window, the window against the core, and the stress ---
+# One executable each; each Qt Test function is a CTest test of its own.
+foreach(exe IN ITEMS map_view determinism stress)
+  add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
+  set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+    QCustomPlotQt6::QCustomPlotQt6)
+  target_compile_options(fpi_gui_${exe}_tests PRIVATE -Wall -Wextra)
+endforeach()
+foreach(case IN ITEMS
+    mapCellsEqualTheCoreSweep
+    clickingACellRunsItsValues
+    invalidRangesAreShownInline
+    cancellingALargeMapStopsPromptly
+    closingDuringAMapComputationIsClean
+    twinMetricsShowTheirRatio)
+  add_test(NAME ui.window.map.${case} COMMAND fpi_gui_map_view_tests ${case})
+  set_tests_properties(ui.window.map.${case} PROPERTIES
+    TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+endforeach()
+foreach(case IN ITEMS
+    windowRunEqualsHeadlessRun
+    twinRunsEqualHeadlessRuns
+    savedScenarioReproducesTheRun)
+  add_test(NAME ui.window.determinism.${case} COMMAND fpi_gui_determinism_tests ${case})
+  set_tests_properties(ui.window.determinism.${case} PROPERTIES
+    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+endforeach()
+add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
+set_tests_properties(ui.window.stress PROPERTIES
+  TIMEOUT 300 LABELS "ui;threads;stress" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+# ---- end of the map, determinism and stress tests -----------------------------------

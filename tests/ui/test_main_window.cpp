@@ -24,7 +24,10 @@
 
 #include <qcustomplot.h>
 
+#include "core/decimated_recording.h"
 #include "core/presets.h"
+#include "core/run.h"
+#include "core/trajectory_csv.h"
 #include "core/splitmix64.h"
 #include "ui/gui_main.h"
 #include "ui/main_window.h"
@@ -112,6 +115,7 @@ class MainWindowTest : public QObject {
   void sessionIsRememberedBetweenWindows();
   void exportsWriteFiles();
   void plotsZoomPanResetHideCurvesAndReadOut();
+  void longRunIsDecimatedKeepsPeaksAndExportsEveryRow();
   void reviewScreenshots();
 
  private:
@@ -221,7 +225,7 @@ void MainWindowTest::twinModeDrawsBothControllersFromOneNoiseSequence() {
   QVERIFY(ga->name().contains(QStringLiteral("(adaptive)")));
   QVERIFY(gn->name().contains(QStringLiteral("(non-adaptive)")));
   QVERIFY(graphHolding(w->plotPanel()->plot(Figure::Control), n.recording[Channel::t], n.recording[Channel::u]));
-  QCOMPARE(w->metricsPanel()->table()->columnCount(), 2);
+  QCOMPARE(w->metricsPanel()->table()->columnCount(), 3);  // adaptive, non-adaptive, their ratio
   QCOMPARE(w->metricsPanel()->text(0, 1), QStringLiteral("ok"));
 }
 
@@ -344,12 +348,6 @@ void MainWindowTest::invalidParameterIsShownInlineWithoutRestart() {
   QTest::qWait(200);
   QCOMPARE(w->liveRun().generation(), second);
 
-  // So is a run longer than the window keeps in memory.
-  w->findChild<SciSpinBox*>(QStringLiteral("cycle_time_s"))->setValue(0.001);
-  w->findChild<SciSpinBox*>(QStringLiteral("duration_s"))->setValue(1000);
-  QTRY_VERIFY_WITH_TIMEOUT(shown->text().contains(QString::number(kMaxWindowCycles)), 5000);
-  QVERIFY(shown->isVisible());
-  QCOMPARE(w->liveRun().generation(), second);
 }
 
 void MainWindowTest::pauseResumeAndStop() {
@@ -485,6 +483,75 @@ void MainWindowTest::exportsWriteFiles() {
     QVERIFY(QImage(dir.filePath(QString::fromLatin1(figureName(f).data()) + QStringLiteral(".png"))).width() == 600);
   QVERIFY(w->saveScenarioFile(dir.filePath(QStringLiteral("scenario.json")), &error));
   QVERIFY(loadScenarioFile(dir.filePath(QStringLiteral("scenario.json")).toStdString()) == w->scenario());
+}
+
+// A run longer than the decimation's capacity (300 000 cycles: δt = 0.1 ms, T = 30 s):
+// the window keeps at most `capacity` rows, the plots still reach the run's true extremes,
+// and the CSV export, which computes the run again, has every row.
+void MainWindowTest::longRunIsDecimatedKeepsPeaksAndExportsEveryRow() {
+  Scenario s = presetScenario("paper-L5-adaptive");
+  s.cycleTime_s = 1e-4;
+  s.duration_s = 30;
+  QVERIFY(s.cycleCount() > static_cast<std::int64_t>(LiveRun::kDefaultCapacity));
+  double maxU = -INFINITY, minU = INFINITY, maxQ = -INFINITY, minQ = INFINITY;
+  std::int64_t rows = 0;
+  const Metrics truth = runScenario(s, [&](const Sample& r) {
+    maxU = std::max(maxU, r.u), minU = std::min(minU, r.u);
+    maxQ = std::max(maxQ, r.q), minQ = std::min(minQ, r.q);
+    ++rows;
+  });
+  QVERIFY(rows > static_cast<std::int64_t>(LiveRun::kDefaultCapacity));
+
+  auto w = makeWindow();
+  QVERIFY(w->setScenario(s));
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 50000 && !w->isRunShown()) QTest::qWait(10);
+  QVERIFY(w->isRunShown());
+
+  const LiveRun& live = w->liveRun();
+  QVERIFY(live.record(0).outcome.status == truth.outcome.status);
+  QCOMPARE(live.record(0).outcome.steps, rows);
+  QCOMPARE(live.cycles(0), rows);
+  QVERIFY(live.decimated(0));
+  const std::size_t kept = live.record(0).recording.size();
+  QVERIFY2(kept <= live.capacity() && kept > 1000, qPrintable(QString::number(kept)));
+  QVERIFY(live.metrics(0).maxAbsU == truth.maxAbsU);  // the metrics saw every row
+
+  // The curves hold the kept rows, and their extremes are the run's.
+  auto extremes = [](QCustomPlot* plot, int graph) {
+    const auto data = plot->graph(graph)->data();
+    double lo = INFINITY, hi = -INFINITY;
+    for (auto it = data->constBegin(); it != data->constEnd(); ++it) lo = std::min(lo, it->value), hi = std::max(hi, it->value);
+    return std::pair{lo, hi};
+  };
+  QCustomPlot* control = w->plotPanel()->plot(Figure::Control);
+  QCOMPARE(control->graph(0)->data()->size(), static_cast<int>(kept));
+  const auto [uLo, uHi] = extremes(control, 0);
+  QCOMPARE(uHi, maxU);
+  QCOMPARE(uLo, minU);
+  QCOMPARE(std::max(std::abs(uLo), std::abs(uHi)), *truth.maxAbsU);
+  QVERIFY(control->yAxis->range().contains(maxU) && control->yAxis->range().contains(minU));
+  const auto [qLo, qHi] = extremes(w->plotPanel()->plot(Figure::Trajectory), 0);  // graph 0: realised q
+  QCOMPARE(qHi, maxQ);
+  QCOMPARE(qLo, minQ);
+
+  // The exported CSV has every row, and its rows are the run's.
+  QTemporaryDir dir;
+  QString error;
+  QVERIFY2(w->exportData(dir.filePath(QStringLiteral("long.csv")), &error), qPrintable(error));
+  QFile csv(dir.filePath(QStringLiteral("long.csv")));
+  QVERIFY(csv.open(QIODevice::ReadOnly));
+  QCOMPARE(csv.readLine().trimmed(), QByteArray(csvHeader().data(), static_cast<qsizetype>(csvHeader().size())));
+  std::int64_t lines = 0;
+  QByteArray last;
+  while (!csv.atEnd()) {
+    last = csv.readLine();
+    ++lines;
+  }
+  QCOMPARE(lines, rows);
+  QVERIFY2(std::abs(last.left(last.indexOf(',')).toDouble() - static_cast<double>(rows - 1) * s.cycleTime_s) < 1e-9,
+           last.constData());
 }
 
 void MainWindowTest::plotsZoomPanResetHideCurvesAndReadOut() {

@@ -1,0 +1,285 @@
+#include "ui/map_view.h"
+
+#include <QComboBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <qcustomplot.h>
+
+#include "ui/sweep_figure.h"
+
+namespace fpi::ui {
+
+namespace {
+
+// The scenario as a JSON object, to read any dotted key generically.
+QJsonObject jsonOf(const Scenario& s) {
+  return QJsonDocument::fromJson(QByteArray::fromStdString(scenarioToJson(s))).object();
+}
+
+std::optional<double> numberAt(const QJsonObject& root, const QString& dottedKey) {
+  const QStringList parts = dottedKey.split(QLatin1Char('.'));
+  QJsonObject o = root;
+  for (int k = 0; k + 1 < parts.size(); ++k) o = o.value(parts[k]).toObject();
+  const QJsonValue v = o.value(parts.back());
+  if (!v.isDouble()) return std::nullopt;
+  return v.toDouble();
+}
+
+// Core messages are worded for the command line ("--sweep KEY: …"); the map has no flags.
+QString withoutFlag(const char* what) {
+  QString m = QString::fromUtf8(what);
+  if (m.startsWith(QLatin1String("--sweep "))) m = m.mid(8);
+  return m;
+}
+
+}  // namespace
+
+QStringList MapView::numericKeys() {
+  static const QStringList keys = [] {
+    QStringList out;
+    const QJsonObject root = jsonOf(Scenario{});
+    for (const std::string& k : scenarioKeys()) {
+      const QString key = QString::fromStdString(k);
+      if (numberAt(root, key)) out << key;
+    }
+    return out;
+  }();
+  return keys;
+}
+
+MapView::MapView(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("mapView"));
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 4, 4, 4);
+
+  auto* grid = new QGridLayout;
+  grid->addWidget(new QLabel(tr("Parameter"), this), 0, 1);
+  grid->addWidget(new QLabel(tr("from"), this), 0, 2);
+  grid->addWidget(new QLabel(tr("to"), this), 0, 3);
+  grid->addWidget(new QLabel(tr("step"), this), 0, 4);
+  const char* names[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {
+    AxisEditors& e = axes_[a];
+    const QString prefix = QStringLiteral("map/%1/").arg(QLatin1String(names[a]));
+    grid->addWidget(new QLabel(a == 0 ? tr("x") : tr("y"), this), a + 1, 0);
+    e.key = new QComboBox(this);
+    e.key->addItems(numericKeys());
+    e.key->setObjectName(prefix + QStringLiteral("key"));
+    e.key->setToolTip(tr("The scenario key on this axis (SPEC.md §6)"));
+    grid->addWidget(e.key, a + 1, 1);
+    QLineEdit** edits[3] = {&e.start, &e.stop, &e.step};
+    const char* parts[3] = {"start", "stop", "step"};
+    for (int p = 0; p < 3; ++p) {
+      *edits[p] = new QLineEdit(this);
+      (*edits[p])->setObjectName(prefix + QLatin1String(parts[p]));
+      (*edits[p])->setMaximumWidth(80);
+      grid->addWidget(*edits[p], a + 1, p + 2);
+      connect(*edits[p], &QLineEdit::returnPressed, this, [this] { compute(); });
+    }
+  }
+  grid->setColumnStretch(1, 1);
+  column->addLayout(grid);
+
+  auto* buttons = new QHBoxLayout;
+  computeButton_ = new QPushButton(tr("Compute map"), this);
+  computeButton_->setObjectName(QStringLiteral("map/compute"));
+  computeButton_->setToolTip(tr("Run every combination of the two ranges from the current scenario, in parallel"));
+  cancelButton_ = new QPushButton(tr("Cancel"), this);
+  cancelButton_->setObjectName(QStringLiteral("map/cancel"));
+  cancelButton_->setEnabled(false);
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName(QStringLiteral("map/progress"));
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setFormat(tr("%v of %m runs"));
+  buttons->addWidget(computeButton_);
+  buttons->addWidget(cancelButton_);
+  buttons->addWidget(progress_, 1);
+  column->addLayout(buttons);
+  connect(computeButton_, &QPushButton::clicked, this, [this] { compute(); });
+  connect(cancelButton_, &QPushButton::clicked, this, &MapView::cancel);
+
+  error_ = new QLabel(this);
+  error_->setObjectName(QStringLiteral("map/error"));
+  error_->setWordWrap(true);
+  error_->setStyleSheet(QStringLiteral("QLabel { color: #b00020; }"));
+  error_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  error_->hide();
+  column->addWidget(error_);
+  status_ = new QLabel(tr("Choose two parameters and their ranges, then compute the map."), this);
+  status_->setObjectName(QStringLiteral("map/status"));
+  status_->setWordWrap(true);
+  column->addWidget(status_);
+
+  plot_ = new QCustomPlot(this);
+  plot_->setObjectName(QStringLiteral("map/plot"));
+  plot_->setMinimumSize(320, 280);
+  plot_->setToolTip(tr("rms tracking error of each combination (log colour scale); × diverged; ○ the current "
+                       "scenario. Click a cell to run the simulation with its two values."));
+  column->addWidget(plot_, 1);
+  connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton || !hasMap()) return;
+    const QPointF pos = event->position();
+    if (!plot_->xAxis->axisRect()->rect().contains(pos.toPoint())) return;
+    const auto cell = sweepCellAt(plan_, plot_->xAxis->pixelToCoord(pos.x()), plot_->yAxis->pixelToCoord(pos.y()));
+    if (cell) chooseCell(static_cast<int>(cell->first), static_cast<int>(cell->second));
+  });
+  connect(this, &MapView::progressed, this, &MapView::onProgress, Qt::QueuedConnection);
+
+  setAxis(0, QStringLiteral("buffer_length"), QStringLiteral("3"), QStringLiteral("25"), QStringLiteral("1"));
+  setAxis(1, QStringLiteral("controller.lambda_a"), QStringLiteral("0.1"), QStringLiteral("1.0"), QStringLiteral("0.1"));
+}
+
+MapView::~MapView() {
+  cancel_ = true;
+  joinThread();
+}
+
+void MapView::setScenarioSource(std::function<Scenario()> source) { source_ = std::move(source); }
+
+void MapView::setAxis(int axis, const QString& key, const QString& start, const QString& stop, const QString& step) {
+  if (axis < 0 || axis > 1) return;
+  AxisEditors& e = axes_[axis];
+  const int index = e.key->findText(key);
+  if (index >= 0) e.key->setCurrentIndex(index);
+  e.start->setText(start);
+  e.stop->setText(stop);
+  e.step->setText(step);
+}
+
+void MapView::setError(const QString& message) {
+  error_->setText(message);
+  error_->setVisible(!message.isEmpty());
+}
+
+bool MapView::compute() {
+  if (computing_) {
+    cancel_ = true;
+    joinThread();  // prompt: runSweep gives up within 1024 cycles of each running combination
+    computing_ = false;
+  }
+  std::vector<SweepAxis> axes;
+  SweepPlan plan;
+  try {
+    for (const AxisEditors& e : axes_) {
+      const QString spec = QStringLiteral("%1=%2:%3:%4")
+                               .arg(e.key->currentText(), e.start->text().trimmed(), e.stop->text().trimmed(),
+                                    e.step->text().trimmed());
+      axes.push_back(parseSweepAxis(spec.toStdString()));
+    }
+    if (axes[0].key == axes[1].key) throw ScenarioError("choose two different parameters for x and y");
+    const std::uint64_t cells = combinationCount(axes);
+    if (cells > kMaxMapCells)
+      throw ScenarioError(QStringLiteral("%1 × %2 = %3 cells; the map computes at most %4 — widen the steps or "
+                                         "narrow the ranges")
+                              .arg(axes[0].values.size())
+                              .arg(axes[1].values.size())
+                              .arg(cells)
+                              .arg(kMaxMapCells)
+                              .toStdString());
+    if (!source_) throw ScenarioError("there is no scenario to map");
+    plan = planSweep(source_(), axes);
+  } catch (const ScenarioError& e) {
+    setError(tr("Not computed: %1").arg(withoutFlag(e.what())));
+    return false;
+  }
+  setError({});
+  pending_ = plan;
+  computing_ = true;
+  cancel_ = false;
+  const std::uint64_t generation = ++generation_;
+  progress_->setRange(0, static_cast<int>(plan.scenarios.size()));
+  progress_->setValue(0);
+  cancelButton_->setEnabled(true);
+  status_->setText(tr("Computing %1 runs…").arg(plan.scenarios.size()));
+  clock_.start();
+  thread_ = std::thread([this, generation, plan = std::move(plan)] {
+    SweepResult r = runSweep(
+        plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel_);
+    {
+      std::lock_guard lock(mutex_);
+      delivered_.emplace(generation, std::move(r));
+    }
+    QMetaObject::invokeMethod(this, [this, generation] { onThreadDone(generation); }, Qt::QueuedConnection);
+  });
+  return true;
+}
+
+void MapView::cancel() {
+  if (computing_) cancel_ = true;
+}
+
+void MapView::joinThread() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void MapView::onProgress(qulonglong done, qulonglong total) {
+  if (!computing_ || total != pending_.scenarios.size()) return;
+  progress_->setValue(static_cast<int>(done));
+}
+
+void MapView::onThreadDone(quint64 generation) {
+  if (!computing_ || generation != generation_) return;  // a cancelled computation's late notice
+  std::optional<std::pair<std::uint64_t, SweepResult>> taken;
+  {
+    std::lock_guard lock(mutex_);
+    taken.swap(delivered_);
+  }
+  if (!taken || taken->first != generation) return;
+  joinThread();  // it has left runSweep; only its return remains
+  computing_ = false;
+  cancelButton_->setEnabled(false);
+  plan_ = std::move(pending_);
+  pending_ = {};
+  result_ = std::move(taken->second);
+  progress_->setValue(static_cast<int>(result_.completed));
+  const double seconds = clock_.elapsed() / 1000.0;
+  status_->setText(result_.cancelled
+                       ? tr("Cancelled: %1 of %2 runs computed (grey cells were not run).")
+                             .arg(result_.completed)
+                             .arg(plan_.scenarios.size())
+                       : tr("%1 runs in %2 s. Click a cell to run the simulation with its values.")
+                             .arg(plan_.scenarios.size())
+                             .arg(seconds, 0, 'f', 1));
+  redraw();
+  emit computed();
+}
+
+std::optional<std::pair<double, double>> MapView::operatingPoint() const {
+  if (!source_ || plan_.axes.size() != 2) return std::nullopt;
+  const QJsonObject root = jsonOf(source_());
+  const auto x = numberAt(root, QString::fromStdString(plan_.axes[0].key));
+  const auto y = numberAt(root, QString::fromStdString(plan_.axes[1].key));
+  if (!x || !y) return std::nullopt;
+  return std::make_pair(*x, *y);
+}
+
+void MapView::redraw() {
+  if (!hasMap()) return;
+  drawSweep(*plot_, plan_, result_, operatingPoint());
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void MapView::updateOperatingPoint() { redraw(); }
+
+bool MapView::chooseCell(int i, int j) {
+  if (!hasMap() || i < 0 || j < 0 || i >= static_cast<int>(plan_.axes[0].values.size()) ||
+      j >= static_cast<int>(plan_.axes[1].values.size()))
+    return false;
+  const SweepAxis& x = plan_.axes[0];
+  const SweepAxis& y = plan_.axes[1];
+  emit cellChosen(QString::fromStdString(x.key), QString::fromStdString(x.values[static_cast<std::size_t>(i)]),
+                  QString::fromStdString(y.key), QString::fromStdString(y.values[static_cast<std::size_t>(j)]));
+  return true;
+}
+
+}  // namespace fpi::ui

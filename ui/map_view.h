@@ -1,0 +1,119 @@
+#pragma once
+// The stability map: a heat map of rms_error over two scenario keys, computed from the
+// window's current scenario by fpi::runSweep on a thread of its own (never on the GUI
+// thread), drawn by fpi::ui::drawSweep with the current operating point marked. A click on
+// a cell hands that cell's two values to the window (cellChosen); the map itself is not
+// recomputed.
+//
+// Threads: the computing thread owns a copy of the plan, reports progress through a
+// queued signal and leaves its result under a mutex; only the GUI thread touches widgets.
+// Destroying the view cancels the computation and joins the thread.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <QElapsedTimer>
+#include <QStringList>
+#include <QWidget>
+
+#include "core/sweep.h"
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace fpi::ui {
+
+// The map refuses plans with more cells than this (a 50 × 50 grid).
+inline constexpr std::uint64_t kMaxMapCells = 2500;
+
+class MapView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit MapView(QWidget* parent = nullptr);
+  ~MapView() override;
+
+  // Where the base scenario of a map and the operating point come from (the window's
+  // current scenario).
+  void setScenarioSource(std::function<Scenario()> source);
+
+  // Fills the editors of axis 0 (x) or 1 (y); start/stop/step as the user would type them.
+  void setAxis(int axis, const QString& key, const QString& start, const QString& stop, const QString& step);
+  // The numeric scenario keys offered on the axes, dotted.
+  static QStringList numericKeys();
+
+  // Validates the editors and starts computing (cancelling a computation still running).
+  // Returns false and shows why inline when the map cannot be computed.
+  bool compute();
+  void cancel();  // the thread stops within one control-cycle batch; what it finished is drawn
+  bool isComputing() const { return computing_; }
+
+  // The map shown (empty before the first one has finished).
+  const SweepPlan& plan() const { return plan_; }
+  const SweepResult& result() const { return result_; }
+  bool hasMap() const { return plan_.axes.size() == 2 && !result_.done.empty(); }
+
+  QCustomPlot* plot() const { return plot_; }
+  QLabel* errorLabel() const { return error_; }
+  QLabel* statusLabel() const { return status_; }
+  QProgressBar* progressBar() const { return progress_; }
+  QPushButton* computeButton() const { return computeButton_; }
+  QPushButton* cancelButton() const { return cancelButton_; }
+
+ public slots:
+  // Emits cellChosen for the cell (value index on x, on y) of the map shown; false when
+  // there is no such cell.
+  bool chooseCell(int i, int j);
+  // Redraws the operating-point marker from the scenario source (no recomputation).
+  void updateOperatingPoint();
+
+ signals:
+  void cellChosen(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY);
+  void computed();  // a map (complete or cancelled) has been drawn
+  void progressed(qulonglong done, qulonglong total);  // emitted by the computing thread
+
+ private:
+  struct AxisEditors {
+    QComboBox* key = nullptr;
+    QLineEdit* start = nullptr;
+    QLineEdit* stop = nullptr;
+    QLineEdit* step = nullptr;
+  };
+
+  void onProgress(qulonglong done, qulonglong total);
+  void onThreadDone(quint64 generation);
+  void joinThread();
+  void redraw();
+  void setError(const QString& message);
+  std::optional<std::pair<double, double>> operatingPoint() const;
+
+  std::function<Scenario()> source_;
+  AxisEditors axes_[2];
+  QPushButton* computeButton_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QLabel* error_ = nullptr;
+  QLabel* status_ = nullptr;
+  QCustomPlot* plot_ = nullptr;
+
+  SweepPlan plan_;      // of the map shown
+  SweepResult result_;
+  SweepPlan pending_;   // of the map being computed
+  bool computing_ = false;
+  std::uint64_t generation_ = 0;
+  QElapsedTimer clock_;
+
+  std::thread thread_;
+  std::atomic<bool> cancel_{false};
+  std::mutex mutex_;  // guards delivered_
+  std::optional<std::pair<std::uint64_t, SweepResult>> delivered_;
+};
+
+}  // namespace fpi::ui
