@@ -11,6 +11,10 @@
 // over the run, with rtol = 1e-9 for every channel. That is six orders of magnitude below
 // any modelling error (a wrong sign, index shift or delay changes channels at the 1e-3
 // level or more) yet above the rounding noise the loop accumulates over 2000 cycles.
+// The adaptive runs sit closest to it (~1.5e-10 relative): at R = 1e4 the rotation's
+// w = â − c·e1 subtracts two unit vectors that differ by φ ≈ 4e-7 rad, so a rounding of
+// 1e-16 in either becomes 1e-16 / 4e-7 ≈ 2.5e-10 relative in e2 — the same for any two
+// exact implementations of SPEC.md §3, and still a factor of ~7 inside the tolerance.
 
 #include <gtest/gtest.h>
 
