@@ -50,6 +50,17 @@ QCPColorGradient viridis() {
   return g;
 }
 
+// The diverged runs as crosses, counted in the legend; nothing when there are none.
+void addDivergedMarkers(QCustomPlot& plot, const QVector<double>& x, const QVector<double>& y, double size) {
+  if (x.isEmpty()) return;
+  auto* d = plot.addGraph();
+  d->setName(QString("diverged (%1)").arg(x.size()));
+  d->setLineStyle(QCPGraph::lsNone);
+  d->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, kDivergedColour, size));
+  d->setPen(QPen(kDivergedColour, 2));
+  d->setData(x, y);
+}
+
 std::size_t divergedCount(const SweepResult& r) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < r.metrics.size(); ++i)
@@ -95,22 +106,14 @@ void drawLine(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resul
   g->setPen(QPen(QColor(0, 114, 178), 2));
   g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 6));
   g->setData(x, y, numeric);
-  if (!dx.isEmpty()) {
-    auto* d = plot.addGraph();
-    d->setName(QString("diverged (%1)").arg(dx.size()));
-    d->setLineStyle(QCPGraph::lsNone);
-    d->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, kDivergedColour, 10));
-    d->setPen(QPen(kDivergedColour, 2));
-    const double at = std::isfinite(minY) ? minY : 1.0;
-    QVector<double> dy(dx.size(), at);
-    d->setData(dx, dy);
-  }
+  // Diverged runs have no rms error: crossed at the bottom of the converged ones.
+  addDivergedMarkers(plot, dx, QVector<double>(dx.size(), std::isfinite(minY) ? minY : 1.0), 10);
   plot.xAxis->setLabel(QString::fromStdString(axis.key));
   plot.yAxis->setLabel("rms error of q (m)");
   plot.yAxis->setScaleType(QCPAxis::stLogarithmic);
   plot.yAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
-  plot.yAxis->setNumberFormat("eb");
-  plot.yAxis->setNumberPrecision(0);
+  plot.yAxis->setNumberFormat("gb");  // 0.05, 0.1, 1 — "eb" with precision 0 printed 2·10⁻¹ twice
+  plot.yAxis->setNumberPrecision(2);
   plot.rescaleAxes();
   const double span = plot.xAxis->range().size();
   plot.xAxis->setRange(plot.xAxis->range().lower - 0.05 * span - 0.5 * (span == 0),
@@ -149,8 +152,8 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
   scale->setType(QCPAxis::atRight);
   scale->setDataScaleType(QCPAxis::stLogarithmic);
   scale->axis()->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
-  scale->axis()->setNumberFormat("eb");
-  scale->axis()->setNumberPrecision(0);
+  scale->axis()->setNumberFormat("gb");  // 0.05, 0.1, 1 — "eb" with precision 0 printed 2·10⁻¹ twice
+  scale->axis()->setNumberPrecision(2);
   scale->axis()->setLabel("rms error of q (m), log scale");
   map->setColorScale(scale);
   map->setGradient(viridis());
@@ -160,14 +163,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
   plot.axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
   scale->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
 
-  if (!dx.isEmpty()) {
-    auto* d = plot.addGraph();
-    d->setName(QString("diverged (%1)").arg(dx.size()));
-    d->setLineStyle(QCPGraph::lsNone);
-    d->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, kDivergedColour, 9));
-    d->setPen(QPen(kDivergedColour, 2));
-    d->setData(dx, dy);
-  }
+  addDivergedMarkers(plot, dx, dy, 9);
   if (operatingPoint) {
     // Operating point in index coordinates: interpolate between neighbouring values.
     auto toIndex = [](const SweepAxis& a, double v) -> std::optional<double> {

@@ -3,6 +3,7 @@
 // scenario saved from the window reproduces the window's run exactly. Short runs: the window
 // keeps every row of runs this short.
 
+#include "gui_test_support.h"
 #include <bit>
 #include <cstdint>
 #include <memory>
@@ -100,10 +101,7 @@ class DeterminismTest : public QObject {
 };
 
 void DeterminismTest::initTestCase() {
-  QStandardPaths::setTestModeEnabled(true);
-  QVERIFY(dir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.path());
+  QVERIFY(fpi::test::isolateSettings(dir_));
 }
 
 void DeterminismTest::windowRunEqualsHeadlessRun() {

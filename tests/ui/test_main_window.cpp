@@ -2,6 +2,7 @@
 // slider move, a twin run, a divergence, a bad file, closing mid-run, and a screenshot.
 // Every wait is bounded (QTRY_*_WITH_TIMEOUT); CTest adds a TIMEOUT per test on top.
 
+#include "gui_test_support.h"
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -124,10 +125,7 @@ class MainWindowTest : public QObject {
 
 void MainWindowTest::initTestCase() {
   // Never touch the user's settings.
-  QStandardPaths::setTestModeEnabled(true);
-  QVERIFY(settingsDir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  QVERIFY(fpi::test::isolateSettings(settingsDir_));
 }
 
 void MainWindowTest::presetRunCompletesAndCurvesHoldTheRecording() {

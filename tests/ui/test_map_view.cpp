@@ -3,6 +3,7 @@
 // inline, and a long map can be cancelled or abandoned by closing the window. Every wait is
 // bounded; CTest adds a TIMEOUT per test on top.
 
+#include "gui_test_support.h"
 #include <memory>
 
 #include <QDir>
@@ -102,10 +103,7 @@ class MapViewTest : public QObject {
 };
 
 void MapViewTest::initTestCase() {
-  QStandardPaths::setTestModeEnabled(true);
-  QVERIFY(settingsDir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  QVERIFY(fpi::test::isolateSettings(settingsDir_));
 }
 
 void MapViewTest::mapCellsEqualTheCoreSweep() {

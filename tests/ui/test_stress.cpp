@@ -5,6 +5,7 @@
 // then the window is closed. It must not crash or hang (CTest's TIMEOUT bounds it), and the
 // memory must come back near its level before the stress. Also run under ThreadSanitizer.
 
+#include "gui_test_support.h"
 #include <malloc.h>
 
 #include <cstdio>
@@ -166,10 +167,7 @@ class StressTest : public QObject {
 };
 
 void StressTest::initTestCase() {
-  QStandardPaths::setTestModeEnabled(true);
-  QVERIFY(settingsDir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  QVERIFY(fpi::test::isolateSettings(settingsDir_));
 }
 
 void StressTest::thousandRandomOperations() {
