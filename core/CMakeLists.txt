@@ -27,5 +27,6 @@ target_include_directories(fpi_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_features(fpi_core PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic)
+# sqrt and friends need not set errno (the results are the same, the checks go away).
+target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

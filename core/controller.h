@@ -34,7 +34,7 @@ class FpiController {
   };
 
   int L_;
-  double dt_;
+  double dt_, invDt_, invDt2_;
   bool adaptive_;
   double R_, lambdaA_;
   ModelParams model_;
@@ -44,11 +44,16 @@ class FpiController {
   KinematicBlock kinematic_;
   AbstractRotation rotation_;
 
-  Eigen::VectorXd window_;    // W_i, measured positions
+  // W_i, the measured positions, is ring_[head_ … head_+L−1], newest last: each sample is
+  // stored twice (at j and j+L) so that the window is always contiguous and moving it on
+  // costs one store instead of a copy of L−1 values.
+  std::vector<double> ring_;
+  Eigen::Index head_ = 0;
   Eigen::VectorXd fitted_;    // F_i = O_i, the observed buffer
   Eigen::VectorXd desired_;   // D_i
   Eigen::VectorXd deformed_;  // X_i
-  std::vector<FilteredState> filteredHistory_;  // q̄, q̄̇ of cycles i−n̂ … i
+  std::vector<FilteredState> filteredHistory_;  // q̄, q̄̇ of cycles i−n̂ … i, cycle i in slot i mod (n̂+1)
+  std::size_t historySlot_ = 0;                 // i mod (n̂+1)
 };
 
 }  // namespace fpi

@@ -6,6 +6,7 @@ namespace fpi {
 
 DelayedPlant::DelayedPlant(const PlantParams& p, double cycleTime_s)
     : p_(p),
+      invM_(1.0 / p.m),
       h_(cycleTime_s / p.substeps),
       delaySteps_(static_cast<std::int64_t>(std::llround(p.tau_s / (cycleTime_s / p.substeps)))),
       history_(static_cast<std::size_t>(delaySteps_ + 1), State{p.q0, p.qdot0}),
@@ -13,12 +14,13 @@ DelayedPlant::DelayedPlant(const PlantParams& p, double cycleTime_s)
       qDot_(p.qdot0) {}
 
 void DelayedPlant::advanceCycle(double u) {
-  const auto slots = static_cast<std::int64_t>(history_.size());
+  const std::size_t slots = history_.size();
   for (int n = 0; n < p_.substeps; ++n) {
-    // The delayed state of fine step j is the state of step max(j − n_τ, 0); before t = 0
-    // the history equals the initial state, which the slots were filled with.
-    const std::int64_t delayed = fineStep_ > delaySteps_ ? fineStep_ - delaySteps_ : 0;
-    const State& d = history_[static_cast<std::size_t>(delayed % slots)];
+    // The delayed state of fine step j is the state of step max(j − n_τ, 0). Slot
+    // (j+1) mod (n_τ+1) holds step j − n_τ, or, while j < n_τ, the initial state the
+    // slots were filled with: the same thing, since the history before t = 0 is q0, q̇0.
+    const std::size_t next = slot_ + 1 == slots ? 0 : slot_ + 1;
+    const State& d = history_[next];
     const double qdd = acceleration(d.q, d.qDot, u);
     if (p_.integrator == Integrator::SemiImplicitEuler) {
       qDot_ += h_ * qdd;
@@ -27,8 +29,8 @@ void DelayedPlant::advanceCycle(double u) {
       q_ += h_ * qDot_;
       qDot_ += h_ * qdd;
     }
-    ++fineStep_;
-    history_[static_cast<std::size_t>(fineStep_ % slots)] = State{q_, qDot_};
+    history_[next] = State{q_, qDot_};
+    slot_ = next;
   }
 }
 

@@ -21,8 +21,8 @@ class DelayedPlant {
 
   // q̈ of (P) for a delayed state and a force.
   double acceleration(double qDelayed, double qDotDelayed, double u) const {
-    return (-p_.k * qDelayed + p_.b1 * (p_.a * p_.a - qDelayed * qDelayed) * qDotDelayed - p_.b2 * qDotDelayed + u) /
-           p_.m;
+    return (-p_.k * qDelayed + p_.b1 * (p_.a * p_.a - qDelayed * qDelayed) * qDotDelayed - p_.b2 * qDotDelayed + u) *
+           invM_;
   }
 
  private:
@@ -30,10 +30,11 @@ class DelayedPlant {
     double q, qDot;
   };
   PlantParams p_;
+  double invM_;                 // 1/m
   double h_;                    // fine step δt/substeps
   std::int64_t delaySteps_;     // n_τ = round(τ/h)
-  std::int64_t fineStep_ = 0;   // j, the index of the current state on the fine grid
   std::vector<State> history_;  // states j−n_τ … j, slot j mod (n_τ+1)
+  std::size_t slot_ = 0;        // j mod (n_τ+1)
   double q_, qDot_;
 };
 

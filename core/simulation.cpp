@@ -2,13 +2,17 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
+
 namespace fpi {
 
 Simulation::Simulation(const Scenario& s)
     : scenario_(s),
       totalCycles_(s.cycleCount()),
+      invDt_(1.0 / s.cycleTime_s),
       plant_(s.plant, s.cycleTime_s),
       controller_(s),
+      nominal_(s.nominal, s.cycleTime_s),
       noise_(s.seed) {}
 
 void Simulation::stop(RunStatus status, std::string reason) {
@@ -36,7 +40,7 @@ bool Simulation::step(Sample& row) {
   const double r = noise_.uniform();
   const double qMeasured = q + scenario_.noiseAmplitude * 2.0 * (0.5 - r);
 
-  const NominalPoint nominal = nominalAt(scenario_.nominal, t);
+  const NominalPoint nominal = nominal_.at(i);
   row.t = t;
   row.qN = nominal.q;
   row.qN_dot = nominal.qDot;
@@ -50,13 +54,18 @@ bool Simulation::step(Sample& row) {
 
   // 9. Plant over [t_i, t_{i+1}] with u_i held.
   plant_.advanceCycle(row.u);
-  row.qdd = (plant_.qDot() - qDot) / dt;
+  row.qdd = (plant_.qDot() - qDot) * invDt_;
 
-  for (std::size_t c = 0; c < kChannelCount; ++c)
-    if (!std::isfinite(row.data()[c])) {
-      stop(RunStatus::Diverged, "non-finite value of " + std::string(kChannels[c].csvName));
-      return false;
-    }
+  // x·0 is 0 for every finite x and NaN for ±∞ and NaN, so the sum is 0 exactly when
+  // the row is finite (in any order: one vectorised sum instead of fifteen tests).
+  using Row = Eigen::Array<double, static_cast<int>(kChannelCount), 1>;
+  if ((Eigen::Map<const Row>(row.data()) * 0.0).sum() != 0.0) {
+    for (std::size_t c = 0; c < kChannelCount; ++c)
+      if (!std::isfinite(row.data()[c])) {
+        stop(RunStatus::Diverged, "non-finite value of " + std::string(kChannels[c].csvName));
+        return false;
+      }
+  }
   ++outcome_.steps;
   if (outcome_.steps == totalCycles_) stop(RunStatus::Ok, {});
   return true;

@@ -13,6 +13,7 @@
 #include "core/channels.h"
 #include "core/controller.h"
 #include "core/delayed_plant.h"
+#include "core/nominal.h"
 #include "core/scenario.h"
 #include "core/splitmix64.h"
 
@@ -48,8 +49,10 @@ class Simulation {
 
   Scenario scenario_;
   std::int64_t totalCycles_;
+  double invDt_;
   DelayedPlant plant_;
   FpiController controller_;
+  NominalSource nominal_;
   SplitMix64 noise_;
   RunOutcome outcome_;
 };

@@ -16,12 +16,25 @@ class QuadraticWindowFilter {
 
   int length() const { return static_cast<int>(p1_.size()); }
 
-  // fitted = H·window; both of size L. No allocation.
+  // The fitted quadratic in the orthogonal basis: p = c0 + c1·p1 + c2·p2.
+  struct Fit {
+    double c0, c1, c2;
+  };
+
+  // Fits the L points window[0 … L−1]. No allocation.
+  Fit fit(const double* window) const;
+
+  // fitted[k] = p(k + 1) for k = 0 … L−1 and, when `shifted` is not null, the same values
+  // one place towards the past, shifted[k] = fitted[k + 1] for k = 0 … L−2 (copied in
+  // registers, so bit for bit). Both are laid out as in lanes.h. No allocation.
+  void evaluate(Fit fit, double* fitted, double* shifted = nullptr) const;
+
+  // fitted = H·window; both of size L.
   void apply(const Eigen::VectorXd& window, Eigen::VectorXd& fitted) const;
 
  private:
   Eigen::VectorXd p1_, p2_;  // the basis polynomials at s = 1…L
-  double norm0_, norm1_, norm2_;
+  double invNorm0_, invNorm1_, invNorm2_;
 };
 
 }  // namespace fpi

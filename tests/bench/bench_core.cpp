@@ -1,37 +1,41 @@
 // Core throughput: control cycles per second, and a whole default run with metrics.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "core/run.h"
 #include "core/simulation.h"
 #include "core/sweep.h"
 
 namespace {
 
-// One control cycle of the adaptive or non-adaptive controller at δt = 1 ms.
+// One control cycle of the adaptive or non-adaptive controller at δt = 1 ms: the default
+// scenario with λa = 0.2, which converges for all three L (λa·L stays below the stability
+// boundary, see the README). A run that diverged would time its blow-up, not the
+// controller, so the benchmark refuses to report it.
 void BM_ControlCycle(benchmark::State& state) {
   fpi::Scenario s;
   s.bufferLength = static_cast<int>(state.range(0));
   s.controller.adaptive = state.range(1) != 0;
-  s.duration_s = 1e6;  // never ends inside the benchmark
-  s.controller.lambda_a = 0.5;
-  s.controller.R = 1e4;
+  s.duration_s = 1e6;  // 10⁹ cycles: never ends inside the benchmark
+  s.controller.lambda_a = 0.2;
   fpi::Simulation sim(s);
   fpi::Sample row;
-  std::int64_t cycles = 0;
   for (auto _ : state) {
-    if (!sim.step(row)) {
-      state.PauseTiming();
-      sim = fpi::Simulation(s);
-      state.ResumeTiming();
-    }
+    if (!sim.step(row)) break;
     benchmark::DoNotOptimize(row);
-    ++cycles;
   }
-  state.SetItemsProcessed(cycles);
+  state.SetItemsProcessed(sim.cyclesDone());
   state.SetLabel(s.controller.adaptive ? "adaptive" : "non-adaptive");
-  if (!sim.running()) state.SkipWithError("the run stopped early");
+  if (!sim.running()) state.SkipWithError(("the run stopped early: " + sim.outcome().reason).c_str());
 }
-BENCHMARK(BM_ControlCycle)->ArgNames({"L", "adaptive"})->ArgsProduct({{5, 10, 25}, {1, 0}});
+// A virtual machine shares its cores with other guests, so single figures wander by ±20 %:
+// each case runs nine times and reports the mean, median and spread of the nine.
+BENCHMARK(BM_ControlCycle)
+    ->ArgNames({"L", "adaptive"})
+    ->ArgsProduct({{5, 10, 25}, {1, 0}})
+    ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
 
 // The default 10 s run (10 000 cycles) including the metrics.
 void BM_DefaultRun(benchmark::State& state) {
@@ -55,6 +59,38 @@ void BM_Sweep10x10(benchmark::State& state) {
   state.SetLabel(std::to_string(plan.scenarios.size()) + " runs");
 }
 BENCHMARK(BM_Sweep10x10)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The speed-up of 2 jobs over 1 on the same sweep, timed back to back in each iteration so
+// that both see the same state of the (shared) machine; reported as the counter
+// "speedup" = Σ time(1 job) / Σ time(2 jobs), with both times in milliseconds.
+void BM_Sweep10x10Speedup(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  const auto plan = fpi::planSweep(fpi::Scenario{}, {fpi::parseSweepAxis("buffer_length=3:12:1"),
+                                                     fpi::parseSweepAxis("controller.lambda_a=0.1:1:0.1")});
+  double one = 0.0, two = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    auto r1 = fpi::runSweep(plan, 1, {});
+    const auto t1 = Clock::now();
+    auto r2 = fpi::runSweep(plan, 2, {});
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(r1);
+    benchmark::DoNotOptimize(r2);
+    one += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    two += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t2 - t0).count());
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["ms_1_job"] = one / n;
+  state.counters["ms_2_jobs"] = two / n;
+  state.counters["speedup"] = one / two;
+}
+BENCHMARK(BM_Sweep10x10Speedup)
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -99,6 +99,50 @@ TEST(AbstractRotation, AngleIsTheAngleOfTheAugmentedVectors) {
   EXPECT_NEAR(r.phi, std::acos(B.dot(A) / (R * R)), 1e-10);
 }
 
+// The rotation uses series for the arctangent and the sine/cosine of small angles and the
+// library above 1e-3 rad. On both sides of that threshold, and far from it, it agrees with
+// the formulas of SPEC.md §3 evaluated in long double with the library's functions.
+TEST(AbstractRotation, AgreesWithLongDoubleOnBothSidesOfTheSmallAngleSeries) {
+  const int L = 6;
+  const double R = 3.0;
+  const Eigen::VectorXd b = randomVector(L, 0.4, 13), d = randomVector(L, 1.0, 14), x0 = randomVector(L, 0.5, 15);
+  using LVec = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+  // φ ≈ 0.665·eps here: the arctangent's series ends at φ ≈ 1e-3 (eps 1.45e-3 / 1.55e-3),
+  // the sine's at λa·φ/2 = 1e-3 (eps 2.9e-3 / 3.1e-3 with λa = 1).
+  for (double eps : {1e-7, 1e-4, 1.45e-3, 1.55e-3, 2.9e-3, 3.1e-3, 1e-2, 0.1}) {
+    for (double lambda : {0.9, 1.0}) {
+      const Eigen::VectorXd a = b + eps * d;
+      Eigen::VectorXd x = x0;
+      AbstractRotation rot(L);
+      const auto r = rot.apply(b, a, x, R, lambda);
+      ASSERT_TRUE(r.exists);
+
+      const long double RL = R;
+      auto augmented = [&](const Eigen::VectorXd& v) {
+        LVec out(L + 1);
+        out.head(L) = v.cast<long double>();
+        out[L] = std::sqrt(RL * RL - out.head(L).squaredNorm());
+        return out;
+      };
+      const LVec B = augmented(b), A = augmented(a), X = augmented(x0);
+      const LVec e1 = B / RL;
+      const long double c = e1.dot(A) / RL;
+      const LVec w = A / RL - c * e1;
+      const long double s = w.norm();
+      const LVec e2 = w / s;
+      const long double phi = std::atan2(s, c), theta = lambda * phi;
+      const long double x1 = e1.dot(X), x2 = e2.dot(X);
+      const LVec expected = X + (std::cos(theta) - 1) * (x1 * e1 + x2 * e2) + std::sin(theta) * (x1 * e2 - x2 * e1);
+
+      // The double w = â − c·e1 cancels to ‖w‖ ≈ φ: ~1e-16 absolute in φ, whatever its size.
+      EXPECT_NEAR(r.phi, static_cast<double>(phi), 1e-15 + 1e-14 * static_cast<double>(phi))
+          << "eps=" << eps << " lambda=" << lambda;
+      for (int k = 0; k < L; ++k)
+        EXPECT_NEAR(x[k], static_cast<double>(expected[k]), 1e-14 * R) << "eps=" << eps << " component " << k;
+    }
+  }
+}
+
 TEST(AbstractRotation, EqualBuffersMakeNoRotation) {
   const Eigen::VectorXd b = randomVector(5, 0.2, 11);
   Eigen::VectorXd x = randomVector(5, 0.3, 12);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/delayed_plant.h"
 
@@ -120,6 +122,48 @@ TEST(DelayedPlant, WithoutDelayTheDefaultDampingIsStable) {
   DelayedPlant plant(p, 1e-3);
   for (int i = 0; i < 30000; ++i) plant.advanceCycle(0.0);
   EXPECT_LT(std::abs(plant.q()), 1e-3);
+}
+
+// The ring of n_τ + 1 states against the obvious delay line that keeps every state: the
+// same arithmetic on the same delayed states, so the same bits, for several delays,
+// substep counts and both integrators, past many wraps of the ring.
+TEST(DelayedPlant, RingEqualsAFullHistory) {
+  for (int substeps : {1, 3}) {
+    for (double tau : {0.0, 1e-3, 6e-3, 7.5e-3}) {
+      for (Integrator integ : {Integrator::SemiImplicitEuler, Integrator::ExplicitEuler}) {
+        PlantParams p;  // the default van der Pol plant, far from linear
+        p.q0 = 0.2;
+        p.qdot0 = -0.1;
+        p.tau_s = tau;
+        p.substeps = substeps;
+        p.integrator = integ;
+        const double dt = 1e-3, h = dt / substeps;
+        DelayedPlant plant(p, dt);
+        const auto nTau = static_cast<std::size_t>(std::llround(tau / h));
+        std::vector<std::pair<double, double>> all{{p.q0, p.qdot0}};
+        double q = p.q0, qDot = p.qdot0;
+        for (int i = 0; i < 400; ++i) {
+          const double u = 30.0 * std::sin(0.05 * i);
+          plant.advanceCycle(u);
+          for (int n = 0; n < substeps; ++n) {
+            const std::size_t j = all.size() - 1;
+            const auto& d = all[j > nTau ? j - nTau : 0];
+            const double qdd = plant.acceleration(d.first, d.second, u);
+            if (integ == Integrator::SemiImplicitEuler) {
+              qDot += h * qdd;
+              q += h * qDot;
+            } else {
+              q += h * qDot;
+              qDot += h * qdd;
+            }
+            all.emplace_back(q, qDot);
+          }
+          ASSERT_EQ(plant.q(), q) << "substeps=" << substeps << " tau=" << tau << " cycle " << i;
+          ASSERT_EQ(plant.qDot(), qDot) << "substeps=" << substeps << " tau=" << tau << " cycle " << i;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace fpi

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Dense>
 
 #include "core/window_filter.h"
@@ -45,6 +47,23 @@ TEST(QuadraticWindowFilter, LastPointWeightForLengthFive) {
   w[4] = 1.0;
   QuadraticWindowFilter(5).apply(w, out);
   EXPECT_NEAR(out[4], 31.0 / 35.0, 1e-15);
+}
+
+// The shifted buffer the controller uses as the start of D_i is the fitted buffer moved
+// one place towards the past, bit for bit, for even and odd L (lanes.h splits them
+// differently); the fitted buffer is the same whether the shifted one is asked for or not.
+TEST(QuadraticWindowFilter, ShiftedBufferIsTheFittedBufferMovedOnePlace) {
+  for (int L = 3; L <= 14; ++L) {
+    QuadraticWindowFilter f(L);
+    Eigen::VectorXd w(L), fitted(L), alone(L), shifted = Eigen::VectorXd::Constant(L, -7.0);
+    for (int s = 0; s < L; ++s) w[s] = std::cos(0.7 * s) + 0.01 * s * s;
+    const auto fit = f.fit(w.data());
+    f.evaluate(fit, fitted.data(), shifted.data());
+    f.evaluate(fit, alone.data());
+    EXPECT_EQ(fitted, alone) << "L=" << L;
+    for (int k = 0; k + 1 < L; ++k) EXPECT_EQ(shifted[k], fitted[k + 1]) << "L=" << L << " k=" << k;
+    EXPECT_EQ(shifted[L - 1], -7.0) << "the last place is the controller's: L=" << L;
+  }
 }
 
 }  // namespace fpi
