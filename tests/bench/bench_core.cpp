@@ -9,6 +9,21 @@
 
 namespace {
 
+// A yardstick for the state of the machine: the latency of one double addition in a
+// dependent chain (3–4 clock cycles on current x86-64). A virtual machine's cores run at
+// different clocks, and share their execution units with other guests, from one minute
+// to the next; dividing a figure by this one compares runs taken at different times.
+void BM_ReferenceAddChain(benchmark::State& state) {
+  double x = 1.0;
+  const double y = 1e-300;
+  for (auto _ : state) {
+    for (int k = 0; k < 1000; ++k) x += y;  // strict IEEE order: 1000 dependent additions
+    benchmark::DoNotOptimize(x);
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);
+}
+BENCHMARK(BM_ReferenceAddChain);
+
 // One control cycle of the adaptive or non-adaptive controller at δt = 1 ms: the default
 // scenario with λa = 0.2, which converges for all three L (λa·L stays below the stability
 // boundary, see the README). A run that diverged would time its blow-up, not the
