@@ -160,6 +160,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (parser.isSet(imageSize) && !parseSize(parser.value(imageSize), o.imageWidth, o.imageHeight))
       return usageError("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '" +
                         parser.value(imageSize) + "'");
+    o.imageSizeGiven = parser.isSet(imageSize);
     o.compare = parser.isSet(compare);
     o.paperReport = parser.isSet(paperReport);
     if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven))

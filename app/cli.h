@@ -28,6 +28,7 @@ struct Options {
   QString outDir;
   OutputFormats formats;
   int imageWidth = 1200, imageHeight = 800;
+  bool imageSizeGiven = false;  // --image-size was on the command line
   QString screenshotPath;
   bool compare = false;
   bool twin = false;  // the window: both controllers overlaid

@@ -123,6 +123,12 @@ int runPaperReport(const Options& o) {
     makeDirectory(dir);
     Options perRun = o;
     perRun.formats = OutputFormats{true, true, true, false, false};
+    // The page shows two figures side by side, about 580 px wide each: drawn at 800 × 530
+    // their labels stay readable there (at the usual 1200 × 800 they would shrink to half).
+    if (!o.imageSizeGiven) {
+      perRun.imageWidth = 800;
+      perRun.imageHeight = 530;
+    }
     std::map<std::string, PresetRun> runs;
     for (const auto& p : presets()) {
       const Scenario s = scenarioFromJson(p.scenarioJson);
@@ -235,6 +241,7 @@ body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;max-width:1180px;margi
 h1{font-size:1.6em}h2{margin-top:2em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;font-size:0.9em}td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}
 th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}
+.claims td:nth-child(2),.claims th:nth-child(2){text-align:left}
 .bad{color:#b03a00;font-weight:bold}.part{color:#8a6d00;font-weight:bold}.ok{color:#006e3a;font-weight:bold}
 figure{margin:1.5em 0;border:1px solid #ddd;padding:0.5em;background:#fafafa}
 figure img{width:49.5%}figcaption{font-size:0.9em;color:#444}
@@ -266,7 +273,7 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
     page += "</table>\n<p>Metrics are taken over the computed cycles (all of them: metrics_from_s = 0); a diverged run's "
             "metrics cover the cycles before it stopped.</p>\n";
 
-    page += "<h2>The paper's claims and what these runs show</h2>\n<table><tr><th>the paper says</th><th>these runs show</th>"
+    page += "<h2>The paper's claims and what these runs show</h2>\n<table class=claims><tr><th>the paper says</th><th>these runs show</th>"
             "<th>agrees?</th></tr>\n";
     for (const auto& c : claims)
       page += "<tr><td style=\"text-align:left\">" + c.paper.toHtmlEscaped() + "</td><td style=\"text-align:left\">" + c.shown +

@@ -34,7 +34,7 @@ struct SeriesSpec {
   Channel key;
   Channel value;
   Value kind = Value::Channel;
-  bool nominal = false;  // drawn once, from run 0, black
+  bool nominal = false;  // drawn once, black (from one of the runs: see kNominalSourceProp)
   int shade = 0;         // colour within the run's family: 0 main, 1 second, 2 third
   Qt::PenStyle style = Qt::SolidLine;
   const char* role = "";  // word after the symbol in the legend ("nominal", "desired")
@@ -300,7 +300,14 @@ constexpr const char* kStatusName = "fpi-figure-status";
 constexpr const char* kFigureProp = "fpiFigure";
 constexpr const char* kLabelsProp = "fpiRunLabels";
 constexpr const char* kStatusProp = "fpiRunStatus";
-constexpr const char* kDurationProp = "fpiRunDuration";
+constexpr const char* kDurationProp = "fpiRunDuration";  // the time span each run covers
+constexpr const char* kDivergenceNoteProp = "fpiDivergedAt";  // on a divergence note: its t
+// The nominal is the same in every run. It is drawn from the first run that brings rows
+// until that run has ended with fewer rows than another (a twin that diverged), then from
+// the longer run.
+constexpr const char* kNominalSourceProp = "fpiNominalSource";  // the run it is drawn from
+constexpr const char* kNominalRowsProp = "fpiNominalRows";      // that run's rows so far
+constexpr const char* kNominalEndedProp = "fpiNominalEnded";    // that run has ended
 constexpr const char* kRunProp = "fpiRun";
 constexpr const char* kSeriesProp = "fpiSeries";
 constexpr const char* kAxesBoxProp = "fpiAxesBox";
@@ -345,24 +352,40 @@ QCPRange padded(QCPRange r) {
   return {r.lower - 0.05 * span, r.upper + 0.05 * span};
 }
 
+}  // namespace
+
+bool fitsAxes(QCustomPlot& plot, const QCPAbstractPlottable* p) {
+  const int run = runOf(p);
+  if (run < 0 || p->property(kNominalProp).toBool()) return true;
+  const QVariantList diverged = plot.property(kDivergedProp).toList();
+  if (!diverged.value(run).toBool()) return true;
+  // A healthy twin: a run that did not diverge and draws more than a constant here (the
+  // non-adaptive φ ≡ 0 leaves the axes to the adaptive run, diverged or not).
+  for (int i = 0; i < plot.plottableCount(); ++i) {
+    const QCPAbstractPlottable* q = plot.plottable(i);
+    const int r = runOf(q);
+    if (r < 0 || r == run || q->property(kNominalProp).toBool() || diverged.value(r).toBool()) continue;
+    const QVariant range = q->property(kValueRangeProp);
+    if (range.isValid() && range.value<QCPRange>().size() > 0) return false;
+  }
+  return true;
+}
+
+namespace {
+
 // Value ranges fit the data. When some runs diverged and others did not, they fit the
 // nominal and the runs that did not: the blow-up of a diverged run (up to |q| = 1e6)
 // would flatten its twin to a line; its curve runs off the scale where its marker is.
 void updateRanges(QCustomPlot& plot, const FigureSpec& fs) {
-  const QVariantList diverged = plot.property(kDivergedProp).toList();
   std::vector<QCPAbstractPlottable*> drawn;
-  bool someRunHealthy = false;
   for (int i = 0; i < plot.plottableCount(); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
-    const int run = runOf(p);
-    if (run < 0 || p->interface1D() == nullptr || p->interface1D()->dataCount() == 0) continue;
-    drawn.push_back(p);
-    if (!p->property(kNominalProp).toBool() && !diverged.value(run).toBool()) someRunHealthy = true;
+    if (runOf(p) < 0 || p->interface1D() == nullptr || p->interface1D()->dataCount() == 0) continue;
+    if (fitsAxes(plot, p)) drawn.push_back(p);
   }
   QCPRange keys, values;
   bool haveKeys = false, haveValues = false;
   for (const QCPAbstractPlottable* p : drawn) {
-    if (someRunHealthy && !p->property(kNominalProp).toBool() && diverged.value(runOf(p)).toBool()) continue;
     bool found = false;
     QCPRange k, v;
     if (const QVariant kr = p->property(kKeyRangeProp), vr = p->property(kValueRangeProp); kr.isValid() && vr.isValid()) {
@@ -389,6 +412,15 @@ void updateRanges(QCustomPlot& plot, const FigureSpec& fs) {
     plot.xAxis->setRange(0, duration > 0 ? duration : 1.0);
   }
   plot.yAxis->setRange(haveValues ? padded(values) : QCPRange(-1, 1));
+
+  // Each divergence note sits on the side of its line with more room in the shown range.
+  const QCPRange shown = plot.xAxis->range();
+  for (int i = 0; i < plot.itemCount(); ++i) {
+    auto* note = qobject_cast<QCPItemText*>(plot.item(i));
+    if (!note || !note->property(kDivergenceNoteProp).isValid()) continue;
+    const bool rightOfLine = note->property(kDivergenceNoteProp).toDouble() < shown.lower + 0.6 * shown.size();
+    note->setPositionAlignment(Qt::AlignTop | (rightOfLine ? Qt::AlignLeft : Qt::AlignRight));
+  }
 }
 
 // A diverged run gets a vertical line where it stopped, so the early end cannot be missed.
@@ -404,14 +436,15 @@ void markDivergence(QCustomPlot& plot, int index, const RunRecord& run, const QS
   line->point2->setCoords(t, 1);
   line->setClipToAxisRect(true);
 
-  // The note sits on the side of the line with more room, below the notes of earlier runs.
-  const bool rightOfLine = t < 0.6 * run.scenario.duration_s;
+  // The note sits below the notes of earlier runs, on the side of the line with more room
+  // (updateRanges chooses it once the range is known).
   auto* note = new QCPItemText(&plot);
   note->setProperty(kRunProp, index);
+  note->setProperty(kDivergenceNoteProp, t);
   note->position->setTypeX(QCPItemPosition::ptPlotCoords);
   note->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
   note->position->setCoords(t, 0.02 + 0.06 * index);
-  note->setPositionAlignment(Qt::AlignTop | (rightOfLine ? Qt::AlignLeft : Qt::AlignRight));
+  note->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
   note->setPadding(QMargins(6, 2, 6, 2));
   const QString when = QStringLiteral("diverged at t = %1 s").arg(QString::number(t, 'g', 6));
   note->setText(label.isEmpty() ? when : label + QLatin1Char(' ') + when);
@@ -455,9 +488,25 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
   const std::size_t rows = rec.size();
   fromRow = replace ? 0 : std::min(fromRow, rows);
 
+  int nominalSource = plot.property(kNominalSourceProp).isValid() ? plot.property(kNominalSourceProp).toInt() : index;
+  bool nominalMoves = false;
+  if (index != nominalSource && plot.property(kNominalEndedProp).toBool() &&
+      rows > plot.property(kNominalRowsProp).toULongLong()) {
+    nominalSource = index;
+    nominalMoves = true;
+  }
+  plot.setProperty(kNominalSourceProp, nominalSource);
+  if (index == nominalSource) {
+    plot.setProperty(kNominalRowsProp, static_cast<qulonglong>(rows));
+    plot.setProperty(kNominalEndedProp, run.outcome.status != RunStatus::Running);
+  }
+
   for (int i = 0; i < plot.plottableCount(); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
-    if (runOf(p) != index) continue;
+    const bool nominal = p->property(kNominalProp).toBool();
+    if (nominal ? index != nominalSource : runOf(p) != index) continue;
+    const bool replaceHere = replace || (nominal && nominalMoves);
+    const std::size_t from = replaceHere ? 0 : fromRow;
     const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];
     const std::vector<double>& key = rec[s.key];
     const std::vector<double>& value = rec[s.kind == Value::TrackingError ? C::qN : s.value];
@@ -467,7 +516,7 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
     };
     // The ranges grow with the appended points only (O(new points) per append).
     QCPRange keys, values;
-    bool have = !replace && p->property(kKeyRangeProp).isValid() && p->property(kValueRangeProp).isValid();
+    bool have = !replaceHere && p->property(kKeyRangeProp).isValid() && p->property(kValueRangeProp).isValid();
     if (have) keys = p->property(kKeyRangeProp).value<QCPRange>(), values = p->property(kValueRangeProp).value<QCPRange>();
     auto extend = [&](double k, double v) {
       if (!have) {
@@ -480,26 +529,26 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
     };
     if (fs.parametric) {
       QVector<QCPCurveData> points;
-      points.reserve(static_cast<qsizetype>(rows - fromRow));
-      for (std::size_t r = fromRow; r < rows; ++r) {
+      points.reserve(static_cast<qsizetype>(rows - from));
+      for (std::size_t r = from; r < rows; ++r) {
         const double k = key[r], v = valueAt(r);
         if (std::isfinite(k) && std::isfinite(v)) {
           points.append(QCPCurveData(static_cast<double>(r), k, v));
           extend(k, v);
         }
       }
-      store(p, points, replace);
+      store(p, points, replaceHere);
     } else {
       QVector<QCPGraphData> points;
-      points.reserve(static_cast<qsizetype>(rows - fromRow));
-      for (std::size_t r = fromRow; r < rows; ++r) {
+      points.reserve(static_cast<qsizetype>(rows - from));
+      for (std::size_t r = from; r < rows; ++r) {
         const double k = key[r], v = valueAt(r);
         if (std::isfinite(k) && std::isfinite(v)) {
           points.append(QCPGraphData(k, v));
           extend(k, v);
         }
       }
-      store(p, points, replace);
+      store(p, points, replaceHere);
     }
     p->setProperty(kKeyRangeProp, have ? QVariant::fromValue(keys) : QVariant());
     p->setProperty(kValueRangeProp, have ? QVariant::fromValue(values) : QVariant());
@@ -509,7 +558,11 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
   status[index] = statusText(run);
   plot.setProperty(kStatusProp, status);
   QVariantList durations = plot.property(kDurationProp).toList();
-  durations[index] = run.scenario.duration_s;
+  // A run that diverged covers only its computed cycles: alone, it is shown up to just past
+  // the point where it stopped rather than as a sliver at the start of its duration.
+  durations[index] = run.outcome.status == RunStatus::Diverged && run.outcome.divergedAt_s
+                         ? std::max(1.05 * *run.outcome.divergedAt_s, 10 * run.scenario.cycleTime_s)
+                         : run.scenario.duration_s;
   plot.setProperty(kDurationProp, durations);
   QVariantList diverged = plot.property(kDivergedProp).toList();
   diverged[index] = run.outcome.status == RunStatus::Diverged;
@@ -770,6 +823,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
   plot.setProperty(kStatusProp, status);
   plot.setProperty(kDurationProp, durations);
   plot.setProperty(kDivergedProp, diverged);
+  plot.setProperty(kNominalSourceProp, QVariant());  // the first run to bring rows
   updateStatusLine(plot);
   updateRanges(plot, fs);
 }

@@ -17,6 +17,7 @@
 #include "core/recording.h"
 
 class QCustomPlot;
+class QCPAbstractPlottable;
 
 namespace fpi::ui {
 
@@ -72,6 +73,11 @@ void setFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run)
 // already holds (rows before fromRow must have been given before), then updates the
 // status line and the ranges like setFigureData. Does not replot.
 void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow);
+
+// Whether the axes of a figure fit this curve: all curves do, except those of a run that
+// diverged when another run in the same plot did not (its blow-up would flatten its twin
+// to a line; the divergence marker shows where it left the scale).
+bool fitsAxes(QCustomPlot& plot, const QCPAbstractPlottable* p);
 
 // The status of a run in one line, as the title shows it: "running: t = 1.2 s of 10 s",
 // "completed: T = 10 s, 10000 cycles", "diverged at t = 1.234 s: buffer norm ≥ R".

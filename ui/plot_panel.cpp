@@ -251,7 +251,7 @@ bool PlotPanel::visibleRanges(PlotState& s, QCPRange& keys, QCPRange& values) {
       e.valueMin = std::min(e.valueMin, v), e.valueMax = std::max(e.valueMax, v);
     }
     e.seen = count;
-    if (!e.found || !p->visible()) continue;
+    if (!e.found || !p->visible() || !fitsAxes(plot, p)) continue;
     if (!have) {
       keys = {e.keyMin, e.keyMax};
       values = {e.valueMin, e.valueMax};

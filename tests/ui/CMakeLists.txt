@@ -29,6 +29,7 @@ foreach(case IN ITEMS
     lSliderRestartsWithADifferentTrajectory
     twinModeDrawsBothControllersFromOneNoiseSequence
     divergingPresetShowsBannerAndKeepsComputedPart
+    twinOfADivergingRunStaysReadable
     invalidScenarioFileShowsErrorAndKeepsPrevious
     invalidParameterIsShownInlineWithoutRestart
     pauseResumeAndStop

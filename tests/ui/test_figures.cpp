@@ -258,8 +258,11 @@ TEST(FigureStatus, ADivergedRunSaysSoAndWhenInTheTitle) {
     EXPECT_TRUE(title.contains(QStringLiteral("diverged at t = %1 s").arg(*run.outcome.divergedAt_s, 0, 'g', 6)))
         << title.toStdString();
     EXPECT_TRUE(title.contains(QString::fromStdString(run.outcome.reason))) << title.toStdString();
-    if (f != Figure::Phase) {  // the time axis still spans the whole scenario
-      EXPECT_EQ(plot.xAxis->range().upper, run.scenario.duration_s);
+    if (f != Figure::Phase) {  // the time axis shows the computed part, just past where it stopped
+      EXPECT_EQ(plot.xAxis->range().lower, 0.0);
+      EXPECT_DOUBLE_EQ(plot.xAxis->range().upper,
+                       std::max(1.05 * *run.outcome.divergedAt_s, 10 * run.scenario.cycleTime_s));
+      EXPECT_LT(plot.xAxis->range().upper, run.scenario.duration_s);
       EXPECT_GT(plot.itemCount(), 0);  // the divergence marker
     }
   }
@@ -278,6 +281,55 @@ TEST(FigureStatus, ABlowUpDoesNotFlattenTheRunThatDidNotDiverge) {
   setFigureData(overlay, Figure::Error, 1, nonAdaptiveRun());
   EXPECT_LT(overlay.yAxis->range().size(), 3.0);  // the twin's error (~0.5) stays readable
   EXPECT_GT(overlay.yAxis->range().size(), 0.5);
+}
+
+// The nominal is the same in both runs: when the first run diverged early, the nominal is
+// drawn from its twin over the whole duration, whichever order the runs are filled in, and
+// the time axis spans the twin's whole run.
+TEST(FigureOverlay, ADivergedFirstRunLeavesTheNominalToItsTwin) {
+  const RunRecord blownUp = presetRun("paper-L10-adaptive");  // diverges near t = 0.5 s of 2 s
+  ASSERT_EQ(blownUp.outcome.status, RunStatus::Diverged);
+  const RunRecord& twin = nonAdaptiveRun();
+  ASSERT_EQ(twin.recording.size(), 2000u);
+  const QString nominalName = QString::fromUtf8("qᴺ nominal");
+  for (bool twinFirst : {false, true}) {
+    SCOPED_TRACE(twinFirst ? "twin filled first" : "diverged run filled first");
+    QCustomPlot plot;
+    setupFigure(plot, Figure::Trajectory, {"adaptive", "non-adaptive"});
+    if (twinFirst) setFigureData(plot, Figure::Trajectory, 1, twin);
+    setFigureData(plot, Figure::Trajectory, 0, blownUp);
+    if (!twinFirst) setFigureData(plot, Figure::Trajectory, 1, twin);
+    QCPAbstractPlottable* nominal = plottableNamed(plot, nominalName);
+    ASSERT_NE(nominal, nullptr);
+    EXPECT_EQ(dataCount(nominal), 2000);
+    EXPECT_EQ(plot.xAxis->range().upper, 2.0);
+  }
+  // Streaming: rows arrive in batches; the nominal moves once the first run has ended.
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Trajectory, {"adaptive", "non-adaptive"});
+  setFigureData(plot, Figure::Trajectory, 0, blownUp);
+  RunRecord partial = twin;
+  partial.outcome.status = RunStatus::Running;
+  partial.recording = Recording{};
+  for (std::size_t i = 0; i < 1200; ++i) partial.recording.append(twin.recording.row(i));
+  setFigureData(plot, Figure::Trajectory, 1, partial);
+  appendFigureData(plot, Figure::Trajectory, 1, twin, 1200);
+  EXPECT_EQ(dataCount(plottableNamed(plot, nominalName)), 2000);
+}
+
+// φ ≡ 0 of a non-adaptive twin does not take the axes from the adaptive run's angle, even
+// when the adaptive run diverged; a twin that draws a real curve does.
+TEST(FigureStatus, AFlatTwinLeavesTheAxesToTheRunThatHasACurve) {
+  const RunRecord blownUp = presetRun("paper-L10-adaptive");
+  QCustomPlot plot;
+  setupFigure(plot, Figure::Rotation, {"adaptive", "non-adaptive"});
+  setFigureData(plot, Figure::Rotation, 0, blownUp);
+  setFigureData(plot, Figure::Rotation, 1, nonAdaptiveRun());
+  double largest = 0;
+  for (double phi : blownUp.recording[Channel::phi]) largest = std::max(largest, phi);
+  ASSERT_GT(largest, 0.0);
+  EXPECT_GE(plot.yAxis->range().upper, largest);
+  EXPECT_LT(plot.yAxis->range().upper, 2 * largest);
 }
 
 // Save every figure in every format and look at what was written.

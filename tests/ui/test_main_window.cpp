@@ -108,6 +108,7 @@ class MainWindowTest : public QObject {
   void lSliderRestartsWithADifferentTrajectory();
   void twinModeDrawsBothControllersFromOneNoiseSequence();
   void divergingPresetShowsBannerAndKeepsComputedPart();
+  void twinOfADivergingRunStaysReadable();
   void invalidScenarioFileShowsErrorAndKeepsPrevious();
   void invalidParameterIsShownInlineWithoutRestart();
   void pauseResumeAndStop();
@@ -254,6 +255,34 @@ void MainWindowTest::divergingPresetShowsBannerAndKeepsComputedPart() {
   QVERIFY(!w->banner()->isVisible());
   QVERIFY(waitForFinishedRun(*w, w->liveRun().generation() - 1));
   QVERIFY(!w->banner()->isVisible());
+}
+
+// Twins where the adaptive run diverges (paper-L10-adaptive): the plots fit the twin that
+// did not, the nominal is drawn over the whole duration, and alone the diverged run is shown
+// up to where it stopped.
+void MainWindowTest::twinOfADivergingRunStaysReadable() {
+  auto w = makeWindow();
+  w->setMode(RunMode::Both);
+  QVERIFY(w->setScenario(presetScenario("paper-L10-adaptive")));
+  QVERIFY(waitForFinishedRun(*w));
+  const RunRecord& a = w->liveRun().record(0);
+  const RunRecord& n = w->liveRun().record(1);
+  QVERIFY(a.outcome.status == RunStatus::Diverged);
+  QVERIFY(n.outcome.status == RunStatus::Ok);
+  QCustomPlot* trajectory = w->plotPanel()->plot(Figure::Trajectory);
+  QVERIFY(graphHolding(trajectory, n.recording[Channel::t], n.recording[Channel::qN]));  // the whole nominal
+  QCOMPARE(trajectory->xAxis->range().upper, n.scenario.duration_s);
+  const QCPRange y = trajectory->yAxis->range();
+  QVERIFY2(y.lower > -2 && y.upper < 2, qPrintable(QStringLiteral("%1 … %2").arg(y.lower).arg(y.upper)));  // |qᴺ| ≤ 1
+  QCustomPlot* rotation = w->plotPanel()->plot(Figure::Rotation);
+  QVERIFY(rotation->yAxis->range().upper > 1e-3);  // the adaptive φ, not the twin's φ ≡ 0
+
+  w->setMode(RunMode::Adaptive);
+  QVERIFY(waitForFinishedRun(*w, w->liveRun().generation() - 1));
+  const RunRecord& alone = w->liveRun().record(0);
+  QVERIFY(alone.outcome.status == RunStatus::Diverged);
+  QVERIFY(trajectory->xAxis->range().upper < 0.1 * alone.scenario.duration_s);
+  QVERIFY(trajectory->xAxis->range().upper > *alone.outcome.divergedAt_s);
 }
 
 void MainWindowTest::invalidScenarioFileShowsErrorAndKeepsPrevious() {
