@@ -5,8 +5,11 @@
 namespace fpi {
 namespace {
 
-// Marks in `keep` the rows of [first, last) at which a channel other than t, or the
-// tracking error qᴺ − q that the error plot draws, is extreme.
+// Marks in `keep` the first row of [first, last) and the rows at which a channel other
+// than t, or the tracking error qᴺ − q that the error plot draws, is extreme. The first
+// rows sample the run at a fixed stride, whatever its extremes do: in a periodic motion
+// the extremes fall on the same few phases in every bucket, while the bucket starts move
+// round the orbit, so the phase portrait of a long run shows the whole orbit.
 template <typename Value>
 void markExtremes(std::size_t first, std::size_t last, Value value, std::vector<char>& keep) {
   auto mark = [&](auto get) {
@@ -19,6 +22,7 @@ void markExtremes(std::size_t first, std::size_t last, Value value, std::vector<
     }
     keep[lo] = keep[hi] = 1;
   };
+  keep[first] = 1;
   for (std::size_t c = 1; c < kChannelCount; ++c) mark([&](std::size_t r) { return value(r, c); });
   constexpr auto qN = static_cast<std::size_t>(Channel::qN), q = static_cast<std::size_t>(Channel::q);
   mark([&](std::size_t r) { return value(r, qN) - value(r, q); });

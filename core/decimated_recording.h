@@ -1,10 +1,10 @@
 #pragma once
 // A recording of bounded size for plots of runs of any length. Up to `capacity` rows it
 // keeps every row. Beyond that it splits the run into buckets of b consecutive cycles
-// (b a power of two, doubled as the run grows) and keeps, per bucket, only the rows at
-// which some channel takes its minimum or its maximum over the bucket. Peaks of every
-// channel therefore stay visible at any zoom level, and since whole rows are kept,
-// pairs such as (q, q̇) of the phase portrait stay true points of the run.
+// (b a power of two, doubled as the run grows) and keeps, per bucket, only its first row
+// and the rows at which some channel takes its minimum or its maximum over the bucket.
+// Peaks of every channel therefore stay visible at any zoom level, and since whole rows
+// are kept, pairs such as (q, q̇) of the phase portrait stay true points of the run.
 
 #include <array>
 #include <cstdint>

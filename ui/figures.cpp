@@ -501,10 +501,21 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
     plot.setProperty(kNominalEndedProp, run.outcome.status != RunStatus::Running);
   }
 
+  // A decimated recording (a long run) holds a few rows per time bucket, far apart in time:
+  // joined by lines they would draw chords across the phase portrait. Its points are
+  // true states of the run, so they are drawn as dots.
+  const bool sampled = rows > 1 && std::llround((rec[C::t].back() - rec[C::t].front()) / run.scenario.cycleTime_s) + 1 >
+                                       static_cast<long long>(rows);
+
   for (int i = 0; i < plot.plottableCount(); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
     const bool nominal = p->property(kNominalProp).toBool();
     if (nominal ? index != nominalSource : runOf(p) != index) continue;
+    if (auto* curve = qobject_cast<QCPCurve*>(p)) {
+      curve->setLineStyle(sampled ? QCPCurve::lsNone : QCPCurve::lsLine);
+      curve->setScatterStyle(sampled ? QCPScatterStyle(QCPScatterStyle::ssDisc, nominal ? 2.0 : 3.0)
+                                     : QCPScatterStyle(QCPScatterStyle::ssNone));
+    }
     const bool replaceHere = replace || (nominal && nominalMoves);
     const std::size_t from = replaceHere ? 0 : fromRow;
     const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];

@@ -39,7 +39,7 @@ TEST(DecimatedRecording, StaysBoundedAndKeepsEveryChannelsExtremes) {
     const Sample s = synthetic(i);
     for (std::size_t c = 0; c < kChannelCount; ++c) lo[c] = std::min(lo[c], s.data()[c]), hi[c] = std::max(hi[c], s.data()[c]);
     rec.append(s);
-    ASSERT_LE(rec.size(), cap + 2 * kChannelCount);
+    ASSERT_LE(rec.size(), cap + 2 * kChannelCount + 1);  // one bucket's rows over, at most
   }
   rec.flush();
   EXPECT_GT(rec.bucketSize(), 1);
@@ -67,6 +67,24 @@ TEST(DecimatedRecording, StaysBoundedAndKeepsEveryChannelsExtremes) {
   const auto& u = rec.rows()[Channel::u];
   const auto at = std::max_element(u.begin(), u.end()) - u.begin();
   EXPECT_EQ(rec.rows()[Channel::t][at], 123456 * 1e-3);
+}
+
+// Each closed bucket's first row is kept: a stride sample of the run that, in a periodic
+// motion, moves round the orbit where the extremes would stay on the same few phases.
+TEST(DecimatedRecording, KeepsTheFirstRowOfEveryBucket) {
+  DecimatedRecording rec(2048);
+  const std::int64_t n = 300000;
+  for (std::int64_t i = 0; i < n; ++i) rec.append(synthetic(i));
+  const std::int64_t b = rec.bucketSize();
+  ASSERT_GT(b, 64);
+  const auto& t = rec.rows()[Channel::t];
+  std::size_t k = 0;
+  for (std::int64_t first = 0; first + b <= n; first += b) {  // the closed buckets
+    const double want = synthetic(first).t;
+    while (k < t.size() && t[k] < want) ++k;
+    ASSERT_LT(k, t.size()) << "bucket at cycle " << first;
+    EXPECT_EQ(t[k], want) << "bucket at cycle " << first;
+  }
 }
 
 // Kept rows are true rows of the run, so the phase portrait's (q, q̇) pairs are real.
