@@ -663,9 +663,12 @@ QString statusText(const RunRecord& run) {
   auto num = [](double x) { return QString::number(x, 'g', 6); };
   const RunOutcome& o = run.outcome;
   switch (o.status) {
-    case RunStatus::Running: {
+    case RunStatus::Running: {  // still computing, or stopped early (the reason says by whom)
       const auto& t = run.recording[C::t];
-      return QStringLiteral("running: t = %1 s of %2 s").arg(num(t.empty() ? 0.0 : t.back()), num(run.scenario.duration_s));
+      const QString at = num(t.empty() ? 0.0 : t.back()), of = num(run.scenario.duration_s);
+      if (!o.reason.empty())
+        return QStringLiteral("stopped at t = %1 s of %2 s (%3)").arg(at, of, QString::fromStdString(o.reason));
+      return QStringLiteral("running: t = %1 s of %2 s").arg(at, of);
     }
     case RunStatus::Ok:
       return QStringLiteral("completed, T = %1 s (%2 cycles)").arg(num(run.scenario.duration_s)).arg(o.steps);

@@ -80,7 +80,8 @@ void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& r
 bool fitsAxes(QCustomPlot& plot, const QCPAbstractPlottable* p);
 
 // The status of a run in one line, as the title shows it: "running: t = 1.2 s of 10 s",
-// "completed: T = 10 s, 10000 cycles", "diverged at t = 1.234 s: buffer norm ≥ R".
+// "stopped at t = 1.2 s of 10 s (stopped by the user)" (a Running outcome with a reason),
+// "completed, T = 10 s (10000 cycles)", "diverged at t = 1.234 s: buffer norm ≥ R".
 QString statusText(const RunRecord& run);
 
 // Writes an already drawn plot (a figure, the sweep plot, a plot on screen — its widget is

@@ -96,7 +96,10 @@ bool LiveRun::append(RunBatch& batch, std::chrono::steady_clock::duration budget
       backlog_.ended[i].reset();
       changed = true;
     } else if (side.record.outcome.status == RunStatus::Running) {
-      if (done && backlog_.finished) side.rows.flush();  // stopped: what was computed stays
+      if (done && backlog_.finished) {  // stopped: what was computed stays, and says so
+        side.rows.flush();
+        if (backlog_.stopped) side.record.outcome.reason = kStoppedReason;
+      }
       side.record.outcome.steps = side.rows.cyclesSeen();
     }
     mirror(side);

@@ -30,6 +30,7 @@
 #include "core/run.h"
 #include "core/trajectory_csv.h"
 #include "core/splitmix64.h"
+#include "ui/figures.h"
 #include "ui/gui_main.h"
 #include "ui/main_window.h"
 #include "ui/metrics_panel.h"
@@ -413,6 +414,10 @@ void MainWindowTest::pauseResumeAndStop() {
   QVERIFY(graphHolding(w->plotPanel()->plot(Figure::Trajectory), r[Channel::t], r[Channel::q]));
   QCOMPARE(w->metricsPanel()->text(0, 0), QStringLiteral("stopped"));
   QVERIFY(w->progressBar()->value() < 1000);
+  // What an export of the stopped run says in its title.
+  const QString status = statusText(w->liveRun().record(0));
+  QVERIFY2(status.startsWith(QStringLiteral("stopped at t = ")) && status.endsWith(QStringLiteral("(stopped by the user)")),
+           qPrintable(status));
 }
 
 void MainWindowTest::closingDuringARunIsClean() {
