@@ -13,6 +13,8 @@
 #include <QFileInfo>
 #include <QFontInfo>
 #include <QLocale>
+#include <QPainter>
+#include <QPixmap>
 #include <QRegularExpression>
 #include <QSvgGenerator>
 #include <QThread>
@@ -473,6 +475,24 @@ void store(QCPAbstractPlottable* p, const QVector<QCPCurveData>& points, bool re
     curve->data()->add(points, /*alreadySorted=*/true);
 }
 
+// A dot of the curve's colour, drawn once into a pixmap: tens of thousands of them are
+// blitted in a few milliseconds where as many painted discs took a fifth of a second.
+// Vector exports get painted discs instead (savePlot).
+QCPScatterStyle dotStyle(const QColor& colour, double diameter) {
+  const int side = static_cast<int>(std::ceil(diameter)) + 2;
+  QPixmap pixmap(side, side);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(colour);
+  painter.drawEllipse(QPointF(side / 2.0, side / 2.0), diameter / 2, diameter / 2);
+  painter.end();
+  QCPScatterStyle style(pixmap);
+  style.setSize(diameter);
+  return style;
+}
+
 void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow, bool replace) {
   if (plot.property(kFigureProp).toInt() != static_cast<int>(f) + 1) {
     qWarning("fpi::ui: figure data for a plot that was set up for another figure");
@@ -513,7 +533,7 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
     if (nominal ? index != nominalSource : runOf(p) != index) continue;
     if (auto* curve = qobject_cast<QCPCurve*>(p)) {
       curve->setLineStyle(sampled ? QCPCurve::lsNone : QCPCurve::lsLine);
-      curve->setScatterStyle(sampled ? QCPScatterStyle(QCPScatterStyle::ssDisc, nominal ? 2.0 : 3.0)
+      curve->setScatterStyle(sampled ? dotStyle(p->pen().color(), nominal ? 2.5 : 3.5)
                                      : QCPScatterStyle(QCPScatterStyle::ssNone));
     }
     const bool replaceHere = replace || (nominal && nominalMoves);
@@ -907,6 +927,15 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
   // The pixel lengths need a laid-out plot; a plot that was never drawn is laid out first.
   if (plot.axisRect() && plot.axisRect()->height() <= 1) plot.replot(QCustomPlot::rpImmediateRefresh);
   thinNoisyLines(plot);
+  // Pixmap dots would be one embedded image per point in SVG and PDF: painted discs there.
+  std::vector<std::pair<QCPCurve*, QCPScatterStyle>> dots;
+  if (format != ImageFormat::Png)
+    for (int i = 0; i < plot.plottableCount(); ++i)
+      if (auto* curve = qobject_cast<QCPCurve*>(plot.plottable(i));
+          curve && curve->scatterStyle().shape() == QCPScatterStyle::ssPixmap) {
+        dots.emplace_back(curve, curve->scatterStyle());
+        curve->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, curve->pen().color(), curve->scatterStyle().size()));
+      }
   bool written = false;
   switch (format) {
     case ImageFormat::Png: written = plot.savePng(part, width, height, 1.0); break;
@@ -915,6 +944,7 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
       break;
     case ImageFormat::Svg: written = writeSvg(plot, part, width, height, title); break;
   }
+  for (auto& [curve, style] : dots) curve->setScatterStyle(style);
   if (!written || QFileInfo(part).size() <= 0) {
     QFile::remove(part);
     return fail(QFileInfo(dir.path()).isWritable() ? QStringLiteral("the image could not be written")

@@ -20,6 +20,7 @@
 
 #include <unistd.h>
 
+#include "core/decimated_recording.h"
 #include "core/presets.h"
 #include "core/recording.h"
 #include "core/scenario.h"
@@ -330,6 +331,51 @@ TEST(FigureStatus, AFlatTwinLeavesTheAxesToTheRunThatHasACurve) {
   ASSERT_GT(largest, 0.0);
   EXPECT_GE(plot.yAxis->range().upper, largest);
   EXPECT_LT(plot.yAxis->range().upper, 2 * largest);
+}
+
+// A decimated recording keeps a few rows per time bucket, far apart in time: the phase
+// portrait draws them as dots (lines between them would be chords), an exact one as a
+// line; vector exports paint the dots rather than embedding an image per point.
+TEST(FigureData, ThePhasePortraitOfADecimatedRunIsDrawnAsDots) {
+  Scenario s = presetScenario("paper-L5-adaptive");
+  s.duration_s = 120;
+  RunRecord sampled;
+  sampled.scenario = s;
+  DecimatedRecording rows(4096);
+  Simulation sim(s);
+  Sample row;
+  while (sim.step(row)) rows.append(row);
+  rows.flush();
+  sampled.recording = rows.rows();
+  sampled.outcome = sim.outcome();
+  ASSERT_LT(sampled.recording.size(), 10000u);
+
+  auto phaseCurve = [](QCustomPlot& plot) {
+    for (int i = 0; i < plot.plottableCount(); ++i)
+      if (auto* c = qobject_cast<QCPCurve*>(plot.plottable(i)); c && c->name().contains("realised")) return c;
+    return static_cast<QCPCurve*>(nullptr);
+  };
+  QCustomPlot exact, dotted;
+  setupFigure(exact, Figure::Phase, {"adaptive"});
+  setFigureData(exact, Figure::Phase, 0, adaptiveRun());
+  ASSERT_NE(phaseCurve(exact), nullptr);
+  EXPECT_EQ(phaseCurve(exact)->lineStyle(), QCPCurve::lsLine);
+  EXPECT_EQ(phaseCurve(exact)->scatterStyle().shape(), QCPScatterStyle::ssNone);
+  setupFigure(dotted, Figure::Phase, {"adaptive"});
+  setFigureData(dotted, Figure::Phase, 0, sampled);
+  ASSERT_NE(phaseCurve(dotted), nullptr);
+  EXPECT_EQ(phaseCurve(dotted)->lineStyle(), QCPCurve::lsNone);
+  EXPECT_EQ(phaseCurve(dotted)->scatterStyle().shape(), QCPScatterStyle::ssPixmap);
+
+  QTemporaryDir dir;
+  const QString svg = dir.filePath("phase.svg");
+  ASSERT_TRUE(savePlot(dotted, ImageFormat::Svg, svg, 800, 600));
+  QFile file(svg);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QByteArray text = file.readAll();
+  EXPECT_FALSE(text.contains("<image")) << "a dot exported as an embedded image";
+  EXPECT_TRUE(QSvgRenderer(text).isValid());
+  EXPECT_EQ(phaseCurve(dotted)->scatterStyle().shape(), QCPScatterStyle::ssPixmap);  // restored after the export
 }
 
 // Save every figure in every format and look at what was written.
