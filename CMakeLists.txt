@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Link-time optimisation of the core in Release builds with GCC (core/CMakeLists.txt).
+set(FPI_CORE_IPO OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT FPI_CORE_IPO LANGUAGES CXX)
+endif()
+
 option(FPI_BUILD_GUI "Build the Qt window, the figures and the fpisim executable" ON)
 option(FPI_BUILD_TESTS "Build the test suite" ON)
 option(FPI_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)

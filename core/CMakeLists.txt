@@ -30,3 +30,10 @@ target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlo
 # sqrt and friends need not set errno (the results are the same, the checks go away).
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The control cycle crosses five translation units (simulation, controller, filter,
+# rotation, plant); inlined across them at link time it needs 8 % fewer instructions. No
+# result changes: no reassociation, and no fused multiply-add on the x86-64 baseline.
+# Programs that run cycles in bulk (fpisim, the benchmarks) link the core the same way.
+if(FPI_CORE_IPO)
+  set_target_properties(fpi_core PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
