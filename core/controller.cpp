@@ -7,7 +7,7 @@ namespace fpi {
 
 FpiController::FpiController(const Scenario& s)
     : L_(s.bufferLength),
-      dt_(s.cycleTime_s),
+      dt2_(s.cycleTime_s * s.cycleTime_s),
       invDt_(1.0 / s.cycleTime_s),
       invDt2_(1.0 / (s.cycleTime_s * s.cycleTime_s)),
       adaptive_(s.controller.adaptive),
@@ -51,7 +51,7 @@ bool FpiController::cycle(std::int64_t i, double qMeasured, const NominalPoint& 
   double phi = 0.0;
   if (adaptive_) {
     // D_i = [F_i[1 … L−1], q_{i+1}ᴰᵉˢ]; the filter wrote the shifted F_i already.
-    desired_[L - 1] = qddDesired * (dt_ * dt_) + 2.0 * fitted_[L - 1] - fitted_[L - 2];
+    desired_[L - 1] = qddDesired * dt2_ + 2.0 * fitted_[L - 1] - fitted_[L - 2];
     if (i < L - 1) {
       deformed_ = desired_;  // the buffer does not hold L real samples yet
     } else {

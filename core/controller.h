@@ -34,7 +34,7 @@ class FpiController {
   };
 
   int L_;
-  double dt_, invDt_, invDt2_;
+  double dt2_, invDt_, invDt2_;  // δt², 1/δt, 1/δt²
   bool adaptive_;
   double R_, lambdaA_;
   ModelParams model_;

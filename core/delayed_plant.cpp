@@ -8,8 +8,8 @@ DelayedPlant::DelayedPlant(const PlantParams& p, double cycleTime_s)
     : p_(p),
       invM_(1.0 / p.m),
       h_(cycleTime_s / p.substeps),
-      delaySteps_(static_cast<std::int64_t>(std::llround(p.tau_s / (cycleTime_s / p.substeps)))),
-      history_(static_cast<std::size_t>(delaySteps_ + 1), State{p.q0, p.qdot0}),
+      // n_τ + 1 slots, n_τ = round(τ/h)
+      history_(static_cast<std::size_t>(std::llround(p.tau_s / (cycleTime_s / p.substeps))) + 1, State{p.q0, p.qdot0}),
       q_(p.q0),
       qDot_(p.qdot0) {}
 

@@ -32,7 +32,6 @@ class DelayedPlant {
   PlantParams p_;
   double invM_;                 // 1/m
   double h_;                    // fine step δt/substeps
-  std::int64_t delaySteps_;     // n_τ = round(τ/h)
   std::vector<State> history_;  // states j−n_τ … j, slot j mod (n_τ+1)
   std::size_t slot_ = 0;        // j mod (n_τ+1)
   double q_, qDot_;

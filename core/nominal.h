@@ -13,11 +13,15 @@ struct NominalPoint {
   double q, qDot, qDdot;
 };
 
-inline NominalPoint nominalAt(const NominalParams& n, double t) {
-  const double phase = n.omega_rad_per_s * t;
-  const double s = std::sin(phase), c = std::cos(phase);
+// The nominal and its derivatives from s = sin(ωt) and c = cos(ωt).
+inline NominalPoint nominalFrom(const NominalParams& n, double s, double c) {
   const double w = n.omega_rad_per_s;
   return {n.offset + n.amplitude * s, n.amplitude * w * c, -n.amplitude * w * w * s};
+}
+
+inline NominalPoint nominalAt(const NominalParams& n, double t) {
+  const double phase = n.omega_rad_per_s * t;
+  return nominalFrom(n, std::sin(phase), std::cos(phase));
 }
 
 // The nominal at the cycle times t_i = i·δt, for the simulation loop. The library's sin
@@ -45,10 +49,8 @@ class NominalSource {
       cosAnchor_ = std::cos(x);
     }
     const auto j = static_cast<std::size_t>(i - a);
-    const double s = sinAnchor_ * cosStep_[j] + cosAnchor_ * sinStep_[j];
-    const double c = cosAnchor_ * cosStep_[j] - sinAnchor_ * sinStep_[j];
-    const double w = n_.omega_rad_per_s;
-    return {n_.offset + n_.amplitude * s, n_.amplitude * w * c, -n_.amplitude * w * w * s};
+    return nominalFrom(n_, sinAnchor_ * cosStep_[j] + cosAnchor_ * sinStep_[j],
+                       cosAnchor_ * cosStep_[j] - sinAnchor_ * sinStep_[j]);
   }
 
  private:

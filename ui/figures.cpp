@@ -305,11 +305,8 @@ constexpr const char* kStatusProp = "fpiRunStatus";
 constexpr const char* kDurationProp = "fpiRunDuration";  // the time span each run covers
 constexpr const char* kDivergenceNoteProp = "fpiDivergedAt";  // on a divergence note: its t
 // The nominal is the same in every run. It is drawn from the first run that brings rows
-// until that run has ended with fewer rows than another (a twin that diverged), then from
-// the longer run.
+// until that run has diverged with fewer rows than another, then from the longer run.
 constexpr const char* kNominalSourceProp = "fpiNominalSource";  // the run it is drawn from
-constexpr const char* kNominalRowsProp = "fpiNominalRows";      // that run's rows so far
-constexpr const char* kNominalEndedProp = "fpiNominalEnded";    // that run has ended
 constexpr const char* kRunProp = "fpiRun";
 constexpr const char* kSeriesProp = "fpiSeries";
 constexpr const char* kAxesBoxProp = "fpiAxesBox";
@@ -510,16 +507,15 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
 
   int nominalSource = plot.property(kNominalSourceProp).isValid() ? plot.property(kNominalSourceProp).toInt() : index;
   bool nominalMoves = false;
-  if (index != nominalSource && plot.property(kNominalEndedProp).toBool() &&
-      rows > plot.property(kNominalRowsProp).toULongLong()) {
-    nominalSource = index;
-    nominalMoves = true;
+  if (index != nominalSource && plot.property(kDivergedProp).toList().value(nominalSource).toBool()) {
+    for (int i = 0; i < plot.plottableCount(); ++i)
+      if (QCPAbstractPlottable* p = plot.plottable(i); p->property(kNominalProp).toBool()) {
+        nominalMoves = static_cast<std::size_t>(p->interface1D()->dataCount()) < rows;
+        break;
+      }
+    if (nominalMoves) nominalSource = index;
   }
   plot.setProperty(kNominalSourceProp, nominalSource);
-  if (index == nominalSource) {
-    plot.setProperty(kNominalRowsProp, static_cast<qulonglong>(rows));
-    plot.setProperty(kNominalEndedProp, run.outcome.status != RunStatus::Running);
-  }
 
   // A decimated recording (a long run) holds a few rows per time bucket, far apart in time:
   // joined by lines they would draw chords across the phase portrait. Its points are

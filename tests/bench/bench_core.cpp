@@ -63,10 +63,15 @@ void BM_DefaultRun(benchmark::State& state) {
 }
 BENCHMARK(BM_DefaultRun)->Unit(benchmark::kMillisecond);
 
+// The 10 × 10 sweep of the default scenario: L = 3…12 × λa = 0.1…1.
+fpi::SweepPlan sweep10x10() {
+  return fpi::planSweep(fpi::Scenario{}, {fpi::parseSweepAxis("buffer_length=3:12:1"),
+                                         fpi::parseSweepAxis("controller.lambda_a=0.1:1:0.1")});
+}
+
 // A 10 × 10 sweep of the default scenario on 1 and 2 threads.
 void BM_Sweep10x10(benchmark::State& state) {
-  const auto plan = fpi::planSweep(fpi::Scenario{}, {fpi::parseSweepAxis("buffer_length=3:12:1"),
-                                                     fpi::parseSweepAxis("controller.lambda_a=0.1:1:0.1")});
+  const auto plan = sweep10x10();
   for (auto _ : state) {
     auto r = fpi::runSweep(plan, static_cast<unsigned>(state.range(0)), {});
     benchmark::DoNotOptimize(r);
@@ -80,8 +85,7 @@ BENCHMARK(BM_Sweep10x10)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMill
 // "speedup" = Σ time(1 job) / Σ time(2 jobs), with both times in milliseconds.
 void BM_Sweep10x10Speedup(benchmark::State& state) {
   using Clock = std::chrono::steady_clock;
-  const auto plan = fpi::planSweep(fpi::Scenario{}, {fpi::parseSweepAxis("buffer_length=3:12:1"),
-                                                     fpi::parseSweepAxis("controller.lambda_a=0.1:1:0.1")});
+  const auto plan = sweep10x10();
   double one = 0.0, two = 0.0;
   for (auto _ : state) {
     const auto t0 = Clock::now();

@@ -81,21 +81,10 @@ std::vector<double> trackingError(const Recording& r) {
   return e;
 }
 
-std::unique_ptr<MainWindow> makeWindow(QSize size = QSize(1280, 800)) {
-  auto w = std::make_unique<MainWindow>(MainWindow::Options{/*useSettings=*/false});
-  w->resize(size);
-  w->show();
-  return w;
-}
+using test::makeWindow;
 
 bool waitForFinishedRun(MainWindow& w, std::uint64_t newerThan = 0) {
-  QElapsedTimer clock;
-  clock.start();
-  while (clock.elapsed() < kRunTimeout_ms) {
-    if (w.liveRun().generation() > newerThan && w.isRunShown()) return true;
-    QTest::qWait(10);
-  }
-  return false;
+  return test::waitForFinishedRun(w, newerThan, kRunTimeout_ms);
 }
 
 }  // namespace

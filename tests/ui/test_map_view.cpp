@@ -35,22 +35,8 @@ namespace {
 
 constexpr int kTimeout_ms = 30000;
 
-std::unique_ptr<MainWindow> makeWindow() {
-  auto w = std::make_unique<MainWindow>(MainWindow::Options{/*useSettings=*/false});
-  w->resize(1600, 900);
-  w->show();
-  return w;
-}
-
-bool waitForFinishedRun(MainWindow& w, std::uint64_t newerThan = 0) {
-  QElapsedTimer clock;
-  clock.start();
-  while (clock.elapsed() < kTimeout_ms) {
-    if (w.liveRun().generation() > newerThan && w.isRunShown()) return true;
-    QTest::qWait(10);
-  }
-  return false;
-}
+using test::waitForFinishedRun;
+std::unique_ptr<MainWindow> makeWindow() { return test::makeWindow(QSize(1600, 900)); }
 
 Scenario shortPreset(const char* name, double duration_s) {
   Scenario s = presetScenario(name);
