@@ -37,7 +37,7 @@ QString presetListing() {
   for (const auto& p : presets()) width = std::max(width, static_cast<int>(p.name.size()));
   for (const auto& p : presets())
     out += QString::fromStdString(p.name).leftJustified(width + 2) + QString::fromStdString(p.description) +
-           " (seed paper fig. " + QString::fromStdString(p.figures) + ")\n";
+           (p.figures.empty() ? QString() : " (seed paper fig. " + QString::fromStdString(p.figures) + ")") + "\n";
   return out;
 }
 

@@ -10,12 +10,15 @@ configure_file(presets_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp
 add_library(fpi_core STATIC
   abstract_rotation.cpp
   channels.cpp
-  controller.cpp
+  comparison.cpp
   decimated_recording.cpp
-  delayed_plant.cpp
+  keys.cpp
   metrics.cpp
+  nominal.cpp
   output_file.cpp
+  plant_kinds.cpp
   presets.cpp
+  rules.cpp
   scenario.cpp
   simulation.cpp
   sweep.cpp
@@ -30,8 +33,8 @@ target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlo
 # sqrt and friends need not set errno (the results are the same, the checks go away).
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The control cycle crosses five translation units (simulation, controller, filter,
-# rotation, plant); inlined across them at link time it needs 8 % fewer instructions. No
+# The control cycle crosses three translation units (simulation with the controller and
+# the plant, filter, rotation); inlined across them at link time it needs 8 % fewer instructions. No
 # result changes: no reassociation, and no fused multiply-add on the x86-64 baseline.
 # Programs that run cycles in bulk (fpisim, the benchmarks) link the core the same way.
 if(FPI_CORE_IPO)

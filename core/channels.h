@@ -46,16 +46,21 @@ inline constexpr std::array kChannels = {
 };
 inline constexpr std::size_t kChannelCount = kChannels.size();
 
-// One row of the trajectory: the values of cycle i, in channel order.
+// One row of the trajectory: the values of cycle i, in channel order, with a named
+// accessor per channel (row.q(), row.u()).
 struct Sample {
-#define FPI_CHANNEL_FIELD(id, csv, unit, label, description) double id = 0.0;
-  FPI_CHANNELS(FPI_CHANNEL_FIELD)
-#undef FPI_CHANNEL_FIELD
+  std::array<double, kChannelCount> values{};
 
-  double operator[](Channel c) const { return data()[static_cast<std::size_t>(c)]; }
-  double& operator[](Channel c) { return data()[static_cast<std::size_t>(c)]; }
-  const double* data() const { return &t; }
-  double* data() { return &t; }
+#define FPI_CHANNEL_ACCESSOR(id, csv, unit, label, description)                      \
+  double id() const { return values[static_cast<std::size_t>(Channel::id)]; }       \
+  double& id() { return values[static_cast<std::size_t>(Channel::id)]; }
+  FPI_CHANNELS(FPI_CHANNEL_ACCESSOR)
+#undef FPI_CHANNEL_ACCESSOR
+
+  double operator[](Channel c) const { return values[static_cast<std::size_t>(c)]; }
+  double& operator[](Channel c) { return values[static_cast<std::size_t>(c)]; }
+  const double* data() const { return values.data(); }
+  double* data() { return values.data(); }
 };
 static_assert(sizeof(Sample) == kChannelCount * sizeof(double), "Sample must be a plain row of doubles");
 

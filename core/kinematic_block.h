@@ -29,6 +29,7 @@ class KinematicBlock {
   }
 
   double errorIntegral() const { return errorIntegral_; }
+  void setLambda(double Lambda_per_s) { Lambda_ = Lambda_per_s; }  // an event: from the next cycle on
 
  private:
   Kinematic kind_;

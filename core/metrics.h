@@ -20,14 +20,14 @@ class MetricsAccumulator {
   MetricsAccumulator(double metricsFrom_s, double cycleTime_s) : from_s_(metricsFrom_s), dt_(cycleTime_s) {}
 
   void add(const Sample& row) {
-    if (row.t < from_s_) return;
-    const double e = row.qN - row.q;  // with the exact q
+    if (row.t() < from_s_) return;
+    const double e = row.qN() - row.q();  // with the exact q
     ++count_;
     sumE2_ += e * e;
     sumAbsE_ += std::abs(e);
     maxAbsE_ = std::max(maxAbsE_, std::abs(e));
-    sumU2_ += row.u * row.u;
-    maxAbsU_ = std::max(maxAbsU_, std::abs(row.u));
+    sumU2_ += row.u() * row.u();
+    maxAbsU_ = std::max(maxAbsU_, std::abs(row.u()));
   }
 
   Metrics finish(const RunOutcome& outcome) const;

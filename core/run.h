@@ -1,6 +1,7 @@
 #pragma once
 // A whole run: the simulation loop with the metrics, handing each row to a consumer.
 
+#include <array>
 #include <atomic>
 
 #include "core/metrics.h"
@@ -14,11 +15,15 @@ template <typename OnRow>
 Metrics runScenario(const Scenario& s, OnRow&& onRow, const std::atomic<bool>* cancel = nullptr) {
   Simulation sim(s);
   MetricsAccumulator metrics(s.metricsFrom_s, s.cycleTime_s);
-  Sample row;
-  while (sim.step(row)) {
-    metrics.add(row);
-    onRow(row);
-    if (cancel && (sim.cyclesDone() & 1023) == 0 && cancel->load(std::memory_order_relaxed)) break;
+  std::array<Sample, 256> rows;  // computed a block at a time: one call into the engine per block
+  for (;;) {
+    const std::size_t n = sim.run(rows);
+    for (std::size_t k = 0; k < n; ++k) {
+      metrics.add(rows[k]);
+      onRow(rows[k]);
+    }
+    if (n < rows.size()) break;
+    if (cancel && cancel->load(std::memory_order_relaxed)) break;
   }
   return metrics.finish(sim.outcome());
 }

@@ -1,36 +1,96 @@
 #include "core/scenario.h"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <system_error>
 
 #include <nlohmann/json.hpp>
 
+#include "core/keys.h"
+#include "core/plant_kinds.h"
+
 namespace fpi {
+
+// ---- errors --------------------------------------------------------------------------
+
+ScenarioError::ScenarioError(std::string key, std::string rule, std::string got, std::string detail,
+                             std::string context)
+    : std::runtime_error(context.empty() ? detail : context + ": " + detail),
+      key_(std::move(key)),
+      rule_(std::move(rule)),
+      got_(std::move(got)),
+      detail_(std::move(detail)),
+      context_(std::move(context)) {}
+
+ScenarioError::ScenarioError(const std::string& message) : ScenarioError({}, {}, {}, message, {}) {}
+
+ScenarioError::ScenarioError(std::string key, std::string rule, std::string got)
+    : ScenarioError(key, rule, got, key + " must be " + rule + ", got " + got, {}) {}
+
+ScenarioError ScenarioError::about(std::string key, const std::string& message) {
+  return ScenarioError(std::move(key), {}, {}, message, {});
+}
+
+ScenarioError ScenarioError::within(const std::string& context) const {
+  return ScenarioError(key_, rule_, got_, detail_, context_.empty() ? context : context + ": " + context_);
+}
+
+// ---- kinds and names -----------------------------------------------------------------
+
+void resetToKind(PhysicalParams& p, int kind, bool model) {
+  p = PhysicalParams{};
+  p.kind = kind;
+  for (const PlantParameter& row : plantKind(kind).parameters) {
+    const double v = model ? row.modelDefault : row.exactDefault;
+    if (row.slot == kMassSlot) p.m = v;
+    else if (row.slot == kDelaySlot) p.tau_s = v;
+    else p.values[static_cast<std::size_t>(row.slot)] = v;
+  }
+}
+
+PlantParams::PlantParams() { resetToKind(*this, 0, false); }
+ModelParams::ModelParams() { resetToKind(*this, 0, true); }
+
+std::string_view toString(Integrator i) {
+  return i == Integrator::ExplicitEuler ? "explicit-euler" : "semi-implicit-euler";
+}
+std::string_view toString(Kinematic k) { return k == Kinematic::PD ? "PD" : "PID"; }
+std::string_view toString(DeformationKind d) { return d == DeformationKind::Rfpt ? "rfpt" : "abstract-rotation"; }
+std::string_view toString(Sigmoid s) { return s == Sigmoid::Algebraic ? "algebraic" : "tanh"; }
+std::string_view toString(NominalKind n) {
+  switch (n) {
+    case NominalKind::Sine: return "sine";
+    case NominalKind::Multisine: return "multisine";
+    case NominalKind::SmoothStep: return "smooth-step";
+  }
+  return {};
+}
+std::string_view toString(DisturbanceKind d) {
+  switch (d) {
+    case DisturbanceKind::Step: return "step";
+    case DisturbanceKind::Pulse: return "pulse";
+    case DisturbanceKind::Sine: return "sine";
+  }
+  return {};
+}
+
+std::int64_t Scenario::cycleCount() const {
+  const double n = std::round(duration_s / cycleTime_s);
+  if (!(n >= 0.0)) return 0;
+  if (n > static_cast<double>(kMaxCycles)) return kMaxCycles + 1;
+  return static_cast<std::int64_t>(n);
+}
+
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Shortest text that reads back to the same double.
-std::string formatNumber(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  char buf[64];
-  if (std::floor(v) == v && std::abs(v) < 1e16) {  // integral values as integers ("100000", not "1e+05")
-    auto res = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v));
-    return std::string(buf, res.ptr);
-  }
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+[[noreturn]] void fail(const std::string& message) { throw ScenarioError(message); }
 
-std::string describe(const Json& v) {
+std::string describeJson(const Json& v) {
   if (v.is_number_float()) return formatNumber(v.get<double>());
   // replace: a value given on the command line may hold bytes that are not UTF-8.
   std::string text = v.dump(-1, ' ', false, Json::error_handler_t::replace);
@@ -38,212 +98,208 @@ std::string describe(const Json& v) {
   return text;
 }
 
-[[noreturn]] void fail(const std::string& message) { throw ScenarioError(message); }
-
-enum class Rule { Finite, Positive, NonNegative, UnitInterval };
-
-std::string ruleText(Rule r) {
-  switch (r) {
-    case Rule::Finite: return "a finite number";
-    case Rule::Positive: return "a finite number > 0";
-    case Rule::NonNegative: return "a finite number >= 0";
-    case Rule::UnitInterval: return "a number from 0 to 1";
+// A JSON scalar as the value of `row`, checked; `name` is the key as messages say it.
+KeyValue valueFromJson(const KeyRow& row, const Json& v, const std::string& name) {
+  if (v.is_boolean()) return checkedValue(row, v.get<bool>(), name);
+  if (v.is_number_unsigned()) return checkedValue(row, v.get<std::uint64_t>(), name);
+  if (v.is_number_integer()) return checkedValue(row, static_cast<double>(v.get<std::int64_t>()), name);
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) throw ScenarioError(name, ruleOf(row), "a value too large for a double");
+    return checkedValue(row, x, name);
   }
-  return {};
+  if (v.is_string()) return checkedValue(row, v.get<std::string>(), name);
+  throw ScenarioError(name, ruleOf(row), describeJson(v));
 }
 
-bool satisfies(double v, Rule r) {
-  if (!std::isfinite(v)) return false;
-  switch (r) {
-    case Rule::Finite: return true;
-    case Rule::Positive: return v > 0.0;
-    case Rule::NonNegative: return v >= 0.0;
-    case Rule::UnitInterval: return v >= 0.0 && v <= 1.0;
+Json toJson(const KeyValue& v) {
+  if (const bool* b = std::get_if<bool>(&v)) return *b;
+  if (const double* d = std::get_if<double>(&v)) return *d;
+  if (const auto* u = std::get_if<std::uint64_t>(&v)) return *u;
+  return std::get<std::string>(v);
+}
+
+// A number field of a list entry: present (when required) and within its rule.
+double fieldFromJson(const Json& obj, const FieldRow& f, const std::string& where) {
+  const std::string name = where + "." + f.name;
+  if (!obj.contains(f.name)) {
+    if (f.required) throw ScenarioError::about(name, name + " is required");
+    return f.defaultValue;
   }
+  const Json& v = obj.at(f.name);
+  if (!v.is_number() || v.is_boolean()) throw ScenarioError(name, ruleText(f.rule), describeJson(v));
+  const double x = v.get<double>();
+  if (!satisfies(x, f.rule)) throw ScenarioError(name, ruleText(f.rule), formatNumber(x));
+  return x;
+}
+
+const Json& listOf(const Json& v, const std::string& key) {
+  if (!v.is_array()) throw ScenarioError(key, "a list (a JSON array)", describeJson(v));
+  if (v.size() > kMaxListEntries)
+    throw ScenarioError::about(key, key + " has " + std::to_string(v.size()) + " entries; at most " +
+                                        std::to_string(kMaxListEntries) + " are supported");
+  return v;
+}
+
+void refuseOtherKeys(const Json& obj, const std::string& where, const std::set<std::string>& allowed,
+                     const std::string& what) {
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (!allowed.count(it.key())) {
+      std::string keys;
+      for (const auto& k : allowed) keys += (keys.empty() ? "" : ", ") + k;
+      throw ScenarioError::about(where + "." + it.key(), "unknown key '" + where + "." + it.key() + "' (valid keys of " +
+                                                             what + ": " + keys + ")");
+    }
+}
+
+std::vector<Disturbance> disturbanceFromJson(const Json& value, const std::string& key) {
+  std::vector<Disturbance> out;
+  const Json& list = listOf(value, key);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    const Json& e = list[i];
+    if (!e.is_object()) throw ScenarioError(where, "an object", describeJson(e));
+    if (!e.contains("kind")) throw ScenarioError::about(where + ".kind", where + ".kind is required (step, pulse or sine)");
+    Disturbance d;
+    const Json& kind = e.at("kind");
+    bool known = false;
+    for (DisturbanceKind k : {DisturbanceKind::Step, DisturbanceKind::Pulse, DisturbanceKind::Sine})
+      if (kind.is_string() && kind.get<std::string>() == toString(k)) {
+        d.kind = k;
+        known = true;
+      }
+    if (!known) throw ScenarioError(where + ".kind", "one of \"step\", \"pulse\", \"sine\"", describeJson(kind));
+    std::set<std::string> allowed{"kind"};
+    for (const FieldRow& f : disturbanceFields())
+      if (hasField(d.kind, f)) allowed.insert(f.name);
+    refuseOtherKeys(e, where, allowed, "a " + std::string(toString(d.kind)) + " disturbance");
+    for (const FieldRow& f : disturbanceFields())
+      if (hasField(d.kind, f)) disturbanceField(d, f.name) = fieldFromJson(e, f, where);
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::vector<MultisineTerm> termsFromJson(const Json& value, const std::string& key) {
+  std::vector<MultisineTerm> out;
+  const Json& list = listOf(value, key);
+  std::set<std::string> allowed;
+  for (const FieldRow& f : multisineFields()) allowed.insert(f.name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    const Json& e = list[i];
+    if (!e.is_object()) throw ScenarioError(where, "an object", describeJson(e));
+    refuseOtherKeys(e, where, allowed, "a multisine term");
+    MultisineTerm t;
+    t.amplitude = fieldFromJson(e, multisineFields()[0], where);
+    t.omega_rad_per_s = fieldFromJson(e, multisineFields()[1], where);
+    t.phase_rad = fieldFromJson(e, multisineFields()[2], where);
+    out.push_back(t);
+  }
+  return out;
+}
+
+// An event's assignment: a key an event may set under the scenario's kinds, and its value.
+const KeyRow& eventRow(const Scenario& s, const std::string& key, const std::string& where) {
+  const KeyRow* row = findKey(key, s);
+  if (!row) throw ScenarioError::about(where, where + ": " + unknownKeyError(key, s).detail());
+  if (!row->eventable)
+    throw ScenarioError::about(where, where + ": " + key + " cannot be changed by an event (an event may set " +
+                                          eventableKeys(s) + ")");
+  return *row;
+}
+
+std::vector<Event> eventsFromJson(const Json& value, const std::string& key, const Scenario& s) {
+  std::vector<Event> out;
+  const Json& list = listOf(value, key);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    const Json& e = list[i];
+    if (!e.is_object()) throw ScenarioError(where, "an object {\"t_s\": T, \"set\": {KEY: VALUE, ...}}", describeJson(e));
+    refuseOtherKeys(e, where, {"t_s", "set"}, "an event");
+    Event ev;
+    ev.t_s = fieldFromJson(e, FieldRow{"t_s", Rule::NonNegative, true, 0.0, "s", "", "", {}}, where);
+    if (!e.contains("set")) throw ScenarioError::about(where + ".set", where + ".set is required");
+    const Json& set = e.at("set");
+    if (!set.is_object() || set.empty())
+      throw ScenarioError(where + ".set", "an object of one or more KEY: VALUE", describeJson(set));
+    for (auto it = set.begin(); it != set.end(); ++it) {
+      const std::string name = where + ".set." + it.key();
+      const KeyRow& row = eventRow(s, it.key(), name);
+      ev.set.push_back(Assignment{it.key(), valueFromJson(row, it.value(), name)});
+    }
+    out.push_back(std::move(ev));
+  }
+  return out;
+}
+
+void readList(Scenario& s, const KeyRow& row, const Json& value) {
+  if (row.key == "disturbance") s.disturbance = disturbanceFromJson(value, row.key);
+  else if (row.key == "events") s.events = eventsFromJson(value, row.key, s);
+  else if (row.key == "nominal.terms") s.nominal.terms = termsFromJson(value, row.key);
+}
+
+Json listToJson(const Scenario& s, const KeyRow& row) {
+  Json out = Json::array();
+  if (row.key == "disturbance") {
+    for (const Disturbance& d : s.disturbance) {
+      Json e = Json::object();
+      e["kind"] = std::string(toString(d.kind));
+      for (const FieldRow& f : disturbanceFields())
+        if (hasField(d.kind, f)) e[f.name] = disturbanceField(d, f.name);
+      out.push_back(std::move(e));
+    }
+  } else if (row.key == "events") {
+    for (const Event& ev : s.events) {
+      Json set = Json::object();
+      for (const Assignment& a : ev.set) set[a.key] = toJson(a.value);
+      out.push_back(Json{{"t_s", ev.t_s}, {"set", std::move(set)}});
+    }
+  } else if (row.key == "nominal.terms") {
+    for (const MultisineTerm& t : s.nominal.terms)
+      out.push_back(Json{{"amplitude", t.amplitude}, {"omega_rad_per_s", t.omega_rad_per_s}, {"phase_rad", t.phase_rad}});
+  }
+  return out;
+}
+
+bool isSection(const std::string& key) {
+  for (const KeyRow& r : keyTable())
+    if (r.key.size() > key.size() && r.key.compare(0, key.size(), key) == 0 && r.key[key.size()] == '.') return true;
   return false;
 }
 
-void checkNumber(std::string_view key, double v, Rule r) {
-  if (!satisfies(v, r))
-    fail(std::string(key) + " must be " + ruleText(r) + ", got " + formatNumber(v));
-}
-
-// Integer bounds print exactly (2^64 − 1 has no exact double).
-std::string formatBound(long double v) {
-  if (v == 18446744073709551615.0L) return std::to_string(std::numeric_limits<std::uint64_t>::max());
-  return formatNumber(static_cast<double>(v));
-}
-
-void checkInteger(std::string_view key, long double v, long double lo, long double hi) {
-  if (v < lo)
-    fail(std::string(key) + " must be an integer >= " + formatBound(lo) + ", got " + formatNumber(static_cast<double>(v)));
-  if (v > hi)
-    fail(std::string(key) + " must be an integer <= " + formatBound(hi) + ", got " + formatNumber(static_cast<double>(v)));
-}
-
-// One settable key of the scenario: its dotted name, how to read it from JSON into the
-// struct, and how to write it back.
-struct KeyDesc {
-  std::string key;
-  std::function<void(Scenario&, const Json&)> read;
-  std::function<Json(const Scenario&)> write;
-};
-
-KeyDesc numberKey(std::string key, double& (*field)(Scenario&), Rule rule) {
-  return KeyDesc{
-      key,
-      [key, field, rule](Scenario& s, const Json& v) {
-        if (!v.is_number() || v.is_boolean())
-          fail(key + " must be " + ruleText(rule) + ", got " + describe(v));
-        double x = v.get<double>();
-        if (!std::isfinite(x)) fail(key + " must be " + ruleText(rule) + ", got a value too large for a double");
-        checkNumber(key, x, rule);
-        field(s) = x;
-      },
-      [field](const Scenario& s) { return Json(field(const_cast<Scenario&>(s))); }};
-}
-
-// An integer key: JSON integers, or numbers with no fractional part, within [lo, hi].
-template <typename T>
-KeyDesc integerKey(std::string key, T& (*field)(Scenario&), long double lo, long double hi) {
-  return KeyDesc{
-      key,
-      [key, field, lo, hi](Scenario& s, const Json& v) {
-        const std::string rule = "an integer >= " + formatNumber(static_cast<double>(lo));
-        if (!v.is_number() || v.is_boolean()) fail(key + " must be " + rule + ", got " + describe(v));
-        if (v.is_number_unsigned()) {
-          auto x = v.get<std::uint64_t>();
-          checkInteger(key, static_cast<long double>(x), lo, hi);
-          field(s) = static_cast<T>(x);
-        } else if (v.is_number_integer()) {
-          auto x = v.get<std::int64_t>();
-          checkInteger(key, static_cast<long double>(x), lo, hi);
-          field(s) = static_cast<T>(x);
-        } else {
-          double x = v.get<double>();
-          if (!std::isfinite(x) || std::floor(x) != x) fail(key + " must be " + rule + ", got " + describe(v));
-          checkInteger(key, x, lo, hi);
-          field(s) = static_cast<T>(x);
-        }
-      },
-      [field](const Scenario& s) { return Json(field(const_cast<Scenario&>(s))); }};
-}
-
-KeyDesc boolKey(std::string key, bool& (*field)(Scenario&)) {
-  return KeyDesc{key,
-                 [key, field](Scenario& s, const Json& v) {
-                   if (!v.is_boolean()) fail(key + " must be true or false, got " + describe(v));
-                   field(s) = v.get<bool>();
-                 },
-                 [field](const Scenario& s) { return Json(field(const_cast<Scenario&>(s))); }};
-}
-
-template <typename E>
-KeyDesc enumKey(std::string key, E& (*field)(Scenario&), std::vector<E> values) {
-  return KeyDesc{key,
-                 [key, field, values](Scenario& s, const Json& v) {
-                   std::string choices;
-                   for (E e : values) choices += (choices.empty() ? "\"" : ", \"") + std::string(toString(e)) + "\"";
-                   if (!v.is_string()) fail(key + " must be one of " + choices + ", got " + describe(v));
-                   const auto text = v.get<std::string>();
-                   for (E e : values)
-                     if (text == toString(e)) {
-                       field(s) = e;
-                       return;
-                     }
-                   fail(key + " must be one of " + choices + ", got " + describe(v));
-                 },
-                 [field](const Scenario& s) { return Json(std::string(toString(field(const_cast<Scenario&>(s))))); }};
-}
-
-constexpr long double kUint64Max = 18446744073709551615.0L;
-
-const std::vector<KeyDesc>& keyTable() {
-  static const std::vector<KeyDesc> table = [] {
-    std::vector<KeyDesc> t;
-    // Captureless lambdas decay to the field accessor function pointers.
-    t.push_back(numberKey("duration_s", [](Scenario& s) -> double& { return s.duration_s; }, Rule::Positive));
-    t.push_back(numberKey("cycle_time_s", [](Scenario& s) -> double& { return s.cycleTime_s; }, Rule::Positive));
-    t.push_back(integerKey<int>("buffer_length", [](Scenario& s) -> int& { return s.bufferLength; }, 3, kMaxBufferLength));
-    t.push_back(numberKey("noise_amplitude", [](Scenario& s) -> double& { return s.noiseAmplitude; }, Rule::NonNegative));
-    t.push_back(integerKey<std::uint64_t>("seed", [](Scenario& s) -> std::uint64_t& { return s.seed; }, 0, kUint64Max));
-    t.push_back(numberKey("metrics_from_s", [](Scenario& s) -> double& { return s.metricsFrom_s; }, Rule::NonNegative));
-    t.push_back(boolKey("controller.adaptive", [](Scenario& s) -> bool& { return s.controller.adaptive; }));
-    t.push_back(enumKey<Kinematic>("controller.kinematic", [](Scenario& s) -> Kinematic& { return s.controller.kinematic; },
-                                   {Kinematic::PID, Kinematic::PD}));
-    t.push_back(numberKey("controller.Lambda_per_s", [](Scenario& s) -> double& { return s.controller.Lambda_per_s; }, Rule::Positive));
-    t.push_back(numberKey("controller.R", [](Scenario& s) -> double& { return s.controller.R; }, Rule::Positive));
-    t.push_back(numberKey("controller.lambda_a", [](Scenario& s) -> double& { return s.controller.lambda_a; }, Rule::UnitInterval));
-    t.push_back(numberKey("plant.k", [](Scenario& s) -> double& { return s.plant.k; }, Rule::Finite));
-    t.push_back(numberKey("plant.m", [](Scenario& s) -> double& { return s.plant.m; }, Rule::Positive));
-    t.push_back(numberKey("plant.tau_s", [](Scenario& s) -> double& { return s.plant.tau_s; }, Rule::NonNegative));
-    t.push_back(numberKey("plant.a", [](Scenario& s) -> double& { return s.plant.a; }, Rule::Finite));
-    t.push_back(numberKey("plant.b1", [](Scenario& s) -> double& { return s.plant.b1; }, Rule::Finite));
-    t.push_back(numberKey("plant.b2", [](Scenario& s) -> double& { return s.plant.b2; }, Rule::Finite));
-    t.push_back(numberKey("plant.q0", [](Scenario& s) -> double& { return s.plant.q0; }, Rule::Finite));
-    t.push_back(numberKey("plant.qdot0", [](Scenario& s) -> double& { return s.plant.qdot0; }, Rule::Finite));
-    t.push_back(enumKey<Integrator>("plant.integrator", [](Scenario& s) -> Integrator& { return s.plant.integrator; },
-                                    {Integrator::SemiImplicitEuler, Integrator::ExplicitEuler}));
-    t.push_back(integerKey<int>("plant.substeps", [](Scenario& s) -> int& { return s.plant.substeps; }, 1, kMaxSubsteps));
-    t.push_back(numberKey("model.k", [](Scenario& s) -> double& { return s.model.k; }, Rule::Finite));
-    t.push_back(numberKey("model.m", [](Scenario& s) -> double& { return s.model.m; }, Rule::Positive));
-    t.push_back(numberKey("model.tau_s", [](Scenario& s) -> double& { return s.model.tau_s; }, Rule::NonNegative));
-    t.push_back(numberKey("model.a", [](Scenario& s) -> double& { return s.model.a; }, Rule::Finite));
-    t.push_back(numberKey("model.b1", [](Scenario& s) -> double& { return s.model.b1; }, Rule::Finite));
-    t.push_back(numberKey("model.b2", [](Scenario& s) -> double& { return s.model.b2; }, Rule::Finite));
-    t.push_back(enumKey<NominalKind>("nominal.kind", [](Scenario& s) -> NominalKind& { return s.nominal.kind; }, {NominalKind::Sine}));
-    t.push_back(numberKey("nominal.amplitude", [](Scenario& s) -> double& { return s.nominal.amplitude; }, Rule::Finite));
-    t.push_back(numberKey("nominal.omega_rad_per_s", [](Scenario& s) -> double& { return s.nominal.omega_rad_per_s; }, Rule::Finite));
-    t.push_back(numberKey("nominal.offset", [](Scenario& s) -> double& { return s.nominal.offset; }, Rule::Finite));
-    return t;
-  }();
-  return table;
-}
-
-const KeyDesc* findKey(std::string_view key) {
-  for (const auto& d : keyTable())
-    if (d.key == key) return &d;
-  return nullptr;
-}
-
-// Names the keys that may stand inside the object at `prefix` ("" for the top level).
-std::string validKeysAt(const std::string& prefix) {
-  std::set<std::string> names;
-  std::string seen;
-  for (const auto& d : keyTable()) {
-    if (d.key.compare(0, prefix.size(), prefix) != 0) continue;
-    std::string rest = d.key.substr(prefix.size());
-    names.insert(rest.substr(0, rest.find('.')));
+// The kinds decide which keys exist and what the others default to: they are read first,
+// whatever their place in the file. The model's kind follows the plant's unless given.
+void readKinds(Scenario& s, const Json& root) {
+  for (const char* section : {"plant", "model", "nominal"}) {
+    if (!root.contains(section) || !root.at(section).is_object() || !root.at(section).contains("kind")) continue;
+    const std::string key = std::string(section) + ".kind";
+    const KeyRow& row = *findKey(key, s);
+    row.assign(s, valueFromJson(row, root.at(section).at("kind"), key));
   }
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
 }
 
 void readObject(Scenario& s, const Json& obj, const std::string& prefix) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string key = prefix + it.key();
-    if (const KeyDesc* d = findKey(key)) {
-      d->read(s, it.value());
+    if (key == "plant.kind" || key == "model.kind" || key == "nominal.kind") continue;  // readKinds
+    if (const KeyRow* row = findKey(key, s)) {
+      if (row->type == ValueType::List) readList(s, *row, it.value());
+      else row->assign(s, valueFromJson(*row, it.value(), key));
       continue;
     }
-    bool isSection = false;
-    for (const auto& desc : keyTable())
-      if (desc.key.rfind(key + ".", 0) == 0) isSection = true;
-    if (!isSection) {
-      const std::string where = prefix.empty() ? "" : " in " + prefix.substr(0, prefix.size() - 1);
-      fail("unknown key '" + key + "' (valid keys" + where + ": " + validKeysAt(prefix) + ")");
-    }
-    if (!it.value().is_object()) fail(key + " must be an object, got " + describe(it.value()));
+    if (!isSection(key)) throw unknownKeyError(key, s);
+    if (!it.value().is_object()) throw ScenarioError(key, "an object", describeJson(it.value()));
     readObject(s, it.value(), key + ".");
   }
 }
 
-Scenario scenarioFromValue(const Json& root) {
-  if (!root.is_object()) fail("the scenario must be a JSON object, got " + describe(root));
+// Reads every key; the scenario as a whole is validated by the caller.
+Scenario readScenario(const Json& root) {
+  if (!root.is_object()) throw ScenarioError("the scenario", "a JSON object", describeJson(root));
   Scenario s;
+  readKinds(s, root);
   readObject(s, root, "");
-  validate(s);
   return s;
 }
 
@@ -280,63 +336,81 @@ Json parseJson(std::string_view text, const std::string& what) {
 
 Json scenarioToValue(const Scenario& s) {
   Json root = Json::object();
-  for (const auto& d : keyTable()) {
+  for (const KeyRow* row : keysOf(s)) {
     Json* node = &root;
-    std::string_view key = d.key;
+    std::string_view key = row->key;
     std::size_t dot;
     while ((dot = key.find('.')) != std::string_view::npos) {
       node = &(*node)[std::string(key.substr(0, dot))];
       key.remove_prefix(dot + 1);
     }
-    (*node)[std::string(key)] = d.write(s);
+    (*node)[std::string(key)] = row->type == ValueType::List ? listToJson(s, *row) : toJson(row->get(s));
   }
   return root;
 }
 
+void checkNumber(const std::string& key, double v, Rule r) {
+  if (!satisfies(v, r)) throw ScenarioError(key, ruleText(r), formatNumber(v));
+}
+
 }  // namespace
 
-std::string_view toString(Integrator i) {
-  return i == Integrator::ExplicitEuler ? "explicit-euler" : "semi-implicit-euler";
-}
-std::string_view toString(Kinematic k) { return k == Kinematic::PD ? "PD" : "PID"; }
-std::string_view toString(NominalKind) { return "sine"; }
-
-std::int64_t Scenario::cycleCount() const {
-  const double n = std::round(duration_s / cycleTime_s);
-  if (!(n >= 0.0)) return 0;
-  if (n > static_cast<double>(kMaxCycles)) return kMaxCycles + 1;
-  return static_cast<std::int64_t>(n);
+KeyValue parseValue(const KeyRow& row, std::string_view text) {
+  KeyValue v;
+  try {
+    const Json j = Json::parse(text);
+    if (j.is_boolean()) v = j.get<bool>();
+    else if (j.is_number_unsigned()) v = j.get<std::uint64_t>();
+    else if (j.is_number_integer()) v = static_cast<double>(j.get<std::int64_t>());
+    else if (j.is_number_float()) v = j.get<double>();
+    else if (j.is_string()) v = j.get<std::string>();
+    else throw ScenarioError(row.key, ruleOf(row), describeJson(j));
+  } catch (const Json::exception&) {  // not JSON (or a number overflow): taken as a string
+    v = std::string(text);
+  }
+  return checkedValue(row, v);
 }
 
 void validate(const Scenario& s) {
-  checkNumber("duration_s", s.duration_s, Rule::Positive);
-  checkNumber("cycle_time_s", s.cycleTime_s, Rule::Positive);
+  if (s.plant.kind < 0 || s.plant.kind >= plantKindCount() || s.model.kind < 0 || s.model.kind >= plantKindCount())
+    fail("plant.kind and model.kind must be one of " + std::string(plantKindNames()));
+  for (const KeyRow* row : keysOf(s))
+    if (row->type != ValueType::List) checkedValue(*row, row->get(s));
   if (s.cycleTime_s > s.duration_s)
-    fail("cycle_time_s must be <= duration_s (" + formatNumber(s.duration_s) + "), got " + formatNumber(s.cycleTime_s));
-  checkInteger("buffer_length", s.bufferLength, 3, kMaxBufferLength);
-  checkNumber("noise_amplitude", s.noiseAmplitude, Rule::NonNegative);
-  checkNumber("metrics_from_s", s.metricsFrom_s, Rule::NonNegative);
-  checkNumber("controller.Lambda_per_s", s.controller.Lambda_per_s, Rule::Positive);
-  checkNumber("controller.R", s.controller.R, Rule::Positive);
-  checkNumber("controller.lambda_a", s.controller.lambda_a, Rule::UnitInterval);
-  checkNumber("plant.k", s.plant.k, Rule::Finite);
-  checkNumber("plant.m", s.plant.m, Rule::Positive);
-  checkNumber("plant.tau_s", s.plant.tau_s, Rule::NonNegative);
-  checkNumber("plant.a", s.plant.a, Rule::Finite);
-  checkNumber("plant.b1", s.plant.b1, Rule::Finite);
-  checkNumber("plant.b2", s.plant.b2, Rule::Finite);
-  checkNumber("plant.q0", s.plant.q0, Rule::Finite);
-  checkNumber("plant.qdot0", s.plant.qdot0, Rule::Finite);
-  checkInteger("plant.substeps", s.plant.substeps, 1, kMaxSubsteps);
-  checkNumber("model.k", s.model.k, Rule::Finite);
-  checkNumber("model.m", s.model.m, Rule::Positive);
-  checkNumber("model.tau_s", s.model.tau_s, Rule::NonNegative);
-  checkNumber("model.a", s.model.a, Rule::Finite);
-  checkNumber("model.b1", s.model.b1, Rule::Finite);
-  checkNumber("model.b2", s.model.b2, Rule::Finite);
-  checkNumber("nominal.amplitude", s.nominal.amplitude, Rule::Finite);
-  checkNumber("nominal.omega_rad_per_s", s.nominal.omega_rad_per_s, Rule::Finite);
-  checkNumber("nominal.offset", s.nominal.offset, Rule::Finite);
+    throw ScenarioError::about("cycle_time_s", "cycle_time_s must be <= duration_s (" + formatNumber(s.duration_s) +
+                                                   "), got " + formatNumber(s.cycleTime_s));
+
+  if (s.nominal.kind == NominalKind::Multisine) {
+    if (s.nominal.terms.empty() || s.nominal.terms.size() > kMaxMultisineTerms)
+      throw ScenarioError::about("nominal.terms", "nominal.terms must have 1 to " + std::to_string(kMaxMultisineTerms) +
+                                                      " terms, got " + std::to_string(s.nominal.terms.size()));
+    for (std::size_t i = 0; i < s.nominal.terms.size(); ++i) {
+      const std::string where = "nominal.terms[" + std::to_string(i) + "].";
+      checkNumber(where + "amplitude", s.nominal.terms[i].amplitude, Rule::Finite);
+      checkNumber(where + "omega_rad_per_s", s.nominal.terms[i].omega_rad_per_s, Rule::Finite);
+      checkNumber(where + "phase_rad", s.nominal.terms[i].phase_rad, Rule::Finite);
+    }
+  } else if (!s.nominal.terms.empty()) {
+    throw ScenarioError::about("nominal.terms", unknownKeyError("nominal.terms", s).detail());
+  }
+  if (s.disturbance.size() > kMaxListEntries || s.events.size() > kMaxListEntries)
+    fail("at most " + std::to_string(kMaxListEntries) + " disturbance terms and events are supported");
+  for (std::size_t i = 0; i < s.disturbance.size(); ++i) {
+    const Disturbance& d = s.disturbance[i];
+    const std::string where = "disturbance[" + std::to_string(i) + "].";
+    for (const FieldRow& f : disturbanceFields())
+      if (hasField(d.kind, f)) checkNumber(where + f.name, disturbanceField(d, f.name), f.rule);
+  }
+  for (std::size_t i = 0; i < s.events.size(); ++i) {
+    const Event& e = s.events[i];
+    const std::string where = "events[" + std::to_string(i) + "]";
+    checkNumber(where + ".t_s", e.t_s, Rule::NonNegative);
+    if (e.set.empty()) throw ScenarioError::about(where + ".set", where + ".set must set one or more keys");
+    for (const Assignment& a : e.set) {
+      const std::string name = where + ".set." + a.key;
+      checkedValue(eventRow(s, a.key, name), a.value, name);
+    }
+  }
 
   const double cycles = std::round(s.duration_s / s.cycleTime_s);
   if (!(cycles <= static_cast<double>(kMaxCycles)))
@@ -353,7 +427,11 @@ void validate(const Scenario& s) {
          formatNumber(static_cast<double>(kMaxDelaySteps)) + " are supported");
 }
 
-Scenario scenarioFromJson(std::string_view jsonText) { return scenarioFromValue(parseJson(jsonText, "the scenario")); }
+Scenario scenarioFromJson(std::string_view jsonText) {
+  Scenario s = readScenario(parseJson(jsonText, "the scenario"));
+  validate(s);
+  return s;
+}
 
 std::string scenarioToJson(const Scenario& s) { return scenarioToValue(s).dump(2) + "\n"; }
 
@@ -369,13 +447,13 @@ Scenario loadScenarioFile(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad() || (in.fail() && !in.eof())) fail("cannot read scenario file '" + path + "' (is it a directory?)");
-  const std::string content = text.str();
+  const Json root = parseJson(text.str(), "scenario file '" + path + "'");  // its errors name the file
   try {
-    return scenarioFromValue(parseJson(content, "scenario file '" + path + "'"));
+    Scenario s = readScenario(root);
+    validate(s);
+    return s;
   } catch (const ScenarioError& e) {
-    const std::string msg = e.what();
-    if (msg.rfind("scenario file", 0) == 0) throw;
-    fail("scenario file '" + path + "': " + msg);
+    throw e.within("scenario file '" + path + "'");
   }
 }
 
@@ -387,58 +465,58 @@ Override parseOverride(std::string_view spec) {
   return o;
 }
 
-Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Override>& overrides) {
-  Json root = parseJson(baseJson, "the scenario");
-  if (!root.is_object()) fail("the scenario must be a JSON object, got " + describe(root));
-  for (const auto& o : overrides) {
-    if (!findKey(o.key)) {
-      std::string prefix;
-      if (auto dot = o.key.rfind('.'); dot != std::string::npos) prefix = o.key.substr(0, dot + 1);
-      fail("--set " + o.key + ": unknown key '" + o.key + "' (valid keys" +
-           (prefix.empty() ? std::string() : " in " + prefix.substr(0, prefix.size() - 1)) + ": " +
-           (validKeysAt(prefix).empty() ? validKeysAt("") : validKeysAt(prefix)) + ")");
-    }
-    Json value;
-    try {
-      value = Json::parse(o.value);
-    } catch (const Json::exception&) {  // parse_error, or out_of_range for a number overflow
-      value = o.value;  // not JSON: taken as a string, validated like any other value
-    }
-    Json* node = &root;
-    std::string_view key = o.key;
-    std::size_t dot;
-    while ((dot = key.find('.')) != std::string_view::npos) {
-      const std::string section(key.substr(0, dot));
-      if (!node->contains(section)) (*node)[section] = Json::object();
-      node = &(*node)[section];
-      if (!node->is_object()) fail("--set " + o.key + ": " + section + " is not an object in the scenario");
-      key.remove_prefix(dot + 1);
-    }
-    (*node)[std::string(key)] = value;
-  }
+namespace {
+
+void applyOverride(Scenario& s, const Override& o) {
+  const KeyRow* row = findKey(o.key, s);
+  if (!row) throw unknownKeyError(o.key, s).within("--set " + o.key);
   try {
-    return scenarioFromValue(root);
+    if (row->type == ValueType::List) {
+      Json value;
+      try {
+        value = Json::parse(o.value);
+      } catch (const Json::exception&) {
+        throw ScenarioError(o.key, "a list (a JSON array)", "'" + o.value + "'");
+      }
+      readList(s, *row, value);
+    } else {
+      row->assign(s, parseValue(*row, o.value));
+    }
   } catch (const ScenarioError& e) {
-    if (overrides.empty()) throw;
+    throw e.within("--set " + o.key + "=" + o.value);
+  }
+}
+
+Scenario withOverrides(Scenario s, const std::vector<Override>& overrides) {
+  for (const auto& o : overrides) applyOverride(s, o);
+  try {
+    validate(s);
+  } catch (const ScenarioError& e) {
     // Name the override when the refused key is one of them.
-    const std::string msg = e.what();
     for (const auto& o : overrides)
-      if (msg.rfind(o.key + " ", 0) == 0) fail("--set " + o.key + "=" + o.value + ": " + msg);
+      if (!e.key().empty() && e.key() == o.key) throw e.within("--set " + o.key + "=" + o.value);
     throw;
   }
+  return s;
 }
+
+}  // namespace
 
 Scenario applyOverrides(const Scenario& base, const std::vector<Override>& overrides) {
-  return scenarioWithOverrides(scenarioToJson(base), overrides);
+  return withOverrides(base, overrides);
 }
 
-const std::vector<std::string>& scenarioKeys() {
-  static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k;
-    for (const auto& d : keyTable()) k.push_back(d.key);
-    return k;
-  }();
-  return keys;
+Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Override>& overrides) {
+  return withOverrides(readScenario(parseJson(baseJson, "the scenario")), overrides);
+}
+
+Scenario twinOf(const Scenario& s) {
+  Scenario twin = s;
+  twin.controller.adaptive = !s.controller.adaptive;
+  for (Event& e : twin.events)
+    for (Assignment& a : e.set)
+      if (a.key == "controller.adaptive") a.value = !std::get<bool>(a.value);
+  return twin;
 }
 
 }  // namespace fpi

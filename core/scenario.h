@@ -1,26 +1,46 @@
 #pragma once
-// The parameters of one run (SPEC.md §6): one immutable value, validated once.
+// The parameters of one run (SPEC.md §6, §9): one immutable value, validated once. Which
+// keys a scenario has, their rules, defaults, units and help texts are declared once, in
+// the table of keys (core/keys.h); the JSON reader and writer, --set and the checks here
+// walk that table.
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
+
+#include "core/plant_kind.h"
 
 namespace fpi {
 
 enum class Integrator { SemiImplicitEuler, ExplicitEuler };
 enum class Kinematic { PID, PD };
-enum class NominalKind { Sine };
+enum class DeformationKind { AbstractRotation, Rfpt };
+enum class Sigmoid { Tanh, Algebraic };
+enum class NominalKind { Sine, Multisine, SmoothStep };
+enum class DisturbanceKind { Step, Pulse, Sine };
 
-// The exact plant (P) of SPEC.md §1.
-struct PlantParams {
-  double k = 150.0;
-  double m = 1.5;
-  double tau_s = 6e-3;
-  double a = 1.2;
-  double b1 = 1.5;
-  double b2 = 2.5;
+// The value of one key: true/false, a number, an integer (buffer_length, substeps, seed:
+// all >= 0) or a name (kinds, integrator, kinematic).
+using KeyValue = std::variant<bool, double, std::uint64_t, std::string>;
+
+// A plant kind's parameters (SPEC.md §9.1): m and τ, which every kind has, and the kind's
+// own values by slot (core/plant_kind.h). Slots the kind does not use hold 0.
+struct PhysicalParams {
+  int kind = 0;  // index into PlantKinds (core/plant_kinds.h); 0 is van der Pol
+  double m = 0.0;
+  double tau_s = 0.0;
+  std::array<double, kMaxKindValues> values{};
+
+  bool operator==(const PhysicalParams&) const = default;
+};
+
+// The exact plant (SPEC.md §1, §9.1); by default the van der Pol oscillator of §1.
+struct PlantParams : PhysicalParams {
+  PlantParams();
   double q0 = 0.0;
   double qdot0 = 0.0;
   Integrator integrator = Integrator::SemiImplicitEuler;
@@ -30,15 +50,23 @@ struct PlantParams {
 };
 
 // The approximate model the controller believes in (hatted symbols).
-struct ModelParams {
-  double k = 100.0;
-  double m = 1.0;
-  double tau_s = 10e-3;
-  double a = 1.0;
-  double b1 = 1.0;
-  double b2 = 2.0;
-
+struct ModelParams : PhysicalParams {
+  ModelParams();
   bool operator==(const ModelParams&) const = default;
+};
+
+// Gives `p` kind `kind` with that kind's defaults: the exact plant's, or (model) the
+// approximate model's.
+void resetToKind(PhysicalParams& p, int kind, bool model);
+
+// The single-variable Robust Fixed Point Transformation (SPEC.md §9.2).
+struct RfptParams {
+  double K = 1e5;
+  double B = -1.0;
+  double A = 1e-5;
+  Sigmoid sigmoid = Sigmoid::Tanh;
+
+  bool operator==(const RfptParams&) const = default;
 };
 
 struct ControllerParams {
@@ -47,17 +75,64 @@ struct ControllerParams {
   double Lambda_per_s = 2.0;
   double R = 1e4;
   double lambda_a = 0.9;
+  DeformationKind deformation = DeformationKind::AbstractRotation;
+  RfptParams rfpt;
 
   bool operator==(const ControllerParams&) const = default;
 };
 
+struct MultisineTerm {
+  double amplitude = 0.0;
+  double omega_rad_per_s = 0.0;
+  double phase_rad = 0.0;
+
+  bool operator==(const MultisineTerm&) const = default;
+};
+
+// The nominal trajectory (SPEC.md §2, §9.4). Keys of the kinds not chosen keep their
+// defaults, so that two scenarios with the same nominal compare equal.
 struct NominalParams {
   NominalKind kind = NominalKind::Sine;
-  double amplitude = 1.0;
-  double omega_rad_per_s = 2.0;
-  double offset = 0.0;
+  double amplitude = 1.0;        // sine
+  double omega_rad_per_s = 2.0;  // sine
+  double offset = 0.0;           // sine, multisine
+  std::vector<MultisineTerm> terms;  // multisine: 1 to 8
+  double from = 0.0;             // smooth-step
+  double to = 1.0;
+  double t_s = 1.0;
+  double rise_s = 1.0;
 
   bool operator==(const NominalParams&) const = default;
+};
+inline constexpr std::size_t kMaxMultisineTerms = 8;
+
+// One force term of d(t) (SPEC.md §9.3). Fields a kind does not use stay 0.
+struct Disturbance {
+  DisturbanceKind kind = DisturbanceKind::Step;
+  double t_s = 0.0;
+  double amplitude = 0.0;
+  double width_s = 0.0;          // pulse
+  double omega_rad_per_s = 0.0;  // sine
+  double phase_rad = 0.0;        // sine
+
+  bool operator==(const Disturbance&) const = default;
+};
+
+// One key an event sets, and its value.
+struct Assignment {
+  std::string key;
+  KeyValue value;
+
+  bool operator==(const Assignment&) const = default;
+};
+
+// Changes of parameters during a run (SPEC.md §9.3): they take effect at the start of the
+// first cycle i with i·δt ≥ t_s, in the order of the list.
+struct Event {
+  double t_s = 0.0;
+  std::vector<Assignment> set;
+
+  bool operator==(const Event&) const = default;
 };
 
 struct Scenario {
@@ -71,6 +146,8 @@ struct Scenario {
   PlantParams plant;
   ModelParams model;
   NominalParams nominal;
+  std::vector<Disturbance> disturbance;
+  std::vector<Event> events;
 
   bool operator==(const Scenario&) const = default;
 
@@ -84,22 +161,44 @@ inline constexpr int kMaxBufferLength = 100000;
 inline constexpr int kMaxSubsteps = 1000000;
 inline constexpr std::int64_t kMaxCycles = 1'000'000'000'000LL;
 inline constexpr std::int64_t kMaxDelaySteps = 10'000'000LL;
-inline constexpr std::uintmax_t kMaxScenarioFileBytes = 1u << 20;  // a scenario is < 2 KiB
+inline constexpr std::uintmax_t kMaxScenarioFileBytes = 1u << 20;  // a scenario is a few KiB
+inline constexpr std::size_t kMaxListEntries = 10000;             // events, disturbance terms
 
-// Raised for any invalid scenario: the message names the key and the rule.
+// Raised for any invalid scenario. what() is the whole message ("--set plant.m=0: plant.m
+// must be a finite number > 0, got 0"); the parts let each front end word it its own way.
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  // A message that is not about one value's rule (malformed JSON, a file that can't be read).
+  explicit ScenarioError(const std::string& message);
+  // "KEY must be RULE, got GOT".
+  ScenarioError(std::string key, std::string rule, std::string got);
+  // Any other message about KEY.
+  static ScenarioError about(std::string key, const std::string& message);
+
+  const std::string& key() const { return key_; }      // the dotted key, empty when none
+  const std::string& rule() const { return rule_; }    // "a finite number > 0"; empty when not a rule
+  const std::string& got() const { return got_; }      // the refused value, as written
+  const std::string& detail() const { return detail_; }  // the message without its context
+  const std::string& context() const { return context_; }
+  // The same error as seen from where the value came from ("--set KEY=VALUE").
+  ScenarioError within(const std::string& context) const;
+  // The same error without any context (to be given another).
+  ScenarioError withoutContext() const { return ScenarioError(key_, rule_, got_, detail_, {}); }
+
+ private:
+  ScenarioError(std::string key, std::string rule, std::string got, std::string detail, std::string context);
+  std::string key_, rule_, got_, detail_, context_;
 };
 
-// Checks every rule of SPEC.md §6 (and the limits above); throws ScenarioError.
+// Checks every rule of SPEC.md §6 and §9 (and the limits above); throws ScenarioError.
 void validate(const Scenario& s);
 
 // JSON text → validated scenario. Missing keys take the defaults; unknown keys, wrong
 // types, out-of-range values and malformed JSON (with line and column) are refused.
 Scenario scenarioFromJson(std::string_view jsonText);
 
-// The whole effective scenario as JSON (every key); loads back to an equal scenario.
+// The whole effective scenario as JSON (every key of its kinds); loads back to an equal
+// scenario.
 std::string scenarioToJson(const Scenario& s);
 
 // Reads a scenario file; names the path when it cannot be read.
@@ -113,16 +212,22 @@ struct Override {
 // Parses "KEY=VALUE"; throws ScenarioError naming the problem.
 Override parseOverride(std::string_view spec);
 
-// Applies overrides to a scenario given as JSON text (a file's or a preset's), then
-// validates the result as a whole.
-Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Override>& overrides);
+// Applies overrides in order with the typed setters of the table of keys (a kind set
+// first gives its defaults to the keys after it), then validates the result as a whole.
+// A refusal names the override ("--set KEY=VALUE: ...").
 Scenario applyOverrides(const Scenario& base, const std::vector<Override>& overrides);
+// The same over a scenario given as JSON text (a file's or a preset's).
+Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Override>& overrides);
 
-// Names of every settable leaf key, dotted ("controller.lambda_a").
-const std::vector<std::string>& scenarioKeys();
+// The scenario with the other controller (SPEC.md §4, §9.3): controller.adaptive flipped
+// in the scenario and in every event that sets it; the same seed, so the same noise.
+Scenario twinOf(const Scenario& s);
 
 std::string_view toString(Integrator i);
 std::string_view toString(Kinematic k);
+std::string_view toString(DeformationKind d);
+std::string_view toString(Sigmoid s);
 std::string_view toString(NominalKind n);
+std::string_view toString(DisturbanceKind d);
 
 }  // namespace fpi

@@ -1,21 +1,23 @@
 #pragma once
-// The simulation loop (SPEC.md §2, §5): measurement, controller cycle, plant, stop rules.
-// All state of a run lives in one Simulation object; the Scenario is an immutable copy,
-// so two runs never share mutable data (twin runs and sweeps run in parallel freely).
+// The simulation loop (SPEC.md §2, §5, §9): events, measurement, the controller's cycle,
+// the plant, the stop rules. All state of a run lives in one Simulation object; the
+// Scenario is an immutable copy, so two runs never share mutable data (twin runs and
+// sweeps run in parallel freely).
+//
+// The plant's kind, the model's kind and the deformation are chosen once, when the
+// Simulation is made: it holds one engine instantiated for them. run() computes many
+// cycles per call into the engine; step() computes one (a virtual call per cycle, for
+// callers that need single cycles).
 
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "core/channels.h"
-#include "core/controller.h"
-#include "core/delayed_plant.h"
-#include "core/nominal.h"
 #include "core/scenario.h"
-#include "core/splitmix64.h"
 
 namespace fpi {
 
@@ -30,35 +32,51 @@ struct RunOutcome {
 
 inline constexpr double kDivergenceLimit = 1e6;  // |q| above this stops the run
 
+// The buffers of the controller after a cycle (the window's buffer view).
+struct BufferSnapshot {
+  std::int64_t cycle = -1;                // the cycle they belong to; -1 before the first
+  std::vector<double> measured;           // W_i, oldest first
+  std::vector<double> fitted;             // F_i = O_i
+  std::vector<double> desired, deformed;  // D_i and X_i of the rotation (empty for RFPT, or unused)
+};
+
+namespace detail {
+class Engine;
+}
+
 class Simulation {
  public:
   explicit Simulation(const Scenario& s);  // s must be valid (fpi::validate)
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
 
   // Computes the next cycle into `row`. Returns false (and computes nothing) when the
   // run has ended: all N cycles done, or the cycle just attempted diverged.
   bool step(Sample& row);
+  // Computes up to rows.size() cycles into `rows`; returns how many (fewer only when the
+  // run ended).
+  std::size_t run(std::span<Sample> rows);
 
-  const Scenario& scenario() const { return scenario_; }
-  std::int64_t totalCycles() const { return totalCycles_; }
-  std::int64_t cyclesDone() const { return outcome_.steps; }
-  const RunOutcome& outcome() const { return outcome_; }
-  bool running() const { return outcome_.status == RunStatus::Running; }
+  // A change of parameters from the next cycle on (the window's live edits): appended to
+  // the scenario's events with t_s = i·δt of that cycle, so that the scenario() run anew
+  // computes the same cycles. The keys must be ones an event may set (checked: throws
+  // ScenarioError). Returns the event's t_s.
+  double addEvent(std::vector<Assignment> set);
+
+  // The scenario of the run, with the events added while it ran.
+  const Scenario& scenario() const;
+  std::int64_t totalCycles() const;
+  std::int64_t cyclesDone() const;
+  const RunOutcome& outcome() const;
+  bool running() const { return outcome().status == RunStatus::Running; }
+  BufferSnapshot buffers() const;
 
  private:
-  void stop(RunStatus status, std::string reason);
-
-  Scenario scenario_;
-  std::int64_t totalCycles_;
-  double invDt_;
-  DelayedPlant plant_;
-  FpiController controller_;
-  NominalSource nominal_;
-  SplitMix64 noise_;
-  RunOutcome outcome_;
+  std::unique_ptr<detail::Engine> engine_;
 };
 
-// The scenario with the other controller: adaptive ↔ non-adaptive, same seed and so the
-// same noise sequence (SPEC.md §4).
-Scenario twinOf(const Scenario& s);
+// The first cycle i with i·δt ≥ t (SPEC.md §9.3), or `never` when none below `never`.
+std::int64_t firstCycleAtOrAfter(double t, double cycleTime_s, std::int64_t never);
 
 }  // namespace fpi

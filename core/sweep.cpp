@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/keys.h"
 #include "core/run.h"
 
 namespace fpi {
@@ -27,12 +28,6 @@ std::string formatSweptValue(double v) {
   return std::string(buf, res.ptr);
 }
 
-bool isKnownKey(const std::string& key) {
-  for (const auto& k : scenarioKeys())
-    if (k == key) return true;
-  return false;
-}
-
 double parseNumber(const std::string& key, const std::string& text, const char* what) {
   double v = 0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -50,7 +45,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
   SweepAxis axis;
   axis.key = spec.substr(0, eq);
   const std::string rest = spec.substr(eq + 1);
-  if (!isKnownKey(axis.key)) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
+  if (!isScenarioKey(axis.key)) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
   if (rest.empty()) throw ScenarioError("--sweep " + axis.key + ": no values given");
   if (rest.find(':') != std::string::npos) {
     const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
@@ -109,9 +104,7 @@ SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes) {
     try {
       plan.scenarios.push_back(applyOverrides(base, overrides));
     } catch (const ScenarioError& e) {
-      std::string msg = e.what();
-      if (msg.rfind("--set ", 0) == 0) msg = msg.substr(msg.find(": ") + 2);
-      throw ScenarioError("--sweep combination " + where + ": " + msg);
+      throw e.withoutContext().within("--sweep combination " + where);
     }
     plan.index.push_back(idx);
     for (std::size_t a = axes.size(); a-- > 0;) {  // the last axis varies fastest

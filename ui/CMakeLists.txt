@@ -9,6 +9,8 @@ target_compile_options(fpi_figures PRIVATE -Wall -Wextra)
 # The interactive window (main window, parameter panel, worker thread, help).
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
+  events_editor.cpp events_editor.h
+  field_table.cpp field_table.h
   help_panel.cpp help_panel.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h

@@ -3,8 +3,6 @@
 #include <QComboBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -14,24 +12,18 @@
 
 #include <qcustomplot.h>
 
+#include "core/keys.h"
 #include "ui/sweep_figure.h"
 
 namespace fpi::ui {
 
 namespace {
 
-// The scenario as a JSON object, to read any dotted key generically.
-QJsonObject jsonOf(const Scenario& s) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(scenarioToJson(s))).object();
-}
-
-std::optional<double> numberAt(const QJsonObject& root, const QString& dottedKey) {
-  const QStringList parts = dottedKey.split(QLatin1Char('.'));
-  QJsonObject o = root;
-  for (int k = 0; k + 1 < parts.size(); ++k) o = o.value(parts[k]).toObject();
-  const QJsonValue v = o.value(parts.back());
-  if (!v.isDouble()) return std::nullopt;
-  return v.toDouble();
+// The value of a numeric key of `s`, if it has that key.
+std::optional<double> numberAt(const Scenario& s, const std::string& key) {
+  const KeyRow* row = findKey(key, s);
+  if (!row || (row->type != ValueType::Number && row->type != ValueType::Integer)) return std::nullopt;
+  return numberOf(row->get(s));
 }
 
 // Core messages are worded for the command line ("--sweep KEY: …"); the map has no flags.
@@ -46,10 +38,12 @@ QString withoutFlag(const char* what) {
 QStringList MapView::numericKeys() {
   static const QStringList keys = [] {
     QStringList out;
-    const QJsonObject root = jsonOf(Scenario{});
     for (const std::string& k : scenarioKeys()) {
-      const QString key = QString::fromStdString(k);
-      if (numberAt(root, key)) out << key;
+      bool numeric = false;
+      for (const KeyRow& row : keyTable())
+        if (row.key == k && (row.type == ValueType::Number || row.type == ValueType::Integer) && row.key != "seed")
+          numeric = true;
+      if (numeric) out << QString::fromStdString(k);
     }
     return out;
   }();
@@ -256,9 +250,9 @@ void MapView::onThreadDone(quint64 generation) {
 
 std::optional<std::pair<double, double>> MapView::operatingPoint() const {
   if (!source_ || plan_.axes.size() != 2) return std::nullopt;
-  const QJsonObject root = jsonOf(source_());
-  const auto x = numberAt(root, QString::fromStdString(plan_.axes[0].key));
-  const auto y = numberAt(root, QString::fromStdString(plan_.axes[1].key));
+  const Scenario s = source_();
+  const auto x = numberAt(s, plan_.axes[0].key);
+  const auto y = numberAt(s, plan_.axes[1].key);
   if (!x || !y) return std::nullopt;
   return std::make_pair(*x, *y);
 }

@@ -1,6 +1,7 @@
 #include "ui/parameter_panel.h"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 
 #include <QComboBox>
@@ -10,51 +11,143 @@
 #include <QLineEdit>
 #include <QRegularExpressionValidator>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 #include "core/presets.h"
+#include "ui/events_editor.h"
+#include "ui/field_table.h"
 #include "ui/parameter_widgets.h"
 
 namespace fpi::ui {
 
 namespace {
 
-constexpr double kHuge = 1e12;  // spin box limit for keys that only need to be finite
+QString utf8(const std::string& s) { return QString::fromStdString(s); }
 
-QString tip(const QString& title, const QString& unit, const QString& body) {
-  QString t = QStringLiteral("<b>%1</b>").arg(title);
-  if (!unit.isEmpty()) t += QStringLiteral(" &nbsp;[%1]").arg(unit);
-  return withMathFont(t + QStringLiteral("<br>") + body);
+// The spin box takes every value the key's rule allows (no clamping of a loaded value).
+std::pair<double, double> rangeOf(const KeyRow& row) {
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (row.type == ValueType::Integer) return {static_cast<double>(row.minimum), static_cast<double>(row.maximum)};
+  switch (row.rule) {
+    case Rule::Finite:
+    case Rule::NonZero: return {-kMax, kMax};
+    case Rule::Positive: return {std::numeric_limits<double>::min(), kMax};
+    case Rule::NonNegative: return {0.0, kMax};
+    case Rule::UnitInterval: return {0.0, 1.0};
+    case Rule::SignedUnitNonZero: return {-1.0, 1.0};
+  }
+  return {-kMax, kMax};
 }
 
-QString formatSeed(std::uint64_t seed) { return QString::number(static_cast<qulonglong>(seed)); }
+// A spin box step of about a tenth of the default's size (1 for integers).
+double stepOf(const KeyRow& row, const Scenario& s) {
+  if (row.type == ValueType::Integer) return 1.0;
+  const double v = row.defaultValue ? std::abs(numberOf(row.defaultValue(s))) : 1.0;
+  if (!(v > 0.0) || !std::isfinite(v)) return 0.1;
+  return std::pow(10.0, std::floor(std::log10(v)) - 1.0) * (v < 10 ? 1.0 : 10.0);
+}
+
+QString groupTitle(KeyGroup g) {
+  switch (g) {
+    case KeyGroup::Controller: return ParameterPanel::tr("Controller");
+    case KeyGroup::Rfpt: return ParameterPanel::tr("RFPT deformation");
+    case KeyGroup::Timing: return ParameterPanel::tr("Timing && noise");
+    case KeyGroup::Plant: return ParameterPanel::tr("Plant (exact)");
+    case KeyGroup::Model: return ParameterPanel::tr("Model (approximate)");
+    case KeyGroup::Nominal: return ParameterPanel::tr("Nominal trajectory");
+    case KeyGroup::Disturbance: return ParameterPanel::tr("Disturbance forces");
+    case KeyGroup::Events: return ParameterPanel::tr("Events");
+  }
+  return {};
+}
+
+QString groupToolTip(KeyGroup g) {
+  switch (g) {
+    case KeyGroup::Controller: return ParameterPanel::tr("The fixed point iteration-based adaptive controller (SPEC.md §2, §3, §9.2)");
+    case KeyGroup::Rfpt: return ParameterPanel::tr("The Robust Fixed Point Transformation (SPEC.md §9.2)");
+    case KeyGroup::Timing: return ParameterPanel::tr("Control cycle, run length and measurement noise (SPEC.md §2, §4)");
+    case KeyGroup::Plant: return ParameterPanel::tr("The system that is really controlled (SPEC.md §1, §9.1)");
+    case KeyGroup::Model: return ParameterPanel::tr("The imprecise model the controller computes its force from (hatted symbols)");
+    case KeyGroup::Nominal: return ParameterPanel::tr("The motion to track (SPEC.md §2, §9.4)");
+    case KeyGroup::Disturbance: return ParameterPanel::tr("Forces on the plant that the model does not know (SPEC.md §9.3)");
+    case KeyGroup::Events: return ParameterPanel::tr("Changes of parameters during the run (SPEC.md §9.3)");
+  }
+  return {};
+}
+
+constexpr KeyGroup kGroups[] = {KeyGroup::Controller, KeyGroup::Rfpt,    KeyGroup::Timing,      KeyGroup::Plant,
+                                KeyGroup::Model,      KeyGroup::Nominal, KeyGroup::Disturbance, KeyGroup::Events};
+
+bool isKindKey(const KeyRow& row) {
+  return row.key == "plant.kind" || row.key == "model.kind" || row.key == "nominal.kind" ||
+         row.key == "controller.deformation";
+}
 
 }  // namespace
+
+QString ParameterPanel::labelOf(const KeyRow& row) {
+  QString label = utf8(row.label);
+  if (!row.unit.empty()) label += QStringLiteral(" [%1]").arg(utf8(row.unit));
+  return label;
+}
+
+QString ParameterPanel::toolTipOf(const KeyRow& row) {
+  QString what;
+  switch (row.type) {
+    case ValueType::Number: what = utf8(ruleText(row.rule)); break;
+    case ValueType::Integer: what = utf8(ruleOf(row)); break;
+    default: break;
+  }
+  QString head = QStringLiteral("<b>%1</b>").arg(utf8(row.label).toHtmlEscaped());
+  if (!row.symbol.empty() && row.label.find(row.symbol) == std::string::npos)
+    head += QStringLiteral(" (%1)").arg(utf8(row.symbol).toHtmlEscaped());
+  QStringList facts;
+  if (!row.unit.empty()) facts << utf8(row.unit).toHtmlEscaped();
+  if (!what.isEmpty()) facts << what.toHtmlEscaped();
+  if (!facts.isEmpty()) head += QStringLiteral(" &nbsp;[%1]").arg(facts.join(QStringLiteral(", ")));
+  QString body = utf8(row.help).toHtmlEscaped();
+  if (row.eventable) body += tr(" An event may change it during a run.");
+  return withMathFont(QStringLiteral("%1<br>%2<br><span style=\"color:gray\">%3</span>")
+                          .arg(head, body, utf8(row.key).toHtmlEscaped()));
+}
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
   outer->setSpacing(4);
 
-  // Preset selector (SPEC.md §8).
+  // Preset selector: the seed paper's simulations (SPEC.md §8), then those beyond it (§9.5).
   auto* presetRow = new QFormLayout;
   presetRow->setContentsMargins(6, 6, 6, 0);
   presetCombo_ = new QComboBox(this);
   presetCombo_->setObjectName(QStringLiteral("presetCombo"));
   presetCombo_->addItem(tr("Custom"), QString());
+  bool beyondHeader = false;
+  auto addHeader = [this](const QString& text) {
+    presetCombo_->addItem(text, QString());
+    auto* model = qobject_cast<QStandardItemModel*>(presetCombo_->model());
+    if (model) model->item(presetCombo_->count() - 1)->setEnabled(false);
+  };
+  addHeader(tr("— the seed paper —"));
   for (const Preset& p : presets()) {
+    const bool paper = !p.figures.empty();
+    if (!paper && !beyondHeader) {
+      addHeader(tr("— beyond the paper —"));
+      beyondHeader = true;
+    }
     presetCombo_->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
+    const QString description = QString::fromStdString(p.description).toHtmlEscaped();
     presetCombo_->setItemData(presetCombo_->count() - 1,
-                              withMathFont(tr("Seed paper figures %1: %2")
-                                               .arg(QString::fromStdString(p.figures),
-                                                    QString::fromStdString(p.description).toHtmlEscaped())),
+                              withMathFont(paper ? tr("Seed paper figures %1: %2").arg(QString::fromStdString(p.figures), description)
+                                                 : description),
                               Qt::ToolTipRole);
   }
-  presetCombo_->setToolTip(tip(tr("Preset"), {},
-                               tr("The simulations of the seed paper (SPEC.md §8). Choosing one replaces every "
-                                  "parameter and restarts the run; editing any parameter afterwards shows "
-                                  "\"Custom\".")));
+  presetCombo_->setToolTip(withMathFont(tr("<b>Preset</b><br>The simulations of the seed paper (SPEC.md §8) and twelve "
+                                           "beyond it (§9.5). Choosing one replaces every parameter and restarts the "
+                                           "run; editing any parameter afterwards shows \"Custom\".")));
   presetRow->addRow(tr("Preset"), presetCombo_);
   outer->addLayout(presetRow);
   presetDescription_ = new QLabel(this);
@@ -74,257 +167,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   errorLabel_->setVisible(false);
   outer->addWidget(errorLabel_);
 
-  auto* scroll = new QScrollArea(this);
-  scroll->setObjectName(QStringLiteral("parameterScroll"));
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* content = new QWidget(scroll);
-  auto* groups = new QVBoxLayout(content);
-  groups->setContentsMargins(4, 0, 4, 4);
-  scroll->setWidget(content);
-  outer->addWidget(scroll, 1);
-
-  QFormLayout* form = nullptr;
-  auto group = [&](const QString& title, const QString& toolTip) {
-    auto* box = new QGroupBox(title, content);
-    box->setToolTip(toolTip);
-    form = new QFormLayout(box);
-    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-    form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
-    form->setContentsMargins(6, 4, 6, 4);
-    form->setVerticalSpacing(3);
-    groups->addWidget(box);
-  };
-  std::vector<QLabel*> labels;
-  auto addLabel = [&](const QString& text, QWidget* field, const QString& toolTip) {
-    auto* label = new QLabel(text, content);
-    labels.push_back(label);
-    label->setToolTip(toolTip);
-    label->setBuddy(field);
-    form->addRow(label, field);
-  };
-
-  // A slider with its spin box.
-  auto linked = [&](const QString& key, const QString& label, const QString& toolTip, LinkedSlider::Scale scale,
-                    double sliderMin, double sliderMax, double spinMin, double spinMax,
-                    std::function<double(const Scenario&)> get, std::function<void(Scenario&, double)> set) {
-    auto* editor = new LinkedSlider(scale, sliderMin, sliderMax, spinMin, spinMax, content);
-    editor->setObjectNames(key);
-    editor->setToolTips(toolTip);
-    connect(editor, &LinkedSlider::valueChanged, this, &ParameterPanel::edited);
-    addLabel(label, editor, toolTip);
-    numbers_.push_back({std::move(get), std::move(set), editor, nullptr});
-  };
-  // A spin box alone.
-  auto spin = [&](const QString& key, const QString& label, const QString& toolTip, double min, double max,
-                  double step, std::function<double(const Scenario&)> get,
-                  std::function<void(Scenario&, double)> set, bool integer = false) {
-    auto* box = new SciSpinBox(content);
-    box->setObjectName(key);
-    box->setRange(min, max);
-    box->setSingleStep(step);
-    box->setIntegerOnly(integer);
-    box->setToolTip(toolTip);
-    connect(box, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::edited);
-    addLabel(label, box, toolTip);
-    numbers_.push_back({std::move(get), std::move(set), nullptr, box});
-  };
-  auto choice = [&](const QString& key, const QString& label, const QString& toolTip,
-                    const std::vector<std::pair<QString, QString>>& items,
-                    std::function<QString(const Scenario&)> get, std::function<void(Scenario&, const QString&)> set) {
-    auto* combo = new QComboBox(content);
-    combo->setObjectName(key);
-    for (const auto& [text, data] : items) combo->addItem(text, data);
-    combo->setToolTip(toolTip);
-    connect(combo, &QComboBox::activated, this, &ParameterPanel::edited);
-    addLabel(label, combo, toolTip);
-    choices_.push_back({std::move(get), std::move(set), combo});
-  };
-
-  using Scale = LinkedSlider::Scale;
-
-  // ---- Controller --------------------------------------------------------------------
-  group(tr("Controller"), tr("The fixed point iteration-based adaptive controller (SPEC.md §2, §3)"));
-  linked("buffer_length", tr("Buffer length L"),
-         tip(tr("L — buffer length"), tr("samples, integer ≥ 3"),
-             tr("How many of the latest measured positions the quadratic least-squares filter fits and the "
-                "abstract rotation works on. A longer buffer smooths noise better but lags behind the motion: "
-                "the paper finds L = 5 good and L = 25 too long. L = 3 means no smoothing.")),
-         Scale::Integer, 3, 50, 3, kMaxBufferLength,
-         [](const Scenario& s) { return double(s.bufferLength); },
-         [](Scenario& s, double v) { s.bufferLength = static_cast<int>(v); });
-  spin("controller.Lambda_per_s", tr("Λ"),
-       tip(tr("Λ — kinematic feedback gain"), tr("1/s, > 0"),
-           tr("Pole of the kinematic block: the tracking error is prescribed to decay like (d/dt + Λ)³∫e = 0 "
-              "(PID) or (d/dt + Λ)²e = 0 (PD). Larger Λ corrects errors faster but asks for larger "
-              "accelerations and forces.")),
-       1e-6, 1e6, 0.5, [](const Scenario& s) { return s.controller.Lambda_per_s; },
-       [](Scenario& s, double v) { s.controller.Lambda_per_s = v; });
-  linked("controller.R", tr("R"),
-         tip(tr("R — radius of the buffer dimension"), tr("same unit as q, > 0"),
-             tr("The buffers are lifted onto a sphere of radius R in one more dimension, where the abstract "
-                "rotation works. Larger R makes each rotation smaller and the adaptation gentler; R must exceed "
-                "the norm of every buffer, or the run stops with \"buffer norm ≥ R\".")),
-         Scale::Logarithmic, 1, 1e6, 1e-6, 1e15, [](const Scenario& s) { return s.controller.R; },
-         [](Scenario& s, double v) { s.controller.R = v; });
-  linked("controller.lambda_a", tr("λₐ"),
-         tip(tr("λₐ — rotation fraction"), tr("dimensionless, 0 … 1"),
-             tr("Fraction of the angle between the observed and the desired buffer that each cycle's rotation "
-                "applies. 0 switches the adaptation off; 1 rotates fully. Smaller values converge more slowly "
-                "but more calmly; the paper uses 0.9.")),
-         Scale::Linear, 0, 1, 0, 1, [](const Scenario& s) { return s.controller.lambda_a; },
-         [](Scenario& s, double v) { s.controller.lambda_a = v; });
-  choice("controller.kinematic", tr("Kinematic block"),
-         tip(tr("Kinematic block"), {},
-             tr("PID: q̈ᴰᵉˢ = q̈ᴺ + 3Λė + 3Λ²e + Λ³∫e (with the error integral, removes steady errors). "
-                "PD: q̈ᴰᵉˢ = q̈ᴺ + 2Λė + Λ²e.")),
-         {{tr("PID"), QStringLiteral("PID")}, {tr("PD"), QStringLiteral("PD")}},
-         [](const Scenario& s) { return QString::fromUtf8(toString(s.controller.kinematic)); },
-         [](Scenario& s, const QString& v) { s.controller.kinematic = v == QLatin1String("PD") ? Kinematic::PD : Kinematic::PID; });
-
-  // ---- Timing & noise ----------------------------------------------------------------
-  group(tr("Timing && noise"), tr("Control cycle, run length and measurement noise (SPEC.md §2, §4)"));
-  linked("cycle_time_s", tr("Cycle time δt"),
-         tip(tr("δt — control cycle time"), tr("s, > 0 and ≤ T"),
-             tr("The controller measures and sets u once per cycle. The accelerations are estimated by "
-                "dividing by δt², so a finer δt amplifies measurement noise into the control force; the paper "
-                "finds δt = 10 ms far calmer than 1 ms with noise.")),
-         Scale::Logarithmic, 1e-4, 1e-1, 1e-9, 1e6, [](const Scenario& s) { return s.cycleTime_s; },
-         [](Scenario& s, double v) { s.cycleTime_s = v; });
-  spin("duration_s", tr("Duration T"),
-       tip(tr("T — duration of the run"), tr("s, > 0"),
-           tr("Simulated time; the run has N = round(T/δt) control cycles and the time axes span it.")),
-       1e-6, 1e9, 1, [](const Scenario& s) { return s.duration_s; }, [](Scenario& s, double v) { s.duration_s = v; });
-  linked("noise_amplitude", tr("Noise amplitude"),
-         tip(tr("A_noise — measurement noise amplitude"), tr("same unit as q, ≥ 0"),
-             tr("The controller sees q̃ = q + A_noise·2(0.5 − r), r uniform in [0, 1): uniform noise in "
-                "±A_noise. The paper uses 0.02. More noise makes the estimated accelerations and the control "
-                "force fluctuate.")),
-         Scale::Linear, 0, 0.1, 0, 1e6, [](const Scenario& s) { return s.noiseAmplitude; },
-         [](Scenario& s, double v) { s.noiseAmplitude = v; });
-  {
-    seedEdit_ = new QLineEdit(content);
-    seedEdit_->setObjectName(QStringLiteral("seed"));
-    seedEdit_->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("\\d{0,20}")), seedEdit_));
-    seedEdit_->setAlignment(Qt::AlignRight);
-    const QString t = tip(tr("Seed of the noise generator"), tr("integer ≥ 0"),
-                          tr("SplitMix64 seed (SPEC.md §4): the same seed gives the same noise on every machine, and "
-                             "both twins of a comparison get the same sequence. Change it to see another noise "
-                             "realisation."));
-    seedEdit_->setToolTip(t);
-    connect(seedEdit_, &QLineEdit::editingFinished, this, [this] {
-      if (seedEdit_->isModified()) {
-        seedEdit_->setModified(false);
-        emit edited();
-      }
-    });
-    addLabel(tr("Seed"), seedEdit_, t);
-  }
-  spin("metrics_from_s", tr("Metrics from"),
-       tip(tr("Start of the metrics window"), tr("s, ≥ 0"),
-           tr("The metrics (rms error, IAE, control effort, …) count only the cycles with t ≥ this time, "
-              "e.g. to leave out the initial transient.")),
-       0, 1e9, 0.5, [](const Scenario& s) { return s.metricsFrom_s; }, [](Scenario& s, double v) { s.metricsFrom_s = v; });
-
-  // ---- Plant and model (seed Table 1) ------------------------------------------------
-  struct Physical {
-    const char* name;
-    QString label, modelLabel, title, unit, body;
-    double min, max, step;
-    double PlantParams::*plant;
-    double ModelParams::*model;
-  };
-  const std::vector<Physical> physical = {
-      {"k", tr("Stiffness k"), tr("Stiffness k"), tr("k — \"spring stiffness\""), tr("N/m"),
-       tr("Restoring force −k·q(t−τ). Larger k makes the free oscillation faster."), -kHuge, kHuge, 10,
-       &PlantParams::k, &ModelParams::k},
-      {"m", tr("Inertia m"), tr("Inertia m"), tr("m — \"inertia\""), tr("kg, > 0"),
-       tr("Divides the sum of the forces: q̈ = (…)/m. A larger m responds more slowly to u."), 0, kHuge, 0.1,
-       &PlantParams::m, &ModelParams::m},
-      {"tau_s", tr("Delay τ"), tr("Delay τ"), tr("τ — time delay"), tr("s, ≥ 0"),
-       tr("The forces act on the state of τ seconds ago. A longer delay makes the system harder to control."), 0,
-       1e6, 1e-3, &PlantParams::tau_s, &ModelParams::tau_s},
-      {"a", tr("Separator a"), tr("Separator a"), tr("a — separator"), tr("m"),
-       tr("Where the van der Pol term changes sign: it pumps energy in for |q| < a and damps for |q| > a."),
-       -kHuge, kHuge, 0.1, &PlantParams::a, &ModelParams::a},
-      {"b1", tr("Excitation b₁"), tr("Excitation b₁"), tr("b₁ — excitation / damping strength"), tr("N·s/m"),
-       tr("Strength of the van der Pol term b₁(a² − q²)q̇; larger b₁ means a stronger self-excited oscillation."),
-       -kHuge, kHuge, 0.1, &PlantParams::b1, &ModelParams::b1},
-      {"b2", tr("Damping b₂"), tr("Damping b₂"), tr("b₂ — viscous damping"), tr("N·s/m"),
-       tr("Ordinary viscous damping −b₂·q̇."), -kHuge, kHuge, 0.1, &PlantParams::b2, &ModelParams::b2},
-  };
-
-  group(tr("Plant (exact)"), tr("The van der Pol oscillator with delay that is really controlled (SPEC.md §1)"));
-  for (const Physical& p : physical) {
-    const auto member = p.plant;
-    spin(QStringLiteral("plant.") + QLatin1String(p.name), p.label,
-         tip(p.title + tr(" of the exact plant"), p.unit,
-             p.body + tr(" The controller does not know this value; it uses the model's.")),
-         p.min, p.max, p.step, [member](const Scenario& s) { return s.plant.*member; },
-         [member](Scenario& s, double v) { s.plant.*member = v; });
-  }
-  spin("plant.q0", tr("Initial position"),
-       tip(tr("q(0) — initial position"), tr("m"), tr("The plant's position at t = 0 (and its history before).")),
-       -kHuge, kHuge, 0.1, [](const Scenario& s) { return s.plant.q0; }, [](Scenario& s, double v) { s.plant.q0 = v; });
-  spin("plant.qdot0", tr("Initial velocity"),
-       tip(tr("q̇(0) — initial velocity"), tr("m/s"), tr("The plant's velocity at t = 0 (and its history before).")),
-       -kHuge, kHuge, 0.1, [](const Scenario& s) { return s.plant.qdot0; },
-       [](Scenario& s, double v) { s.plant.qdot0 = v; });
-  choice("plant.integrator", tr("Integrator"),
-         tip(tr("Integration of the plant"), {},
-             tr("Semi-implicit Euler (default) updates q̇ first and q with the new q̇; explicit Euler uses the old "
-                "q̇. Both hold u constant over a cycle.")),
-         {{tr("semi-implicit Euler"), QStringLiteral("semi-implicit-euler")},
-          {tr("explicit Euler"), QStringLiteral("explicit-euler")}},
-         [](const Scenario& s) { return QString::fromUtf8(toString(s.plant.integrator)); },
-         [](Scenario& s, const QString& v) {
-           s.plant.integrator = v == QLatin1String("explicit-euler") ? Integrator::ExplicitEuler : Integrator::SemiImplicitEuler;
-         });
-  spin("plant.substeps", tr("Substeps"),
-       tip(tr("Integration substeps per cycle"), tr("integer ≥ 1"),
-           tr("The plant is integrated with steps h = δt/substeps; more substeps integrate the plant more "
-              "accurately (and resolve its delay on a finer grid) at a higher cost.")),
-       1, kMaxSubsteps, 1, [](const Scenario& s) { return double(s.plant.substeps); },
-       [](Scenario& s, double v) { s.plant.substeps = static_cast<int>(v); }, true);
-
-  group(tr("Model (approximate)"),
-        tr("The imprecise model the controller computes its force from (hatted symbols, seed Table 1)"));
-  for (const Physical& p : physical) {
-    const auto member = p.model;
-    spin(QStringLiteral("model.") + QLatin1String(p.name), p.modelLabel,
-         tip(p.title + tr(" of the approximate model (hatted)"), p.unit,
-             tr("The value the controller believes in: u = m̂·q̈ᴰᵉᶠ + k̂·q̄ − b̂₁(â² − q̄²)q̄̇ + b̂₂·q̄̇ with the "
-                "filtered state delayed by τ̂. The further it is from the plant's, the more the adaptive "
-                "deformation has to do.")),
-         p.min, p.max, p.step, [member](const Scenario& s) { return s.model.*member; },
-         [member](Scenario& s, double v) { s.model.*member = v; });
-  }
-
-  group(tr("Nominal trajectory"), tr("The motion to track: qᴺ(t) = c + A·sin(ωt)"));
-  {
-    auto* kind = new QLabel(tr("sine: qᴺ(t) = c + A·sin(ωt)"), content);
-    kind->setObjectName(QStringLiteral("nominal.kind"));
-    addLabel(tr("Kind"), kind, tr("The nominal trajectory is a sine (the only kind of SPEC.md §2)."));
-  }
-  spin("nominal.amplitude", tr("Amplitude A"),
-       tip(tr("A — amplitude of the nominal sine"), tr("m"), tr("Larger amplitudes ask for larger accelerations.")),
-       -kHuge, kHuge, 0.1, [](const Scenario& s) { return s.nominal.amplitude; },
-       [](Scenario& s, double v) { s.nominal.amplitude = v; });
-  spin("nominal.omega_rad_per_s", tr("Frequency ω"),
-       tip(tr("ω — angular frequency of the nominal sine"), tr("rad/s"),
-           tr("Faster motions ask for accelerations growing like ω² and make the buffer's lag more visible.")),
-       -kHuge, kHuge, 0.5, [](const Scenario& s) { return s.nominal.omega_rad_per_s; },
-       [](Scenario& s, double v) { s.nominal.omega_rad_per_s = v; });
-  spin("nominal.offset", tr("Offset c"),
-       tip(tr("c — offset of the nominal sine"), tr("m"), tr("Shifts the whole nominal trajectory.")), -kHuge, kHuge,
-       0.1, [](const Scenario& s) { return s.nominal.offset; }, [](Scenario& s, double v) { s.nominal.offset = v; });
-
-  groups->addStretch(1);
-  // One label column width in every group, so the editors line up.
-  int labelWidth = 0;
-  for (QLabel* l : labels) labelWidth = std::max(labelWidth, l->sizeHint().width());
-  for (QLabel* l : labels) l->setMinimumWidth(labelWidth);
+  scroll_ = new QScrollArea(this);
+  scroll_->setObjectName(QStringLiteral("parameterScroll"));
+  scroll_->setWidgetResizable(true);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  outer->addWidget(scroll_, 1);
 
   connect(presetCombo_, &QComboBox::activated, this, [this](int index) {
     showPresetDescription();
@@ -334,37 +182,217 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   setScenario(Scenario{});
 }
 
-void ParameterPanel::setScenario(const Scenario& s) {
-  base_ = s;
-  for (NumberEditor& e : numbers_) {
-    const double v = e.get(s);
-    if (e.linked) e.linked->setValue(v);
-    else {
-      const QSignalBlocker block(e.spin);
-      e.spin->setValue(v);
+std::vector<const KeyRow*> ParameterPanel::shownRows(const Scenario& s) const {
+  std::vector<const KeyRow*> rows;
+  const bool rfpt = showAllControllers_ || s.controller.deformation == DeformationKind::Rfpt;
+  for (const KeyRow* row : keysOf(s)) {
+    if (row->group == KeyGroup::Rfpt && !rfpt) continue;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayout* form) {
+  KeyEditor e;
+  e.row = &row;
+  const QString key = utf8(row.key);
+  const QString tip = toolTipOf(row);
+  QWidget* field = nullptr;
+  if (row.type == ValueType::Choice) {
+    e.combo = new QComboBox(parent);
+    e.combo->setObjectName(key);
+    for (const auto& c : row.choices) e.combo->addItem(utf8(c), utf8(c));
+    e.combo->setToolTip(tip);
+    const KeyRow* r = &row;
+    connect(e.combo, &QComboBox::activated, this, [this, r, combo = e.combo] {
+      if (isKindKey(*r)) onKindChosen(*r, combo->currentData().toString());
+      else emit edited();
+    });
+    field = e.combo;
+  } else if (row.type == ValueType::Integer && row.maximum > (std::uint64_t{1} << 53)) {
+    e.line = new QLineEdit(parent);
+    e.line->setObjectName(key);
+    e.line->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("\\d{0,20}")), e.line));
+    e.line->setAlignment(Qt::AlignRight);
+    e.line->setToolTip(tip);
+    connect(e.line, &QLineEdit::editingFinished, this, [this, line = e.line] {
+      if (line->isModified()) {
+        line->setModified(false);
+        emit edited();
+      }
+    });
+    field = e.line;
+  } else {
+    const auto [lo, hi] = rangeOf(row);
+    if (row.editor == Editor::Spin || row.editor == Editor::Hidden) {
+      e.spin = new SciSpinBox(parent);
+      e.spin->setObjectName(key);
+      e.spin->setRange(lo, hi);
+      e.spin->setSingleStep(stepOf(row, base_));
+      e.spin->setIntegerOnly(row.type == ValueType::Integer);
+      e.spin->setToolTip(tip);
+      connect(e.spin, &QDoubleSpinBox::valueChanged, this, &ParameterPanel::edited);
+      field = e.spin;
+    } else {
+      const auto scale = row.editor == Editor::LogSlider    ? LinkedSlider::Scale::Logarithmic
+                         : row.editor == Editor::IntegerSlider ? LinkedSlider::Scale::Integer
+                                                               : LinkedSlider::Scale::Linear;
+      e.linked = new LinkedSlider(scale, row.sliderMin, row.sliderMax, lo, hi, parent);
+      e.linked->setObjectNames(key);
+      e.linked->setToolTips(tip);
+      connect(e.linked, &LinkedSlider::valueChanged, this, &ParameterPanel::edited);
+      field = e.linked;
     }
   }
-  for (ChoiceEditor& c : choices_) {
-    const QSignalBlocker block(c.combo);
-    c.combo->setCurrentIndex(std::max(0, c.combo->findData(c.get(s))));
+  auto* label = new QLabel(withMathFont(labelOf(row).toHtmlEscaped()), parent);
+  label->setToolTip(tip);
+  label->setBuddy(field);
+  form->addRow(label, field);
+  editors_.push_back(e);
+  return label;
+}
+
+void ParameterPanel::rebuild(const Scenario& s) {
+  const int scrolled = scroll_->verticalScrollBar()->value();
+  editors_.clear();
+  disturbance_ = terms_ = nullptr;
+  events_ = nullptr;
+  auto* content = new QWidget;
+  auto* groups = new QVBoxLayout(content);
+  groups->setContentsMargins(4, 0, 4, 4);
+  std::vector<QLabel*> labels;
+  for (KeyGroup g : kGroups) {
+    std::vector<const KeyRow*> rows;
+    for (const KeyRow* row : shown_)
+      if (row->group == g) rows.push_back(row);
+    if (rows.empty()) continue;
+    auto* box = new QGroupBox(groupTitle(g), content);
+    box->setObjectName(QStringLiteral("group/") + groupTitle(g).remove(QLatin1Char('&')));
+    box->setToolTip(groupToolTip(g));
+    auto* form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    form->setContentsMargins(6, 4, 6, 4);
+    form->setVerticalSpacing(3);
+    for (const KeyRow* row : rows) {
+      if (row->type == ValueType::List) {
+        if (row->key == "disturbance") {
+          disturbance_ = new FieldTable(disturbanceFields(),
+                                        {DisturbanceKind::Step, DisturbanceKind::Pulse, DisturbanceKind::Sine},
+                                        static_cast<int>(kMaxListEntries), box);
+          disturbance_->setObjectName(QStringLiteral("disturbance"));
+          disturbance_->setToolTip(toolTipOf(*row));
+          connect(disturbance_, &FieldTable::edited, this, &ParameterPanel::edited);
+          form->addRow(disturbance_);
+        } else if (row->key == "events") {
+          events_ = new EventsEditor(box);
+          events_->setObjectName(QStringLiteral("events"));
+          connect(events_, &EventsEditor::edited, this, &ParameterPanel::edited);
+          form->addRow(events_);
+        } else if (row->key == "nominal.terms") {
+          terms_ = new FieldTable(multisineFields(), {}, static_cast<int>(kMaxMultisineTerms), box);
+          terms_->setObjectName(QStringLiteral("nominal.terms"));
+          terms_->setToolTip(toolTipOf(*row));
+          connect(terms_, &FieldTable::edited, this, &ParameterPanel::edited);
+          form->addRow(new QLabel(withMathFont(labelOf(*row)), box));
+          form->addRow(terms_);
+        }
+        continue;
+      }
+      if (row->editor == Editor::Hidden) continue;
+      labels.push_back(addEditor(*row, box, form));
+    }
+    groups->addWidget(box);
   }
-  const QSignalBlocker block(seedEdit_);
-  seedEdit_->setText(formatSeed(s.seed));
-  seedEdit_->setModified(false);
+  groups->addStretch(1);
+  // One label column width in every group, so the editors line up.
+  int labelWidth = 0;
+  for (QLabel* l : labels) labelWidth = std::max(labelWidth, l->sizeHint().width());
+  for (QLabel* l : labels) l->setMinimumWidth(labelWidth);
+  scroll_->setWidget(content);  // deletes the previous content
+  scroll_->verticalScrollBar()->setValue(scrolled);
+}
+
+void ParameterPanel::setValues(const Scenario& s) {
+  for (KeyEditor& e : editors_) {
+    if (!e.row->get) continue;
+    const KeyValue v = e.row->get(s);
+    if (e.combo) {
+      const QSignalBlocker block(e.combo);
+      e.combo->setCurrentIndex(std::max(0, e.combo->findData(utf8(describe(v, false)))));
+    } else if (e.line) {
+      const QSignalBlocker block(e.line);
+      e.line->setText(utf8(describe(v, false)));
+      e.line->setModified(false);
+    } else if (e.linked) {
+      e.linked->setValue(numberOf(v));
+    } else if (e.spin) {
+      const QSignalBlocker block(e.spin);
+      e.spin->setValue(numberOf(v));
+    }
+  }
+  if (disturbance_) disturbance_->setEntries(entriesOf(s.disturbance));
+  if (terms_) terms_->setEntries(entriesOf(s.nominal.terms));
+  if (events_) events_->setScenario(s);
+}
+
+void ParameterPanel::setScenario(const Scenario& s) {
+  base_ = s;
+  const auto rows = shownRows(s);
+  if (rows != shown_ || editors_.empty()) {
+    shown_ = rows;
+    rebuild(s);
+  }
+  setValues(s);
+}
+
+void ParameterPanel::setShowAllControllers(bool on) {
+  if (on == showAllControllers_) return;
+  Scenario s = base_;
+  try {
+    s = scenario();
+  } catch (const ScenarioError&) {
+  }
+  showAllControllers_ = on;
+  setScenario(s);
 }
 
 Scenario ParameterPanel::scenario() const {
   Scenario s = base_;
-  for (const NumberEditor& e : numbers_) e.set(s, e.linked ? e.linked->value() : e.spin->value());
-  for (const ChoiceEditor& c : choices_) c.set(s, c.combo->currentData().toString());
-  const QByteArray seedText = seedEdit_->text().trimmed().toLatin1();
-  std::uint64_t seed = 0;
-  const auto [ptr, ec] = std::from_chars(seedText.constData(), seedText.constData() + seedText.size(), seed);
-  if (seedText.isEmpty() || ec != std::errc{} || ptr != seedText.constData() + seedText.size())
-    throw ScenarioError("seed must be an integer from 0 to " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
-                        ", got '" + seedText.toStdString() + "'");
-  s.seed = seed;
+  for (const KeyEditor& e : editors_) {
+    if (isKindKey(*e.row)) continue;  // in base_ already: applied when chosen (a kind resets its keys)
+    if (e.combo) e.row->assign(s, e.combo->currentData().toString().toStdString());
+    else if (e.line) {
+      const QByteArray text = e.line->text().trimmed().toLatin1();
+      std::uint64_t v = 0;
+      const auto [ptr, ec] = std::from_chars(text.constData(), text.constData() + text.size(), v);
+      if (text.isEmpty() || ec != std::errc{} || ptr != text.constData() + text.size())
+        throw ScenarioError(e.row->key, ruleOf(*e.row), "'" + text.toStdString() + "'");
+      e.row->assign(s, v);
+    } else {
+      const double v = e.linked ? e.linked->value() : e.spin->value();
+      if (e.row->type == ValueType::Integer) e.row->assign(s, static_cast<std::uint64_t>(std::llround(v)));
+      else e.row->assign(s, v);
+    }
+  }
+  if (disturbance_) s.disturbance = disturbanceOf(disturbance_->entries("disturbance"));
+  if (terms_) s.nominal.terms = termsOf(terms_->entries("nominal.terms"));
+  if (events_) s.events = events_->events();
   return s;
+}
+
+// A kind gives its keys their defaults (core/keys.h): the panel is rebuilt with them.
+void ParameterPanel::onKindChosen(const KeyRow& row, const QString& value) {
+  Scenario s = base_;
+  try {
+    s = scenario();
+  } catch (const ScenarioError&) {
+  }
+  row.assign(s, value.toStdString());
+  if (row.key == "nominal.kind" && s.nominal.kind == NominalKind::Multisine && s.nominal.terms.empty())
+    s.nominal.terms = {MultisineTerm{1.0, 2.0, 0.0}};
+  setScenario(s);
+  emit edited();
 }
 
 void ParameterPanel::setError(const QString& message) {
@@ -376,7 +404,7 @@ QString ParameterPanel::error() const { return errorLabel_->isVisible() ? errorL
 
 void ParameterPanel::setPresetName(const QString& name) {
   const QSignalBlocker block(presetCombo_);
-  presetCombo_->setCurrentIndex(std::max(0, presetCombo_->findData(name)));
+  presetCombo_->setCurrentIndex(name.isEmpty() ? 0 : std::max(0, presetCombo_->findData(name)));
   showPresetDescription();
 }
 
@@ -384,12 +412,14 @@ QString ParameterPanel::presetName() const { return presetCombo_->currentData().
 
 void ParameterPanel::showPresetDescription() {
   const QString name = presetCombo_->currentData().toString();
-  if (const Preset* p = name.isEmpty() ? nullptr : findPreset(name.toStdString()))
-    presetDescription_->setText(withMathFont(tr("Seed figures %1 — %2")
-                                                 .arg(QString::fromStdString(p->figures),
-                                                      QString::fromStdString(p->description).toHtmlEscaped())));
-  else
+  if (const Preset* p = name.isEmpty() ? nullptr : findPreset(name.toStdString())) {
+    const QString description = QString::fromStdString(p->description).toHtmlEscaped();
+    presetDescription_->setText(withMathFont(p->figures.empty() ? tr("Beyond the paper — %1").arg(description)
+                                                                : tr("Seed figures %1 — %2")
+                                                                      .arg(QString::fromStdString(p->figures), description)));
+  } else {
     presetDescription_->setText(tr("Parameters edited by hand or loaded from a file."));
+  }
 }
 
 }  // namespace fpi::ui

@@ -55,13 +55,17 @@ nlohmann::json readJson(const QString& path) { return nlohmann::json::parse(read
 
 }  // namespace
 
-TEST(Cli, ListPresetsPrintsTheTwelveWithADescriptionEach) {
+TEST(Cli, ListPresetsPrintsTheTwentyFourWithADescriptionEach) {
   const Result r = fpisim({"--list-presets"});
   ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
   const auto lines = r.out.trimmed().split('\n');
-  ASSERT_EQ(lines.size(), 12);
+  ASSERT_EQ(lines.size(), 24);  // SPEC.md §8 and §9.5
   EXPECT_TRUE(lines[0].startsWith("paper-L5-nonadaptive "));
-  for (const auto& l : lines) EXPECT_GT(l.simplified().split(' ').size(), 4) << l.toStdString();
+  EXPECT_TRUE(lines[12].startsWith("beyond-rfpt-L5 "));
+  for (int i = 0; i < lines.size(); ++i) {
+    EXPECT_GT(lines[i].simplified().split(' ').size(), 4) << lines[i].toStdString();
+    EXPECT_EQ(lines[i].contains("(seed paper fig. "), i < 12) << lines[i].toStdString();
+  }
 }
 
 TEST(Cli, HelpDescribesTheModes) {

@@ -94,5 +94,50 @@ INSTANTIATE_TEST_SUITE_P(Reference, Conformance,
                            return n;
                          });
 
+// The runs beyond the paper (SPEC.md §9): other plants and models, RFPT, disturbances,
+// events, nominals. The reference README allows 1e-6 of each channel's scale; the same
+// rounding argument as above puts the deviations near 1e-10. A run that diverged is
+// compared up to 0.15 s before it stopped (a blow-up amplifies rounding without bound),
+// and it must stop in the same cycle, for the same reason.
+class BeyondConformance : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BeyondConformance, AllChannelsMatchTheReference) {
+  const std::string base = GetParam();
+  const Scenario s = scenarioFromJson(test::readFile(test::dataPath(base + ".scenario.json")));
+  const test::Csv ref = test::readCsv(test::dataPath(base + ".trajectory.csv"));
+  const auto refMetrics = nlohmann::json::parse(test::readFile(test::dataPath(base + ".metrics.json")));
+  const test::Run run = test::runAll(s);
+  ASSERT_EQ(run.rows.size(), ref.rows.size());
+  EXPECT_EQ(std::string(toString(run.metrics.outcome.status)), refMetrics["status"].get<std::string>());
+  EXPECT_EQ(run.metrics.outcome.steps, refMetrics["steps"].get<std::int64_t>());
+  std::size_t compared = ref.rows.size();
+  if (refMetrics["status"] == "diverged") {
+    EXPECT_EQ(run.metrics.outcome.divergedAt_s.value_or(-1.0), refMetrics["diverged_at_s"].get<double>());
+    EXPECT_EQ(run.metrics.outcome.reason, "buffer norm ≥ R");
+    compared = static_cast<std::size_t>(std::max<double>(0.0, std::floor((refMetrics["diverged_at_s"].get<double>() - 0.15) /
+                                                                          s.cycleTime_s)));
+  }
+  for (std::size_t c = 0; c < kChannelCount; ++c) {
+    double scale = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < compared; ++i) {
+      scale = std::max(scale, std::abs(ref.rows[i][c]));
+      worst = std::max(worst, std::abs(run.rows[i].data()[c] - ref.rows[i][c]));
+    }
+    EXPECT_LE(worst, 1e-300 + 1e-6 * scale) << base << " channel " << kChannels[c].csvName;
+    std::printf("[conformance] %s %-10s max|dev| = %.3e  relative to scale %.3e\n", base.c_str(),
+                std::string(kChannels[c].csvName).c_str(), worst, scale > 0 ? worst / scale : 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Reference, BeyondConformance,
+                         ::testing::Values("beyond-rfpt-noise-1500ms", "beyond-events-disturbance-1500ms",
+                                           "beyond-duffing-multisine-rfpt-1500ms",
+                                           "beyond-pendulum-smoothstep-1500ms", "beyond-mass-drop-diverges-3s"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
 }  // namespace
 }  // namespace fpi

@@ -11,9 +11,9 @@ namespace {
 
 Sample synthetic(std::int64_t i) {
   Sample s;
-  s.t = i * 1e-3;
+  s.t() = i * 1e-3;
   for (std::size_t c = 1; c < kChannelCount; ++c) s.data()[c] = std::sin(0.001 * i * (c + 1)) + 1e-3 * ((i * 7919 + c) % 13);
-  if (i == 123456) s.u = 1e6;  // a single spike
+  if (i == 123456) s.u() = 1e6;  // a single spike
   return s;
 }
 
@@ -25,7 +25,7 @@ TEST(DecimatedRecording, KeepsEveryRowUpToItsCapacity) {
   rec.flush();
   ASSERT_EQ(rec.size(), 1000u);
   EXPECT_EQ(rec.bucketSize(), 1);
-  for (int i = 0; i < 1000; ++i) ASSERT_EQ(rec.rows()[Channel::u][i], synthetic(i).u);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(rec.rows()[Channel::u][i], synthetic(i).u());
 }
 
 TEST(DecimatedRecording, StaysBoundedAndKeepsEveryChannelsExtremes) {
@@ -55,7 +55,7 @@ TEST(DecimatedRecording, StaysBoundedAndKeepsEveryChannelsExtremes) {
   double eLo = INFINITY, eHi = -INFINITY, keptLo = INFINITY, keptHi = -INFINITY;
   for (std::int64_t i = 0; i < n; ++i) {
     const Sample s = synthetic(i);
-    eLo = std::min(eLo, s.qN - s.q), eHi = std::max(eHi, s.qN - s.q);
+    eLo = std::min(eLo, s.qN() - s.q()), eHi = std::max(eHi, s.qN() - s.q());
   }
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const double e = rec.rows()[Channel::qN][k] - rec.rows()[Channel::q][k];
@@ -80,7 +80,7 @@ TEST(DecimatedRecording, KeepsTheFirstRowOfEveryBucket) {
   const auto& t = rec.rows()[Channel::t];
   std::size_t k = 0;
   for (std::int64_t first = 0; first + b <= n; first += b) {  // the closed buckets
-    const double want = synthetic(first).t;
+    const double want = synthetic(first).t();
     while (k < t.size() && t[k] < want) ++k;
     ASSERT_LT(k, t.size()) << "bucket at cycle " << first;
     EXPECT_EQ(t[k], want) << "bucket at cycle " << first;
@@ -102,8 +102,8 @@ TEST(DecimatedRecording, KeptRowsAreRowsOfTheRun) {
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const auto i = static_cast<std::size_t>(std::llround(rec.rows()[Channel::t][k] / 1e-3));
     ASSERT_LT(i, all.size());
-    EXPECT_EQ(rec.rows()[Channel::q][k], all[i].q);
-    EXPECT_EQ(rec.rows()[Channel::q_dot][k], all[i].q_dot);
+    EXPECT_EQ(rec.rows()[Channel::q][k], all[i].q());
+    EXPECT_EQ(rec.rows()[Channel::q_dot][k], all[i].q_dot());
   }
 }
 

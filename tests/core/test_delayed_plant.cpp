@@ -12,11 +12,11 @@ namespace {
 
 PlantParams harmonic(Integrator integrator) {
   PlantParams p;
-  p.k = 150.0;
+  p.values[VanDerPol::K] = 150.0;
   p.m = 1.5;  // ω² = 100
   p.tau_s = 0.0;
-  p.b1 = 0.0;
-  p.b2 = 0.0;
+  p.values[VanDerPol::B1] = 0.0;
+  p.values[VanDerPol::B2] = 0.0;
   p.q0 = 1.0;
   p.qdot0 = 0.3;
   p.integrator = integrator;
@@ -28,7 +28,7 @@ PlantParams harmonic(Integrator integrator) {
 // Explicit Euler on q̈ = −ω²q multiplies ω²q² + q̇² by exactly (1 + h²ω²) per step.
 TEST(DelayedPlant, ExplicitEulerEnergyGrowthIsExact) {
   const double h = 1e-3, w2 = 100.0;
-  DelayedPlant plant(harmonic(Integrator::ExplicitEuler), h);
+  DelayedPlant<VanDerPol> plant(harmonic(Integrator::ExplicitEuler), h);
   const int n = 2000;
   for (int i = 0; i < n; ++i) plant.advanceCycle(0.0);
   const double energy = w2 * plant.q() * plant.q() + plant.qDot() * plant.qDot();
@@ -39,7 +39,7 @@ TEST(DelayedPlant, ExplicitEulerEnergyGrowthIsExact) {
 // Semi-implicit (symplectic) Euler keeps ω²q² + q̇² − hω²·q·q̇ constant.
 TEST(DelayedPlant, SemiImplicitEulerKeepsItsModifiedEnergy) {
   const double h = 1e-3, w2 = 100.0;
-  DelayedPlant plant(harmonic(Integrator::SemiImplicitEuler), h);
+  DelayedPlant<VanDerPol> plant(harmonic(Integrator::SemiImplicitEuler), h);
   auto invariant = [&] { return w2 * plant.q() * plant.q() + plant.qDot() * plant.qDot() - h * w2 * plant.q() * plant.qDot(); };
   plant.advanceCycle(0.0);
   const double first = invariant();
@@ -51,7 +51,7 @@ TEST(DelayedPlant, SemiImplicitEulerKeepsItsModifiedEnergy) {
 TEST(DelayedPlant, FollowsTheFreeHarmonicMotion) {
   PlantParams p = harmonic(Integrator::SemiImplicitEuler);
   p.substeps = 10;
-  DelayedPlant plant(p, 1e-3);
+  DelayedPlant<VanDerPol> plant(p, 1e-3);
   for (int i = 0; i < 1000; ++i) plant.advanceCycle(0.0);
   const double t = 1.0, w = 10.0;
   EXPECT_NEAR(plant.q(), std::cos(w * t) + 0.3 / w * std::sin(w * t), 2e-3);
@@ -62,12 +62,12 @@ TEST(DelayedPlant, FollowsTheFreeHarmonicMotion) {
 TEST(DelayedPlant, SubstepsEqualAFinerCycle) {
   PlantParams coarse = harmonic(Integrator::SemiImplicitEuler);
   coarse.tau_s = 6e-3;
-  coarse.b1 = 1.5;
-  coarse.b2 = 2.5;
+  coarse.values[VanDerPol::B1] = 1.5;
+  coarse.values[VanDerPol::B2] = 2.5;
   coarse.substeps = 10;
   PlantParams fine = coarse;
   fine.substeps = 1;
-  DelayedPlant a(coarse, 1e-3), b(fine, 1e-4);
+  DelayedPlant<VanDerPol> a(coarse, 1e-3), b(fine, 1e-4);
   for (int i = 0; i < 10; ++i) a.advanceCycle(0.7);
   for (int i = 0; i < 100; ++i) b.advanceCycle(0.7);
   EXPECT_EQ(a.q(), b.q());
@@ -81,8 +81,8 @@ TEST(DelayedPlant, DelayUsesTheInitialHistory) {
   p.q0 = 1.0;
   p.qdot0 = 0.0;
   p.tau_s = 6e-3;  // n_τ = 6 at h = 1 ms
-  DelayedPlant plant(p, 1e-3);
-  const double qdd = (-p.k * 1.0) / p.m;
+  DelayedPlant<VanDerPol> plant(p, 1e-3);
+  const double qdd = (-p.values[VanDerPol::K] * 1.0) / p.m;
   for (int j = 1; j <= 7; ++j) {
     plant.advanceCycle(0.0);
     EXPECT_NEAR(plant.qDot(), j * 1e-3 * qdd, 1e-12) << "fine step " << j;
@@ -95,7 +95,7 @@ TEST(DelayedPlant, DelayUsesTheInitialHistory) {
 TEST(DelayedPlant, SmallDeviationGrowsIntoALimitCycle) {
   PlantParams p;  // the default exact plant
   p.q0 = 0.01;
-  DelayedPlant plant(p, 1e-3);
+  DelayedPlant<VanDerPol> plant(p, 1e-3);
   auto amplitudeOver = [&](int cycles) {
     double peak = 0.0;
     for (int i = 0; i < cycles; ++i) {
@@ -119,7 +119,7 @@ TEST(DelayedPlant, WithoutDelayTheDefaultDampingIsStable) {
   PlantParams p;
   p.tau_s = 0.0;  // b1·a² − b2 = −0.34 < 0: damping
   p.q0 = 0.01;
-  DelayedPlant plant(p, 1e-3);
+  DelayedPlant<VanDerPol> plant(p, 1e-3);
   for (int i = 0; i < 30000; ++i) plant.advanceCycle(0.0);
   EXPECT_LT(std::abs(plant.q()), 1e-3);
 }
@@ -138,7 +138,7 @@ TEST(DelayedPlant, RingEqualsAFullHistory) {
         p.substeps = substeps;
         p.integrator = integ;
         const double dt = 1e-3, h = dt / substeps;
-        DelayedPlant plant(p, dt);
+        DelayedPlant<VanDerPol> plant(p, dt);
         const auto nTau = static_cast<std::size_t>(std::llround(tau / h));
         std::vector<std::pair<double, double>> all{{p.q0, p.qdot0}};
         double q = p.q0, qDot = p.qdot0;

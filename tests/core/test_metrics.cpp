@@ -11,10 +11,10 @@ namespace {
 
 Sample row(double t, double qN, double q, double u) {
   Sample s;
-  s.t = t;
-  s.qN = qN;
-  s.q = q;
-  s.u = u;
+  s.t() = t;
+  s.qN() = qN;
+  s.q() = q;
+  s.u() = u;
   return s;
 }
 

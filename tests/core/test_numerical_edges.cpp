@@ -54,7 +54,7 @@ TEST(NumericalEdges, ShortestAndLongBuffers) {
   auto run = test::runAll(s);
   expectCleanOutcome(run, s);
   EXPECT_EQ(run.metrics.outcome.status, RunStatus::Ok);
-  for (const auto& r : run.rows) ASSERT_NEAR(r.q_filt, r.q_meas, 1e-12);
+  for (const auto& r : run.rows) ASSERT_NEAR(r.q_filt(), r.q_meas(), 1e-12);
   s.bufferLength = 200;  // beyond the stability boundary at λa = 0.9: diverges cleanly
   s.duration_s = 3.0;
   run = test::runAll(s);
@@ -119,7 +119,7 @@ TEST(NumericalEdges, NoNoiseAndHugeNoise) {
   s.noiseAmplitude = 1.0;
   const auto run = test::runAll(s);
   expectCleanOutcome(run, s);
-  for (const auto& r : run.rows) ASSERT_LE(std::abs(r.q_meas - r.q), 1.0 + 1e-12);
+  for (const auto& r : run.rows) ASSERT_LE(std::abs(r.q_meas() - r.q()), 1.0 + 1e-12);
 }
 
 TEST(NumericalEdges, HugeAndTinyParametersEndCleanly) {

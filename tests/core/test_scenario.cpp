@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/keys.h"
 #include "core/scenario.h"
 #include "test_support.h"
 
@@ -18,6 +19,8 @@ std::string errorOf(const std::string& json) {
   }
   return "";
 }
+
+double valueOf(const Scenario& s, const char* key) { return numberOf(getKey(s, key)); }
 
 std::string overrideError(const std::vector<Override>& o) {
   try {
@@ -42,20 +45,20 @@ TEST(Scenario, EmptyObjectGivesTheDefaultsOfTheSpec) {
   EXPECT_EQ(s.controller.Lambda_per_s, 2.0);
   EXPECT_EQ(s.controller.R, 1e4);
   EXPECT_EQ(s.controller.lambda_a, 0.9);
-  EXPECT_EQ(s.plant.k, 150.0);
+  EXPECT_EQ(valueOf(s, "plant.k"), 150.0);
   EXPECT_EQ(s.plant.m, 1.5);
   EXPECT_EQ(s.plant.tau_s, 6e-3);
-  EXPECT_EQ(s.plant.a, 1.2);
-  EXPECT_EQ(s.plant.b1, 1.5);
-  EXPECT_EQ(s.plant.b2, 2.5);
+  EXPECT_EQ(valueOf(s, "plant.a"), 1.2);
+  EXPECT_EQ(valueOf(s, "plant.b1"), 1.5);
+  EXPECT_EQ(valueOf(s, "plant.b2"), 2.5);
   EXPECT_EQ(s.plant.integrator, Integrator::SemiImplicitEuler);
   EXPECT_EQ(s.plant.substeps, 1);
-  EXPECT_EQ(s.model.k, 100.0);
+  EXPECT_EQ(valueOf(s, "model.k"), 100.0);
   EXPECT_EQ(s.model.m, 1.0);
   EXPECT_EQ(s.model.tau_s, 10e-3);
-  EXPECT_EQ(s.model.a, 1.0);
-  EXPECT_EQ(s.model.b1, 1.0);
-  EXPECT_EQ(s.model.b2, 2.0);
+  EXPECT_EQ(valueOf(s, "model.a"), 1.0);
+  EXPECT_EQ(valueOf(s, "model.b1"), 1.0);
+  EXPECT_EQ(valueOf(s, "model.b2"), 2.0);
   EXPECT_EQ(s.nominal.amplitude, 1.0);
   EXPECT_EQ(s.nominal.omega_rad_per_s, 2.0);
   EXPECT_EQ(s.nominal.offset, 0.0);
@@ -72,7 +75,7 @@ TEST(Scenario, SavedFileLoadsBackToTheSameScenario) {
   s.controller.kinematic = Kinematic::PD;
   s.plant.integrator = Integrator::ExplicitEuler;
   s.plant.substeps = 4;
-  s.model.b2 = -0.1;
+  setKey(s, "model.b2", -0.1);
   s.nominal.offset = 1.0 / 3.0;
   const std::string json = scenarioToJson(s);
   EXPECT_EQ(scenarioFromJson(json), s);
@@ -109,7 +112,8 @@ TEST(Scenario, RefusalsNameTheKeyAndTheRule) {
 TEST(Scenario, UnknownKeysAreRefusedByName) {
   EXPECT_EQ(errorOf(R"({"bufer_length": 5})").rfind("unknown key 'bufer_length' (valid keys: ", 0), 0u);
   EXPECT_EQ(errorOf(R"({"controller": {"lambda": 0.5}})"),
-            "unknown key 'controller.lambda' (valid keys in controller: Lambda_per_s, R, adaptive, kinematic, lambda_a)");
+            "unknown key 'controller.lambda' (valid keys in controller: Lambda_per_s, R, adaptive, deformation, "
+            "kinematic, lambda_a, rfpt)");
 }
 
 TEST(Scenario, MalformedJsonNamesLineAndColumn) {

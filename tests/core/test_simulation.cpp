@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/presets.h"
+#include "core/keys.h"
 #include "core/simulation.h"
 #include "core/splitmix64.h"
 #include "test_support.h"
@@ -42,7 +43,7 @@ TEST(Simulation, MeasurementUsesOneDrawPerCycle) {
   SplitMix64 rng(12345);
   for (const auto& row : run.rows) {
     const double r = rng.uniform();
-    ASSERT_EQ(row.q_meas, row.q + 0.05 * 2.0 * (0.5 - r)) << "t=" << row.t;
+    ASSERT_EQ(row.q_meas(), row.q() + 0.05 * 2.0 * (0.5 - r)) << "t=" << row.t();
   }
 }
 
@@ -57,10 +58,10 @@ TEST(Simulation, TwinRunsShareTheNoiseSequence) {
   bool trajectoriesDiffer = false;
   for (std::size_t i = 0; i < adaptive.rows.size(); ++i) {
     // q̃ − q is the noise alone; allow the rounding of the subtraction.
-    const double na = adaptive.rows[i].q_meas - adaptive.rows[i].q;
-    const double nb = other.rows[i].q_meas - other.rows[i].q;
+    const double na = adaptive.rows[i].q_meas() - adaptive.rows[i].q();
+    const double nb = other.rows[i].q_meas() - other.rows[i].q();
     ASSERT_NEAR(na, nb, 1e-15) << "cycle " << i;
-    trajectoriesDiffer = trajectoriesDiffer || adaptive.rows[i].q != other.rows[i].q;
+    trajectoriesDiffer = trajectoriesDiffer || adaptive.rows[i].q() != other.rows[i].q();
   }
   EXPECT_TRUE(trajectoriesDiffer);
 }
@@ -70,8 +71,8 @@ TEST(Simulation, NonAdaptiveDeformedEqualsDesiredAndMakesNoRotation) {
   s.controller.adaptive = false;
   s.noiseAmplitude = 0.01;
   for (const auto& row : test::runAll(s).rows) {
-    ASSERT_EQ(row.qdd_def, row.qdd_des) << "t=" << row.t;
-    ASSERT_EQ(row.phi, 0.0);
+    ASSERT_EQ(row.qdd_def(), row.qdd_des()) << "t=" << row.t();
+    ASSERT_EQ(row.phi(), 0.0);
   }
 }
 
@@ -80,10 +81,10 @@ TEST(Simulation, AdaptiveStartsRotatingWhenTheBufferIsFull) {
   Scenario s = shortRun(0.1);
   s.bufferLength = 7;
   const auto run = test::runAll(s);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(run.rows[i].phi, 0.0) << "cycle " << i;
-  EXPECT_GT(run.rows[6].phi, 0.0);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(run.rows[i].phi(), 0.0) << "cycle " << i;
+  EXPECT_GT(run.rows[6].phi(), 0.0);
   // X = D gives q̈ᴰᵉᶠ = q̈ᴰᵉˢ up to the rounding of (qᴺᵉˣᵗᴰᵉˢ − 2F[L] + F[L−1])/δt².
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(run.rows[i].qdd_def, run.rows[i].qdd_des, 1e-7) << "cycle " << i;
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(run.rows[i].qdd_def(), run.rows[i].qdd_des(), 1e-7) << "cycle " << i;
 }
 
 // The adaptive controller realises the desired acceleration (the fixed point), the
@@ -96,8 +97,8 @@ TEST(Simulation, AdaptiveRealisesTheDesiredAccelerationBetterThanItsTwin) {
   EXPECT_LT(*adaptive.metrics.rmsError, 0.5 * *plain.metrics.rmsError);
   double adaptiveGap = 0, plainGap = 0;
   for (std::size_t i = 1000; i < adaptive.rows.size(); ++i) {
-    adaptiveGap += std::abs(adaptive.rows[i].qdd - adaptive.rows[i].qdd_des);
-    plainGap += std::abs(plain.rows[i].qdd - plain.rows[i].qdd_des);
+    adaptiveGap += std::abs(adaptive.rows[i].qdd() - adaptive.rows[i].qdd_des());
+    plainGap += std::abs(plain.rows[i].qdd() - plain.rows[i].qdd_des());
   }
   EXPECT_LT(adaptiveGap, 0.5 * plainGap);
 }
@@ -118,7 +119,7 @@ TEST(Simulation, ARotationThatDoesNotExistStopsTheRun) {
 TEST(Simulation, APositionBeyondTheLimitStopsTheRun) {
   Scenario s = shortRun(10.0);
   s.controller.adaptive = false;
-  s.plant.k = -2000.0;  // a plant far more unstable than the model: the loop blows up
+  setKey(s, "plant.k", -2000.0);  // a plant far more unstable than the model: the loop blows up
   const auto run = test::runAll(s);
   ASSERT_EQ(run.metrics.outcome.status, RunStatus::Diverged);
   EXPECT_TRUE(run.metrics.outcome.reason == "|q| > 1e6" || run.metrics.outcome.reason.rfind("non-finite", 0) == 0)
@@ -148,7 +149,7 @@ TEST(Simulation, RunsExactlyRoundOfDurationOverCycleTime) {
   s.duration_s = 1e-3;
   EXPECT_EQ(test::runAll(s).rows.size(), 1u);
   const auto rows = test::runAll(shortRun(0.01)).rows;
-  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].t, static_cast<double>(i) * 1e-3);
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].t(), static_cast<double>(i) * 1e-3);
 }
 
 TEST(Simulation, PdKinematicBlockHasNoIntegralTerm) {
@@ -157,9 +158,9 @@ TEST(Simulation, PdKinematicBlockHasNoIntegralTerm) {
   s.controller.adaptive = false;
   const auto rows = test::runAll(s).rows;
   // Cycle 0: e = 0, ė = q̇ᴺ(0) = 2 → q̈ᴰᵉˢ = 2Λ·2 = 8 (PID would give 3Λ·2 = 12).
-  EXPECT_DOUBLE_EQ(rows[0].qdd_des, 8.0);
+  EXPECT_DOUBLE_EQ(rows[0].qdd_des(), 8.0);
   s.controller.kinematic = Kinematic::PID;
-  EXPECT_DOUBLE_EQ(test::runAll(s).rows[0].qdd_des, 12.0);
+  EXPECT_DOUBLE_EQ(test::runAll(s).rows[0].qdd_des(), 12.0);
 }
 
 }  // namespace fpi

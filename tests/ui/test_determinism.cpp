@@ -142,7 +142,7 @@ void DeterminismTest::twinRunsEqualHeadlessRuns() {
   Scenario adaptive = noisePreset2s();
   const Headless ha = runHeadless(adaptive);
   const Headless hn = runHeadless(twinOf(adaptive));
-  QVERIFY(!hn.rows.empty() && !sameBits(ha.rows.back().u, hn.rows.back().u));  // two different controllers
+  QVERIFY(!hn.rows.empty() && !sameBits(ha.rows.back().u(), hn.rows.back().u()));  // two different controllers
   for (auto [side, h] : {std::pair{0, &ha}, std::pair{1, &hn}}) {
     const QString diff = difference(w.liveRun().record(side), *h);
     QVERIFY2(diff.isEmpty(), qPrintable(QStringLiteral("side %1: %2").arg(side).arg(diff)));

@@ -166,8 +166,8 @@ TEST(FigureData, NonFiniteSamplesAreDroppedAndDoNotReachTheRanges) {
   Recording broken;
   for (std::size_t i = 0; i < run.recording.size(); ++i) {
     Sample s = run.recording.row(i);
-    if (i == 100) s.q = std::numeric_limits<double>::quiet_NaN();
-    if (i == 200) s.q = std::numeric_limits<double>::infinity();
+    if (i == 100) s.q() = std::numeric_limits<double>::quiet_NaN();
+    if (i == 200) s.q() = std::numeric_limits<double>::infinity();
     broken.append(s);
   }
   run.recording = broken;

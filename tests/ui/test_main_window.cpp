@@ -34,6 +34,7 @@
 #include "ui/gui_main.h"
 #include "ui/main_window.h"
 #include "ui/metrics_panel.h"
+#include "ui/field_table.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
 #include "ui/plot_panel.h"
@@ -334,22 +335,34 @@ void MainWindowTest::invalidParameterIsShownInlineWithoutRestart() {
   auto w = makeWindow();
   QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
   QVERIFY(waitForFinishedRun(*w));
-  const std::uint64_t generation = w->liveRun().generation();
+  std::uint64_t generation = w->liveRun().generation();
 
+  // The spin boxes take their ranges from the table of keys: m̂ > 0 cannot be typed.
   auto* mass = w->findChild<SciSpinBox*>(QStringLiteral("model.m"));
   QVERIFY(mass);
-  mass->setValue(0.0);  // m̂ must be > 0
+  QVERIFY(mass->minimum() > 0.0);
+
+  // A pulse disturbance, then an invalid width typed into its cell.
+  FieldTable* disturbance = w->parameterPanel()->disturbanceEditor();
+  QVERIFY(disturbance);
+  disturbance->addEntry(DisturbanceKind::Pulse);
+  QVERIFY(waitForFinishedRun(*w, generation));
+  QCOMPARE(w->scenario().disturbance.size(), std::size_t{1});
+  const std::uint64_t withPulse = w->liveRun().generation();
+  const int widthColumn = 1 + 2;  // kind, t_s, amplitude, width_s, …
+  disturbance->table()->item(0, widthColumn)->setText(QStringLiteral("0"));
   QLabel* shown = w->parameterPanel()->errorLabel();
   QTRY_VERIFY_WITH_TIMEOUT(shown->isVisible(), 5000);
-  QVERIFY2(shown->text().contains(QStringLiteral("model.m")), qPrintable(shown->text()));
+  QVERIFY2(shown->text().contains(QStringLiteral("disturbance[0].width_s")), qPrintable(shown->text()));
   QTest::qWait(200);
-  QCOMPARE(w->liveRun().generation(), generation);  // not restarted; the last run stays
+  QCOMPARE(w->liveRun().generation(), withPulse);  // not restarted; the last run stays
   QCOMPARE(w->liveRun().record(0).recording.size(), std::size_t{10000});
 
   // Back to the value of the last run: the message goes, and that run is still valid.
-  mass->setValue(1.0);
+  disturbance->table()->item(0, widthColumn)->setText(QStringLiteral("0.05"));
   QTRY_VERIFY_WITH_TIMEOUT(!shown->isVisible(), 5000);
-  QCOMPARE(w->liveRun().generation(), generation);
+  QCOMPARE(w->liveRun().generation(), withPulse);
+  generation = withPulse;
 
   // A valid change restarts.
   mass->setValue(1.2);
@@ -517,8 +530,8 @@ void MainWindowTest::longRunIsDecimatedKeepsPeaksAndExportsEveryRow() {
   double maxU = -INFINITY, minU = INFINITY, maxQ = -INFINITY, minQ = INFINITY;
   std::int64_t rows = 0;
   const Metrics truth = runScenario(s, [&](const Sample& r) {
-    maxU = std::max(maxU, r.u), minU = std::min(minU, r.u);
-    maxQ = std::max(maxQ, r.q), minQ = std::min(minQ, r.q);
+    maxU = std::max(maxU, r.u()), minU = std::min(minU, r.u());
+    maxQ = std::max(maxQ, r.q()), minQ = std::min(minQ, r.q());
     ++rows;
   });
   QVERIFY(rows > static_cast<std::int64_t>(LiveRun::kDefaultCapacity));

@@ -1,0 +1,22 @@
+#pragma once
+// The adaptive deformation of the controller (SPEC.md §2 steps 6–7, §9.2): what it makes of
+// the kinematic block's demand q̈ᴰᵉˢ. Two kinds, each a class of its own with the same
+// members, chosen once per run as a template parameter of the controller:
+//
+//   double* shiftedTarget(bool adaptive)   where the filter writes F shifted one place
+//                                           towards the past (D's first L−1 entries), or
+//                                           nullptr when the cycle needs no D
+//   Deformed adapt(i, F, q̈ᴰᵉˢ, q̈ᴼᵇˢ)     an adaptive cycle
+//   void follow(i, F, q̈ᴰᵉˢ)                 a non-adaptive cycle (q̈ᴰᵉᶠ = q̈ᴰᵉˢ): keeps what
+//                                           an adaptive cycle continues from (SPEC.md §9.3)
+//   void setParameters(const ControllerParams&)   an event changed R, λa, K, B or A
+
+namespace fpi {
+
+struct Deformed {
+  double qddDeformed;   // q̈ᴰᵉᶠ_i
+  double phi;           // the diagnostic recorded as φ_i: the rotation's angle (0 for RFPT)
+  const char* failure;  // why the cycle cannot be computed; nullptr when it can
+};
+
+}  // namespace fpi

@@ -1,0 +1,57 @@
+#pragma once
+// The list of plant kinds (SPEC.md §9.1). Adding a kind: write its header in core/plants/
+// (its g(q, q̇) and its parameter rows, see core/plant_kind.h) and name it in PlantKinds.
+
+#include <cstddef>
+#include <string_view>
+#include <utility>
+
+#include "core/plants/duffing.h"
+#include "core/plants/mass_spring_damper.h"
+#include "core/plants/pendulum.h"
+#include "core/plants/van_der_pol.h"
+
+namespace fpi {
+
+template <class... Kinds>
+struct KindList {
+  static constexpr std::size_t size = sizeof...(Kinds);
+};
+
+// The one list. Index 0 is the default kind.
+using PlantKinds = KindList<VanDerPol, Duffing, Pendulum, MassSpringDamper>;
+
+int plantKindCount();
+const PlantKindInfo& plantKind(int index);  // index < plantKindCount()
+int findPlantKind(std::string_view name);   // -1 when there is no such kind
+// "van-der-pol, duffing, pendulum, mass-spring-damper"
+std::string_view plantKindNames();
+
+// −g(q, q̇) of kind K, as the kind writes it where its order of operations matters.
+template <class K>
+inline double negativeG(const double* v, double q, double qDot) {
+  if constexpr (requires { K::negativeG(v, q, qDot); }) return K::negativeG(v, q, qDot);
+  else return -K::g(v, q, qDot);
+}
+
+// The approximate model's force m̂·q̈ᴰᵉᶠ + ĝ(q̄, q̄̇) of §9.1 with kind K.
+template <class K>
+inline double modelForce(const double* v, double m, double qddDeformed, double q, double qDot) {
+  if constexpr (requires { K::modelForce(v, m, qddDeformed, q, qDot); })
+    return K::modelForce(v, m, qddDeformed, q, qDot);
+  else return m * qddDeformed + K::g(v, q, qDot);
+}
+
+// Calls f.template operator()<Kind>() for the kind at `index` and returns its result (a
+// default-constructible type): the one place where a kind chosen at run time becomes a
+// type, once per run.
+template <class F, class... Kinds>
+auto withPlantKind(int index, KindList<Kinds...>, F&& f) {
+  using Result = decltype(f.template operator()<VanDerPol>());
+  Result r{};
+  int k = 0;
+  ((k++ == index ? (r = f.template operator()<Kinds>(), true) : false) || ...);
+  return r;
+}
+
+}  // namespace fpi
