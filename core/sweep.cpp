@@ -116,13 +116,16 @@ SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes) {
 }
 
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
-                     const std::atomic<bool>* cancel) {
+                     const std::atomic<bool>* cancel, SweepShard shard) {
   const std::size_t total = plan.scenarios.size();
+  std::vector<std::size_t> todo;  // the shard's combinations, in order
+  for (std::size_t i = 0; i < total; ++i)
+    if (shard.contains(i)) todo.push_back(i);
   SweepResult result;
   result.metrics.resize(total);
   result.done.assign(total, false);
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(total, 1)));
+  jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(todo.size(), 1)));
 
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
@@ -130,15 +133,16 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
   auto worker = [&] {
     for (;;) {
       if (cancel && cancel->load()) return;
-      const std::size_t i = next.fetch_add(1);
-      if (i >= total) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) return;
+      const std::size_t i = todo[k];
       Metrics m = runScenario(plan.scenarios[i], [](const Sample&) {}, cancel);
       if (m.outcome.status == RunStatus::Running) return;  // cut short by *cancel: no result
       std::lock_guard lock(mutex);
       result.metrics[i] = std::move(m);
       done[i] = 1;
       ++result.completed;
-      if (progress) progress(result.completed, total);
+      if (progress) progress(result.completed, todo.size());
     }
   };
   std::vector<std::thread> threads;
@@ -146,7 +150,7 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
   worker();
   for (auto& t : threads) t.join();
   for (std::size_t i = 0; i < total; ++i) result.done[i] = done[i] != 0;
-  result.cancelled = result.completed < total;
+  result.cancelled = result.completed < todo.size();
   return result;
 }
 

@@ -39,14 +39,23 @@ struct SweepResult {
   std::vector<Metrics> metrics;  // one per combination (steps = 0, status Running where not run)
   std::vector<bool> done;
   std::size_t completed = 0;
-  bool cancelled = false;
+  bool cancelled = false;   // some combination of the shard was not run
 };
 
-// Runs the plan on `jobs` threads (0: the number of cores). `progress(completed, total)`
-// is called from the worker threads, serialised. Stops as soon as *cancel is true: no new
-// combination starts, and running ones stop within 1024 cycles and count as not run.
+// The K-th of N interleaved slices of a plan: the combinations c with c mod N = K, so that
+// every slice gets a share of each region of the grid (a sweep spread over machines).
+struct SweepShard {
+  std::uint64_t index = 0;  // K, 0 <= K < N
+  std::uint64_t count = 1;  // N
+  bool contains(std::uint64_t combination) const { return combination % count == index; }
+};
+
+// Runs the plan (or one shard of it) on `jobs` threads (0: the number of cores).
+// `progress(completed, total)` is called from the worker threads, serialised; total
+// counts the shard's combinations. Stops as soon as *cancel is true: no new combination
+// starts, and running ones stop within a block of cycles and count as not run.
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
-                     const std::atomic<bool>* cancel = nullptr);
+                     const std::atomic<bool>* cancel = nullptr, SweepShard shard = {});
 
 // sweep.csv: the swept keys (named as given), status, diverged_at_s, steps, the metrics,
 // and the reason; one row per finished combination, in combination order.

@@ -128,4 +128,25 @@ TEST(Sweep, CancelStopsRunningCombinations) {
   EXPECT_EQ(result.metrics[1].outcome.steps, 0);
 }
 
+// Shards: the K-th of N runs exactly the combinations c ≡ K (mod N), and the N shards
+// together give every row of the whole sweep, with the same metrics.
+TEST(Sweep, ShardsAreInterleavedSlicesThatMakeTheWholeSweep) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("buffer_length=3:9:1"), parseSweepAxis("seed=1,2")});
+  ASSERT_EQ(plan.scenarios.size(), 14u);
+  const auto whole = runSweep(plan, 2, {});
+  std::vector<int> runs(plan.scenarios.size(), 0);
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const auto part = runSweep(plan, 1, {}, nullptr, SweepShard{k, 3});
+    EXPECT_FALSE(part.cancelled);
+    for (std::size_t c = 0; c < plan.scenarios.size(); ++c) {
+      EXPECT_EQ(part.done[c], c % 3 == k) << "shard " << k << " combination " << c;
+      if (!part.done[c]) continue;
+      ++runs[c];
+      EXPECT_EQ(part.metrics[c].rmsError, whole.metrics[c].rmsError);
+      EXPECT_EQ(part.metrics[c].outcome.steps, whole.metrics[c].outcome.steps);
+    }
+  }
+  for (int n : runs) EXPECT_EQ(n, 1);
+}
+
 }  // namespace fpi
