@@ -63,7 +63,13 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                     "exit.", "FILE.png");
   const QCommandLineOption twin("twin", "The window: start with the adaptive controller and its non-adaptive twin "
                                         "overlaid (same noise).");
-  const QCommandLineOption compare("compare", "With --headless: run adaptive and non-adaptive with the same noise.");
+  const QCommandLineOption compare(
+      "compare", "Run several controllers on the same noise and events: adaptive and non-adaptive, or the list given "
+                 "after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, adaptive, "
+                 "abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; in the "
+                 "window, the controllers overlaid.");
+  QCommandLineOption compareList("compare-list", "", "LIST");
+  compareList.setFlags(QCommandLineOption::HiddenFromHelp);
   const QCommandLineOption sweep("sweep", "With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
                                           "(repeatable: every combination).", "SPEC");
   const QCommandLineOption jobs("jobs", "Threads of --sweep (default: the number of cores).", "N");
@@ -71,9 +77,16 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, sweep, jobs, yes, paperReport, twin});
+                     compare, compareList, sweep, jobs, yes, paperReport, twin});
 
-  if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
+  // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
+  QStringList argv = args;
+  for (int i = 0; i < argv.size(); ++i) {
+    if (argv[i] == "--compare" && i + 1 < argv.size() && !argv[i + 1].startsWith('-')) argv[i] = "--compare-list";
+    else if (argv[i].startsWith("--compare=")) argv[i] = "--compare-list=" + argv[i].mid(10);
+  }
+
+  if (!parser.parse(QStringList{"fpisim"} + argv)) return usageError(parser.errorText() + kUsageHint);
   if (!parser.positionalArguments().isEmpty())
     return usageError("unexpected argument '" + parser.positionalArguments().first() + "'" + kUsageHint);
 
@@ -100,7 +113,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
-  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize, &paperReport})
+  for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize})
@@ -131,7 +144,17 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   if (parser.isSet(twin) && isHeadless) return usageError("--twin is for the window; use --compare with --headless");
-  o.twin = parser.isSet(twin);
+  if (parser.isSet(twin) && (parser.isSet(compare) || parser.isSet(compareList)))
+    return usageError("give --twin or --compare, not both");
+  o.compare = parser.isSet(compare) || parser.isSet(compareList);
+  o.compareList = parser.isSet(compareList);
+  if (parser.values(compareList).size() > 1) return usageError("--compare given more than once");
+  try {
+    if (o.compareList) o.controllers = parseControllerList(parser.value(compareList).toStdString());
+    else if (o.compare || parser.isSet(twin)) o.controllers = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
+  } catch (const ScenarioError& e) {
+    return usageError(QString::fromUtf8(e.what()));
+  }
   if (isScreenshot) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))
@@ -161,7 +184,6 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '" +
                         parser.value(imageSize) + "'");
     o.imageSizeGiven = parser.isSet(imageSize);
-    o.compare = parser.isSet(compare);
     o.paperReport = parser.isSet(paperReport);
     if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven))
       return usageError("--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, "

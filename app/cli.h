@@ -8,6 +8,7 @@
 #include <QString>
 #include <QStringList>
 
+#include "core/comparison.h"
 #include "core/scenario.h"
 #include "core/sweep.h"
 
@@ -30,8 +31,11 @@ struct Options {
   int imageWidth = 1200, imageHeight = 800;
   bool imageSizeGiven = false;  // --image-size was on the command line
   QString screenshotPath;
-  bool compare = false;
-  bool twin = false;  // the window: both controllers overlaid
+  bool compare = false;      // --compare: several controllers on the same noise and events
+  bool compareList = false;  // … named in a list (else the adaptive/non-adaptive pair, as before lists)
+  // The controllers of --compare (headless) or shown overlaid in the window (--twin,
+  // --compare LIST); empty in the window: the scenario's own.
+  std::vector<ControllerChoice> controllers;
   bool paperReport = false;
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores

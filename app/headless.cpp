@@ -57,48 +57,68 @@ void printSummary(const QString& what, const Metrics& m, const fs::path& dir) {
 
 nlohmann::ordered_json metricsObject(const Metrics& m) { return nlohmann::ordered_json::parse(metricsToJson(m)); }
 
-// --compare: the scenario with the adaptive and with the non-adaptive controller, one
-// noise sequence (the same seed), each exported as a single run, plus overlay figures.
+// The ratio of each metric, variant ÷ baseline: below 1 where the variant does better.
+nlohmann::ordered_json ratios(const Metrics& x, const Metrics& y) {
+  nlohmann::ordered_json ratio;
+  const std::pair<const char*, std::optional<double> Metrics::*> keys[] = {
+      {"rms_error", &Metrics::rmsError}, {"max_abs_error", &Metrics::maxAbsError}, {"iae", &Metrics::iae},
+      {"ise", &Metrics::ise},           {"rms_u", &Metrics::rmsU},               {"max_abs_u", &Metrics::maxAbsU},
+      {"control_effort", &Metrics::controlEffort}};
+  for (const auto& [key, member] : keys) {
+    const auto& a = x.*member;
+    const auto& b = y.*member;
+    if (a && b && *b != 0.0) ratio[key] = *a / *b;
+    else ratio[key] = nullptr;
+  }
+  return ratio;
+}
+
+// --compare: the variants of a comparison (core/comparison.h) with one noise sequence (the
+// same seed) and the same events, each exported as a single run into DIR/<tag>/, plus
+// overlay figures DIR/compare-<plot>.<fmt> and DIR/metrics.json with the ratios to the
+// baseline (the non-adaptive controller).
 void runCompare(const Options& o, const fs::path& dir) {
-  Scenario adaptive = o.scenario, plain = o.scenario;
-  adaptive.controller.adaptive = true;
-  plain.controller.adaptive = false;
-  makeDirectory(dir / "adaptive");
-  makeDirectory(dir / "nonadaptive");
-  const ExportedRun a = exportRun(adaptive, dir / "adaptive", o, "adaptive");
-  const ExportedRun b = exportRun(plain, dir / "nonadaptive", o, "non-adaptive");
+  const Comparison c = controllerComparison(o.scenario, o.controllers);
+  std::vector<ExportedRun> runs;
+  for (const Variant& v : c.variants) {
+    makeDirectory(dir / v.tag);
+    runs.push_back(exportRun(v.scenario, dir / v.tag, o, QString::fromStdString(v.label)));
+  }
+  std::vector<ui::RunView> views;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    views.push_back(ui::RunView{&runs[i].record, QString::fromStdString(c.variants[i].label)});
   for (auto format : imageFormats(o.formats))
     for (auto figure : ui::kFigures) {
       const QString path = QString::fromStdString(
           (dir / ("compare-" + std::string(ui::figureName(figure)) + "." + std::string(ui::formatExtension(format)))).string());
       QString error;
-      if (!ui::saveFigure(figure, {ui::RunView{&a.record, "adaptive"}, ui::RunView{&b.record, "non-adaptive"}}, format,
-                          path, o.imageWidth, o.imageHeight, &error))
+      if (!ui::saveFigure(figure, views, format, path, o.imageWidth, o.imageHeight, &error))
         throw OutputError(error.toStdString());
     }
+  const Variant& base = c.variants[c.baseline];
   if (o.formats.json) {
     nlohmann::ordered_json j;
-    j["adaptive"] = metricsObject(a.metrics);
-    j["nonadaptive"] = metricsObject(b.metrics);
-    // adaptive ÷ non-adaptive: below 1 where the adaptive controller does better.
-    nlohmann::ordered_json ratio;
-    const std::pair<const char*, std::optional<double> Metrics::*> keys[] = {
-        {"rms_error", &Metrics::rmsError}, {"max_abs_error", &Metrics::maxAbsError}, {"iae", &Metrics::iae},
-        {"ise", &Metrics::ise},           {"rms_u", &Metrics::rmsU},               {"max_abs_u", &Metrics::maxAbsU},
-        {"control_effort", &Metrics::controlEffort}};
-    for (const auto& [key, member] : keys) {
-      const auto& x = a.metrics.*member;
-      const auto& y = b.metrics.*member;
-      if (x && y && *y != 0.0) ratio[key] = *x / *y;
-      else ratio[key] = nullptr;
+    for (std::size_t i = 0; i < runs.size(); ++i) j[c.variants[i].tag] = metricsObject(runs[i].metrics);
+    if (!o.compareList && runs.size() == 2) {  // the pair, as before --compare took a list
+      j["ratio_adaptive_to_nonadaptive"] = ratios(runs[0].metrics, runs[1].metrics);
+    } else {
+      j["baseline"] = base.tag;
+      nlohmann::ordered_json r = nlohmann::ordered_json::object();
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        if (i != c.baseline) r[c.variants[i].tag] = ratios(runs[i].metrics, runs[c.baseline].metrics);
+      j["ratio_to_" + base.tag] = r;
     }
-    j["ratio_adaptive_to_nonadaptive"] = ratio;
     writeFileAtomically(dir / "metrics.json", j.dump(2) + "\n");
   }
-  printSummary(o.sourceDescription + " (adaptive)", a.metrics, dir / "adaptive");
-  printSummary(o.sourceDescription + " (non-adaptive)", b.metrics, dir / "nonadaptive");
-  if (a.metrics.rmsError && b.metrics.rmsError && *b.metrics.rmsError > 0)
-    std::printf("rms_error adaptive / non-adaptive = %.4g\n", *a.metrics.rmsError / *b.metrics.rmsError);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    printSummary(o.sourceDescription + " (" + QString::fromStdString(c.variants[i].label) + ")", runs[i].metrics,
+                 dir / c.variants[i].tag);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Metrics& m = runs[i].metrics;
+    const Metrics& b = runs[c.baseline].metrics;
+    if (i != c.baseline && m.rmsError && b.rmsError && *b.rmsError > 0)
+      std::printf("rms_error %s / %s = %.4g\n", c.variants[i].label.c_str(), base.label.c_str(), *m.rmsError / *b.rmsError);
+  }
 }
 
 std::atomic<bool> gInterrupted{false};
@@ -223,7 +243,7 @@ int runHeadless(const Options& o) {
       runCompare(o, dir);
       return 0;
     }
-    const QString label = o.scenario.controller.adaptive ? "adaptive" : "non-adaptive";
+    const QString label = QString::fromStdString(controllerLabel(o.scenario));
     const ExportedRun run = exportRun(o.scenario, dir, o, label);
     printSummary(o.sourceDescription + " (" + label + ")", run.metrics, dir);
   } catch (const OutputError& e) {

@@ -60,6 +60,6 @@ int main(int argc, char** argv) {
   gui.screenshotPath = options.screenshotPath;
   gui.sourceDescription = options.sourceDescription;
   gui.scenarioGiven = options.scenarioGiven;
-  gui.twin = options.twin;
+  gui.controllers = options.controllers;
   return fpi::ui::runGui(app, options.scenario, gui);
 }

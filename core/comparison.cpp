@@ -89,11 +89,7 @@ Comparison singleRun(const Scenario& s) {
 }
 
 Comparison twinComparison(const Scenario& s) {
-  Comparison c;
-  c.variants.push_back(Variant{"adaptive", "adaptive", withController(s, ControllerChoice::Adaptive)});
-  c.variants.push_back(Variant{"nonadaptive", "non-adaptive", withController(s, ControllerChoice::NonAdaptive)});
-  c.baseline = 1;
-  return c;
+  return controllerComparison(s, {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive});
 }
 
 Comparison controllerComparison(const Scenario& s, const std::vector<ControllerChoice>& choices) {
@@ -104,6 +100,24 @@ Comparison controllerComparison(const Scenario& s, const std::vector<ControllerC
                                  withController(s, choice)});
   }
   return c;
+}
+
+Comparison comparisonOf(const Scenario& s, const std::vector<ControllerChoice>& choices) {
+  if (choices.size() == 1) return singleRun(withController(s, choices.front()));
+  return controllerComparison(s, choices);
+}
+
+std::vector<Assignment> forVariant(const Scenario& base, const Variant& v, std::vector<Assignment> set) {
+  if (v.scenario.controller.adaptive != base.controller.adaptive)
+    for (Assignment& a : set)
+      if (a.key == "controller.adaptive") a.value = !std::get<bool>(a.value);
+  return set;
+}
+
+std::string choiceNames(const std::vector<ControllerChoice>& choices) {
+  std::string out;
+  for (ControllerChoice c : choices) out += (out.empty() ? "" : ",") + std::string(choiceName(c));
+  return out;
 }
 
 }  // namespace fpi

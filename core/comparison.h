@@ -28,6 +28,11 @@ std::string_view choiceLabel(ControllerChoice c);  // "non-adaptive", "abstract 
 // "nonadaptive,abstract-rotation,rfpt" → the choices; throws ScenarioError naming a bad one.
 std::vector<ControllerChoice> parseControllerList(std::string_view list);
 
+// The adaptive controller with its non-adaptive twin; the three controllers of SPEC.md §9.
+inline const std::vector<ControllerChoice> kTwinChoices = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
+inline const std::vector<ControllerChoice> kThreeControllers = {
+    ControllerChoice::NonAdaptive, ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
+
 struct Variant {
   std::string tag;    // directory and file names: "adaptive", "nonadaptive", "rfpt"
   std::string label;  // legends and table headers: "adaptive", "non-adaptive", "RFPT"
@@ -49,6 +54,15 @@ Comparison twinComparison(const Scenario& s);
 // The listed controllers (distinct, at most kMaxVariants); the baseline is the
 // non-adaptive one when listed, else the first.
 Comparison controllerComparison(const Scenario& s, const std::vector<ControllerChoice>& choices);
+
+// One choice: that controller alone (singleRun); more: controllerComparison.
+Comparison comparisonOf(const Scenario& s, const std::vector<ControllerChoice>& choices);
+// "adaptive,nonadaptive"
+std::string choiceNames(const std::vector<ControllerChoice>& choices);
+
+// An event's keys as variant `v` of a comparison of `base` takes them: its twin flips
+// controller.adaptive (SPEC.md §9.3).
+std::vector<Assignment> forVariant(const Scenario& base, const Variant& v, std::vector<Assignment> set);
 
 // The label of a scenario's own controller, as singleRun gives it.
 std::string controllerLabel(const Scenario& s);

@@ -41,6 +41,11 @@ class DelayedPlant {
     invM_ = 1.0 / p.m;
   }
 
+  // The disturbance list changed (a term added during the run).
+  void setDisturbance(const std::vector<Disturbance>* disturbance) {
+    disturbance_ = disturbance && !disturbance->empty() ? disturbance : nullptr;
+  }
+
   // q̈ for a delayed state and a force, without disturbance; (P) of §1 for van der Pol.
   double acceleration(double qDelayed, double qDotDelayed, double u) const {
     return (negativeG<Kind>(values_.data(), qDelayed, qDotDelayed) + u) * invM_;

@@ -571,6 +571,21 @@ KeyValue getKey(const Scenario& s, std::string_view key) {
   return row->get(s);
 }
 
+std::optional<std::vector<Assignment>> eventableChanges(const Scenario& from, const Scenario& to) {
+  if (from.plant.kind != to.plant.kind || from.model.kind != to.model.kind || from.nominal.kind != to.nominal.kind ||
+      from.disturbance != to.disturbance || from.events != to.events || from.nominal.terms != to.nominal.terms)
+    return std::nullopt;
+  std::vector<Assignment> changes;
+  for (const KeyRow* row : keysOf(from)) {
+    if (row->type == ValueType::List) continue;  // compared above
+    const KeyValue a = row->get(from), b = row->get(to);
+    if (a == b) continue;
+    if (!row->eventable) return std::nullopt;
+    changes.push_back(Assignment{row->key, b});
+  }
+  return changes;
+}
+
 std::string eventableKeys(const Scenario& s) {
   std::string out;
   for (const KeyRow* r : keysOf(s))

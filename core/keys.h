@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,6 +91,12 @@ KeyValue getKey(const Scenario& s, std::string_view key);
 double numberOf(const KeyValue& v);
 // "0.5", "true", "\"pendulum\"" as messages show values; "pendulum" without quotes when bare.
 std::string describe(const KeyValue& v, bool quoteStrings = true);
+
+// What changed from `from` to `to` as the keys of an event: each key an event may set whose
+// value differs, with its value in `to` (in table order). nullopt when anything else
+// differs too (a kind, L, δt, the lists of events or disturbances, …): such a change needs
+// a new run from t = 0.
+std::optional<std::vector<Assignment>> eventableChanges(const Scenario& from, const Scenario& to);
 
 // The keys an event may set, under the scenario's kinds, comma separated (for messages).
 std::string eventableKeys(const Scenario& s);

@@ -66,6 +66,13 @@ class Engine {
     return t;
   }
 
+  double addDisturbance(Disturbance d) {
+    d.t_s = static_cast<double>(outcome_.steps) * cycleTime_s_;
+    scenario_.disturbance.push_back(d);
+    disturbanceChanged();
+    return d.t_s;
+  }
+
   const Scenario& scenario() const { return scenario_; }
   std::int64_t totalCycles() const { return totalCycles_; }
   const RunOutcome& outcome() const { return outcome_; }
@@ -73,6 +80,7 @@ class Engine {
  protected:
   // The parameters in force changed: hand them to the plant and the controller.
   virtual void applyParameters() = 0;
+  virtual void disturbanceChanged() = 0;
 
   void stop(RunStatus status, std::string reason) {
     outcome_.status = status;
@@ -172,6 +180,7 @@ class EngineFor final : public Engine {
     plant_.setParameters(live_.plant);
     controller_.setParameters(live_);
   }
+  void disturbanceChanged() override { plant_.setDisturbance(&scenario_.disturbance); }
 
  private:
   bool cycle(Sample& row) {
@@ -248,6 +257,7 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 bool Simulation::step(Sample& row) { return engine_->step(row); }
 std::size_t Simulation::run(std::span<Sample> rows) { return engine_->run(rows.data(), rows.size()); }
 double Simulation::addEvent(std::vector<Assignment> set) { return engine_->addEvent(std::move(set)); }
+double Simulation::addDisturbance(Disturbance d) { return engine_->addDisturbance(d); }
 const Scenario& Simulation::scenario() const { return engine_->scenario(); }
 std::int64_t Simulation::totalCycles() const { return engine_->totalCycles(); }
 std::int64_t Simulation::cyclesDone() const { return engine_->outcome().steps; }

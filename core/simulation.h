@@ -63,6 +63,9 @@ class Simulation {
   // computes the same cycles. The keys must be ones an event may set (checked: throws
   // ScenarioError). Returns the event's t_s.
   double addEvent(std::vector<Assignment> set);
+  // A disturbance term that starts with the next cycle (a kick during a run): appended to
+  // the scenario's disturbance with t_s = i·δt of that cycle. Returns that t_s.
+  double addDisturbance(Disturbance d);
 
   // The scenario of the run, with the events added while it ran.
   const Scenario& scenario() const;

@@ -1,6 +1,6 @@
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
-add_library(fpi_figures STATIC figures.cpp figures.h sweep_figure.cpp sweep_figure.h)
+add_library(fpi_figures STATIC event_markers.cpp event_markers.h figures.cpp figures.h sweep_figure.cpp sweep_figure.h)
 target_link_libraries(fpi_figures
   PUBLIC fpi_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE Qt6::Svg Qt6::PrintSupport)
@@ -12,6 +12,7 @@ add_library(fpi_gui STATIC
   events_editor.cpp events_editor.h
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h
+  kick_control.cpp kick_control.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
   map_view.cpp map_view.h

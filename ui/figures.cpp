@@ -23,6 +23,7 @@
 #include <qcustomplot.h>
 
 #include "core/output_file.h"
+#include "ui/event_markers.h"
 
 namespace fpi::ui {
 namespace {
@@ -126,20 +127,30 @@ const QColor kBlue(0x00, 0x72, 0xB2);
 const QColor kVermillion(0xD5, 0x5E, 0x00);
 const QColor kReddishPurple(0xCC, 0x79, 0xA7);
 
-QColor familyColor(int run, int shade) {
+// One or two runs: a family of three Okabe–Ito colours each. Three or four runs (a
+// comparison of controllers): one main colour each, the blue and vermillion of the two
+// families, then bluish green and reddish purple, with a lighter and a darker shade of it
+// for a run's second and third quantity, so that every run stays one hue.
+const QColor kMainColours[] = {kBlue, kVermillion, kBluishGreen, kReddishPurple};
+
+QColor familyColor(int run, int shade, int runs) {
   static const std::array<std::array<QColor, 3>, 2> families = {{
       {kBlue, kBluishGreen, kSkyBlue},
       {kVermillion, kReddishPurple, kOrange},
   }};
-  return families[static_cast<std::size_t>(run % 2)][static_cast<std::size_t>(shade % 3)];
+  if (runs <= 2) return families[static_cast<std::size_t>(run % 2)][static_cast<std::size_t>(shade % 3)];
+  const QColor main = kMainColours[static_cast<std::size_t>(run % 4)];
+  switch (shade % 3) {
+    case 1: return main.lighter(150);
+    case 2: return main.darker(150);
+    default: return main;
+  }
 }
 
-QPen seriesPen(const SeriesSpec& s, int run, double width) {
+QPen seriesPen(const SeriesSpec& s, int run, int runs, double width) {
   width *= s.widthFactor;
   if (s.nominal) return QPen(kBlack, width, s.style);
-  // Runs beyond the first two reuse the families, told apart by dash-dotted lines.
-  const Qt::PenStyle style = run >= 2 && s.style == Qt::SolidLine ? Qt::DashDotLine : s.style;
-  return QPen(familyColor(run, s.shade), width, style);
+  return QPen(familyColor(run, s.shade, runs), width, s.style);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -601,6 +612,7 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
   const QString noteLabel = labels.size() > 1 ? labels[index] : QString();
   const QFont noteFont = plot.legend ? plot.legend->font() : plot.font();
   if (!fs.parametric) markDivergence(plot, index, run, noteLabel, noteFont);
+  if (!fs.parametric && index == 0) markEvents(plot, run.scenario, noteFont);  // the variants share them
   if (f == Figure::Rotation) {  // a flat φ ≡ 0 is no drawing fault: the legend says why
     const bool none = !run.scenario.controller.adaptive;
     for (int i = 0; i < plot.plottableCount(); ++i) {
@@ -672,7 +684,7 @@ std::string_view formatExtension(ImageFormat f) {
   return "png";
 }
 
-QColor runColor(int runIndex) { return familyColor(std::max(runIndex, 0), 0); }
+QColor runColor(int runIndex) { return kMainColours[static_cast<std::size_t>(std::max(runIndex, 0) % 4)]; }
 QColor nominalColor() { return kBlack; }
 
 QString statusText(const RunRecord& run) {
@@ -797,6 +809,9 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
     for (std::size_t si = 0; si < fs.series.size(); ++si) {
       const SeriesSpec& s = fs.series[si];
       if (s.nominal && run > 0) continue;
+      // Three or more controllers: each one's realised and deformed acceleration (what
+      // tells them apart); their desired ones, close to each other, would only crowd it.
+      if (runs > 2 && std::string_view(s.role) == "desired") continue;
       QCPAbstractPlottable* p = nullptr;
       if (fs.parametric) {
         auto* curve = new ThinnedCurve(plot.xAxis, plot.yAxis);
@@ -808,7 +823,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
         graph->setLineStyle(QCPGraph::lsLine);
         p = graph;
       }
-      p->setPen(seriesPen(s, run, penWidth));
+      p->setPen(seriesPen(s, run, runs, penWidth));
       p->setBrush(Qt::NoBrush);
       p->setName(legendName(s, labels, run));
       p->setProperty(kBaseNameProp, p->name());

@@ -32,13 +32,14 @@ bool grabToPng(QWidget& window, const QString& path, QString* error) {
   return true;
 }
 
-int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription, bool twin,
+int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
+                  const std::vector<ControllerChoice>& controllers,
                   const QString& path, QSize size) {
   MainWindow window(MainWindow::Options{/*useSettings=*/false});
   window.setAttribute(Qt::WA_DontShowOnScreen);  // rendered, never flashed on a real display
   window.resize(size);
   window.setSpeed(0.0);
-  if (twin) window.setMode(RunMode::Both);
+  if (!controllers.empty()) window.setControllers(controllers);
   window.show();
 
   int status = 1;
@@ -71,10 +72,10 @@ int runScreenshot(QApplication& app, const Scenario& scenario, const QString& so
 
 int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options) {
   if (!options.screenshotPath.isEmpty())
-    return runScreenshot(app, initial, options.sourceDescription, options.twin, options.screenshotPath);
+    return runScreenshot(app, initial, options.sourceDescription, options.controllers, options.screenshotPath);
 
   MainWindow window;
-  if (options.twin) window.setMode(RunMode::Both);
+  if (!options.controllers.empty()) window.setControllers(options.controllers);
   window.show();
   Scenario start = initial;
   QString source = options.sourceDescription;

@@ -1,8 +1,11 @@
 #pragma once
 // Entry point of the interactive window, called by app/main.cpp.
 
+#include <vector>
+
 #include <QString>
 
+#include "core/comparison.h"
 #include "core/scenario.h"
 
 class QApplication;
@@ -18,8 +21,9 @@ struct GuiOptions {
   // True when the initial scenario was given on the command line (a preset or a file);
   // otherwise the window may restore the last session's scenario.
   bool scenarioGiven = false;
-  // Start with both controllers overlaid (twin runs with the same noise).
-  bool twin = false;
+  // The controllers to start with, overlaid (empty: the scenario's own; --twin: the
+  // adaptive and non-adaptive twins; --compare LIST).
+  std::vector<ControllerChoice> controllers;
 };
 
 // Opens the main window on `initial` and runs the event loop. Returns the exit status.

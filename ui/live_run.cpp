@@ -8,6 +8,8 @@ void LiveRun::reset(std::uint64_t generation, const std::vector<Scenario>& sides
   generation_ = generation;
   backlog_ = RunBatch{};
   haveBacklog_ = false;
+  applied_.clear();
+  consumed_.assign(sides.size(), 0);
   finished_ = false;
   stopped_ = false;
   error_.clear();
@@ -42,14 +44,24 @@ void LiveRun::mirror(Side& side) {
 
 bool LiveRun::append(RunBatch& batch, std::chrono::steady_clock::duration budget) {
   if (finished_) return false;
-  const bool content = !batch.empty() || batch.ended[0] || batch.ended[1];
-  if (batch.generation == generation_ && content) {
+  if (batch.generation == generation_ && !batch.empty()) {
+    // Live changes: each side's scenario records them as the saved scenario will.
+    for (const AppliedChange& a : batch.applied) {
+      for (std::size_t i = 0; i < sides_.size(); ++i) {
+        Scenario& s = sides_[i].record.scenario;
+        if (i < a.change.set.size() && !a.change.set[i].empty()) s.events.push_back(Event{a.t_s, a.change.set[i]});
+        if (a.change.disturbance) s.disturbance.push_back(*a.change.disturbance);
+      }
+      applied_.push_back(a);
+    }
+    batch.applied.clear();
+    batch.resize(sides_.size());
     if (!haveBacklog_) {
       backlog_ = std::move(batch);
-      consumed_ = {};
+      consumed_.assign(sides_.size(), 0);
       haveBacklog_ = true;
     } else {  // a caller that took another batch meanwhile: keep it too
-      for (int i = 0; i < kMaxSides; ++i) {
+      for (std::size_t i = 0; i < sides_.size(); ++i) {
         backlog_.rows[i].insert(backlog_.rows[i].end(), batch.rows[i].begin(), batch.rows[i].end());
         if (batch.ended[i]) backlog_.ended[i] = batch.ended[i];
       }
@@ -124,6 +136,12 @@ Metrics LiveRun::metrics(int side) const {
 std::vector<const RunRecord*> LiveRun::records() const {
   std::vector<const RunRecord*> out;
   for (const Side& s : sides_) out.push_back(&s.record);
+  return out;
+}
+
+std::vector<AppliedChange> LiveRun::takeApplied() {
+  std::vector<AppliedChange> out;
+  out.swap(applied_);
   return out;
 }
 

@@ -8,7 +8,6 @@
 // side's RunRecord mirrors its kept rows for the figures. The metrics are exact (they see
 // every row); a CSV export of a decimated run recomputes the run (see decimated()).
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <string>
@@ -36,7 +35,8 @@ class LiveRun {
   static constexpr std::size_t kDefaultCapacity = 1u << 15;
   explicit LiveRun(std::size_t capacity = kDefaultCapacity) : capacity_(capacity) {}
 
-  // A new run: one scenario per side, with its legend label ("adaptive", "non-adaptive").
+  // A new run: one scenario per side (a comparison's variants), with its legend label
+  // ("adaptive", "non-adaptive", "RFPT").
   void reset(std::uint64_t generation, const std::vector<Scenario>& sides, const std::vector<QString>& labels);
 
   // Adds a batch of the current generation (others are ignored: they belong to a run that
@@ -47,6 +47,9 @@ class LiveRun {
   // hasBacklog(): the worker waits meanwhile, so nothing grows).
   bool append(RunBatch& batch, std::chrono::steady_clock::duration budget = std::chrono::steady_clock::duration::max());
   bool hasBacklog() const { return haveBacklog_; }
+  // The live changes that took effect since the last call (each side's scenario has them
+  // already: its events and disturbance grew by them).
+  std::vector<AppliedChange> takeApplied();
 
   std::uint64_t generation() const { return generation_; }
   int sideCount() const { return static_cast<int>(sides_.size()); }
@@ -85,7 +88,8 @@ class LiveRun {
   void mirror(Side& side);
 
   RunBatch backlog_;  // the batch being consumed, and how far
-  std::array<std::size_t, kMaxSides> consumed_{};
+  std::vector<std::size_t> consumed_;
+  std::vector<AppliedChange> applied_;
   bool haveBacklog_ = false;
   std::size_t capacity_;
   std::uint64_t rowsGenerationCounter_ = 0;

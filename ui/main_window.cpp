@@ -43,6 +43,7 @@
 #include "core/simulation.h"
 #include "core/trajectory_csv.h"
 #include "ui/help_panel.h"
+#include "ui/kick_control.h"
 #include "ui/map_view.h"
 #include "ui/metrics_panel.h"
 #include "ui/parameter_panel.h"
@@ -141,13 +142,10 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
 
 }  // namespace
 
-QString modeName(RunMode mode) {
-  switch (mode) {
-    case RunMode::Adaptive: return QStringLiteral("adaptive");
-    case RunMode::NonAdaptive: return QStringLiteral("non-adaptive");
-    case RunMode::Both: return QStringLiteral("both");
-  }
-  return {};
+QString controllersName(const std::vector<ControllerChoice>& controllers) {
+  QStringList names;
+  for (ControllerChoice c : controllers) names << utf8(std::string(choiceLabel(c)));
+  return names.join(QStringLiteral(", "));
 }
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
@@ -305,18 +303,32 @@ void MainWindow::buildToolBar() {
   bar->addWidget(modeLabel);
   modeCombo_ = new QComboBox(bar);
   modeCombo_->setObjectName(QStringLiteral("modeCombo"));
-  modeCombo_->addItem(tr("Adaptive"), static_cast<int>(RunMode::Adaptive));
-  modeCombo_->addItem(tr("Non-adaptive"), static_cast<int>(RunMode::NonAdaptive));
-  modeCombo_->addItem(tr("Both (twins, same noise)"), static_cast<int>(RunMode::Both));
+  using CC = ControllerChoice;
+  modeCombo_->addItem(tr("Adaptive"), utf8(choiceNames({CC::Adaptive})));
+  modeCombo_->addItem(tr("Non-adaptive"), utf8(choiceNames({CC::NonAdaptive})));
+  modeCombo_->addItem(tr("Both (twins, same noise)"), utf8(choiceNames({CC::Adaptive, CC::NonAdaptive})));
+  modeCombo_->addItem(tr("Three: non-adaptive, rotation, RFPT"),
+                      utf8(choiceNames({CC::NonAdaptive, CC::AbstractRotation, CC::Rfpt})));
   const QString modeTip = tr(
-      "<b>Controller</b> (controller.adaptive)<br>Adaptive: the abstract rotation deforms the desired acceleration. "
-      "Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same "
-      "measurement noise and are overlaid in every plot.");
+      "<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the deformation (the abstract "
+      "rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. "
+      "Both: the two run side by side with the same measurement noise and are overlaid in every plot. Three: the "
+      "non-adaptive controller, the abstract rotation and RFPT on the same noise and events, with their metrics "
+      "divided by the non-adaptive ones.");
   modeCombo_->setToolTip(withMathFont(modeTip));
   modeLabel->setToolTip(withMathFont(modeTip));
   connect(modeCombo_, &QComboBox::activated, this,
-          [this](int index) { setMode(static_cast<RunMode>(modeCombo_->itemData(index).toInt())); });
+          [this](int index) {
+            setControllers(parseControllerList(modeCombo_->itemData(index).toString().toStdString()));
+          });
   bar->addWidget(modeCombo_);
+
+  bar->addSeparator();
+  kick_ = new KickControl(bar);
+  connect(kick_, &KickControl::kick, this, [this](double amplitude, double width) {
+    if (!kick(amplitude, width)) statusBar()->showMessage(tr("A kick needs a run in progress (Run at a real-time speed)"), 5000);
+  });
+  bar->addWidget(kick_);
 }
 
 void MainWindow::buildDocks() {
@@ -404,10 +416,12 @@ void MainWindow::restoreSettings() {
   QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
   if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  const QString mode = settings.value(QStringLiteral("run/mode")).toString();
-  for (RunMode m : {RunMode::Adaptive, RunMode::NonAdaptive, RunMode::Both})
-    if (mode == modeName(m)) mode_ = m;
-  modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+  try {
+    const QString mode = settings.value(QStringLiteral("run/controllers")).toString();
+    if (!mode.isEmpty()) controllers_ = parseControllerList(mode.toStdString());
+  } catch (const ScenarioError&) {  // a setting of another version: the default
+  }
+  modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
   lastDir_ = settings.value(QStringLiteral("files/lastDirectory")).toString();
 }
 
@@ -429,7 +443,7 @@ void MainWindow::saveSettings() {
   QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
-  settings.setValue(QStringLiteral("run/mode"), modeName(mode_));
+  settings.setValue(QStringLiteral("run/controllers"), utf8(choiceNames(controllers_)));
   settings.setValue(QStringLiteral("files/lastDirectory"), lastDir_);
   if (haveRun_) settings.setValue(QStringLiteral("session/scenario"), utf8(scenarioToJson(current_)));
 }
@@ -445,14 +459,18 @@ QString MainWindow::whyNotRunnable(const Scenario& s) {
   return {};  // any length: the window decimates what it keeps (LiveRun), the core bounds the cycles
 }
 
+// One controller: the scenario with it. Several: the adaptive scenario they derive from.
 Scenario MainWindow::withMode(Scenario s) const {
-  s.controller.adaptive = mode_ != RunMode::NonAdaptive;
-  return s;
+  return withController(s, controllers_.size() == 1 ? controllers_.front() : ControllerChoice::Adaptive);
 }
 
 void MainWindow::onParametersEdited() { debounce_.start(); }
 
 void MainWindow::applyParameters() {
+  if (exporting_) {  // after the export
+    pendingEdit_ = true;
+    return;
+  }
   Scenario s;
   QString why;
   try {
@@ -467,11 +485,53 @@ void MainWindow::applyParameters() {
     return;
   }
   params_->setError({});
-  if (haveRun_ && s == current_) return;
+  if (haveRun_ && s == inForce_) return;
+  if (haveRun_ && applyLive(s)) return;
   current_ = s;
   updatePresetSelection();
   updateTitle();
   startRun();
+}
+
+// A run paced for watching keeps running: the changed keys become an event from its next
+// cycle on (SPEC.md §9.3), recorded in the scenario once the worker says when it applied.
+bool MainWindow::applyLive(const Scenario& s) {
+  if (!live_.active() || speed_ <= 0.0 || live_.generation() != worker_->generation()) return false;
+  const auto changes = eventableChanges(inForce_, s);
+  if (!changes) return false;
+  LiveChange change;
+  change.baseSet = *changes;
+  for (const Variant& v : comparison_.variants) change.set.push_back(forVariant(current_, v, *changes));
+  worker_->applyLive(live_.generation(), std::move(change));
+  inForce_ = s;
+  statusBar()->showMessage(tr("Changed during the run: it goes on with the new values from the next cycle"), 4000);
+  return true;
+}
+
+bool MainWindow::kick(double amplitude, double width_s) {
+  if (!live_.active() || live_.generation() != worker_->generation()) return false;
+  LiveChange change;
+  Disturbance pulse;
+  pulse.kind = DisturbanceKind::Pulse;
+  pulse.amplitude = amplitude;
+  pulse.width_s = width_s;
+  change.disturbance = pulse;
+  worker_->applyLive(live_.generation(), std::move(change));
+  return true;
+}
+
+void MainWindow::takeAppliedChanges() {
+  const std::vector<AppliedChange> applied = live_.takeApplied();
+  if (applied.empty()) return;
+  for (const AppliedChange& a : applied) {
+    if (!a.change.baseSet.empty()) current_.events.push_back(Event{a.t_s, a.change.baseSet});
+    if (a.change.disturbance) current_.disturbance.push_back(*a.change.disturbance);
+  }
+  inForce_.events = current_.events;
+  inForce_.disturbance = current_.disturbance;
+  params_->setScenario(inForce_);
+  updatePresetSelection();
+  updateTitle();
 }
 
 bool MainWindow::setScenario(const Scenario& s, const QString& sourceDescription) {
@@ -480,9 +540,9 @@ bool MainWindow::setScenario(const Scenario& s, const QString& sourceDescription
     showError(tr("Not run: %1").arg(why));
     return false;
   }
-  if (mode_ != RunMode::Both) {
-    mode_ = s.controller.adaptive ? RunMode::Adaptive : RunMode::NonAdaptive;
-    modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+  if (controllers_.size() == 1) {
+    controllers_ = {s.controller.adaptive ? ControllerChoice::Adaptive : ControllerChoice::NonAdaptive};
+    modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
   }
   debounce_.stop();
   params_->setScenario(s);
@@ -518,7 +578,7 @@ void MainWindow::updatePresetSelection() {
   const QString selected = params_->presetName();
   QString name;
   for (bool anyController : {false, true}) {
-    if (anyController && mode_ != RunMode::Both) break;
+    if (anyController && controllers_.size() == 1) break;
     if (!selected.isEmpty() && matches(selected.toStdString(), anyController)) name = selected;
     for (const Preset& p : presets())
       if (name.isEmpty() && matches(p.name, anyController)) name = QString::fromStdString(p.name);
@@ -531,7 +591,7 @@ void MainWindow::updateTitle() {
   QString what = tr("custom scenario");
   if (!params_->presetName().isEmpty()) what = tr("preset %1").arg(params_->presetName());
   else if (!source_.isEmpty() && withMode(sourceScenario_) == current_) what = source_;
-  setWindowTitle(tr("FPI Lab — %1 (%2)").arg(what, modeName(mode_)));
+  setWindowTitle(tr("FPI Lab — %1 (%2)").arg(what, controllersName(controllers_)));
 }
 
 void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY) {
@@ -561,23 +621,20 @@ void MainWindow::showError(const QString& message) {
 
 void MainWindow::startRun() {
   debounce_.stop();
+  comparison_ = comparisonOf(current_, controllers_);
   std::vector<Scenario> sides;
   std::vector<QString> labels;
-  if (mode_ == RunMode::Both) {
-    Scenario adaptive = current_;
-    adaptive.controller.adaptive = true;
-    sides = {adaptive, twinOf(adaptive)};
-    labels = {modeName(RunMode::Adaptive), modeName(RunMode::NonAdaptive)};
-  } else {
-    sides = {current_};
-    labels = {modeName(current_.controller.adaptive ? RunMode::Adaptive : RunMode::NonAdaptive)};
+  for (const Variant& v : comparison_.variants) {
+    sides.push_back(v.scenario);
+    labels.push_back(utf8(v.label));
   }
+  inForce_ = current_;
   const std::uint64_t generation = worker_->start(sides, speed_);
   live_.reset(generation, sides, labels);
   haveRun_ = true;
   plots_->beginRun(labels);
   plots_->replot(false);
-  metrics_->setSides(labels);
+  metrics_->setSides(labels, comparison_.hasBaseline() ? static_cast<int>(comparison_.baseline) : -1);
   banner_->hide();
   runClock_.restart();
   plotPending_ = false;
@@ -606,7 +663,7 @@ void MainWindow::setPaused(bool paused) {
 }
 
 void MainWindow::stopRun() {
-  if (live_.active()) worker_->stop();
+  if (live_.active()) worker_->stop(live_.generation());
 }
 
 void MainWindow::resetRun() {
@@ -624,9 +681,13 @@ void MainWindow::setSpeed(double speed) {
   updateStatus();
 }
 
-void MainWindow::setMode(RunMode mode) {
-  mode_ = mode;
-  modeCombo_->setCurrentIndex(modeCombo_->findData(static_cast<int>(mode_)));
+void MainWindow::setControllers(const std::vector<ControllerChoice>& controllers) {
+  if (controllers.empty()) return;
+  controllers_ = controllers;
+  modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
+  bool rfpt = false;
+  for (ControllerChoice c : controllers_) rfpt = rfpt || c == ControllerChoice::Rfpt;
+  params_->setShowAllControllers(rfpt);
   current_ = withMode(current_);
   updatePresetSelection();
   updateTitle();
@@ -634,9 +695,11 @@ void MainWindow::setMode(RunMode mode) {
 }
 
 void MainWindow::onFrame() {
+  if (exporting_) return;
   // Rows the last frame had no time for come first; the worker waits for them.
   RunBatch batch = live_.hasBacklog() ? RunBatch{} : worker_->take();
   const bool changed = live_.append(batch, kAppendBudget);  // drops the rows of a cancelled run
+  takeAppliedChanges();
   if (live_.finished()) {
     finishRun();
     return;
@@ -715,6 +778,7 @@ void MainWindow::updateActions() {
   const bool active = live_.active();
   actPause_->setEnabled(active);
   actStop_->setEnabled(active);
+  kick_->button()->setEnabled(active);
   actRun_->setText(isPaused() ? tr("Resume") : tr("Run"));
   actRun_->setEnabled(!active || isPaused());
 }
@@ -765,8 +829,7 @@ bool MainWindow::exportData(const QString& path, QString* error) {
       QString target = path;
       if (live_.sideCount() > 1) {
         const QString suffix = info.suffix().isEmpty() ? QStringLiteral("csv") : info.suffix();
-        const QString tag = live_.record(i).scenario.controller.adaptive ? QStringLiteral("adaptive")
-                                                                         : QStringLiteral("nonadaptive");
+        const QString tag = utf8(comparison_.variants[static_cast<std::size_t>(i)].tag);
         target = info.dir().filePath(QStringLiteral("%1-%2.%3").arg(info.completeBaseName(), tag, suffix));
       }
       written << QDir::toNativeSeparators(target);
@@ -784,7 +847,16 @@ bool MainWindow::exportData(const QString& path, QString* error) {
     return false;
   }
   if (!recompute.empty()) {
+    // The progress dialog runs a nested event loop: no frame may take rows and no edit
+    // may restart the run while it exports (both resume afterwards).
+    const bool framing = frameTimer_.isActive();
+    frameTimer_.stop();
+    exporting_ = true;
     const QString why = writeRecomputed(this, recompute);
+    exporting_ = false;
+    if (framing) frameTimer_.start();
+    if (debounce_.isActive() || pendingEdit_) debounce_.start();
+    pendingEdit_ = false;
     if (!why.isEmpty()) {
       if (error) *error = why;
       return false;

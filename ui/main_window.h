@@ -16,6 +16,7 @@
 #include <QMainWindow>
 #include <QTimer>
 
+#include "core/comparison.h"
 #include "core/scenario.h"
 #include "ui/figures.h"
 #include "ui/live_run.h"
@@ -29,13 +30,12 @@ class QProgressBar;
 namespace fpi::ui {
 
 class HelpPanel;
+class KickControl;
 class MapView;
 class MetricsPanel;
 class ParameterPanel;
 class PlotPanel;
 class RunWorker;
-
-enum class RunMode { Adaptive, NonAdaptive, Both };
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -75,8 +75,14 @@ class MainWindow : public QMainWindow {
   void resetRun();               // restart from t = 0 and reset the plot views
   void setSpeed(double speed);   // simulated s per wall-clock s; 0 = as fast as possible
   double speed() const { return speed_; }
-  void setMode(RunMode mode);
-  RunMode mode() const { return mode_; }
+  // The controllers run side by side (a comparison, core/comparison.h): one, the adaptive
+  // and non-adaptive twins, or several (non-adaptive, abstract rotation, RFPT).
+  void setControllers(const std::vector<ControllerChoice>& controllers);
+  const std::vector<ControllerChoice>& controllers() const { return controllers_; }
+  const Comparison& comparison() const { return comparison_; }
+  // A pulse disturbance of `amplitude` (N) for `width_s` at the current time of the run in
+  // progress, without restarting it (false when no run is in progress).
+  bool kick(double amplitude, double width_s);
 
   // What tests (and screenshots) look at.
   const Scenario& scenario() const { return current_; }  // the scenario of the current run
@@ -90,6 +96,7 @@ class MainWindow : public QMainWindow {
   MetricsPanel* metricsPanel() const { return metrics_; }
   QLabel* banner() const { return banner_; }
   QProgressBar* progressBar() const { return progress_; }
+  KickControl* kickControl() const { return kick_; }
   HelpPanel* helpPanel() const { return help_; }
   QDockWidget* helpDock() const { return helpDock_; }
   MapView* mapView() const { return map_; }
@@ -130,6 +137,11 @@ class MainWindow : public QMainWindow {
   // validate(); an empty string when `s` can run here.
   static QString whyNotRunnable(const Scenario& s);
   Scenario withMode(Scenario s) const;
+  // Takes the live changes that took effect into the current scenario (and its editors).
+  void takeAppliedChanges();
+  // Whether a change from current_ to `s` can be applied to the run in progress as an
+  // event (all changed keys are ones an event may set, and the run is paced).
+  bool applyLive(const Scenario& s);
 
   void openScenarioDialog();
   void saveScenarioDialog();
@@ -139,9 +151,13 @@ class MainWindow : public QMainWindow {
   Options options_;
   std::unique_ptr<RunWorker> worker_;
   LiveRun live_;
-  Scenario current_;
+  Scenario current_;    // the scenario of the run: as at t = 0, with the live changes as events
+  Scenario inForce_;    // the values in force now (the panel's): current_ after its live changes
   bool haveRun_ = false;
-  RunMode mode_ = RunMode::Adaptive;
+  std::vector<ControllerChoice> controllers_ = {ControllerChoice::Adaptive};
+  Comparison comparison_;  // of the run shown
+  bool exporting_ = false;  // an export's progress dialog is up: no frames, no restarts
+  bool pendingEdit_ = false;  // an edit came in meanwhile
   double speed_ = 0.0;
   QString source_;       // where the scenario came from: "preset paper-L5-adaptive", "run.json"
   Scenario sourceScenario_;
@@ -168,6 +184,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QComboBox* speedCombo_ = nullptr;
   QComboBox* modeCombo_ = nullptr;
+  KickControl* kick_ = nullptr;
 
   QAction* actOpen_ = nullptr;
   QAction* actSave_ = nullptr;
@@ -184,6 +201,7 @@ class MainWindow : public QMainWindow {
   QAction* actAbout_ = nullptr;
 };
 
-QString modeName(RunMode mode);  // "adaptive", "non-adaptive", "both"
+// "adaptive", "non-adaptive", "adaptive, non-adaptive", …: the controllers as the title names them.
+QString controllersName(const std::vector<ControllerChoice>& controllers);
 
 }  // namespace fpi::ui

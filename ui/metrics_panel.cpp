@@ -83,19 +83,29 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   setSides({tr("run")});
 }
 
-void MetricsPanel::setSides(const std::vector<QString>& labels) {
+void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {
   sides_ = static_cast<int>(labels.size());
+  baseline_ = baseline >= 0 && baseline < sides_ && sides_ > 1 ? baseline : -1;
   shown_.assign(labels.size(), Metrics{});
-  const bool ratio = sides_ == 2;
-  table_->setColumnCount(sides_ + (ratio ? 1 : 0));
+  ratioOf_.clear();
+  if (baseline_ >= 0)
+    for (int v = 0; v < sides_; ++v)
+      if (v != baseline_) ratioOf_.push_back(v);
+  table_->setColumnCount(sides_ + static_cast<int>(ratioOf_.size()));
   for (int c = 0; c < table_->columnCount(); ++c) {
     QTableWidgetItem* header = nullptr;
     if (c < sides_) {
       header = new QTableWidgetItem(labels[static_cast<std::size_t>(c)]);
       header->setForeground(runColor(c));
     } else {
-      header = new QTableWidgetItem(tr("ratio"));
-      header->setToolTip(tr("%1 ÷ %2: below 1 where the %1 run has the smaller value").arg(labels[0], labels[1]));
+      const int v = ratioOf_[static_cast<std::size_t>(c - sides_)];
+      const QString& a = labels[static_cast<std::size_t>(v)];
+      const QString& b = labels[static_cast<std::size_t>(baseline_)];
+      // Several ratio columns: headed by the last word of their variant ("rotation ÷").
+      const QString shortName = a.section(QLatin1Char(' '), -1);
+      header = new QTableWidgetItem(ratioOf_.size() == 1 ? tr("ratio") : tr("%1 ÷").arg(shortName));
+      header->setForeground(runColor(v));
+      header->setToolTip(tr("%1 ÷ %2: below 1 where the %1 run has the smaller value").arg(a, b));
     }
     table_->setHorizontalHeaderItem(c, header);
     for (int r = 0; r < table_->rowCount(); ++r) {
@@ -138,16 +148,27 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
                                       QString::fromStdString(m.outcome.reason))
                            : QString());
   }
-  if (sides_ == 2) updateRatios();
+  updateRatios();
 }
 
 void MetricsPanel::updateRatios() {
-  for (int r = 0; r < table_->rowCount(); ++r) table_->item(r, 2)->setText(value(ratio(r)));
+  for (std::size_t k = 0; k < ratioOf_.size(); ++k)
+    for (int r = 0; r < table_->rowCount(); ++r)
+      table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, ratioOf_[k])));
 }
 
-std::optional<double> MetricsPanel::ratio(int row) const {
-  if (sides_ != 2 || row < 0 || row >= static_cast<int>(kRatioRows)) return std::nullopt;
-  const auto a = ratioOperands(shown_[0]), b = ratioOperands(shown_[1]);
+int MetricsPanel::ratioColumnOf(int variant) const {
+  for (std::size_t k = 0; k < ratioOf_.size(); ++k)
+    if (ratioOf_[k] == variant) return sides_ + static_cast<int>(k);
+  return -1;
+}
+
+std::optional<double> MetricsPanel::ratio(int row, int variant) const {
+  if (ratioOf_.empty() || row < 0 || row >= static_cast<int>(kRatioRows)) return std::nullopt;
+  if (variant < 0) variant = ratioOf_.front();
+  if (variant == baseline_ || variant >= sides_) return std::nullopt;
+  const auto a = ratioOperands(shown_[static_cast<std::size_t>(variant)]),
+             b = ratioOperands(shown_[static_cast<std::size_t>(baseline_)]);
   const auto& x = a[static_cast<std::size_t>(row)];
   const auto& y = b[static_cast<std::size_t>(row)];
   if (!x || !y || *y == 0.0) return std::nullopt;

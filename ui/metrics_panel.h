@@ -1,6 +1,7 @@
 #pragma once
-// The live metrics of SPEC.md §7, one column per side (adaptive and non-adaptive twins
-// side by side, then their ratio: first side ÷ second side).
+// The live metrics of SPEC.md §7, one column per variant of a comparison (a run, the
+// adaptive and non-adaptive twins, three controllers), then one column per variant other
+// than the baseline with its ratio: variant ÷ baseline.
 
 #include <optional>
 #include <vector>
@@ -18,20 +19,25 @@ class MetricsPanel : public QWidget {
  public:
   explicit MetricsPanel(QWidget* parent = nullptr);
 
-  // Clears the values; two sides get a third column with their ratio.
-  void setSides(const std::vector<QString>& labels);
+  // Clears the values; with a baseline (an index of labels) every other variant gets a
+  // ratio column, variant ÷ baseline.
+  void setSides(const std::vector<QString>& labels, int baseline = -1);
   // The metrics of one side so far; `running`/`stopped` describe a run that has no final
   // outcome yet.
   void setMetrics(int side, const Metrics& m, bool running, bool stopped);
   QTableWidget* table() const { return table_; }
-  QString text(int row, int side) const;  // for tests: what a cell shows (side 2: the ratio)
-  std::optional<double> ratio(int row) const;  // the ratio column's number, as shown
+  QString text(int row, int column) const;  // what a cell shows (columns after the variants: the ratios)
+  // The ratio of `variant` (default: the first that is not the baseline) to the baseline.
+  std::optional<double> ratio(int row, int variant = -1) const;
+  int ratioColumnOf(int variant) const;  // -1 for the baseline
 
  private:
   void updateRatios();
 
   QTableWidget* table_;
   int sides_ = 0;
+  int baseline_ = -1;
+  std::vector<int> ratioOf_;  // per ratio column: its variant
   std::vector<Metrics> shown_;
 };
 

@@ -9,13 +9,27 @@ namespace fpi::ui {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-// Rows per side computed between two looks at the flags and two hand-overs in the
+// Rows per variant computed between two looks at the flags and two hand-overs in the
 // as-fast-as-possible mode: small enough to hand over often, large enough that the lock
 // costs nothing next to the simulation.
 constexpr std::int64_t kChunkCycles = 4096;
 // Longest single sleep of a throttled run, so that a speed change is felt at once.
 constexpr auto kMaxSleep = std::chrono::milliseconds(20);
 }  // namespace
+
+bool RunBatch::empty() const {
+  if (finished || !applied.empty()) return false;
+  for (const auto& r : rows)
+    if (!r.empty()) return false;
+  for (const auto& e : ended)
+    if (e) return false;
+  return true;
+}
+
+void RunBatch::resize(std::size_t variants) {
+  rows.resize(variants);
+  ended.resize(variants);
+}
 
 RunWorker::RunWorker() : thread_([this] { threadMain(); }) {}
 
@@ -29,7 +43,7 @@ RunWorker::~RunWorker() {
   thread_.join();
 }
 
-std::uint64_t RunWorker::start(std::vector<Scenario> sides, double speed, bool paused) {
+std::uint64_t RunWorker::start(std::vector<Scenario> variants, double speed, bool paused) {
   std::uint64_t generation;
   {
     std::lock_guard lock(mutex_);
@@ -37,21 +51,24 @@ std::uint64_t RunWorker::start(std::vector<Scenario> sides, double speed, bool p
     generation_ = generation;  // the running computation sees this and gives up
     speed_ = std::max(0.0, speed);
     paused_ = paused;
-    stopRequested_ = false;
     ++timingEpoch_;
-    request_ = Request{generation, std::move(sides)};
+    live_.clear();
+    liveQueued_ = false;
+    liveGeneration_ = generation;
     pending_ = RunBatch{};
     pending_.generation = generation;
+    pending_.resize(variants.size());
+    request_ = Request{generation, std::move(variants)};
   }
   wake_.notify_all();
   spaceFreed_.notify_all();
   return generation;
 }
 
-void RunWorker::stop() {
+void RunWorker::stop(std::uint64_t generation) {
   {
     std::lock_guard lock(mutex_);
-    stopRequested_ = true;
+    stopGeneration_ = generation;
   }
   wake_.notify_all();
 }
@@ -61,6 +78,8 @@ void RunWorker::cancel() {
     std::lock_guard lock(mutex_);
     generation_ = generation_.load() + 1;
     request_.reset();
+    live_.clear();
+    liveQueued_ = false;
     pending_ = RunBatch{};
     pending_.generation = generation_.load();
   }
@@ -86,12 +105,23 @@ void RunWorker::setSpeed(double speed) {
   wake_.notify_all();
 }
 
+void RunWorker::applyLive(std::uint64_t generation, LiveChange change) {
+  {
+    std::lock_guard lock(mutex_);
+    if (generation != generation_.load() || generation != liveGeneration_) return;
+    live_.push_back(std::move(change));
+    liveQueued_ = true;
+  }
+  wake_.notify_all();
+}
+
 RunBatch RunWorker::take() {
   RunBatch out;
   {
     std::lock_guard lock(mutex_);
     std::swap(out, pending_);
     pending_.generation = out.generation;
+    pending_.resize(out.rows.size());
   }
   spaceFreed_.notify_all();
   return out;
@@ -119,25 +149,28 @@ void RunWorker::threadMain() {
   }
 }
 
-bool RunWorker::deliver(std::uint64_t generation, std::array<std::vector<Sample>, kMaxSides>& chunk,
-                        const std::array<std::optional<RunOutcome>, kMaxSides>& ended, bool finished,
-                        bool stopped) {
+bool RunWorker::deliver(std::uint64_t generation, std::vector<std::vector<Sample>>& chunk,
+                        std::vector<std::optional<RunOutcome>>& ended, std::vector<AppliedChange>& applied,
+                        bool finished, bool stopped) {
   std::unique_lock lock(mutex_);
   // Bounded hand-over: wait while the GUI has not taken the previous rows.
   spaceFreed_.wait(lock, [&] {
     if (cancelled(generation)) return true;
-    for (int s = 0; s < kMaxSides; ++s)
+    for (std::size_t s = 0; s < chunk.size(); ++s)
       if (!pending_.rows[s].empty() && pending_.rows[s].size() + chunk[s].size() > kPendingCapacity) return false;
     return true;
   });
   if (cancelled(generation)) return false;
-  for (int s = 0; s < kMaxSides; ++s) {
+  for (std::size_t s = 0; s < chunk.size(); ++s) {
     auto& dst = pending_.rows[s];
     if (dst.empty()) std::swap(dst, chunk[s]);
     else dst.insert(dst.end(), chunk[s].begin(), chunk[s].end());
     chunk[s].clear();
     if (ended[s]) pending_.ended[s] = ended[s];
+    ended[s].reset();
   }
+  for (AppliedChange& a : applied) pending_.applied.push_back(std::move(a));
+  applied.clear();
   pending_.finished = pending_.finished || finished;
   pending_.stopped = pending_.stopped || stopped;
   return true;
@@ -145,24 +178,44 @@ bool RunWorker::deliver(std::uint64_t generation, std::array<std::vector<Sample>
 
 void RunWorker::compute(const Request& request) {
   const std::uint64_t gen = request.generation;
-  if (cancelled(gen) || request.sides.empty()) return;
-  const int sideCount = static_cast<int>(std::min<std::size_t>(request.sides.size(), kMaxSides));
+  if (cancelled(gen) || request.variants.empty()) return;
+  const std::size_t count = request.variants.size();
 
   std::vector<Simulation> sims;
-  sims.reserve(sideCount);
-  for (int s = 0; s < sideCount; ++s) sims.emplace_back(request.sides[s]);
-  const double dt = request.sides[0].cycleTime_s;
+  sims.reserve(count);
+  for (const Scenario& s : request.variants) sims.emplace_back(s);
+  const double dt = request.variants[0].cycleTime_s;
 
-  std::array<std::vector<Sample>, kMaxSides> chunk;
-  for (int s = 0; s < sideCount; ++s) chunk[s].reserve(kChunkCycles);
-  std::array<bool, kMaxSides> ended{};
-  for (int s = sideCount; s < kMaxSides; ++s) ended[s] = true;
-  std::array<std::optional<RunOutcome>, kMaxSides> endedNow;
+  std::vector<std::vector<Sample>> chunk(count);
+  std::vector<std::optional<RunOutcome>> endedNow(count);
+  std::vector<AppliedChange> applied;
+  std::vector<bool> ended(count, false);
 
-  auto flush = [&](bool finished, bool stopped) {
-    const bool ok = deliver(gen, chunk, endedNow, finished, stopped);
-    endedNow = {};
-    return ok;
+  auto flush = [&](bool finished, bool stopped) { return deliver(gen, chunk, endedNow, applied, finished, stopped); };
+
+  // Live changes take effect at the next cycle of every variant still running; they all
+  // stand at the same cycle here, between two chunks.
+  auto applyQueued = [&] {
+    if (!liveQueued_.load()) return;
+    std::vector<LiveChange> changes;
+    {
+      std::lock_guard lock(mutex_);
+      changes.swap(live_);
+      liveQueued_ = false;
+    }
+    for (LiveChange& c : changes) {
+      AppliedChange done{0.0, c};
+      bool any = false;
+      for (std::size_t s = 0; s < count; ++s) {
+        if (ended[s] || !sims[s].running()) continue;
+        if (s < c.set.size() && !c.set[s].empty()) done.t_s = sims[s].addEvent(c.set[s]);
+        if (c.disturbance) done.t_s = sims[s].addDisturbance(*c.disturbance);
+        any = true;
+      }
+      if (!any) continue;
+      if (done.change.disturbance) done.change.disturbance->t_s = done.t_s;
+      applied.push_back(std::move(done));
+    }
   };
 
   // Throttling: cycle n is due at refWall + (n − refCycles)·δt / speed.
@@ -170,18 +223,18 @@ void RunWorker::compute(const Request& request) {
   Clock::time_point refWall;
   std::int64_t refCycles = 0;
   std::int64_t cycles = 0;
-  Sample row;
 
   for (;;) {
     if (cancelled(gen)) return;
-    if (stopRequested_.load()) {
+    if (stopRequested(gen)) {
       flush(true, true);
       return;
     }
+    applyQueued();
     if (paused_.load()) {
       if (!flush(false, false)) return;
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return !paused_.load() || stopRequested_.load() || cancelled(gen); });
+      wake_.wait(lock, [&] { return !paused_.load() || stopRequested(gen) || cancelled(gen) || liveQueued_.load(); });
       continue;
     }
     if (const auto epoch = timingEpoch_.load(); epoch != epochSeen) {
@@ -201,30 +254,34 @@ void RunWorker::compute(const Request& request) {
         const auto until = std::min(due, Clock::now() + kMaxSleep);
         std::unique_lock lock(mutex_);
         wake_.wait_until(lock, until, [&] {
-          return cancelled(gen) || stopRequested_.load() || paused_.load() || timingEpoch_.load() != epochSeen;
+          return cancelled(gen) || stopRequested(gen) || paused_.load() || timingEpoch_.load() != epochSeen ||
+                 liveQueued_.load();
         });
         continue;
       }
       budget = std::min(budget, allowed - cycles);
     }
 
-    bool allEnded = false;
-    for (std::int64_t k = 0; k < budget; ++k) {
-      allEnded = true;
-      for (int s = 0; s < sideCount; ++s) {
-        if (ended[s]) continue;
-        if (sims[s].step(row)) {
-          chunk[s].push_back(row);
-          allEnded = false;
-        } else {
-          ended[s] = true;
-          endedNow[s] = sims[s].outcome();
-        }
+    // Each variant computes the chunk's cycles in one call into its engine.
+    bool allEnded = true;
+    std::int64_t advanced = 0;
+    for (std::size_t s = 0; s < count; ++s) {
+      if (ended[s]) continue;
+      auto& rows = chunk[s];
+      const std::size_t before = rows.size();
+      rows.resize(before + static_cast<std::size_t>(budget));
+      const std::size_t n = sims[s].run(std::span<Sample>(rows.data() + before, static_cast<std::size_t>(budget)));
+      rows.resize(before + n);
+      advanced = std::max<std::int64_t>(advanced, static_cast<std::int64_t>(n));
+      if (!sims[s].running()) {
+        ended[s] = true;
+        endedNow[s] = sims[s].outcome();
+      } else {
+        allEnded = false;
       }
-      if (allEnded) break;
-      ++cycles;
       if (cancelled(gen)) return;
     }
+    cycles += advanced;
     if (allEnded) {
       flush(true, false);
       return;

@@ -5,6 +5,7 @@
 #include <QSize>
 #include <QString>
 
+#include "core/comparison.h"
 #include "core/scenario.h"
 
 class QApplication;
@@ -22,7 +23,8 @@ bool grabToPng(QWidget& window, const QString& path, QString* error);
 
 // Runs the window on `scenario` at `size` until its run has finished, then grabs it into
 // `path`. Returns the process exit status (0, or 1 with a message on stderr).
-int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription, bool twin,
+int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
+                  const std::vector<ControllerChoice>& controllers,
                   const QString& path, QSize size = kScreenshotSize);
 
 }  // namespace fpi::ui

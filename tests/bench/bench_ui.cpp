@@ -217,7 +217,7 @@ void BM_WindowStreamingGap(benchmark::State& state) {
   Scenario s = presetScenario("paper-L5-adaptive");
   s.cycleTime_s = static_cast<double>(state.range(0)) * 1e-6;
   s.duration_s = static_cast<double>(state.range(1));
-  if (state.range(2)) win.setMode(ui::RunMode::Both);
+  if (state.range(2)) win.setControllers(kTwinChoices);
   GapMeter gaps;
   double worst_ms = 0, streaming_ms = 0, p99_ms = 0;
   int over50 = 0;

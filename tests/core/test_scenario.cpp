@@ -220,4 +220,108 @@ TEST(Scenario, OverrideNumberOverflowIsRefusedByName) {
   }
 }
 
+
+
+// SPEC.md §9: every refusal names the key (with its list index) and the rule.
+TEST(Scenario, RefusalsBeyondThePaperNameTheKey) {
+  struct Case {
+    const char* json;
+    const char* message;  // the whole message, or its start when it ends in "…"
+  };
+  const Case cases[] = {
+      {R"({"plant": {"k3": 1}})", "plant.k3 is not a parameter of van-der-pol (its parameters: k, m, tau_s, a, b1, b2)"},
+      {R"({"plant": {"kind": "duffing", "a": 1}})", "plant.a is not a parameter of duffing (its parameters: k, k3, b, m, tau_s)"},
+      {R"({"model": {"kind": "pendulum", "k": 1}})", "model.k is not a parameter of pendulum (its parameters: G, b, m, tau_s)"},
+      {R"({"plant": {"kind": "rocket"}})",
+       "plant.kind must be one of \"van-der-pol\", \"duffing\", \"pendulum\", \"mass-spring-damper\", got \"rocket\""},
+      {R"({"model": {"kind": "pendulum", "G": "x"}})", "model.G must be a finite number, got \"x\""},
+      {R"({"plant": {"kind": "duffing", "m": 0}})", "plant.m must be a finite number > 0, got 0"},
+      {R"({"controller": {"deformation": "rotation"}})",
+       "controller.deformation must be one of \"abstract-rotation\", \"rfpt\", got \"rotation\""},
+      {R"({"controller": {"rfpt": {"K": 0}}})", "controller.rfpt.K must be a finite number other than 0, got 0"},
+      {R"({"controller": {"rfpt": {"B": 1.5}}})", "controller.rfpt.B must be a number from -1 to 1 other than 0, got 1.5"},
+      {R"({"controller": {"rfpt": {"B": 0}}})", "controller.rfpt.B must be a number from -1 to 1 other than 0, got 0"},
+      {R"({"controller": {"rfpt": {"A": -1e-5}}})", "controller.rfpt.A must be a finite number > 0, got -1e-05"},
+      {R"({"controller": {"rfpt": {"sigmoid": "relu"}}})",
+       "controller.rfpt.sigmoid must be one of \"tanh\", \"algebraic\", got \"relu\""},
+      {R"({"controller": {"rfpt": {"C": 1}}})", "unknown key 'controller.rfpt.C' (valid keys in controller.rfpt: A, B, K, sigmoid)"},
+      {R"({"disturbance": {"kind": "step"}})", "disturbance must be a list (a JSON array), got {\"kind\":\"step\"}"},
+      {R"({"disturbance": [{"amplitude": 5}]})", "disturbance[0].kind is required (step, pulse or sine)"},
+      {R"({"disturbance": [{"kind": "ramp", "amplitude": 5}]})",
+       "disturbance[0].kind must be one of \"step\", \"pulse\", \"sine\", got \"ramp\""},
+      {R"({"disturbance": [{"kind": "step", "amplitude": 1}, {"kind": "pulse", "t_s": 1, "amplitude": 400}]})",
+       "disturbance[1].width_s is required"},
+      {R"({"disturbance": [{"kind": "pulse", "width_s": 0, "amplitude": 400}]})",
+       "disturbance[0].width_s must be a finite number > 0, got 0"},
+      {R"({"disturbance": [{"kind": "step", "amplitude": 1, "width_s": 0.1}]})",
+       "unknown key 'disturbance[0].width_s' (valid keys of a step disturbance: amplitude, kind, t_s)"},
+      {R"({"disturbance": [{"kind": "sine", "amplitude": 1}]})", "disturbance[0].omega_rad_per_s is required"},
+      {R"({"disturbance": [{"kind": "step", "amplitude": 1, "t_s": -1}]})",
+       "disturbance[0].t_s must be a finite number >= 0, got -1"},
+      {R"({"disturbance": [{"kind": "step", "amplitude": "big"}]})",
+       "disturbance[0].amplitude must be a finite number, got \"big\""},
+      {R"({"events": [{"t_s": 1, "set": {"plant.m": 2}}, {"t_s": 2, "set": {"plant.tau_s": 0.01}}]})",
+       "events[1].set.plant.tau_s: plant.tau_s cannot be changed by an event (an event may set noise_amplitude, …"},
+      {R"({"events": [{"t_s": 1, "set": {"plant.k3": 2}}]})",
+       "events[0].set.plant.k3: plant.k3 is not a parameter of van-der-pol (its parameters: k, m, tau_s, a, b1, b2)"},
+      {R"({"events": [{"t_s": 1, "set": {"plant.m": 0}}]})", "events[0].set.plant.m must be a finite number > 0, got 0"},
+      {R"({"events": [{"t_s": 1, "set": {"controller.adaptive": 1}}]})",
+       "events[0].set.controller.adaptive must be true or false, got 1"},
+      {R"({"events": [{"t_s": 1, "set": {"buffer_length": 7}}]})",
+       "events[0].set.buffer_length: buffer_length cannot be changed by an event (…"},
+      {R"({"events": [{"t_s": -1, "set": {"plant.m": 2}}]})", "events[0].t_s must be a finite number >= 0, got -1"},
+      {R"({"events": [{"set": {"plant.m": 2}}]})", "events[0].t_s is required"},
+      {R"({"events": [{"t_s": 1}]})", "events[0].set is required"},
+      {R"({"events": [{"t_s": 1, "set": {}}]})", "events[0].set must be an object of one or more KEY: VALUE, got {}"},
+      {R"({"events": [{"t_s": 1, "at": 2, "set": {"plant.m": 2}}]})",
+       "unknown key 'events[0].at' (valid keys of an event: set, t_s)"},
+      {R"({"nominal": {"kind": "square"}})",
+       "nominal.kind must be one of \"sine\", \"multisine\", \"smooth-step\", got \"square\""},
+      {R"({"nominal": {"kind": "multisine"}})", "nominal.terms must have 1 to 8 terms, got 0"},
+      {R"({"nominal": {"kind": "multisine", "amplitude": 1, "terms": [{"amplitude": 1, "omega_rad_per_s": 1}]}})",
+       "nominal.amplitude is not a key of the multisine nominal (its keys: kind, offset, terms)"},
+      {R"({"nominal": {"kind": "multisine", "terms": [{"amplitude": 1}]}})", "nominal.terms[0].omega_rad_per_s is required"},
+      {R"({"nominal": {"kind": "smooth-step", "rise_s": 0}})", "nominal.rise_s must be a finite number > 0, got 0"},
+      {R"({"nominal": {"kind": "smooth-step", "offset": 0}})",
+       "nominal.offset is not a key of the smooth-step nominal (its keys: from, kind, rise_s, t_s, to)"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = errorOf(c.json);
+    std::string want = c.message;
+    if (want.size() >= 3 && want.compare(want.size() - 3, 3, "…") == 0)
+      EXPECT_EQ(got.rfind(want.substr(0, want.size() - 3), 0), 0u) << c.json << "\n  got: " << got;
+    else
+      EXPECT_EQ(got, want) << c.json;
+  }
+  // Nine terms are too many.
+  std::string nine = R"({"nominal": {"kind": "multisine", "terms": [)";
+  for (int k = 0; k < 9; ++k) nine += std::string(k ? "," : "") + R"({"amplitude": 0.1, "omega_rad_per_s": 1})";
+  EXPECT_EQ(errorOf(nine + "]}}"), "nominal.terms must have 1 to 8 terms, got 9");
+}
+
+// --set takes a kind first, then that kind's keys; a key of another kind is refused by name.
+TEST(Scenario, OverridesFollowTheKindsSetBeforeThem) {
+  EXPECT_EQ(overrideError({{"plant.k3", "5"}}).rfind("--set plant.k3: plant.k3 is not a parameter of van-der-pol", 0), 0u);
+  const Scenario s = applyOverrides(Scenario{}, {{"plant.kind", "duffing"}, {"plant.k3", "5"}});
+  EXPECT_EQ(valueOf(s, "plant.k3"), 5.0);
+  EXPECT_EQ(valueOf(s, "model.k3"), 30.0);  // the model followed the plant's kind
+  EXPECT_EQ(overrideError({{"disturbance", "[{\"kind\": \"pulse\", \"amplitude\": 1}]"}}),
+            "--set disturbance=[{\"kind\": \"pulse\", \"amplitude\": 1}]: disturbance[0].width_s is required");
+  const Scenario d = applyOverrides(Scenario{}, {{"events", R"([{"t_s": 2, "set": {"controller.R": 500}}])"}});
+  ASSERT_EQ(d.events.size(), 1u);
+  EXPECT_EQ(d.events[0].set[0].key, "controller.R");
+  EXPECT_EQ(overrideError({{"controller.rfpt.K", "0"}}),
+            "--set controller.rfpt.K=0: controller.rfpt.K must be a finite number other than 0, got 0");
+  // The structured parts of a refusal, for front ends that word it their own way.
+  try {
+    applyOverrides(Scenario{}, {{"controller.lambda_a", "2"}});
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.key(), "controller.lambda_a");
+    EXPECT_EQ(e.rule(), "a number from 0 to 1");
+    EXPECT_EQ(e.got(), "2");
+    EXPECT_EQ(e.detail(), "controller.lambda_a must be a number from 0 to 1, got 2");
+    EXPECT_EQ(e.context(), "--set controller.lambda_a=2");
+  }
+}
 }  // namespace fpi

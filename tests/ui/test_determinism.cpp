@@ -135,7 +135,7 @@ void DeterminismTest::windowRunEqualsHeadlessRun() {
 void DeterminismTest::twinRunsEqualHeadlessRuns() {
   MainWindow w(MainWindow::Options{false});
   w.show();
-  w.setMode(RunMode::Both);
+  w.setControllers(kTwinChoices);
   QVERIFY(w.setScenario(noisePreset2s()));
   QVERIFY(waitForFinishedRun(w));
   QCOMPARE(w.liveRun().sideCount(), 2);

@@ -181,7 +181,7 @@ void MainWindowTest::lSliderRestartsWithADifferentTrajectory() {
 
 void MainWindowTest::twinModeDrawsBothControllersFromOneNoiseSequence() {
   auto w = makeWindow();
-  w->setMode(RunMode::Both);
+  w->setControllers(kTwinChoices);
   QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
   QVERIFY(waitForFinishedRun(*w));
   const LiveRun& run = w->liveRun();
@@ -253,7 +253,7 @@ void MainWindowTest::divergingPresetShowsBannerAndKeepsComputedPart() {
 // up to where it stopped.
 void MainWindowTest::twinOfADivergingRunStaysReadable() {
   auto w = makeWindow();
-  w->setMode(RunMode::Both);
+  w->setControllers(kTwinChoices);
   QVERIFY(w->setScenario(presetScenario("paper-L10-adaptive")));
   QVERIFY(waitForFinishedRun(*w));
   const RunRecord& a = w->liveRun().record(0);
@@ -268,7 +268,7 @@ void MainWindowTest::twinOfADivergingRunStaysReadable() {
   QCustomPlot* rotation = w->plotPanel()->plot(Figure::Rotation);
   QVERIFY(rotation->yAxis->range().upper > 1e-3);  // the adaptive φ, not the twin's φ ≡ 0
 
-  w->setMode(RunMode::Adaptive);
+  w->setControllers({ControllerChoice::Adaptive});
   QVERIFY(waitForFinishedRun(*w, w->liveRun().generation() - 1));
   const RunRecord& alone = w->liveRun().record(0);
   QVERIFY(alone.outcome.status == RunStatus::Diverged);
@@ -497,7 +497,7 @@ void MainWindowTest::sessionIsRememberedBetweenWindows() {
 
 void MainWindowTest::exportsWriteFiles() {
   auto w = makeWindow();
-  w->setMode(RunMode::Both);
+  w->setControllers(kTwinChoices);
   Scenario s = presetScenario("paper-L5-adaptive");
   s.duration_s = 1;
   QVERIFY(w->setScenario(s));
@@ -654,7 +654,7 @@ void MainWindowTest::reviewScreenshots() {
       MainWindow w(MainWindow::Options{false});
       w.resize(size);
       w.show();
-      if (shot.twins) w.setMode(RunMode::Both);
+      if (shot.twins) w.setControllers(kTwinChoices);
       QVERIFY(w.setScenario(presetScenario(shot.preset), QStringLiteral("preset ") + QString::fromLatin1(shot.preset)));
       QVERIFY(waitForFinishedRun(w));
       QTest::qWait(50);

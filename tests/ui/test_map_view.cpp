@@ -292,7 +292,7 @@ void MapViewTest::closingDuringAMapComputationIsClean() {
 
 void MapViewTest::twinMetricsShowTheirRatio() {
   auto w = makeWindow();
-  w->setMode(RunMode::Both);
+  w->setControllers(kTwinChoices);
   QVERIFY(w->setScenario(shortPreset("paper-L5-noise-adaptive", 2.0)));
   QVERIFY(waitForFinishedRun(*w));
   MetricsPanel* m = w->metricsPanel();
@@ -316,7 +316,7 @@ void MapViewTest::twinMetricsShowTheirRatio() {
   QCOMPARE(m->text(9, 0), QStringLiteral("—"));  // diverged at: neither diverged
   // One side: no ratio column.
   const std::uint64_t twins = w->liveRun().generation();
-  w->setMode(RunMode::Adaptive);
+  w->setControllers({ControllerChoice::Adaptive});
   QVERIFY(waitForFinishedRun(*w, twins));
   QCOMPARE(m->table()->columnCount(), 1);
   QVERIFY(!m->ratio(2).has_value());
@@ -328,7 +328,7 @@ void MapViewTest::screenshotOfTheMap() {
   MainWindow w(MainWindow::Options{false});
   w.resize(1600, 900);
   w.show();
-  w.setMode(RunMode::Both);
+  w.setControllers(kTwinChoices);
   QVERIFY(w.setScenario(presetScenario("paper-L5-adaptive")));
   QVERIFY(waitForFinishedRun(w));
   w.mapDock()->show();
