@@ -79,7 +79,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
 
   ParseOutcome r;
   if (parser.isSet(help)) {
-    r.output = parser.helpText() +
+    // helpText() names the program after QCoreApplication, which does not exist yet here.
+    r.output = parser.helpText().replace(QLatin1String("<executable_name>"), QLatin1String("fpisim")) +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
                "(nothing is written), 1 for anything else.\n";
     return r;

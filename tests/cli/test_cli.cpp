@@ -67,6 +67,7 @@ TEST(Cli, ListPresetsPrintsTheTwelveWithADescriptionEach) {
 TEST(Cli, HelpDescribesTheModes) {
   const Result r = fpisim({"--help"});
   ASSERT_EQ(r.exitCode, 0);
+  EXPECT_TRUE(r.out.startsWith("Usage: fpisim [options]")) << r.out.toStdString();
   for (const char* word : {"--headless", "--preset", "--scenario", "--set", "--out", "--formats", "--screenshot",
                            "--compare", "--sweep", "--jobs", "--list-presets"})
     EXPECT_TRUE(r.out.contains(word)) << word;
