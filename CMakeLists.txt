@@ -42,3 +42,6 @@ endif()
 if(FPI_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Desktop entry, icons, AppStream metainfo, manual page and the Debian package (CPack).
+include(cmake/Packaging.cmake)
