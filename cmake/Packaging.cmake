@@ -1,8 +1,9 @@
 # Installation beyond the executable (app/CMakeLists.txt installs fpisim): the desktop
 # entry, the hicolor icons, the AppStream metainfo, the manual page, the copyright file and
-# the Debian changelog. The icons' PNG sizes, the manual page and the copyright file are
-# made at build time from resources/fpisim.svg, `fpisim --help` (with packaging/fpisim.h2m)
-# and LICENSE, so none of them is kept twice.
+# the Debian changelog; and the Debian package made from all of it by CPack
+# (`cpack --preset default`, i.e. `cpack -G DEB` in build/default). The icons' PNG sizes,
+# the manual page and the copyright file are made at build time from resources/fpisim.svg,
+# `fpisim --help` (with packaging/fpisim.h2m) and LICENSE, so none of them is kept twice.
 
 include(GNUInstallDirs)
 
@@ -113,6 +114,12 @@ install(FILES "${PROJECT_SOURCE_DIR}/resources/fpisim.svg" DESTINATION "${CMAKE_
 install(FILES "${fpi_pkg_src}/${FPI_APPSTREAM_ID}.metainfo.xml" DESTINATION "${CMAKE_INSTALL_DATADIR}/metainfo")
 install(FILES "${fpi_man}.gz" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
 install(FILES "${fpi_pkg_bin}/copyright" "${fpi_changelog}.gz" DESTINATION "${FPI_PACKAGE_DOCDIR}")
+install(FILES "${fpi_pkg_src}/lintian-overrides" DESTINATION "${CMAKE_INSTALL_DATADIR}/lintian/overrides"
+        RENAME "${FPI_PACKAGE_NAME}")
+
+# Full RELRO: with relro (the toolchain's default) and bindnow the executable's global
+# offset table is read-only once it has started.
+target_link_options(fpisim PRIVATE LINKER:-z,now)
 
 # --- checks of the data files (ctest -L packaging) -------------------------------------------
 if(FPI_BUILD_TESTS)
@@ -136,3 +143,35 @@ if(FPI_BUILD_TESTS)
     message(STATUS "appstreamcli not found: the AppStream metainfo is not checked (Debian: appstream)")
   endif()
 endif()
+
+# --- the Debian package --------------------------------------------------------------------------
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME "${FPI_PACKAGE_NAME}")
+set(CPACK_PACKAGE_VENDOR "The FPI Lab authors")
+set(CPACK_PACKAGE_CONTACT "${FPI_PACKAGE_MAINTAINER}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulator of a fixed point iteration-based adaptive controller")
+set(CPACK_PACKAGE_DESCRIPTION [=[
+FPI Lab simulates the fixed point iteration-based adaptive controller of
+J. K. Tar's school (Óbuda University) in its multiple-components form: the
+controller keeps a short buffer of filtered positions and deforms it, cycle
+after cycle, by an abstract rotation until the response of the real system
+matches the kinematic design, although it knows the system only through an
+imprecise model. The system under control is a van der Pol oscillator with a
+time delay.
+
+The window shows the run's trajectory, phase portrait, accelerations, control
+force, rotation angle and tracking error as it unfolds, the adaptive
+controller beside its non-adaptive twin, and a stability map over any two
+parameters. Without a window, fpisim exports runs, comparisons, parameter
+sweeps and a reproduction of the seed paper's simulations as CSV, JSON and
+figures.]=])
+set(CPACK_DEBIAN_PACKAGE_RELEASE "${FPI_DEBIAN_RELEASE}")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: computed by dpkg-shlibdeps from the binary
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
+include(CPack)
