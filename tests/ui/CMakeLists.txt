@@ -61,7 +61,7 @@ endif()
 
 # ---- the stability map in the window, the window against the core, and the stress ---
 # One executable each; each Qt Test function is a CTest test of its own.
-foreach(exe IN ITEMS map_view determinism stress)
+foreach(exe IN ITEMS map_view determinism stress beyond_window)
   add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
   set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -85,6 +85,16 @@ foreach(case IN ITEMS
     savedScenarioReproducesTheRun)
   add_test(NAME ui.window.determinism.${case} COMMAND fpi_gui_determinism_tests ${case})
   set_tests_properties(ui.window.determinism.${case} PROPERTIES
+    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+endforeach()
+foreach(case IN ITEMS
+    kindSwitchRebuildsThePanel
+    loadedValuesAreNotClampedByTheEditors
+    liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun
+    aChangeOfAnUnpacedOrFinishedRunRestartsIt
+    threeControllersShareNoiseAndDivideByTheNonAdaptive)
+  add_test(NAME ui.window.beyond.${case} COMMAND fpi_gui_beyond_window_tests ${case})
+  set_tests_properties(ui.window.beyond.${case} PROPERTIES
     TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 endforeach()
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)

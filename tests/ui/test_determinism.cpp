@@ -21,63 +21,10 @@
 
 using namespace fpi;
 using namespace fpi::ui;
+using namespace fpi::test;
 
 namespace {
 
-constexpr int kTimeout_ms = 30000;
-
-bool waitForFinishedRun(MainWindow& w, std::uint64_t newerThan = 0) {
-  QElapsedTimer clock;
-  clock.start();
-  while (clock.elapsed() < kTimeout_ms) {
-    if (w.liveRun().generation() > newerThan && w.isRunShown()) return true;
-    QTest::qWait(10);
-  }
-  return false;
-}
-
-struct Headless {
-  std::vector<Sample> rows;
-  Metrics metrics;
-};
-
-Headless runHeadless(const Scenario& s) {
-  Headless h;
-  h.metrics = runScenario(s, [&h](const Sample& row) { h.rows.push_back(row); });
-  return h;
-}
-
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-bool sameBits(const std::optional<double>& a, const std::optional<double>& b) {
-  return a.has_value() == b.has_value() && (!a || sameBits(*a, *b));
-}
-
-// Empty when every row and channel of the window's record equals the headless run bit for bit.
-QString difference(const RunRecord& window, const Headless& headless) {
-  if (window.recording.size() != headless.rows.size())
-    return QStringLiteral("%1 rows in the window, %2 headless").arg(window.recording.size()).arg(headless.rows.size());
-  for (std::size_t c = 0; c < kChannelCount; ++c) {
-    const std::vector<double>& column = window.recording[static_cast<Channel>(c)];
-    for (std::size_t i = 0; i < headless.rows.size(); ++i)
-      if (!sameBits(column[i], headless.rows[i].data()[c]))
-        return QStringLiteral("channel %1 row %2: %3 vs %4")
-            .arg(QString::fromUtf8(kChannels[c].csvName.data(), static_cast<qsizetype>(kChannels[c].csvName.size())))
-            .arg(i)
-            .arg(column[i], 0, 'g', 17)
-            .arg(headless.rows[i].data()[c], 0, 'g', 17);
-  }
-  const Metrics& m = headless.metrics;
-  if (window.outcome.status != m.outcome.status || window.outcome.steps != m.outcome.steps)
-    return QStringLiteral("outcomes differ");
-  return {};
-}
-
-bool sameMetrics(const Metrics& a, const Metrics& b) {
-  return a.outcome.status == b.outcome.status && a.outcome.steps == b.outcome.steps && sameBits(a.rmsError, b.rmsError) &&
-         sameBits(a.maxAbsError, b.maxAbsError) && sameBits(a.iae, b.iae) && sameBits(a.ise, b.ise) &&
-         sameBits(a.rmsU, b.rmsU) && sameBits(a.maxAbsU, b.maxAbsU) && sameBits(a.controlEffort, b.controlEffort);
-}
 
 Scenario noisePreset2s() {
   Scenario s = presetScenario("paper-L5-noise-adaptive");
