@@ -165,6 +165,7 @@ struct BadInput {
   const char* what;
   QStringList args;
   const char* mustMention;
+  const char* scenarioFile = nullptr;  // written to @TMP@/s.json first
 };
 
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
@@ -173,6 +174,11 @@ class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 TEST_P(CliBadInput, IsRefusedWithStatusTwoAndWritesNothing) {
   QTemporaryDir tmp;
   const BadInput& bad = GetParam();
+  if (bad.scenarioFile) {
+    QFile f(tmp.filePath("s.json"));
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bad.scenarioFile);
+  }
   QStringList args;
   for (QString a : bad.args) args << a.replace("@OUT@", tmp.filePath("out")).replace("@TMP@", tmp.path());
   const Result r = fpisim(args, tmp.path());
@@ -207,7 +213,42 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"seed 2^64", {"--headless", "--set", "seed=18446744073709551616", "--out", "@OUT@"}, "seed"},
         BadInput{"jobs without sweep", {"--headless", "--out", "@OUT@", "--jobs", "2"}, "--jobs"},
         BadInput{"cycle time above duration", {"--headless", "--set", "cycle_time_s=20", "--out", "@OUT@"},
-                 "cycle_time_s must be <= duration_s"}),
+                 "cycle_time_s must be <= duration_s"},
+        // SPEC.md §9: kinds, RFPT, disturbances, events, nominals, --compare lists.
+        BadInput{"unknown plant kind", {"--headless", "--set", "plant.kind=rocket", "--out", "@OUT@"},
+                 "plant.kind must be one of \"van-der-pol\""},
+        BadInput{"key of another kind", {"--headless", "--set", "plant.k3=5", "--out", "@OUT@"},
+                 "plant.k3 is not a parameter of van-der-pol"},
+        BadInput{"model key of another kind", {"--headless", "--preset", "beyond-duffing-linear-model", "--set", "model.k3=5",
+                                               "--out", "@OUT@"},
+                 "model.k3 is not a parameter of mass-spring-damper"},
+        BadInput{"unknown deformation", {"--headless", "--set", "controller.deformation=rotation", "--out", "@OUT@"},
+                 "controller.deformation must be one of"},
+        BadInput{"RFPT K zero", {"--headless", "--set", "controller.rfpt.K=0", "--out", "@OUT@"},
+                 "controller.rfpt.K must be a finite number other than 0"},
+        BadInput{"RFPT B beyond 1", {"--headless", "--set", "controller.rfpt.B=2", "--out", "@OUT@"},
+                 "controller.rfpt.B must be a number from -1 to 1 other than 0"},
+        BadInput{"pulse without width", {"--headless", "--set", R"(disturbance=[{"kind": "pulse", "amplitude": 1}])", "--out", "@OUT@"},
+                 "disturbance[0].width_s is required"},
+        BadInput{"disturbance not a list", {"--headless", "--set", "disturbance=5", "--out", "@OUT@"},
+                 "disturbance must be a list"},
+        BadInput{"event of the delay", {"--headless", "--scenario", "@TMP@/s.json", "--out", "@OUT@"},
+                 "events[1].set.plant.tau_s: plant.tau_s cannot be changed by an event",
+                 R"({"events": [{"t_s": 1, "set": {"plant.m": 2}}, {"t_s": 2, "set": {"plant.tau_s": 0.01}}]})"},
+        BadInput{"event value out of range", {"--headless", "--scenario", "@TMP@/s.json", "--out", "@OUT@"},
+                 "events[0].set.controller.lambda_a must be a number from 0 to 1, got 3",
+                 R"({"events": [{"t_s": 1, "set": {"controller.lambda_a": 3}}]})"},
+        BadInput{"event before t = 0", {"--headless", "--scenario", "@TMP@/s.json", "--out", "@OUT@"},
+                 "events[0].t_s must be a finite number >= 0", R"({"events": [{"t_s": -2, "set": {"plant.m": 2}}]})"},
+        BadInput{"multisine without terms", {"--headless", "--set", "nominal.kind=multisine", "--out", "@OUT@"},
+                 "nominal.terms must have 1 to 8 terms, got 0"},
+        BadInput{"key of another nominal", {"--headless", "--set", "nominal.kind=smooth-step", "--set",
+                                            "nominal.amplitude=2", "--out", "@OUT@"},
+                 "nominal.amplitude is not a key of the smooth-step nominal"},
+        BadInput{"unknown controller to compare", {"--headless", "--compare", "nonadaptive,pid", "--out", "@OUT@"},
+                 "unknown controller 'pid'"},
+        BadInput{"controller compared twice", {"--headless", "--compare=rfpt,rfpt", "--out", "@OUT@"}, "names 'rfpt' twice"},
+        BadInput{"twin and compare", {"--twin", "--compare", "rfpt"}, "--twin or --compare"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 TEST(Cli, MalformedScenarioFileNamesLineAndColumn) {
@@ -305,6 +346,50 @@ TEST(Cli, CompareRunsBothControllersWithTheSameNoise) {
                    m["adaptive"]["rms_error"].get<double>() / m["nonadaptive"]["rms_error"].get<double>());
   EXPECT_EQ(readJson(out + "/adaptive/scenario.json")["controller"]["adaptive"], true);
   EXPECT_EQ(readJson(out + "/nonadaptive/scenario.json")["controller"]["adaptive"], false);
+}
+
+// --compare LIST: one directory per controller, the overlays, and metrics.json with the
+// ratios to the non-adaptive controller; the twin flips controller.adaptive in the events.
+TEST(Cli, CompareTakesAListOfControllers) {
+  QTemporaryDir tmp;
+  QFile f(tmp.filePath("s.json"));
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(R"({"duration_s": 1.5, "noise_amplitude": 0.002,
+             "events": [{"t_s": 1.0, "set": {"controller.adaptive": false}}],
+             "disturbance": [{"kind": "pulse", "t_s": 0.5, "width_s": 0.05, "amplitude": 200}]})");
+  f.close();
+  const QString out = tmp.filePath("cmp");
+  const Result r = fpisim({"--headless", "--scenario", f.fileName(), "--compare", "nonadaptive,abstract-rotation,rfpt",
+                           "--out", out, "--formats", "csv,json,png"});
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  EXPECT_TRUE(r.out.contains("rms_error RFPT / non-adaptive = ")) << r.out.toStdString();
+  const auto m = readJson(out + "/metrics.json");
+  EXPECT_EQ(m["baseline"], "nonadaptive");
+  for (const char* tag : {"nonadaptive", "abstract-rotation", "rfpt"}) {
+    SCOPED_TRACE(tag);
+    const auto own = readJson(out + "/" + tag + "/metrics.json");
+    EXPECT_EQ(m[tag]["rms_error"], own["rms_error"]);
+    EXPECT_EQ(fpi::test::readCsv((out + "/" + tag + "/trajectory.csv").toStdString()).rows.size(), 1500u);
+  }
+  for (const char* tag : {"abstract-rotation", "rfpt"})
+    EXPECT_DOUBLE_EQ(m["ratio_to_nonadaptive"][tag]["rms_error"].get<double>(),
+                     m[tag]["rms_error"].get<double>() / m["nonadaptive"]["rms_error"].get<double>())
+        << tag;
+  EXPECT_FALSE(m["ratio_to_nonadaptive"].contains("nonadaptive"));
+  for (const char* fig : {"trajectory", "phase", "accelerations", "control", "rotation", "error"})
+    EXPECT_FALSE(QImage(out + "/compare-" + fig + ".png").isNull()) << fig;
+  const auto plain = readJson(out + "/nonadaptive/scenario.json");
+  EXPECT_EQ(plain["controller"]["adaptive"], false);
+  EXPECT_EQ(plain["events"][0]["set"]["controller.adaptive"], true);  // the twin: flipped
+  EXPECT_EQ(plain["disturbance"][0]["amplitude"], 200.0);
+  const auto rfpt = readJson(out + "/rfpt/scenario.json");
+  EXPECT_EQ(rfpt["controller"]["deformation"], "rfpt");
+  EXPECT_EQ(rfpt["events"][0]["set"]["controller.adaptive"], false);
+  // Every controller saw the same noise.
+  const auto a = fpi::test::readCsv((out + "/abstract-rotation/trajectory.csv").toStdString());
+  const auto b = fpi::test::readCsv((out + "/rfpt/trajectory.csv").toStdString());
+  for (std::size_t i = 0; i < a.rows.size(); i += 37)
+    ASSERT_NEAR(a.rows[i][6] - a.rows[i][4], b.rows[i][6] - b.rows[i][4], 1e-15) << "noise of cycle " << i;
 }
 
 TEST(Cli, SweepCsvIsTheSameForAnyNumberOfJobs) {
