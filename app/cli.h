@@ -40,6 +40,7 @@ struct Options {
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores
   bool yes = false;
+  bool keepRows = false;  // exportRun keeps the rows for figures its caller draws (the report)
 };
 
 struct ParseOutcome {

@@ -189,7 +189,7 @@ ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, 
   if (o.formats.csv) csv = std::make_unique<TrajectoryCsvWriter>(dir / "trajectory.csv");
   // Figures draw from a bounded recording (every row up to 2^17 cycles, min/max-decimated
   // beyond), so memory stays bounded for any run length; --formats csv,json keeps no rows.
-  const bool keepRows = o.formats.anyImage();
+  const bool keepRows = o.formats.anyImage() || o.keepRows;
   DecimatedRecording plotted;
   result.metrics = runScenario(s, [&](const Sample& row) {
     if (csv) csv->append(row);

@@ -8,6 +8,7 @@
 #include <QString>
 
 #include "app/headless.h"
+#include "app/report_beyond.h"
 #include "core/output_file.h"
 #include "core/presets.h"
 #include "core/sweep.h"
@@ -131,6 +132,7 @@ int runPaperReport(const Options& o) {
     }
     std::map<std::string, PresetRun> runs;
     for (const auto& p : presets()) {
+      if (p.figures.empty()) continue;  // beyond the paper: its own section
       const Scenario s = scenarioFromJson(p.scenarioJson);
       makeDirectory(dir / p.name);
       PresetRun pr{&p, exportRun(s, dir / p.name, perRun, s.controller.adaptive ? "adaptive" : "non-adaptive")};
@@ -251,13 +253,15 @@ figure img{width:49.5%}figcaption{font-size:0.9em;color:#444}
 <p>This report was written by <code>fpisim --headless --paper-report</code>. It runs the twelve presets of the
 seed paper — <em>Multiple Components Fixed Point Iteration in the Adaptive Control of Single Variable 2nd Order
 Systems</em> (J.&nbsp;K.&nbsp;Tar's school, Óbuda University) — with the rules of this program's specification,
-rebuilds the paper's figures 2–22 from them, and checks each qualitative claim of the paper against these runs.
+rebuilds the paper's figures 2–22 from them, and checks each qualitative claim of the paper against these runs;
+then it goes <a href="#beyond">beyond the paper</a> with twelve more presets.
 Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folder of the same name.</p>
 )";
     page += "<h2>Metrics of every preset</h2>\n<table><tr><th>preset</th><th>seed figures</th><th>controller</th><th>L</th>"
             "<th>δt (s)</th><th>noise</th><th>status</th><th>rms error (m)</th><th>max |e| (m)</th><th>rms u (N)</th>"
             "<th>max |u| (N)</th><th>control effort (N²s)</th></tr>\n";
     for (const auto& p : presets()) {
+      if (p.figures.empty()) continue;
       const PresetRun& pr = runs.at(p.name);
       const Scenario& s = pr.run.record.scenario;
       const Metrics& mm = pr.run.metrics;
@@ -313,6 +317,7 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
                   .arg(pf.number)
                   .arg(html(pf.preset), left, right, html(pr.preset->description), pairCaption(pf.pair), html(pf.preset), status);
     }
+    page += beyondThePaper(dir, perRun);
     page += "</body></html>\n";
     writeFileAtomically(dir / "index.html", page.toStdString());
     std::printf("paper report written to %s\n", fs::absolute(dir / "index.html").lexically_normal().string().c_str());

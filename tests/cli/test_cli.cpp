@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/presets.h"
 #include "core/scenario.h"
 #include "test_support.h"
 
@@ -447,11 +448,24 @@ TEST(Cli, PaperReportHasEveryPresetTheClaimsAndTheStabilityMap) {
     const QString src = it.next().captured(1);
     EXPECT_FALSE(QImage(out + "/" + src).isNull()) << src.toStdString();
   }
-  EXPECT_EQ(images, 1 + 2 * 21);
+  EXPECT_EQ(images, 1 + 2 * 21 + 2 * 12);  // the map, figures 2–22, and twelve overlays beyond the paper
   EXPECT_TRUE(page.contains("paper-L10-adaptive"));
   EXPECT_TRUE(page.contains("In one sentence:"));
   EXPECT_GE(page.count("<span class=ok>yes</span>"), 4);
   EXPECT_TRUE(QFileInfo::exists(out + "/stability-L-lambda_a.csv"));
   EXPECT_EQ(readJson(out + "/paper-L10-adaptive/metrics.json")["status"], "diverged");
   EXPECT_EQ(readJson(out + "/paper-L5-adaptive/metrics.json")["status"], "ok");
+  // Beyond the paper (SPEC.md §9.5): every preset against its twin, with its finding.
+  ASSERT_TRUE(page.contains("<h2 id=\"beyond\">Beyond the paper</h2>"));
+  for (const auto& p : fpi::presets()) {
+    if (!p.figures.empty()) continue;
+    const QString name = QString::fromStdString(p.name);
+    EXPECT_TRUE(page.contains("<figure id=\"" + name + "\">")) << p.name;
+    EXPECT_TRUE(QFileInfo::exists(out + "/" + name + "/adaptive/metrics.json")) << p.name;
+    EXPECT_TRUE(QFileInfo::exists(out + "/" + name + "/nonadaptive/trajectory.csv")) << p.name;
+  }
+  EXPECT_EQ(readJson(out + "/beyond-mass-drop/adaptive/metrics.json")["status"], "diverged");
+  EXPECT_EQ(readJson(out + "/beyond-rfpt-L5-noise/adaptive/metrics.json")["status"], "diverged");
+  EXPECT_EQ(readJson(out + "/beyond-rfpt-L5-noise-K1e7/adaptive/metrics.json")["status"], "ok");
+  EXPECT_EQ(readJson(out + "/beyond-kick/nonadaptive/scenario.json")["disturbance"][0]["amplitude"], 400.0);
 }
