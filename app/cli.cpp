@@ -6,6 +6,7 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 
+#include "core/keys.h"
 #include "core/presets.h"
 
 namespace fpi::app {
@@ -95,7 +96,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     // helpText() names the program after QCoreApplication, which does not exist yet here.
     r.output = parser.helpText().replace(QLatin1String("<executable_name>"), QLatin1String("fpisim")) +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
-               "(nothing is written), 1 for anything else.\n";
+               "(nothing is written), 1 for anything else.\n"
+               "\nScenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist for "
+               "that plant or model kind only):\n" +
+               QString::fromStdString(keyListing());
     return r;
   }
   if (parser.isSet(version)) {

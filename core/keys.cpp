@@ -340,38 +340,46 @@ std::vector<KeyRow> buildTable() {
                             Rule::Finite, G::Nominal, 1.0)),
               "m", "A", "Amplitude A", "Amplitude of the nominal sine. Larger amplitudes ask for larger accelerations.")
       .applies = nominalOf(NominalKind::Sine);
+  t.back().nominalKinds = "sine";
   describeRow(add(numberRow("nominal.omega_rad_per_s", [](Scenario& s) -> double& { return s.nominal.omega_rad_per_s; },
                             Rule::Finite, G::Nominal, 2.0)),
               "rad/s", "ω", "Frequency ω",
               "Angular frequency of the nominal sine. Faster motions ask for accelerations growing like ω² and make "
               "the buffer's lag more visible.")
       .applies = nominalOf(NominalKind::Sine);
+  t.back().nominalKinds = "sine";
   describeRow(add(numberRow("nominal.offset", [](Scenario& s) -> double& { return s.nominal.offset; }, Rule::Finite,
                             G::Nominal, 0.0)),
               "m", "c", "Offset c", "Shifts the whole nominal trajectory.")
       .applies = sineOrMulti;
+  t.back().nominalKinds = "sine, multisine";
   {
     KeyRow& r = describeRow(add(listRow("nominal.terms", G::Nominal)), "", "", "Terms",
                             "The multisine's terms, each {\"amplitude\": A, \"omega_rad_per_s\": ω, \"phase_rad\": φ} "
                             "(A and ω required, φ defaults to 0): 1 to 8 of them.");
     r.applies = nominalOf(NominalKind::Multisine);
+    r.nominalKinds = "multisine";
   }
   describeRow(add(numberRow("nominal.from", [](Scenario& s) -> double& { return s.nominal.from; }, Rule::Finite,
                             G::Nominal, 0.0)),
               "m", "q₀", "From", "Where the smooth step starts (qᴺ before t_s).")
       .applies = nominalOf(NominalKind::SmoothStep);
+  t.back().nominalKinds = "smooth-step";
   describeRow(add(numberRow("nominal.to", [](Scenario& s) -> double& { return s.nominal.to; }, Rule::Finite,
                             G::Nominal, 1.0)),
               "m", "q₁", "To", "Where the smooth step ends (qᴺ after t_s + rise_s).")
       .applies = nominalOf(NominalKind::SmoothStep);
+  t.back().nominalKinds = "smooth-step";
   describeRow(add(numberRow("nominal.t_s", [](Scenario& s) -> double& { return s.nominal.t_s; }, Rule::Finite,
                             G::Nominal, 1.0)),
               "s", "T₀", "Start", "When the smooth step starts.")
       .applies = nominalOf(NominalKind::SmoothStep);
+  t.back().nominalKinds = "smooth-step";
   describeRow(add(numberRow("nominal.rise_s", [](Scenario& s) -> double& { return s.nominal.rise_s; }, Rule::Positive,
                             G::Nominal, 1.0)),
               "s", "T_r", "Rise time", "How long the smooth step takes; shorter rises ask for larger accelerations.")
       .applies = nominalOf(NominalKind::SmoothStep);
+  t.back().nominalKinds = "smooth-step";
 
   // ---- disturbances and events (SPEC.md §9.3) -----------------------------------------
   describeRow(add(listRow("disturbance", G::Disturbance)), "", "d", "Disturbance forces",
@@ -654,6 +662,7 @@ std::string keyListing() {
     }
     std::string line = "  " + r.key;
     if (!r.kindName.empty()) line += " (" + r.kindName + ")";
+    if (!r.nominalKinds.empty()) line += " (" + r.nominalKinds + ")";
     if (!r.unit.empty()) line += " [" + r.unit + "]";
     line += ": " + what;
     if (r.defaultValue) {

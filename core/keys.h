@@ -51,7 +51,8 @@ struct KeyRow {
   bool eventable = false;            // an event (and a live change) may set it
   Editor editor = Editor::Spin;
   double sliderMin = 0.0, sliderMax = 0.0;  // the slider's usual range
-  std::string kindName;              // the kind this row belongs to ("duffing"); empty: every kind
+  std::string kindName;              // the plant kind this row belongs to ("duffing"); empty: every kind
+  std::string nominalKinds;          // the nominal kinds that have this key ("sine, multisine"); empty: all
 
   std::function<bool(const Scenario&)> applies;  // empty: always
   std::function<KeyValue(const Scenario&)> get;   // not for lists

@@ -13,6 +13,7 @@ add_library(fpi_gui STATIC
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h
   kick_control.cpp kick_control.h
+  live_changes.cpp live_changes.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
   map_view.cpp map_view.h

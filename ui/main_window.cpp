@@ -485,7 +485,7 @@ void MainWindow::applyParameters() {
     return;
   }
   params_->setError({});
-  if (haveRun_ && s == inForce_) return;
+  if (haveRun_ && s == changes_.inForce()) return;
   if (haveRun_ && applyLive(s)) return;
   current_ = s;
   updatePresetSelection();
@@ -493,43 +493,23 @@ void MainWindow::applyParameters() {
   startRun();
 }
 
-// A run paced for watching keeps running: the changed keys become an event from its next
-// cycle on (SPEC.md §9.3), recorded in the scenario once the worker says when it applied.
+// A run paced for watching keeps running: the changed keys become an event (ui/live_changes.h).
 bool MainWindow::applyLive(const Scenario& s) {
   if (!live_.active() || speed_ <= 0.0 || live_.generation() != worker_->generation()) return false;
-  const auto changes = eventableChanges(inForce_, s);
-  if (!changes) return false;
-  LiveChange change;
-  change.baseSet = *changes;
-  for (const Variant& v : comparison_.variants) change.set.push_back(forVariant(current_, v, *changes));
-  worker_->applyLive(live_.generation(), std::move(change));
-  inForce_ = s;
+  if (!changes_.request(*worker_, live_.generation(), comparison_, current_, s)) return false;
   statusBar()->showMessage(tr("Changed during the run: it goes on with the new values from the next cycle"), 4000);
   return true;
 }
 
 bool MainWindow::kick(double amplitude, double width_s) {
   if (!live_.active() || live_.generation() != worker_->generation()) return false;
-  LiveChange change;
-  Disturbance pulse;
-  pulse.kind = DisturbanceKind::Pulse;
-  pulse.amplitude = amplitude;
-  pulse.width_s = width_s;
-  change.disturbance = pulse;
-  worker_->applyLive(live_.generation(), std::move(change));
+  worker_->applyLive(live_.generation(), LiveChanges::kick(amplitude, width_s));
   return true;
 }
 
 void MainWindow::takeAppliedChanges() {
-  const std::vector<AppliedChange> applied = live_.takeApplied();
-  if (applied.empty()) return;
-  for (const AppliedChange& a : applied) {
-    if (!a.change.baseSet.empty()) current_.events.push_back(Event{a.t_s, a.change.baseSet});
-    if (a.change.disturbance) current_.disturbance.push_back(*a.change.disturbance);
-  }
-  inForce_.events = current_.events;
-  inForce_.disturbance = current_.disturbance;
-  params_->setScenario(inForce_);
+  if (!changes_.record(live_.takeApplied(), current_)) return;
+  params_->setScenario(changes_.inForce());
   updatePresetSelection();
   updateTitle();
 }
@@ -628,7 +608,7 @@ void MainWindow::startRun() {
     sides.push_back(v.scenario);
     labels.push_back(utf8(v.label));
   }
-  inForce_ = current_;
+  changes_.reset(current_);
   const std::uint64_t generation = worker_->start(sides, speed_);
   live_.reset(generation, sides, labels);
   haveRun_ = true;

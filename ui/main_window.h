@@ -19,6 +19,7 @@
 #include "core/comparison.h"
 #include "core/scenario.h"
 #include "ui/figures.h"
+#include "ui/live_changes.h"
 #include "ui/live_run.h"
 
 class QAction;
@@ -151,8 +152,8 @@ class MainWindow : public QMainWindow {
   Options options_;
   std::unique_ptr<RunWorker> worker_;
   LiveRun live_;
-  Scenario current_;    // the scenario of the run: as at t = 0, with the live changes as events
-  Scenario inForce_;    // the values in force now (the panel's): current_ after its live changes
+  Scenario current_;     // the scenario of the run: as at t = 0, with the live changes as events
+  LiveChanges changes_;  // … and the values in force now (the panel's)
   bool haveRun_ = false;
   std::vector<ControllerChoice> controllers_ = {ControllerChoice::Adaptive};
   Comparison comparison_;  // of the run shown

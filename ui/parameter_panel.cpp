@@ -252,7 +252,7 @@ QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayou
   return label;
 }
 
-void ParameterPanel::rebuild(const Scenario& s) {
+void ParameterPanel::rebuild() {
   const int scrolled = scroll_->verticalScrollBar()->value();
   editors_.clear();
   disturbance_ = terms_ = nullptr;
@@ -341,7 +341,7 @@ void ParameterPanel::setScenario(const Scenario& s) {
   const auto rows = shownRows(s);
   if (rows != shown_ || editors_.empty()) {
     shown_ = rows;
-    rebuild(s);
+    rebuild();
   }
   setValues(s);
 }

@@ -76,7 +76,7 @@ class ParameterPanel : public QWidget {
 
   // The rows the editors show for `s` (what a rebuild depends on).
   std::vector<const KeyRow*> shownRows(const Scenario& s) const;
-  void rebuild(const Scenario& s);
+  void rebuild();
   QLabel* addEditor(const KeyRow& row, QWidget* parent, QFormLayout* form);
   void setValues(const Scenario& s);
   void onKindChosen(const KeyRow& row, const QString& value);
