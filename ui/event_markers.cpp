@@ -68,6 +68,7 @@ void markEvents(QCustomPlot& plot, const Scenario& s, const QFont& font) {
     small.setPointSizeF(std::max(6.0, font.pointSizeF() * 0.85));
     label->setFont(small);
     label->setColor(colour);
+    label->setBrush(QColor(255, 255, 255, 210));  // legible over dense curves
     label->setClipToAxisRect(true);
     label->setSelectable(false);
   }

@@ -5,6 +5,7 @@
 // controllers overlaid share their noise and divide their metrics by the non-adaptive one's.
 
 #include <QComboBox>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -51,6 +52,16 @@ bool waitForRows(MainWindow& w, std::size_t rows, int timeout_ms = 20000) {
   return false;
 }
 
+// With FPI_SCREENSHOT_DIR set, saves the window there as NAME.png (for looking at, not checked).
+void grabIfAsked(MainWindow& w, const QString& name) {
+  const QString dir = qEnvironmentVariable("FPI_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  if (auto* scroll = w.parameterPanel()->findChild<QScrollArea*>(QStringLiteral("parameterScroll")))
+    if (auto* events = w.parameterPanel()->eventsEditor()) scroll->ensureWidgetVisible(events);
+  w.plotPanel()->replot(true);
+  w.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
 }  // namespace
 
 class BeyondWindowTest : public QObject {
@@ -59,7 +70,7 @@ class BeyondWindowTest : public QObject {
   void initTestCase() { QVERIFY(isolateSettings(dir_)); }
 
   void kindSwitchRebuildsThePanel() {
-    auto w = makeWindow();
+    auto w = makeWindow(QSize(1600, 1000));
     QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
     QVERIFY(waitForFinishedRun(*w));
     QVERIFY(w->findChild<SciSpinBox*>(QStringLiteral("plant.a")));
@@ -89,6 +100,7 @@ class BeyondWindowTest : public QObject {
     QTRY_VERIFY(w->scenario().nominal.kind == NominalKind::Multisine);
     QVERIFY(waitForFinishedRun(*w, w->liveRun().generation() - 1));
     QCOMPARE(w->scenario().nominal.terms.size(), std::size_t{1});
+    grabIfAsked(*w, QStringLiteral("kinds-duffing-msd-model-multisine"));
   }
 
   // Values far outside the sliders' ranges, loaded from a file, survive an edit of another key.
@@ -114,7 +126,7 @@ class BeyondWindowTest : public QObject {
   // A change during a paced run is an event from the worker's next cycle on; the run goes
   // on; saved and run headless, the scenario gives the rows the window shows.
   void liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun() {
-    auto w = makeWindow();
+    auto w = makeWindow(QSize(1600, 1000));
     w->setSpeed(2.0);
     Scenario s = presetScenario("paper-L5-noise-adaptive");
     s.duration_s = 3.0;
@@ -147,6 +159,8 @@ class BeyondWindowTest : public QObject {
     QCOMPARE(kick.width_s, 0.02);
     QVERIFY(kick.t_s >= t);
     QCOMPARE(w->liveRun().generation(), generation);
+    QTest::qWait(300);  // a few frames of the run going on after the kick
+    grabIfAsked(*w, QStringLiteral("live-change-and-kick"));
 
     w->setSpeed(0.0);  // the rest at once
     QVERIFY(waitForFinishedRun(*w, generation - 1));
@@ -159,6 +173,7 @@ class BeyondWindowTest : public QObject {
       if (auto* text = qobject_cast<QCPItemText*>(plot->item(i)); text && plot->item(i)->property("fpiEventMark").toBool())
         marks += text->text().contains(QStringLiteral("lambda_a = 0.5")) + text->text().contains(QStringLiteral("pulse 300 N"));
     QCOMPARE(marks, 2);
+    grabIfAsked(*w, QStringLiteral("live-change-and-kick-finished"));
 
     const QString path = dir_.filePath(QStringLiteral("live.json"));
     QString error;
@@ -231,6 +246,7 @@ class BeyondWindowTest : public QObject {
     // The parameter panel shows RFPT's keys in this comparison.
     QVERIFY(w->findChild<SciSpinBox*>(QStringLiteral("controller.rfpt.K")));
     // Every plot has a curve of each controller.
+    grabIfAsked(*w, QStringLiteral("three-controllers"));
     QCustomPlot* u = w->plotPanel()->plot(Figure::Control);
     QCOMPARE(u->graphCount(), 3);
     for (int g = 0; g < 3; ++g) QVERIFY(u->graph(g)->dataCount() > 100);
