@@ -54,6 +54,7 @@ class DelayedPlant {
   // Integrates over control cycle `cycle` with u held constant (`substeps` fine steps).
   void advanceCycle(double u, std::int64_t cycle = 0) {
     const std::size_t slots = history_.size();
+    const double cycleStart_s = static_cast<double>(cycle) * cycleTime_s_;  // i·δt
     for (int n = 0; n < substeps_; ++n) {
       // The delayed state of fine step j is the state of step max(j − n_τ, 0). Slot
       // (j+1) mod (n_τ+1) holds step j − n_τ, or, while j < n_τ, the initial state the
@@ -63,7 +64,7 @@ class DelayedPlant {
       double qdd;
       if (disturbance_) {
         // d at t = i·δt + j·h, added last in the numerator (SPEC.md §9.1, §9.3).
-        const double t = static_cast<double>(cycle) * cycleTime_s_ + static_cast<double>(n) * h_;
+        const double t = cycleStart_s + static_cast<double>(n) * h_;
         qdd = (negativeG<Kind>(values_.data(), d.q, d.qDot) + u + disturbanceAt(*disturbance_, t)) * invM_;
       } else {
         qdd = acceleration(d.q, d.qDot, u);

@@ -155,7 +155,9 @@ class EngineFor final : public Engine {
 
   bool step(Sample& row) override { return cycle(row); }
 
-  std::size_t run(Sample* rows, std::size_t count) override {
+  // Flattened: the whole cycle (controller, filter, rotation, plant) is inlined into this
+  // loop, as one direct call per cycle used to be across the translation units with LTO.
+  [[gnu::flatten]] std::size_t run(Sample* rows, std::size_t count) override {
     std::size_t n = 0;
     while (n < count && cycle(rows[n])) ++n;
     return n;

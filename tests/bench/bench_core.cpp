@@ -1,8 +1,11 @@
 // Core throughput: control cycles per second, and a whole default run with metrics.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <chrono>
+#include <memory>
 
+#include "core/presets.h"
 #include "core/run.h"
 #include "core/simulation.h"
 #include "core/sweep.h"
@@ -35,21 +38,59 @@ void BM_ControlCycle(benchmark::State& state) {
   s.duration_s = 1e6;  // 10⁹ cycles: never ends inside the benchmark
   s.controller.lambda_a = 0.2;
   fpi::Simulation sim(s);
-  fpi::Sample row;
+  // Blocks of cycles, one call into the engine each, as every loop of the program runs them.
+  std::array<fpi::Sample, 64> rows;
   for (auto _ : state) {
-    if (!sim.step(row)) break;
-    benchmark::DoNotOptimize(row);
+    if (sim.run(rows) < rows.size()) break;
+    benchmark::DoNotOptimize(rows);
   }
   state.SetItemsProcessed(sim.cyclesDone());
   state.SetLabel(s.controller.adaptive ? "adaptive" : "non-adaptive");
   if (!sim.running()) state.SkipWithError(("the run stopped early: " + sim.outcome().reason).c_str());
 }
 // A virtual machine shares its cores with other guests, so single figures wander by ±20 %:
-// each case runs nine times and reports the mean, median and spread of the nine.
+// each case runs nine times and reports the mean, median and spread of the nine. Each
+// iteration is a block of 64 cycles: the figure per item is the time of one cycle.
 BENCHMARK(BM_ControlCycle)
     ->ArgNames({"L", "adaptive"})
     ->ArgsProduct({{5, 10, 25}, {1, 0}})
     ->Repetitions(9)
+    ->ReportAggregatesOnly(true);
+
+// A cycle beyond the paper (SPEC.md §9): the presets that differ from paper-L5-adaptive by
+// a plant or model kind, events, a disturbance, RFPT or the nominal, against that preset.
+// Their first 8 s are timed, again and again (a run restarts when it ends).
+void BM_ControlCycleBeyond(benchmark::State& state, const char* preset) {
+  fpi::Scenario s = fpi::presetScenario(preset);
+  std::array<fpi::Sample, 64> rows;
+  auto sim = std::make_unique<fpi::Simulation>(s);
+  std::int64_t cycles = 0;
+  for (auto _ : state) {
+    if (sim->cyclesDone() >= 8000) {
+      state.PauseTiming();
+      cycles += sim->cyclesDone();
+      sim = std::make_unique<fpi::Simulation>(s);
+      state.ResumeTiming();
+    }
+    if (sim->run(rows) < rows.size()) {
+      state.SkipWithError(("the run stopped early: " + sim->outcome().reason).c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(rows);
+  }
+  state.SetItemsProcessed(cycles + sim->cyclesDone());
+}
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, paper_L5_adaptive, "paper-L5-adaptive")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, duffing, "beyond-duffing")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, duffing_linear_model, "beyond-duffing-linear-model")
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, mass_jump_event, "beyond-mass-jump")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, kick_disturbance, "beyond-kick")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, rfpt, "beyond-rfpt-L5")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, multisine, "beyond-multisine")->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(BM_ControlCycleBeyond, pendulum_smooth_step, "beyond-pendulum-step")
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 // The default 10 s run (10 000 cycles) including the metrics.
