@@ -28,11 +28,16 @@ std::string formatSweptValue(double v) {
   return std::string(buf, res.ptr);
 }
 
+// An error about the values of one swept key; the command line shows it after "--sweep KEY".
+ScenarioError sweepError(const std::string& key, const std::string& message) {
+  return ScenarioError::about(key, message).within("--sweep " + key);
+}
+
 double parseNumber(const std::string& key, const std::string& text, const char* what) {
   double v = 0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
-    throw ScenarioError("--sweep " + key + ": " + what + " must be a finite number, got '" + text + "'");
+    throw sweepError(key, std::string(what) + " must be a finite number, got '" + text + "'");
   return v;
 }
 
@@ -45,21 +50,21 @@ SweepAxis parseSweepAxis(const std::string& spec) {
   SweepAxis axis;
   axis.key = spec.substr(0, eq);
   const std::string rest = spec.substr(eq + 1);
-  if (!isScenarioKey(axis.key)) throw ScenarioError("--sweep " + axis.key + ": unknown key '" + axis.key + "'");
-  if (rest.empty()) throw ScenarioError("--sweep " + axis.key + ": no values given");
+  if (!isScenarioKey(axis.key)) throw sweepError(axis.key, "unknown key '" + axis.key + "'");
+  if (rest.empty()) throw sweepError(axis.key, "no values given");
   if (rest.find(':') != std::string::npos) {
     const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
     if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
-      throw ScenarioError("--sweep " + axis.key + ": a range is START:STOP:STEP, got '" + rest + "'");
+      throw sweepError(axis.key, "a range is START:STOP:STEP, got '" + rest + "'");
     const double start = parseNumber(axis.key, rest.substr(0, c1), "START");
     const double stop = parseNumber(axis.key, rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
     const double step = parseNumber(axis.key, rest.substr(c2 + 1), "STEP");
-    if (step == 0.0) throw ScenarioError("--sweep " + axis.key + ": STEP must not be 0");
+    if (step == 0.0) throw sweepError(axis.key, "STEP must not be 0");
     const double tolerance = 1e-9 * std::abs(step);
     const bool beyond = step > 0 ? start > stop + tolerance : start < stop - tolerance;
-    if (beyond) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " is empty");
+    if (beyond) throw sweepError(axis.key, "the range " + rest + " is empty");
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
-    if (count > 1e6) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " has more than 1000000 values");
+    if (count > 1e6) throw sweepError(axis.key, "the range " + rest + " has more than 1000000 values");
     for (std::int64_t k = 0;; ++k) {
       const double v = start + static_cast<double>(k) * step;
       if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
@@ -70,7 +75,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     for (;;) {
       const auto comma = rest.find(',', begin);
       std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-      if (item.empty()) throw ScenarioError("--sweep " + axis.key + ": empty value in '" + rest + "'");
+      if (item.empty()) throw sweepError(axis.key, "empty value in '" + rest + "'");
       axis.values.push_back(std::move(item));
       if (comma == std::string::npos) break;
       begin = comma + 1;

@@ -26,13 +26,6 @@ std::optional<double> numberAt(const Scenario& s, const std::string& key) {
   return numberOf(row->get(s));
 }
 
-// Core messages are worded for the command line ("--sweep KEY: …"); the map has no flags.
-QString withoutFlag(const char* what) {
-  QString m = QString::fromUtf8(what);
-  if (m.startsWith(QLatin1String("--sweep "))) m = m.mid(8);
-  return m;
-}
-
 }  // namespace
 
 QStringList MapView::numericKeys() {
@@ -168,7 +161,12 @@ bool MapView::compute() {
       const QString spec = QStringLiteral("%1=%2:%3:%4")
                                .arg(e.key->currentText(), e.start->text().trimmed(), e.stop->text().trimmed(),
                                     e.step->text().trimmed());
-      axes.push_back(parseSweepAxis(spec.toStdString()));
+      try {
+        axes.push_back(parseSweepAxis(spec.toStdString()));
+      } catch (const ScenarioError& error) {
+        // The map's own context: the axis's key (the command line says "--sweep KEY").
+        throw ScenarioError(e.key->currentText().toStdString() + ": " + error.detail());
+      }
     }
     if (axes[0].key == axes[1].key) throw ScenarioError("choose two different parameters for x and y");
     const std::uint64_t cells = combinationCount(axes);
@@ -183,7 +181,8 @@ bool MapView::compute() {
     if (!source_) throw ScenarioError("there is no scenario to map");
     plan = planSweep(source_(), axes);
   } catch (const ScenarioError& e) {
-    setError(tr("Not computed: %1").arg(withoutFlag(e.what())));
+    // Without the command line's context ("--sweep combination …"): the detail names the key and value.
+    setError(tr("Not computed: %1").arg(QString::fromStdString(e.detail())));
     return false;
   }
   setError({});

@@ -214,12 +214,14 @@ void MapViewTest::invalidRangesAreShownInline() {
     const char* expected;  // in the message
   };
   const Case cases[] = {
-      {"empty range", 0, "buffer_length", "9", "3", "1", "is empty"},
-      {"zero step", 1, "controller.lambda_a", "0.1", "1", "0", "STEP must not be 0"},
-      {"not a number", 0, "buffer_length", "three", "6", "1", "START must be a finite number"},
+      {"empty range", 0, "buffer_length", "9", "3", "1", "Not computed: buffer_length: the range 9:3:1 is empty"},
+      {"zero step", 1, "controller.lambda_a", "0.1", "1", "0", "Not computed: controller.lambda_a: STEP must not be 0"},
+      {"not a number", 0, "buffer_length", "three", "6", "1",
+       "Not computed: buffer_length: START must be a finite number, got 'three'"},
       {"too many cells", 0, "buffer_length", "3", "2000", "1", "at most 2500"},
-      {"refused value", 1, "controller.lambda_a", "0.5", "1.5", "0.5", "controller.lambda_a"},
-      {"refused integer", 0, "buffer_length", "2", "4", "1", "buffer_length"},
+      {"refused value", 1, "controller.lambda_a", "0.5", "1.5", "0.5",
+       "Not computed: controller.lambda_a must be a number from 0 to 1, got 1.5"},
+      {"refused integer", 0, "buffer_length", "2", "4", "1", "Not computed: buffer_length must be an integer >= 3, got 2"},
       {"same key twice", 1, "buffer_length", "3", "6", "1", "two different parameters"},
   };
   for (const Case& c : cases) {
@@ -230,6 +232,10 @@ void MapViewTest::invalidRangesAreShownInline() {
     QVERIFY2(map->errorLabel()->isVisible(), c.what);
     QVERIFY2(map->errorLabel()->text().contains(QString::fromLatin1(c.expected)),
              qPrintable(QStringLiteral("%1: %2").arg(QString::fromLatin1(c.what), map->errorLabel()->text())));
+    // Worded for the window: no command-line flags, no "--sweep combination …" context.
+    QVERIFY2(!map->errorLabel()->text().contains(QLatin1String("--")) &&
+                 !map->errorLabel()->text().contains(QLatin1String("combination")),
+             qPrintable(map->errorLabel()->text()));
     QVERIFY(!map->isComputing());
     QCOMPARE(map->plan().scenarios.size(), shown);  // the last map stays
   }
