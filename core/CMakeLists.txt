@@ -22,6 +22,7 @@ add_library(fpi_core STATIC
   scenario.cpp
   simulation.cpp
   sweep.cpp
+  sweep_parts.cpp
   trajectory_csv.cpp
   window_filter.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
