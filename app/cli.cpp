@@ -6,6 +6,7 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 
+#include "app/sweep_shards.h"
 #include "core/presets.h"
 
 namespace fpi::app {
@@ -72,9 +73,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      compare, sweep, jobs, yes, paperReport, twin});
+  parser.addOptions(shardOptions());
 
   if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
-  if (!parser.positionalArguments().isEmpty())
+  if (!parser.positionalArguments().isEmpty() && !parser.isSet("merge-sweep"))  // --merge-sweep DIR DIR...
     return usageError("unexpected argument '" + parser.positionalArguments().first() + "'" + kUsageHint);
 
   ParseOutcome r;
@@ -94,7 +96,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   Options o;
-  const bool isHeadless = parser.isSet(headless);
+  const bool isHeadless = parser.isSet(headless) || parser.isSet("merge-sweep");  // a merge draws without a window
   const bool isScreenshot = parser.isSet(screenshot);
   if (isHeadless && isScreenshot) return usageError("--headless and --screenshot exclude each other");
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
@@ -139,7 +141,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   if (isHeadless) {
-    if (!parser.isSet(out)) return usageError("--headless needs --out DIR");
+    if (!parser.isSet(out))
+      return usageError(QString(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless") + " needs --out DIR");
     o.outDir = parser.value(out);
     if (o.outDir.isEmpty()) return usageError("--out needs a directory name");
     const QFileInfo outInfo(o.outDir);
@@ -176,6 +179,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                                parser.value(jobs) + "'");
     }
   }
+  if (const auto error = readShardOptions(parser, o)) return usageError(*error);
   r.options = std::move(o);
   return r;
 }

@@ -35,6 +35,8 @@ struct Options {
   bool paperReport = false;
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores
+  std::optional<SweepShard> shard;  // --shard K/N: run that slice of the sweep and write its part
+  QStringList mergeDirs;            // --merge-sweep: the directories of the parts to join
   bool yes = false;
 };
 

@@ -16,9 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/paper_report.h"
+#include "app/sweep_shards.h"
 #include "core/decimated_recording.h"
 #include "core/output_file.h"
 #include "core/sweep.h"
+#include "core/sweep_parts.h"
 #include "ui/sweep_figure.h"
 #include "core/recording.h"
 #include "core/run.h"
@@ -107,7 +109,7 @@ void onInterrupt(int) { gInterrupted.store(true); }
 // --sweep: every combination, in parallel; sweep.csv keeps the finished rows even when
 // interrupted (Ctrl+C stops taking new combinations; running ones finish).
 int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan) {
-  const std::size_t total = plan.scenarios.size();
+  const std::size_t total = o.shard ? shardSize(*o.shard, plan.scenarios.size()) : plan.scenarios.size();
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   std::size_t lastPrinted = 0;
   const auto started = std::chrono::steady_clock::now();
@@ -125,11 +127,30 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
   };
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  const SweepResult result = runSweep(plan, static_cast<unsigned>(o.jobs), progress, &gInterrupted);
+  const SweepResult result = runSweep(plan, static_cast<unsigned>(o.jobs), progress, &gInterrupted, o.shard.value_or(SweepShard{}));
   std::signal(SIGINT, previous);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (tty && result.cancelled) std::fputc('\n', stderr);
 
+  if (o.shard) writeSweepPart(o, dir, plan, result);
+  else writeSweepOutputs(o, dir, plan, result);
+  std::size_t diverged = 0;
+  for (std::size_t i = 0; i < result.done.size(); ++i)
+    if (result.done[i] && result.metrics[i].outcome.status == RunStatus::Diverged) ++diverged;
+  std::printf("sweep: %zu of %zu runs in %.2f s on %u thread(s), %zu diverged\n  written to %s\n", result.completed,
+              total, seconds, o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
+              diverged, fs::absolute(dir).lexically_normal().string().c_str());
+  if (result.cancelled) {
+    std::fprintf(stderr, "fpisim: sweep interrupted: %zu of %zu runs finished and kept in %s\n", result.completed, total,
+                 (dir / (o.shard ? sweepPartName(*o.shard) : "sweep.csv")).string().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void writeSweepOutputs(const Options& o, const fs::path& dir, const SweepPlan& plan, const SweepResult& result) {
   writeFileAtomically(dir / "sweep.csv", sweepCsv(plan, result));
   for (auto format : imageFormats(o.formats)) {
     const QString path = QString::fromStdString((dir / ("sweep." + std::string(ui::formatExtension(format)))).string());
@@ -137,21 +158,7 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
     if (!ui::saveSweepFigure(plan, result, format, path, o.imageWidth, o.imageHeight, &error))
       throw OutputError(error.toStdString());
   }
-  std::size_t diverged = 0;
-  for (std::size_t i = 0; i < total; ++i)
-    if (result.done[i] && result.metrics[i].outcome.status == RunStatus::Diverged) ++diverged;
-  std::printf("sweep: %zu of %zu runs in %.2f s on %u thread(s), %zu diverged\n  written to %s\n", result.completed,
-              total, seconds, o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
-              diverged, fs::absolute(dir).lexically_normal().string().c_str());
-  if (result.cancelled) {
-    std::fprintf(stderr, "fpisim: sweep interrupted: %zu of %zu runs finished and kept in %s\n", result.completed, total,
-                 (dir / "sweep.csv").string().c_str());
-    return 1;
-  }
-  return 0;
 }
-
-}  // namespace
 
 void makeDirectory(const fs::path& dir) {
   std::error_code ec;
@@ -217,6 +224,7 @@ int runHeadless(const Options& o) {
   }
   try {
     if (o.paperReport) return runPaperReport(o);
+    if (!o.mergeDirs.isEmpty()) return runMergeSweep(o);
     makeDirectory(dir);
     if (plan) return runSweepExport(o, dir, *plan);
     if (o.compare) {

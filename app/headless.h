@@ -6,6 +6,7 @@
 #include "app/cli.h"
 #include "core/metrics.h"
 #include "core/recording.h"
+#include "core/sweep.h"
 
 namespace fpi::app {
 
@@ -18,6 +19,11 @@ struct ExportedRun {
 // goes (when asked), metrics.json, scenario.json and the six figures in the image formats
 // asked for. `label` names the controller in the figures. Throws OutputError.
 ExportedRun exportRun(const Scenario& s, const std::filesystem::path& dir, const Options& o, const QString& label);
+
+// Writes a sweep's sweep.csv and its figures in the image formats asked for into `dir`.
+// Throws OutputError.
+void writeSweepOutputs(const Options& o, const std::filesystem::path& dir, const SweepPlan& plan,
+                       const SweepResult& result);
 
 // Creates `dir` (and parents); throws OutputError naming it.
 void makeDirectory(const std::filesystem::path& dir);
