@@ -27,4 +27,5 @@ gtest_discover_tests(fpi_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 
 if(FPI_BUILD_GUI)
   add_subdirectory(cli)
   add_subdirectory(ui)
+  add_subdirectory(slurm)
 endif()
