@@ -21,6 +21,22 @@ option(FPI_BUILD_TESTS "Build the test suite" ON)
 option(FPI_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(FPI_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
+# The Python module fpilab, for Debian's python3 (the one that python3-numpy and
+# python3-distributed serve) unless -DPython3_EXECUTABLE=... names another interpreter.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 interpreter that fpilab is built for and tested with")
+endif()
+find_package(Python3 3.10 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+set(FPI_PYTHON_FOUND OFF)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(FPI_PYTHON_FOUND ON)
+endif()
+option(FPI_BUILD_PYTHON "Build the Python module fpilab (needs the Python 3 headers and pybind11)" ${FPI_PYTHON_FOUND})
+if(FPI_BUILD_PYTHON AND NOT FPI_PYTHON_FOUND)
+  message(FATAL_ERROR "FPI_BUILD_PYTHON needs Python 3 with its headers and pybind11 (Debian: python3-dev, pybind11-dev)")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -30,6 +46,10 @@ if(FPI_BUILD_GUI)
   find_package(QCustomPlotQt6 REQUIRED)
   add_subdirectory(ui)
   add_subdirectory(app)
+endif()
+
+if(FPI_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(FPI_BUILD_TESTS)
