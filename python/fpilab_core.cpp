@@ -247,17 +247,23 @@ py::list rows(const std::string& csv, const Scenario& base, const std::vector<Sw
 
 using AxesArg = std::vector<std::pair<std::string, std::vector<std::string>>>;
 
+// The plan, built without the GIL (a large one takes a while).
+SweepPlan planWithoutGil(const Scenario& base, const std::vector<SweepAxis>& axes) {
+  py::gil_scoped_release nogil;
+  return plan(base, axes);
+}
+
 py::list sweep(const std::string& scenarioText, const AxesArg& axesArg, unsigned jobs) {
   const Scenario base = resolveScenario(scenarioText);
   const std::vector<SweepAxis> axes = toAxes(axesArg);
-  const SweepPlan p = plan(base, axes);
+  const SweepPlan p = planWithoutGil(base, axes);
   const SweepResult result = runPlan(p, jobs, {});
   return rows(sweepCsv(p, result), base, axes);
 }
 
 std::uint64_t checkSweep(const std::string& scenarioText, const AxesArg& axesArg) {
   const std::vector<SweepAxis> axes = toAxes(axesArg);
-  plan(resolveScenario(scenarioText), axes);
+  planWithoutGil(resolveScenario(scenarioText), axes);
   return combinationCount(axes);
 }
 
@@ -268,16 +274,20 @@ std::string sweepPart(const std::string& scenarioText, const AxesArg& axesArg, s
                           std::to_string(count));
   const Scenario base = resolveScenario(scenarioText);
   const std::vector<SweepAxis> axes = toAxes(axesArg);
-  const SweepPlan p = plan(base, axes);
+  const SweepPlan p = planWithoutGil(base, axes);
   const SweepShard shard{index, count};
   const SweepResult result = runPlan(p, jobs, shard);
   return sweepPartCsv(base, axes, p, result, shard);
 }
 
 py::list mergeParts(const std::vector<std::string>& texts) {
-  std::vector<SweepPart> parts;
-  for (std::size_t i = 0; i < texts.size(); ++i) parts.push_back(parseSweepPart(texts[i], "part " + std::to_string(i)));
-  const MergedSweep merged = mergeSweepParts(parts);
+  MergedSweep merged;
+  {
+    py::gil_scoped_release nogil;
+    std::vector<SweepPart> parts;
+    for (std::size_t i = 0; i < texts.size(); ++i) parts.push_back(parseSweepPart(texts[i], "part " + std::to_string(i)));
+    merged = mergeSweepParts(parts);
+  }
   return rows(merged.csv, merged.base, merged.plan.axes);
 }
 

@@ -17,6 +17,8 @@ import math
 import numbers
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from . import _core
 from ._core import ScenarioError
 
@@ -58,7 +60,7 @@ def _plain(value, where):
         return [_plain(v, f"{where}[{i}]") for i, v in enumerate(value)]
     if value is None or isinstance(value, (str, bool)):
         return value
-    if type(value).__name__ == "bool_":  # numpy.bool_
+    if isinstance(value, np.bool_):
         return bool(value)
     if isinstance(value, numbers.Integral):
         return int(value)

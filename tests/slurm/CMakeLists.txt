@@ -9,4 +9,7 @@ if(FPI_TEST_SLURM)
   add_test(NAME slurm.array
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sweep_array_test.sh" slurm $<TARGET_FILE:fpisim> "${sbatch_script}")
   set_tests_properties(slurm.array PROPERTIES LABELS slurm TIMEOUT 400 SKIP_RETURN_CODE 77)
+  if(Python3_EXECUTABLE)
+    set_tests_properties(slurm.array PROPERTIES ENVIRONMENT "PYTHON=${Python3_EXECUTABLE}")  # picks free ports
+  endif()
 endif()

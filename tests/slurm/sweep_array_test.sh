@@ -56,12 +56,14 @@ else
   chmod 755 "$work"  # munged wants its socket's directory searchable by all
   head -c 1024 /dev/urandom >"$work/munge.key"
   chmod 400 "$work/munge.key"
-  munged --socket="$work/munge.sock" --key-file="$work/munge.key" --pid-file="$work/munged.pid" \
-    --log-file="$work/munged.log" --seed-file="$work/munge.seed"
-  pids+=("$(cat "$work/munged.pid")")
+  # Every daemon in the foreground, a child of this script: none outlives it, even when killed.
+  munged --foreground --socket="$work/munge.sock" --key-file="$work/munge.key" --pid-file="$work/munged.pid" \
+    --log-file="$work/munged.log" --seed-file="$work/munge.seed" &
+  pids+=($!)
+  for _ in $(seq 100); do [ -S "$work/munge.sock" ] && break; sleep 0.1; done
 
   # Two free ports of the loopback interface for slurmctld and slurmd.
-  read -r ctld_port slurmd_port < <(python3 -c '
+  read -r ctld_port slurmd_port < <("${PYTHON:-python3}" -c '
 import socket
 socks = [socket.socket() for _ in range(2)]
 for s in socks: s.bind(("127.0.0.1", 0))
