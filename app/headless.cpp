@@ -127,7 +127,8 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
   };
   gInterrupted.store(false);
   auto previous = std::signal(SIGINT, onInterrupt);
-  const SweepResult result = runSweep(plan, static_cast<unsigned>(o.jobs), progress, &gInterrupted, o.shard.value_or(SweepShard{}));
+  const SweepResult result =
+      runSweep(plan, static_cast<unsigned>(o.jobs), progress, &gInterrupted, o.shard.value_or(SweepShard{}));
   std::signal(SIGINT, previous);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (tty && result.cancelled) std::fputc('\n', stderr);

@@ -72,7 +72,8 @@ SweepPart parseSweepPart(std::string_view text, std::string name) {
     const Json& shard = meta.at("shard");
     part.shard = {shard.at(0).get<std::uint64_t>(), shard.at(1).get<std::uint64_t>()};
     part.combinations = meta.at("combinations").get<std::uint64_t>();
-    for (const Json& a : meta.at("axes")) part.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
+    for (const Json& a : meta.at("axes"))
+      part.axes.push_back({a.at("key").get<std::string>(), a.at("values").get<std::vector<std::string>>()});
     part.base = scenarioFromJson(meta.at("scenario").dump());
   } catch (const Json::exception& e) {
     refuse(n + ": its first line does not describe a sweep part (" + e.what() + ")");
