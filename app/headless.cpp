@@ -109,7 +109,8 @@ void onInterrupt(int) { gInterrupted.store(true); }
 // --sweep: every combination, in parallel; sweep.csv keeps the finished rows even when
 // interrupted (Ctrl+C stops taking new combinations; running ones finish).
 int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan) {
-  const std::size_t total = o.shard ? shardSize(*o.shard, plan.scenarios.size()) : plan.scenarios.size();
+  const std::uint64_t combinations = combinationCount(o.sweeps);
+  const std::size_t total = o.shard ? shardSize(*o.shard, combinations) : combinations;
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   std::size_t lastPrinted = 0;
   const auto started = std::chrono::steady_clock::now();
