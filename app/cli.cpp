@@ -6,6 +6,7 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 
+#include "app/sweep_shards.h"
 #include "core/keys.h"
 #include "core/presets.h"
 
@@ -79,6 +80,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      compare, compareList, sweep, jobs, yes, paperReport, twin});
+  parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
   QStringList argv = args;
@@ -88,7 +90,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   if (!parser.parse(QStringList{"fpisim"} + argv)) return usageError(parser.errorText() + kUsageHint);
-  if (!parser.positionalArguments().isEmpty())
+  if (!parser.positionalArguments().isEmpty() && !parser.isSet("merge-sweep"))  // --merge-sweep DIR DIR...
     return usageError("unexpected argument '" + parser.positionalArguments().first() + "'" + kUsageHint);
 
   ParseOutcome r;
@@ -112,7 +114,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   Options o;
-  const bool isHeadless = parser.isSet(headless);
+  const bool isHeadless = parser.isSet(headless) || parser.isSet("merge-sweep");  // a merge draws without a window
   const bool isScreenshot = parser.isSet(screenshot);
   if (isHeadless && isScreenshot) return usageError("--headless and --screenshot exclude each other");
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
@@ -167,7 +169,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
 
   if (isHeadless) {
-    if (!parser.isSet(out)) return usageError("--headless needs --out DIR");
+    if (!parser.isSet(out))
+      return usageError(QString(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless") + " needs --out DIR");
     o.outDir = parser.value(out);
     if (o.outDir.isEmpty()) return usageError("--out needs a directory name");
     const QFileInfo outInfo(o.outDir);
@@ -203,6 +206,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                                parser.value(jobs) + "'");
     }
   }
+  if (const auto error = readShardOptions(parser, o)) return usageError(*error);
   r.options = std::move(o);
   return r;
 }

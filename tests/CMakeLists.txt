@@ -17,6 +17,7 @@ add_executable(fpi_core_tests
   core/test_simulation.cpp
   core/test_splitmix64.cpp
   core/test_sweep.cpp
+  core/test_sweep_parts.cpp
   core/test_window_filter.cpp
   core/test_support.cpp
 )
@@ -27,4 +28,8 @@ gtest_discover_tests(fpi_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 
 if(FPI_BUILD_GUI)
   add_subdirectory(cli)
   add_subdirectory(ui)
+  add_subdirectory(slurm)
+endif()
+if(FPI_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
