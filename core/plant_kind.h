@@ -42,6 +42,8 @@ struct PlantKindInfo {
   const char* title;    // "Duffing oscillator"
   const char* formula;  // "g(q, q̇) = k·q + k₃·q³ + b·q̇"
   std::span<const PlantParameter> parameters;  // in the order of the JSON file and the panel
+  const char* positionUnit = "m";  // the unit of q ("rad" for an angle)
+  const char* forceUnit = "N";     // the unit of u and d ("N·m" for a torque)
 };
 
 // The two rows every kind has, with the defaults of SPEC.md §9.1.

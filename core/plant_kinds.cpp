@@ -23,6 +23,15 @@ int findPlantKind(std::string_view name) {
   return -1;
 }
 
+std::string channelUnit(std::string_view unit, int kind) {
+  const PlantKindInfo& k = plantKind(kind);
+  if (unit == "m") return k.positionUnit;
+  if (unit == "m/s") return std::string(k.positionUnit) + "/s";
+  if (unit == "m/s²") return std::string(k.positionUnit) + "/s²";
+  if (unit == "N") return k.forceUnit;
+  return std::string(unit);
+}
+
 std::string_view plantKindNames() {
   static const std::string names = [] {
     std::string out;

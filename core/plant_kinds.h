@@ -3,6 +3,7 @@
 // (its g(q, q̇) and its parameter rows, see core/plant_kind.h) and name it in PlantKinds.
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -26,6 +27,11 @@ const PlantKindInfo& plantKind(int index);  // index < plantKindCount()
 int findPlantKind(std::string_view name);   // -1 when there is no such kind
 // "van-der-pol, duffing, pendulum, mass-spring-damper"
 std::string_view plantKindNames();
+
+// The unit of a recorded channel for a plant kind: the channel's own unit (core/channels.h,
+// in metres and newtons) with the kind's units of position and force ("rad/s²" for the
+// pendulum's accelerations).
+std::string channelUnit(std::string_view channelUnit, int kind);
 
 // −g(q, q̇) of kind K, as the kind writes it where its order of operations matters.
 template <class K>

@@ -23,6 +23,7 @@
 #include <qcustomplot.h>
 
 #include "core/output_file.h"
+#include "core/plant_kinds.h"
 #include "ui/event_markers.h"
 
 namespace fpi::ui {
@@ -110,10 +111,11 @@ QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, i
   return name;
 }
 
-QString axisLabel(const char* quantity, Channel unitOf) {
+// The axis title with the unit of the plant's kind (an angle in rad for the pendulum).
+QString axisLabel(const char* quantity, Channel unitOf, int plantKind = 0) {
   const QString q = QString::fromUtf8(quantity);
   const QString sym = unitOf == C::t ? QStringLiteral(" ") + text(info(C::t).label) : QString();
-  return QStringLiteral("%1%2 (%3)").arg(q, sym, text(info(unitOf).unit));
+  return QStringLiteral("%1%2 (%3)").arg(q, sym, QString::fromStdString(channelUnit(info(unitOf).unit, plantKind)));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -613,6 +615,10 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
   const QFont noteFont = plot.legend ? plot.legend->font() : plot.font();
   if (!fs.parametric) markDivergence(plot, index, run, noteLabel, noteFont);
   if (!fs.parametric && index == 0) markEvents(plot, run.scenario, noteFont);  // the variants share them
+  if (index == 0) {  // the variants share the plant, and so its units
+    plot.xAxis->setLabel(axisLabel(fs.keyQuantity, fs.keyUnitOf, run.scenario.plant.kind));
+    plot.yAxis->setLabel(axisLabel(fs.valueQuantity, fs.valueUnitOf, run.scenario.plant.kind));
+  }
   if (f == Figure::Rotation) {  // a flat φ ≡ 0 is no drawing fault: the legend says why
     const bool none = !run.scenario.controller.adaptive;
     for (int i = 0; i < plot.plottableCount(); ++i) {

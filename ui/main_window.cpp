@@ -615,6 +615,7 @@ void MainWindow::startRun() {
   plots_->beginRun(labels);
   plots_->replot(false);
   metrics_->setSides(labels, comparison_.hasBaseline() ? static_cast<int>(comparison_.baseline) : -1);
+  metrics_->setPlantKind(current_.plant.kind);
   banner_->hide();
   runClock_.restart();
   plotPending_ = false;

@@ -8,13 +8,14 @@
 #include <QVBoxLayout>
 
 #include "core/channels.h"
+#include "core/plant_kinds.h"
 #include "ui/figures.h"
 
 namespace fpi::ui {
 
 namespace {
 
-QString unitOf(Channel c) { return QString::fromUtf8(info(c).unit.data(), static_cast<qsizetype>(info(c).unit.size())); }
+QString unitOf(Channel c, int kind) { return QString::fromStdString(channelUnit(info(c).unit, kind)); }
 
 struct Row {
   QString name;
@@ -22,8 +23,8 @@ struct Row {
   QString toolTip;
 };
 
-std::vector<Row> rows() {
-  const QString m = unitOf(Channel::q), n = unitOf(Channel::u), s = unitOf(Channel::t);
+std::vector<Row> rows(int kind = 0) {
+  const QString m = unitOf(Channel::q, kind), n = unitOf(Channel::u, kind), s = unitOf(Channel::t, kind);
   return {
       {MetricsPanel::tr("status"), {}, MetricsPanel::tr("running, ok, stopped, or diverged at t (SPEC.md §5)")},
       {MetricsPanel::tr("cycles"), {}, MetricsPanel::tr("control cycles computed")},
@@ -65,14 +66,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
   table_->setToolTip(tr("Metrics of SPEC.md §7 over the computed cycles with t ≥ \"Metrics from\"; they grow "
                         "while the run streams in."));
-  const auto list = rows();
-  table_->setRowCount(static_cast<int>(list.size()));
-  for (int r = 0; r < static_cast<int>(list.size()); ++r) {
-    auto* header = new QTableWidgetItem(list[r].unit.isEmpty() ? list[r].name
-                                                               : QStringLiteral("%1 (%2)").arg(list[r].name, list[r].unit));
-    header->setToolTip(list[r].toolTip);
-    table_->setVerticalHeaderItem(r, header);
-  }
+  table_->setRowCount(static_cast<int>(rows().size()));
+  setPlantKind(0);
   table_->setColumnCount(1);
   table_->setHorizontalHeaderItem(0, new QTableWidgetItem(QStringLiteral("run")));
   table_->ensurePolished();
@@ -81,6 +76,16 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->setFixedHeight(height);
   layout->addWidget(table_);
   setSides({tr("run")});
+}
+
+void MetricsPanel::setPlantKind(int kind) {
+  const auto list = rows(kind);
+  for (int r = 0; r < static_cast<int>(list.size()); ++r) {
+    auto* header = new QTableWidgetItem(list[r].unit.isEmpty() ? list[r].name
+                                                               : QStringLiteral("%1 (%2)").arg(list[r].name, list[r].unit));
+    header->setToolTip(list[r].toolTip);
+    table_->setVerticalHeaderItem(r, header);
+  }
 }
 
 void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {

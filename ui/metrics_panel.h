@@ -26,6 +26,8 @@ class MetricsPanel : public QWidget {
   // outcome yet.
   void setMetrics(int side, const Metrics& m, bool running, bool stopped);
   QTableWidget* table() const { return table_; }
+  // The units of the row headers: the plant kind's (rad and N·m for the pendulum).
+  void setPlantKind(int kind);
   QString text(int row, int column) const;  // what a cell shows (columns after the variants: the ratios)
   // The ratio of `variant` (default: the first that is not the baseline) to the baseline.
   std::optional<double> ratio(int row, int variant = -1) const;

@@ -17,7 +17,7 @@ struct Pendulum {
       kMassParameter,
       kDelayParameter,
   };
-  static constexpr PlantKindInfo kInfo{"pendulum", "pendulum", "g(q, q̇) = G·sin q + b·q̇", kParameters};
+  static constexpr PlantKindInfo kInfo{"pendulum", "pendulum", "g(q, q̇) = G·sin q + b·q̇", kParameters, "rad", "N·m"};
 
   static double g(const double* v, double q, double qDot) { return v[G] * std::sin(q) + v[B] * qDot; }
 };

@@ -146,6 +146,24 @@ TEST(FigureData, UnitsComeFromTheChannelList) {
   EXPECT_TRUE(plot.yAxis->label().endsWith("(m)"));
 }
 
+// A pendulum's position is an angle and its force a torque (SPEC.md §9.1).
+TEST(FigureData, UnitsFollowThePlantKind) {
+  const RunRecord pendulum = presetRun("beyond-pendulum-step");
+  QCustomPlot plot;
+  for (auto [f, unit] : {std::pair{Figure::Trajectory, "(rad)"}, std::pair{Figure::Accelerations, "(rad/s²)"},
+                         std::pair{Figure::Control, "(N·m)"}, std::pair{Figure::Error, "(rad)"}}) {
+    setupFigure(plot, f, {"adaptive"});
+    setFigureData(plot, f, 0, pendulum);
+    EXPECT_TRUE(plot.yAxis->label().endsWith(QString::fromUtf8(unit))) << plot.yAxis->label().toStdString();
+  }
+  setupFigure(plot, Figure::Phase, {"adaptive"});
+  setFigureData(plot, Figure::Phase, 0, pendulum);
+  EXPECT_TRUE(plot.xAxis->label().endsWith("(rad)")) << plot.xAxis->label().toStdString();
+  EXPECT_TRUE(plot.yAxis->label().endsWith("(rad/s)")) << plot.yAxis->label().toStdString();
+  setFigureData(plot, Figure::Phase, 0, adaptiveRun());
+  EXPECT_TRUE(plot.xAxis->label().endsWith("(m)"));
+}
+
 TEST(FigureData, ErrorIsNominalMinusRealisedPosition) {
   const RunRecord& run = adaptiveRun();
   QCustomPlot plot;
