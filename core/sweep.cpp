@@ -1,9 +1,11 @@
 #include "core/sweep.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "core/run.h"
@@ -41,6 +43,62 @@ double parseNumber(const std::string& key, const std::string& text, const char* 
   return v;
 }
 
+// The decimal places a number is written with: "0.30" has 2, "1e-3" 3, "2.5e1" 0.
+int decimalPlaces(const std::string& text) {
+  const auto e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
+  const auto dot = mantissa.find('.');
+  const int fraction = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  return std::max(0, fraction - exponent);
+}
+
+using Wide = std::int64_t;
+constexpr Wide kWideLimit = 100'000'000'000'000'000LL;  // 1e17: START + k·STEP up to STOP cannot overflow
+
+// The number written in `text` times 10^places, exactly, when that is an integer of at
+// most 1e17 in magnitude (17 digits: all a double holds).
+std::optional<Wide> scaledInteger(const std::string& text, int places) {
+  const auto e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  int shift = places + (e == std::string::npos ? 0 : std::stoi(text.substr(e + 1)));
+  Wide value = 0;
+  bool negative = false;
+  for (char ch : mantissa) {
+    if (ch == '-') negative = true;
+    else if (ch == '.') shift -= static_cast<int>(mantissa.size() - mantissa.find('.') - 1);
+    else if (value > kWideLimit) return std::nullopt;
+    else value = value * 10 + (ch - '0');
+  }
+  for (; shift > 0 && value != 0; --shift) {
+    if (value > kWideLimit / 10) return std::nullopt;
+    value *= 10;
+  }
+  for (; shift < 0; ++shift) {  // only trailing zeros can go
+    if (value % 10 != 0) return std::nullopt;
+    value /= 10;
+  }
+  if (value > kWideLimit) return std::nullopt;
+  return negative ? -value : value;
+}
+
+// The double nearest to scaled / 10^places, read from its decimal text.
+double fromScaled(Wide scaled, int places) {
+  const bool negative = scaled < 0;
+  if (negative) scaled = -scaled;
+  std::string digits;
+  do {
+    digits.insert(digits.begin(), static_cast<char>('0' + static_cast<int>(scaled % 10)));
+    scaled /= 10;
+  } while (scaled != 0);
+  if (static_cast<int>(digits.size()) <= places) digits.insert(0, places + 1 - digits.size(), '0');
+  if (places > 0) digits.insert(digits.size() - places, 1, '.');
+  if (negative) digits.insert(digits.begin(), '-');
+  double v = 0;
+  std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  return v;
+}
+
 }  // namespace
 
 SweepAxis parseSweepAxis(const std::string& spec) {
@@ -65,10 +123,25 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     if (beyond) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " is empty");
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
     if (count > 1e6) throw ScenarioError("--sweep " + axis.key + ": the range " + rest + " has more than 1000000 values");
-    for (std::int64_t k = 0;; ++k) {
-      const double v = start + static_cast<double>(k) * step;
-      if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
-      axis.values.push_back(formatSweptValue(v));
+    // START + k·STEP in decimal, exactly, at the most decimal places typed (SPEC.md §7): the
+    // values a user wrote (0.3, 0.6, 0.9), not binary round-off (0.8999999999999999).
+    const std::string texts[] = {rest.substr(0, c1), rest.substr(c1 + 1, c2 - c1 - 1), rest.substr(c2 + 1)};
+    const int places = std::max({decimalPlaces(texts[0]), decimalPlaces(texts[1]), decimalPlaces(texts[2])});
+    const auto startI = scaledInteger(texts[0], places), stopI = scaledInteger(texts[1], places),
+               stepI = scaledInteger(texts[2], places);
+    if (startI && stopI && stepI && *stepI != 0) {
+      const Wide stepAbs = *stepI < 0 ? -*stepI : *stepI;
+      for (Wide v = *startI;; v += *stepI) {
+        const Wide beyond = *stepI > 0 ? v - *stopI : *stopI - v;
+        if (beyond > stepAbs / 1'000'000'000) break;  // past STOP by more than 1e-9·|STEP| (integers)
+        axis.values.push_back(formatSweptValue(fromScaled(v, places)));
+      }
+    } else {  // more than 17 digits at that precision: binary arithmetic, which is exact enough there
+      for (std::int64_t k = 0;; ++k) {
+        const double v = start + static_cast<double>(k) * step;
+        if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
+        axis.values.push_back(formatSweptValue(v));
+      }
     }
   } else {
     std::size_t begin = 0;

@@ -21,7 +21,8 @@ struct SweepAxis {
 };
 
 // KEY=START:STOP:STEP (values START + k·STEP while they do not pass STOP by more than
-// 1e-9·|STEP|) or KEY=V1,V2,...; throws ScenarioError naming the problem.
+// 1e-9·|STEP|, each rounded to the most decimal places written in START, STOP or STEP) or
+// KEY=V1,V2,...; throws ScenarioError naming the problem.
 SweepAxis parseSweepAxis(const std::string& spec);
 
 struct SweepPlan {

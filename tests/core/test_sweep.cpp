@@ -27,12 +27,47 @@ Scenario shortScenario() {
 
 TEST(Sweep, RangesAreInclusiveWithinTheTolerance) {
   EXPECT_EQ(parseSweepAxis("buffer_length=3:9:2").values, (std::vector<std::string>{"3", "5", "7", "9"}));
-  // 0.1 + 2·0.1 ≠ 0.3 in binary; SPEC.md's 1e-9·|STEP| tolerance keeps the last value.
-  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.1:0.3:0.1").values,
-            (std::vector<std::string>{"0.1", "0.2", "0.30000000000000004"}));
   EXPECT_EQ(parseSweepAxis("controller.lambda_a=1:0:-0.5").values, (std::vector<std::string>{"1", "0.5", "0"}));
+  // STOP is kept when START + k·STEP passes it by at most 1e-9·|STEP| (SPEC.md §7).
+  EXPECT_EQ(parseSweepAxis("controller.R=1:2.0000000004:0.5").values, (std::vector<std::string>{"1", "1.5", "2"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=1:1.9999999999:0.5").values, (std::vector<std::string>{"1", "1.5", "2"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=1:1.999999999:0.5").values, (std::vector<std::string>{"1", "1.5"}));
   EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.2:0.2:0.1").values, (std::vector<std::string>{"0.2"}));
   EXPECT_EQ(parseSweepAxis("controller.kinematic=PID,PD").values, (std::vector<std::string>{"PID", "PD"}));
+}
+
+// SPEC.md §7: START + k·STEP rounded to the most decimal places written in START, STOP or
+// STEP. In binary, 0.3 + 2·0.3 is 0.8999999999999999 and 0.1 + 2·0.1 is 0.30000000000000004.
+TEST(Sweep, RangesAreTheDecimalsTyped) {
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.3:0.9:0.3").values, (std::vector<std::string>{"0.3", "0.6", "0.9"}));
+  const auto tenths = parseSweepAxis("controller.lambda_a=0.1:1.0:0.1").values;
+  EXPECT_EQ(tenths, (std::vector<std::string>{"0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9", "1"}));
+  // 1e-3 counts as three places; the most places of the three wins.
+  EXPECT_EQ(parseSweepAxis("cycle_time_s=1e-3:3e-3:1e-3").values, (std::vector<std::string>{"0.001", "0.002", "0.003"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=0.5:1:0.25").values, (std::vector<std::string>{"0.5", "0.75", "1"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=1:2:0.35").values, (std::vector<std::string>{"1", "1.35", "1.7"}));
+  EXPECT_EQ(parseSweepAxis("noise_amplitude=0:0.03:0.01").values, (std::vector<std::string>{"0", "0.01", "0.02", "0.03"}));
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=-0.3:-0.9:-0.3").values,
+            (std::vector<std::string>{"-0.3", "-0.6", "-0.9"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=2.5e1:5e1:1.25e1").values, (std::vector<std::string>{"25", "37.5", "50"}));
+  // Beyond 17 digits at those places, binary arithmetic remains (exact enough at 1e300).
+  EXPECT_EQ(parseSweepAxis("controller.R=1e300:3e300:1e300").values.size(), 3u);
+}
+
+// The runs use the values the CSV shows: the doubles nearest to 0.3, 0.6 and 0.9.
+TEST(Sweep, RunsUseTheRoundedValues) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("controller.lambda_a=0.3:0.9:0.3")});
+  ASSERT_EQ(plan.scenarios.size(), 3u);
+  EXPECT_EQ(plan.scenarios[0].controller.lambda_a, 0.3);
+  EXPECT_EQ(plan.scenarios[1].controller.lambda_a, 0.6);
+  EXPECT_EQ(plan.scenarios[2].controller.lambda_a, 0.9);
+  SweepResult none;
+  none.metrics.resize(3);
+  none.done.assign(3, true);
+  const auto csv = sweepCsv(plan, none);
+  EXPECT_NE(csv.find("\n0.3,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0.6,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0.9,"), std::string::npos) << csv;
 }
 
 TEST(Sweep, BadSpecificationsNameTheProblem) {
