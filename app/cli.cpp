@@ -79,7 +79,11 @@ ParseOutcome parseCommandLine(const QStringList& args) {
 
   ParseOutcome r;
   if (parser.isSet(help)) {
-    r.output = parser.helpText() +
+    // QCommandLineParser takes the program's name from QCoreApplication, which does not
+    // exist yet here, and so writes "<executable_name>".
+    QString text = parser.helpText();
+    if (text.startsWith("Usage: ")) text.replace(7, text.indexOf(' ', 7) - 7, "fpisim");
+    r.output = text +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
                "(nothing is written), 1 for anything else.\n";
     return r;

@@ -14,10 +14,26 @@ namespace {
 
 QtMessageHandler defaultHandler = nullptr;
 
-// Without a session (CI, ssh) Qt warns on every start that XDG_RUNTIME_DIR is unset and
-// then uses a fallback; that line says nothing about the run, so it is not passed on.
+// Qt's warnings that say nothing about the run, so that a failing run's stderr holds only
+// its own line. Without a login session (CI, ssh, root in a container) Qt warns on every
+// start that XDG_RUNTIME_DIR is unset; under sudo or su, where the variable still names
+// the user's /run/user/<uid>, it warns instead that the directory is not root's (or has
+// other permissions) — both then use a fallback this program never needs. The offscreen
+// platform warns on every window shown that it cannot pass size hints on.
+bool isHarmlessQtMessage(const QString& message) {
+  static const QLatin1String kPrefixes[] = {
+      QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set"),
+      QLatin1String("QStandardPaths: runtime directory "),
+      QLatin1String("QStandardPaths: wrong permissions on runtime directory "),
+      QLatin1String("This plugin does not support propagateSizeHints()"),
+  };
+  for (const auto& prefix : kPrefixes)
+    if (message.startsWith(prefix)) return true;
+  return false;
+}
+
 void filterMessages(QtMsgType type, const QMessageLogContext& context, const QString& message) {
-  if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set"))) return;
+  if (type == QtWarningMsg && isHarmlessQtMessage(message)) return;
   if (defaultHandler) defaultHandler(type, context, message);
 }
 

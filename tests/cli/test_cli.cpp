@@ -21,14 +21,20 @@ struct Result {
   QString out, err;
 };
 
-// Runs fpisim with a clean environment: no display, no platform plugin chosen, so the
-// headless paths must manage on their own. Bounded by a timeout.
-Result fpisim(const QStringList& args, const QString& workDir = {}, int timeoutMs = 120000) {
-  QProcess p;
+// The environment of every run: no display, no platform plugin chosen, so the headless
+// paths must manage on their own.
+QProcessEnvironment cleanEnvironment() {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.remove("DISPLAY");
   env.remove("WAYLAND_DISPLAY");
   env.remove("QT_QPA_PLATFORM");
+  return env;
+}
+
+// Runs fpisim in a clean environment, bounded by a timeout.
+Result fpisim(const QStringList& args, const QString& workDir = {}, int timeoutMs = 120000,
+              const QProcessEnvironment& env = cleanEnvironment()) {
+  QProcess p;
   p.setProcessEnvironment(env);
   if (!workDir.isEmpty()) p.setWorkingDirectory(workDir);
   p.start(FPISIM_PATH, args);
@@ -67,6 +73,7 @@ TEST(Cli, ListPresetsPrintsTheTwelveWithADescriptionEach) {
 TEST(Cli, HelpDescribesTheModes) {
   const Result r = fpisim({"--help"});
   ASSERT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out.section('\n', 0, 0).toStdString(), "Usage: fpisim [options]");
   for (const char* word : {"--headless", "--preset", "--scenario", "--set", "--out", "--formats", "--screenshot",
                            "--compare", "--sweep", "--jobs", "--list-presets"})
     EXPECT_TRUE(r.out.contains(word)) << word;
@@ -228,6 +235,26 @@ TEST(Cli, OutputThatIsAFileIsBadInput) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(r.err.contains("not a directory"));
   EXPECT_EQ(readText(f.fileName()), "keep me");
+}
+
+// Qt's start-up warnings about the runtime directory (unset, as in CI and as root without a
+// session; or with other permissions, as under sudo) and the offscreen platform's size
+// hints say nothing about the run: a failing screenshot prints its own line only.
+TEST(Cli, FailingRunPrintsOnlyItsOwnLine) {
+  QTemporaryDir tmp;
+  const QString runtimeDir = tmp.filePath("runtime");
+  ASSERT_TRUE(QDir().mkdir(runtimeDir));
+  ASSERT_TRUE(QFile::setPermissions(runtimeDir, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner |
+                                                    QFileDevice::ReadGroup | QFileDevice::ExeGroup));
+  QProcessEnvironment unset = cleanEnvironment(), otherPermissions = cleanEnvironment();
+  unset.remove("XDG_RUNTIME_DIR");
+  otherPermissions.insert("XDG_RUNTIME_DIR", runtimeDir);
+  for (const auto& env : {unset, otherPermissions}) {
+    const Result r = fpisim({"--screenshot", "/proc/fpisim-cannot-be-here/shot.png", "--set", "duration_s=0.2"}, {}, 60000, env);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.err.toStdString(), "fpisim: cannot write screenshot '/proc/fpisim-cannot-be-here/shot.png': No such file or directory\n")
+        << "XDG_RUNTIME_DIR=" << env.value("XDG_RUNTIME_DIR", "(unset)").toStdString();
+  }
 }
 
 // A directory that cannot be created is a failure to write: status 1, the path named.
