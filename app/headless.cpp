@@ -131,7 +131,10 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
   if (tty && result.cancelled) std::fputc('\n', stderr);
 
   writeFileAtomically(dir / "sweep.csv", sweepCsv(plan, result));
-  for (auto format : imageFormats(o.formats)) {
+  const auto noFigure = ui::sweepFigureUnavailable(plan);
+  if (noFigure && o.formats.anyImage())
+    std::fprintf(stderr, "fpisim: no sweep figure written: %s\n", noFigure->toLocal8Bit().constData());
+  for (auto format : noFigure ? std::vector<ui::ImageFormat>{} : imageFormats(o.formats)) {
     const QString path = QString::fromStdString((dir / ("sweep." + std::string(ui::formatExtension(format)))).string());
     QString error;
     if (!ui::saveSweepFigure(plan, result, format, path, o.imageWidth, o.imageHeight, &error))

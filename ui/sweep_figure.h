@@ -1,6 +1,8 @@
 #pragma once
 // The figure of a sweep: rms_error against one swept key (a line plot), or a heat map of
-// rms_error over two keys (log colour scale, colour bar, diverged cells marked and counted).
+// rms_error over two keys (log colour scale, colour bar, diverged cells marked and counted);
+// with more keys, small multiples: one heat map over the first two keys per combination
+// of the others, on one colour scale.
 
 #include <optional>
 #include <utility>
@@ -14,7 +16,14 @@ class QCustomPlot;
 
 namespace fpi::ui {
 
-// `operatingPoint`: the current scenario's coordinates on the two axes, marked when given.
+// At most this many heat maps in one figure: more would be too small to read.
+inline constexpr std::size_t kMaxSweepPanels = 12;
+
+// Why the sweep has no figure (too many panels), or nothing when it has one.
+std::optional<QString> sweepFigureUnavailable(const SweepPlan& plan);
+
+// `operatingPoint`: the current scenario's coordinates on the two axes, marked when given
+// (a single heat map only).
 void drawSweep(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& result,
                std::optional<std::pair<double, double>> operatingPoint = std::nullopt);
 

@@ -10,6 +10,14 @@ gtest_discover_tests(fpi_figures_tests
   TEST_PREFIX ui.figures.
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+add_executable(fpi_sweep_figure_tests test_sweep_figure.cpp)
+target_link_libraries(fpi_sweep_figure_tests PRIVATE fpi_figures fpi_core Qt6::Widgets
+  QCustomPlotQt6::QCustomPlotQt6 GTest::gtest)
+target_compile_options(fpi_sweep_figure_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(fpi_sweep_figure_tests
+  TEST_PREFIX ui.figures.
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # ---- end of figures -----------------------------------------------------------------
 
 # ---- the interactive window (ui/main_window.h): Qt Test, one CTest test per function,
