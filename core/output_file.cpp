@@ -22,8 +22,9 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
   return target.parent_path() / name;
 }
 
-OutputFile::OutputFile(std::filesystem::path target) : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
-  file_ = std::fopen(temp_.c_str(), "wb");
+OutputFile::OutputFile(std::filesystem::path target, const FileOpener& open)
+    : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
+  file_ = open ? open(temp_) : std::fopen(temp_.c_str(), "wb");
   if (!file_) {
     const std::string why = std::strerror(errno);
     throw OutputError("cannot write '" + target_.string() + "': " + why);
@@ -39,7 +40,8 @@ OutputFile::~OutputFile() {
 }
 
 void OutputFile::fail(const std::string& what) {
-  const std::string why = std::strerror(errno);
+  const int error = errno;
+  const std::string why = error ? std::strerror(error) : "";
   if (file_) std::fclose(file_);
   file_ = nullptr;
   std::error_code ec;
@@ -49,11 +51,13 @@ void OutputFile::fail(const std::string& what) {
 
 void OutputFile::write(std::string_view data) {
   if (!file_) throw OutputError("cannot write '" + target_.string() + "': file is closed");
+  errno = 0;  // so that a failure without a cause of its own is not blamed on an older one
   if (!data.empty() && std::fwrite(data.data(), 1, data.size(), file_) != data.size()) fail("write failed");
 }
 
 void OutputFile::commit() {
   if (!file_) throw OutputError("cannot write '" + target_.string() + "': file is closed");
+  errno = 0;
   if (std::fflush(file_) != 0) fail("flush failed");
   const int closed = std::fclose(file_);
   file_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,16 +18,22 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Opens the temporary file for writing (std::fopen "wb" by default); tests inject one
+// whose writes fail, as a full disk's do.
+using FileOpener = std::function<std::FILE*(const std::filesystem::path& temporary)>;
+
 class OutputFile {
  public:
   // Opens the temporary file; throws OutputError naming the path on failure.
-  explicit OutputFile(std::filesystem::path target);
+  explicit OutputFile(std::filesystem::path target, const FileOpener& open = {});
   ~OutputFile();  // removes the temporary file unless commit() succeeded
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
-  void write(std::string_view data);  // throws OutputError
-  void commit();                      // flush, close, rename; throws OutputError
+  // Both throw OutputError naming the target and the cause ("No space left on device"),
+  // after removing the temporary file.
+  void write(std::string_view data);
+  void commit();  // flush, close, rename
 
   const std::filesystem::path& target() const { return target_; }
   const std::filesystem::path& temporary() const { return temp_; }

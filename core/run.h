@@ -8,8 +8,9 @@
 
 namespace fpi {
 
-// Runs `s` to its end (or until *cancel becomes true), calling onRow(const Sample&) for
-// every computed cycle. Returns the metrics with the run's outcome.
+// Runs `s` to its end (or until *cancel becomes true: it stops after the cycle in hand),
+// calling onRow(const Sample&) for every computed cycle. Returns the metrics with the
+// run's outcome (status Running when cut short by *cancel).
 template <typename OnRow>
 Metrics runScenario(const Scenario& s, OnRow&& onRow, const std::atomic<bool>* cancel = nullptr) {
   Simulation sim(s);
@@ -18,7 +19,7 @@ Metrics runScenario(const Scenario& s, OnRow&& onRow, const std::atomic<bool>* c
   while (sim.step(row)) {
     metrics.add(row);
     onRow(row);
-    if (cancel && (sim.cyclesDone() & 1023) == 0 && cancel->load(std::memory_order_relaxed)) break;
+    if (cancel && cancel->load(std::memory_order_relaxed)) break;
   }
   return metrics.finish(sim.outcome());
 }

@@ -45,7 +45,7 @@ struct SweepResult {
 
 // Runs the plan on `jobs` threads (0: the number of cores). `progress(completed, total)`
 // is called from the worker threads, serialised. Stops as soon as *cancel is true: no new
-// combination starts, and running ones stop within 1024 cycles and count as not run.
+// combination starts, and running ones stop at their next cycle and count as not run.
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
                      const std::atomic<bool>* cancel = nullptr);
 

@@ -16,6 +16,7 @@ add_executable(fpi_core_tests
   core/test_simulation.cpp
   core/test_splitmix64.cpp
   core/test_sweep.cpp
+  core/test_trajectory_csv.cpp
   core/test_window_filter.cpp
   core/test_support.cpp
 )

@@ -148,7 +148,7 @@ TEST(Sweep, CancelKeepsTheFinishedRows) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), result.completed + 1);
 }
 
-// A cancel stops a combination that is already running, within 1024 cycles, and that
+// A cancel stops a combination that is already running, at its next cycle, and that
 // combination counts as not run (without it, this test would compute 10⁸ cycles).
 TEST(Sweep, CancelStopsRunningCombinations) {
   Scenario base = shortScenario();
