@@ -1,7 +1,10 @@
 add_library(fpi_app STATIC
   cli.cpp
   headless.cpp
+  output_size.cpp
   paper_report.cpp
+  progress.cpp
+  stop_request.cpp
 )
 target_link_libraries(fpi_app PUBLIC fpi_core fpi_figures fpi_gui Qt6::Core Qt6::Widgets)
 target_compile_options(fpi_app PRIVATE -Wall -Wextra)

@@ -67,11 +67,16 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption sweep("sweep", "With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
                                           "(repeatable: every combination).", "SPEC");
   const QCommandLineOption jobs("jobs", "Threads of --sweep (default: the number of cores).", "N");
-  const QCommandLineOption yes("yes", "Allow a sweep of more than 10000 combinations.");
+  const QCommandLineOption yes("yes", "Allow a sweep of more than 10000 combinations, and a trajectory.csv of more "
+                                      "than 2 GB.");
+  const QCommandLineOption csvStride("csv-stride", "With --headless: write every N-th cycle to trajectory.csv (and "
+                                                   "always the last row); the metrics use every cycle.", "N");
+  const QCommandLineOption csvWindow("csv-window", "With --headless: write only the rows with START <= t <= STOP (s) "
+                                                   "to trajectory.csv.", "START:STOP");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, sweep, jobs, yes, paperReport, twin});
+                     compare, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin});
 
   if (!parser.parse(QStringList{"fpisim"} + args)) return usageError(parser.errorText() + kUsageHint);
   if (!parser.positionalArguments().isEmpty())
@@ -85,7 +90,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (text.startsWith("Usage: ")) text.replace(7, text.indexOf(' ', 7) - 7, "fpisim");
     r.output = text +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
-               "(nothing is written), 1 for anything else.\n";
+               "(nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes "
+               "what it computed).\n";
     return r;
   }
   if (parser.isSet(version)) {
@@ -104,10 +110,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
-  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize, &paperReport})
+  for (const auto* opt : {&out, &formats, &compare, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
-  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize})
+  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
 
@@ -167,11 +173,42 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     o.imageSizeGiven = parser.isSet(imageSize);
     o.compare = parser.isSet(compare);
     o.paperReport = parser.isSet(paperReport);
-    if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven))
+    if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven || parser.isSet(csvStride) ||
+                          parser.isSet(csvWindow)))
       return usageError("--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, "
-                        "--compare or --sweep");
+                        "--compare, --sweep, --csv-stride or --csv-window");
     o.yes = parser.isSet(yes);
     if (o.compare && !o.sweeps.empty()) return usageError("--compare and --sweep exclude each other");
+    for (const auto* opt : {&csvStride, &csvWindow}) {
+      if (!parser.isSet(*opt)) continue;
+      const QString name = "--" + opt->names().constLast();
+      if (!o.sweeps.empty()) return usageError(name + " selects rows of trajectory.csv, which --sweep does not write");
+      if (!o.formats.csv) return usageError(name + " selects rows of trajectory.csv: it needs csv in --formats");
+    }
+    if (parser.isSet(csvStride)) {
+      bool ok = false;
+      const qlonglong stride = parser.value(csvStride).toLongLong(&ok);
+      if (!ok || stride < 1 || stride > kMaxCycles)
+        return usageError("--csv-stride must be an integer from 1 to " + QString::number(kMaxCycles) + ", got '" +
+                          parser.value(csvStride) + "'");
+      o.csvRows.stride = stride;
+    }
+    if (parser.isSet(csvWindow)) {
+      const QString text = parser.value(csvWindow);
+      const QStringList parts = text.split(':');
+      bool okStart = false, okStop = false;
+      const double start = parts.size() == 2 ? parts[0].toDouble(&okStart) : 0.0;
+      const double stop = parts.size() == 2 ? parts[1].toDouble(&okStop) : 0.0;
+      if (!okStart || !okStop || !std::isfinite(start) || !std::isfinite(stop))
+        return usageError("--csv-window must be START:STOP, two finite times in seconds, got '" + text + "'");
+      if (start > stop) return usageError("--csv-window " + text + ": START must not be after STOP");
+      o.csvRows.windowStart_s = start;
+      o.csvRows.windowStop_s = stop;
+      const std::int64_t cycles = o.scenario.cycleCount();
+      if (csvRowCount(CsvRowSelection{1, start, stop}, cycles, o.scenario.cycleTime_s) == 0)
+        return usageError("--csv-window " + text + " holds no cycle of the run (t = 0 to " +
+                          QString::number(static_cast<double>(cycles - 1) * o.scenario.cycleTime_s, 'g', 10) + " s)");
+    }
     if (parser.isSet(jobs)) {
       if (o.sweeps.empty()) return usageError("--jobs needs --sweep");
       bool ok = false;

@@ -10,6 +10,7 @@
 
 #include "core/scenario.h"
 #include "core/sweep.h"
+#include "core/trajectory_csv.h"
 
 namespace fpi::app {
 
@@ -35,7 +36,8 @@ struct Options {
   bool paperReport = false;
   std::vector<SweepAxis> sweeps;
   int jobs = 0;  // 0: the number of cores
-  bool yes = false;
+  bool yes = false;            // more than 10000 combinations, or trajectory CSVs beyond 2 GB
+  CsvRowSelection csvRows;     // --csv-stride, --csv-window
 };
 
 struct ParseOutcome {

@@ -1,29 +1,26 @@
 #include "app/headless.h"
 
-#include <cstdio>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 
-#include <QDir>
-
-#include <csignal>
-#include <mutex>
-
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
+#include "app/output_size.h"
 #include "app/paper_report.h"
+#include "app/progress.h"
+#include "app/stop_request.h"
 #include "core/decimated_recording.h"
 #include "core/output_file.h"
-#include "core/sweep.h"
-#include "ui/sweep_figure.h"
+#include "core/presets.h"
 #include "core/recording.h"
 #include "core/run.h"
+#include "core/sweep.h"
 #include "core/trajectory_csv.h"
 #include "ui/figures.h"
+#include "ui/sweep_figure.h"
 
 namespace fpi::app {
 namespace {
@@ -38,97 +35,87 @@ std::vector<ui::ImageFormat> imageFormats(const OutputFormats& f) {
   return out;
 }
 
-void printSummary(const QString& what, const Metrics& m, const fs::path& dir) {
-  std::string line = what.toStdString() + ": " + std::string(toString(m.outcome.status)) + ", " +
-                     std::to_string(m.outcome.steps) + " cycles";
-  if (m.outcome.status == RunStatus::Diverged) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, " (diverged at t = %.6g s: %s)", m.outcome.divergedAt_s.value_or(0.0),
-                  m.outcome.reason.c_str());
-    line += buf;
-  }
-  if (m.rmsError) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, ", rms_error %.4g, rms_u %.4g", *m.rmsError, m.rmsU.value_or(0.0));
-    line += buf;
-  }
-  std::printf("%s\n  written to %s\n", line.c_str(), fs::absolute(dir).lexically_normal().string().c_str());
-}
+nlohmann::ordered_json metricsObject(const ExportedRun& r) { return nlohmann::ordered_json::parse(metricsJsonOf(r)); }
 
-nlohmann::ordered_json metricsObject(const Metrics& m) { return nlohmann::ordered_json::parse(metricsToJson(m)); }
+std::string absoluteText(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
 
 // --compare: the scenario with the adaptive and with the non-adaptive controller, one
 // noise sequence (the same seed), each exported as a single run, plus overlay figures.
-void runCompare(const Options& o, const fs::path& dir) {
+// A stop request ends the run in hand; the other one is then not started.
+int runCompare(const Options& o, const fs::path& dir, const RunHooks& hooks) {
   Scenario adaptive = o.scenario, plain = o.scenario;
   adaptive.controller.adaptive = true;
   plain.controller.adaptive = false;
   makeDirectory(dir / "adaptive");
-  makeDirectory(dir / "nonadaptive");
-  const ExportedRun a = exportRun(adaptive, dir / "adaptive", o, "adaptive");
-  const ExportedRun b = exportRun(plain, dir / "nonadaptive", o, "non-adaptive");
-  for (auto format : imageFormats(o.formats))
-    for (auto figure : ui::kFigures) {
-      const QString path = QString::fromStdString(
-          (dir / ("compare-" + std::string(ui::figureName(figure)) + "." + std::string(ui::formatExtension(format)))).string());
-      QString error;
-      if (!ui::saveFigure(figure, {ui::RunView{&a.record, "adaptive"}, ui::RunView{&b.record, "non-adaptive"}}, format,
-                          path, o.imageWidth, o.imageHeight, &error))
-        throw OutputError(error.toStdString());
-    }
+  const ExportedRun a = exportRun(adaptive, dir / "adaptive", o, "adaptive", hooks);
+  std::optional<ExportedRun> b;
+  if (!a.stopped) {
+    makeDirectory(dir / "nonadaptive");
+    RunHooks second = hooks;
+    second.cyclesBefore += static_cast<std::uint64_t>(adaptive.cycleCount());
+    b = exportRun(plain, dir / "nonadaptive", o, "non-adaptive", second);
+  }
+  if (hooks.progress) hooks.progress->finish();
+  const bool stopped = a.stopped || (b && b->stopped);
+  if (b)
+    for (auto format : imageFormats(o.formats))
+      for (auto figure : ui::kFigures) {
+        const QString path = QString::fromStdString(
+            (dir / ("compare-" + std::string(ui::figureName(figure)) + "." + std::string(ui::formatExtension(format))))
+                .string());
+        QString error;
+        if (!ui::saveFigure(figure, {ui::RunView{&a.record, "adaptive"}, ui::RunView{&b->record, "non-adaptive"}}, format,
+                            path, o.imageWidth, o.imageHeight, &error))
+          throw OutputError(error.toStdString());
+      }
   if (o.formats.json) {
     nlohmann::ordered_json j;
-    j["adaptive"] = metricsObject(a.metrics);
-    j["nonadaptive"] = metricsObject(b.metrics);
-    // adaptive ÷ non-adaptive: below 1 where the adaptive controller does better.
-    nlohmann::ordered_json ratio;
-    const std::pair<const char*, std::optional<double> Metrics::*> keys[] = {
-        {"rms_error", &Metrics::rmsError}, {"max_abs_error", &Metrics::maxAbsError}, {"iae", &Metrics::iae},
-        {"ise", &Metrics::ise},           {"rms_u", &Metrics::rmsU},               {"max_abs_u", &Metrics::maxAbsU},
-        {"control_effort", &Metrics::controlEffort}};
-    for (const auto& [key, member] : keys) {
-      const auto& x = a.metrics.*member;
-      const auto& y = b.metrics.*member;
-      if (x && y && *y != 0.0) ratio[key] = *x / *y;
-      else ratio[key] = nullptr;
+    if (stopped) {
+      j["status"] = "stopped";
+      j["reason"] = kInterruptedReason;
     }
-    j["ratio_adaptive_to_nonadaptive"] = ratio;
+    j["adaptive"] = metricsObject(a);
+    if (b) j["nonadaptive"] = metricsObject(*b);
+    // adaptive ÷ non-adaptive: below 1 where the adaptive controller does better; only
+    // for two whole runs.
+    if (b && !stopped) {
+      nlohmann::ordered_json ratio;
+      const std::pair<const char*, std::optional<double> Metrics::*> keys[] = {
+          {"rms_error", &Metrics::rmsError}, {"max_abs_error", &Metrics::maxAbsError}, {"iae", &Metrics::iae},
+          {"ise", &Metrics::ise},           {"rms_u", &Metrics::rmsU},               {"max_abs_u", &Metrics::maxAbsU},
+          {"control_effort", &Metrics::controlEffort}};
+      for (const auto& [key, member] : keys) {
+        const auto& x = a.metrics.*member;
+        const auto& y = b->metrics.*member;
+        if (x && y && *y != 0.0) ratio[key] = *x / *y;
+        else ratio[key] = nullptr;
+      }
+      j["ratio_adaptive_to_nonadaptive"] = ratio;
+    }
     writeFileAtomically(dir / "metrics.json", j.dump(2) + "\n");
   }
-  printSummary(o.sourceDescription + " (adaptive)", a.metrics, dir / "adaptive");
-  printSummary(o.sourceDescription + " (non-adaptive)", b.metrics, dir / "nonadaptive");
-  if (a.metrics.rmsError && b.metrics.rmsError && *b.metrics.rmsError > 0)
-    std::printf("rms_error adaptive / non-adaptive = %.4g\n", *a.metrics.rmsError / *b.metrics.rmsError);
+  printSummary(o.sourceDescription + " (adaptive)", a, dir / "adaptive");
+  if (b) printSummary(o.sourceDescription + " (non-adaptive)", *b, dir / "nonadaptive");
+  if (stopped) {
+    std::fprintf(stderr, "fpisim: interrupted: the cycles computed are written to %s%s\n", absoluteText(dir).c_str(),
+                 b ? "" : " (the non-adaptive run was not started)");
+    return 1;
+  }
+  if (a.metrics.rmsError && b->metrics.rmsError && *b->metrics.rmsError > 0)
+    std::printf("rms_error adaptive / non-adaptive = %.4g\n", *a.metrics.rmsError / *b->metrics.rmsError);
+  return 0;
 }
 
-std::atomic<bool> gInterrupted{false};
-void onInterrupt(int) { gInterrupted.store(true); }
-
 // --sweep: every combination, in parallel; sweep.csv keeps the finished rows even when
-// interrupted (Ctrl+C stops taking new combinations; running ones finish).
-int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan) {
+// interrupted (a stop request starts no new combination and drops the running ones).
+int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan, const std::atomic<bool>* stop) {
   const std::size_t total = plan.scenarios.size();
-  const bool tty = ::isatty(STDERR_FILENO) == 1;
-  std::size_t lastPrinted = 0;
   const auto started = std::chrono::steady_clock::now();
-  auto progress = [&](std::size_t done, std::size_t all) {
-    if (tty) {
-      const int width = 40;
-      const int filled = static_cast<int>(width * done / std::max<std::size_t>(all, 1));
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                   done, all);
-      if (done == all) std::fputc('\n', stderr);
-    } else if (done == all || done * 10 / all > lastPrinted * 10 / all) {
-      std::fprintf(stderr, "sweep: %zu of %zu runs done\n", done, all);
-      lastPrinted = done;
-    }
-  };
-  gInterrupted.store(false);
-  auto previous = std::signal(SIGINT, onInterrupt);
-  const SweepResult result = runSweep(plan, static_cast<unsigned>(o.jobs), progress, &gInterrupted);
-  std::signal(SIGINT, previous);
+  Progress progress(total, "runs");
+  const SweepResult result =
+      runSweep(plan, static_cast<unsigned>(o.jobs), [&](std::size_t done, std::size_t) { progress.update(done); }, stop);
+  progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (tty && result.cancelled) std::fputc('\n', stderr);
 
   writeFileAtomically(dir / "sweep.csv", sweepCsv(plan, result));
   const auto noFigure = ui::sweepFigureUnavailable(plan);
@@ -145,7 +132,7 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
     if (result.done[i] && result.metrics[i].outcome.status == RunStatus::Diverged) ++diverged;
   std::printf("sweep: %zu of %zu runs in %.2f s on %u thread(s), %zu diverged\n  written to %s\n", result.completed,
               total, seconds, o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
-              diverged, fs::absolute(dir).lexically_normal().string().c_str());
+              diverged, absoluteText(dir).c_str());
   if (result.cancelled) {
     std::fprintf(stderr, "fpisim: sweep interrupted: %zu of %zu runs finished and kept in %s\n", result.completed, total,
                  (dir / "sweep.csv").string().c_str());
@@ -154,7 +141,62 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan)
   return 0;
 }
 
+// The trajectory CSVs a command would write, from the scenario alone (before any cycle).
+CsvEstimate csvEstimateOf(const Options& o) {
+  CsvEstimate e;
+  auto add = [&e](const Scenario& s, const CsvRowSelection& rows) {
+    ++e.files;
+    const auto n = static_cast<std::uint64_t>(csvRowCount(rows, s.cycleCount(), s.cycleTime_s));
+    e.rows += n;
+    e.bytes += csvSizeEstimate(static_cast<std::int64_t>(n));
+  };
+  if (!o.sweeps.empty()) return e;
+  if (o.paperReport) {  // the report writes every preset's CSV, every row
+    for (const auto& p : presets()) add(scenarioFromJson(p.scenarioJson), {});
+    return e;
+  }
+  if (!o.formats.csv) return e;
+  add(o.scenario, o.csvRows);
+  if (o.compare) add(o.scenario, o.csvRows);  // the twin has as many cycles
+  return e;
+}
+
 }  // namespace
+
+std::string metricsJsonOf(const ExportedRun& r) {
+  if (!r.stopped) return metricsToJson(r.metrics);
+  const auto computed = nlohmann::ordered_json::parse(metricsToJson(r.metrics));
+  nlohmann::ordered_json j;
+  j["status"] = "stopped";
+  j["steps"] = r.metrics.outcome.steps;
+  j["reason"] = kInterruptedReason;
+  for (auto it = computed.begin(); it != computed.end(); ++it)
+    if (!j.contains(it.key())) j[it.key()] = it.value();
+  return j.dump(2) + "\n";
+}
+
+void printSummary(const QString& what, const ExportedRun& run, const fs::path& dir) {
+  const Metrics& m = run.metrics;
+  std::string line = what.toStdString() + ": ";
+  if (run.stopped) {
+    line += "stopped after " + std::to_string(m.outcome.steps) + " of " + std::to_string(run.record.scenario.cycleCount()) +
+            " cycles (" + kInterruptedReason + ")";
+  } else {
+    line += std::string(toString(m.outcome.status)) + ", " + std::to_string(m.outcome.steps) + " cycles";
+  }
+  if (m.outcome.status == RunStatus::Diverged) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, " (diverged at t = %.6g s: %s)", m.outcome.divergedAt_s.value_or(0.0),
+                  m.outcome.reason.c_str());
+    line += buf;
+  }
+  if (m.rmsError) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, ", rms_error %.4g, rms_u %.4g", *m.rmsError, m.rmsU.value_or(0.0));
+    line += buf;
+  }
+  std::printf("%s\n  written to %s\n", line.c_str(), absoluteText(dir).c_str());
+}
 
 void makeDirectory(const fs::path& dir) {
   std::error_code ec;
@@ -163,26 +205,36 @@ void makeDirectory(const fs::path& dir) {
     throw OutputError("cannot create output directory '" + dir.string() + "': " + (ec ? ec.message() : "not a directory"));
 }
 
-// Runs one scenario into `dir`: trajectory.csv streamed while the run goes, then
-// metrics.json, scenario.json and the figures. Throws OutputError.
-ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, const QString& label) {
+ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, const QString& label,
+                      const RunHooks& hooks) {
   ExportedRun result;
   result.record.scenario = s;
   std::unique_ptr<TrajectoryCsvWriter> csv;
-  if (o.formats.csv) csv = std::make_unique<TrajectoryCsvWriter>(dir / "trajectory.csv");
+  if (o.formats.csv) csv = std::make_unique<TrajectoryCsvWriter>(dir / "trajectory.csv", o.csvRows, s.cycleTime_s);
   // Figures draw from a bounded recording (every row up to 2^17 cycles, min/max-decimated
   // beyond), so memory stays bounded for any run length; --formats csv,json keeps no rows.
   const bool keepRows = o.formats.anyImage();
   DecimatedRecording plotted;
-  result.metrics = runScenario(s, [&](const Sample& row) {
-    if (csv) csv->append(row);
-    if (keepRows) plotted.append(row);
-  });
+  std::uint64_t cycles = 0;
+  result.metrics = runScenario(
+      s,
+      [&](const Sample& row) {
+        if (csv) csv->append(row);
+        if (keepRows) plotted.append(row);
+        if (hooks.progress && (++cycles & 1023) == 0) hooks.progress->update(hooks.cyclesBefore + cycles);
+      },
+      hooks.stop);
+  result.stopped = result.metrics.outcome.status == RunStatus::Running;
+  // A run that ended (also by diverging) has done its share of the job.
+  if (hooks.progress)
+    hooks.progress->update(hooks.cyclesBefore + (result.stopped ? cycles : static_cast<std::uint64_t>(s.cycleCount())));
+  // The figures then say "stopped at t = … of … (interrupted)".
+  if (result.stopped) result.metrics.outcome.reason = kInterruptedReason;
   plotted.flush();
   result.record.recording = plotted.rows();
   result.record.outcome = result.metrics.outcome;
   if (csv) csv->commit();
-  if (o.formats.json) writeFileAtomically(dir / "metrics.json", metricsToJson(result.metrics));
+  if (o.formats.json) writeFileAtomically(dir / "metrics.json", metricsJsonOf(result));
   writeFileAtomically(dir / "scenario.json", scenarioToJson(s));
   for (auto format : imageFormats(o.formats))
     for (auto figure : ui::kFigures) {
@@ -218,17 +270,32 @@ int runHeadless(const Options& o) {
       return 2;
     }
   }
+  // So is a trajectory CSV that would fill the disk, or is larger than anyone reads.
+  if (const auto refusal = csvSizeRefusal(csvEstimateOf(o), o.yes, freeBytesFor(dir), dir)) {
+    std::fprintf(stderr, "fpisim: %s\n", refusal->c_str());
+    return 2;
+  }
+
+  // From here SIGINT and SIGTERM stop the job after the cycle in hand; what was computed
+  // is written, atomically as always.
+  StopRequest stop;
   try {
-    if (o.paperReport) return runPaperReport(o);
+    if (o.paperReport) return runPaperReport(o, stop.flag());
     makeDirectory(dir);
-    if (plan) return runSweepExport(o, dir, *plan);
-    if (o.compare) {
-      runCompare(o, dir);
-      return 0;
-    }
+    if (plan) return runSweepExport(o, dir, *plan, stop.flag());
+    const auto cycles = static_cast<std::uint64_t>(o.scenario.cycleCount());
+    Progress progress(o.compare ? 2 * cycles : cycles, "cycles");
+    const RunHooks hooks{stop.flag(), &progress, 0};
+    if (o.compare) return runCompare(o, dir, hooks);
     const QString label = o.scenario.controller.adaptive ? "adaptive" : "non-adaptive";
-    const ExportedRun run = exportRun(o.scenario, dir, o, label);
-    printSummary(o.sourceDescription + " (" + label + ")", run.metrics, dir);
+    const ExportedRun run = exportRun(o.scenario, dir, o, label, hooks);
+    progress.finish();
+    printSummary(o.sourceDescription + " (" + label + ")", run, dir);
+    if (run.stopped) {
+      std::fprintf(stderr, "fpisim: interrupted: the %lld cycles computed are written to %s\n",
+                   static_cast<long long>(run.metrics.outcome.steps), absoluteText(dir).c_str());
+      return 1;
+    }
   } catch (const OutputError& e) {
     std::fprintf(stderr, "fpisim: %s\n", e.what());
     return 1;

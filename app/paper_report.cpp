@@ -4,10 +4,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include <QString>
 
 #include "app/headless.h"
+#include "app/progress.h"
 #include "core/output_file.h"
 #include "core/presets.h"
 #include "core/sweep.h"
@@ -117,8 +119,23 @@ Verdict verdictOf(bool agrees) { return agrees ? Yes : No; }
 
 }  // namespace
 
-int runPaperReport(const Options& o) {
+int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
   const fs::path dir = o.outDir.toStdString();
+  // The stability map: the default (paper-L5-adaptive) scenario over L × λa.
+  const Scenario base = scenarioFromJson(presetJson("paper-L5-adaptive"));
+  const std::vector<SweepAxis> axes = {parseSweepAxis("buffer_length=3:25:1"),
+                                       parseSweepAxis("controller.lambda_a=0.1:1:0.1")};
+  const SweepPlan plan = planSweep(base, axes);
+  // Progress in two parts, each with a rate of its own: a preset run is mostly the drawing
+  // of its figures, a run of the map a thousandth of that.
+  std::optional<Progress> progress;
+  progress.emplace(presets().size(), "runs", "presets");
+  auto interrupted = [&](const char* what) {
+    progress->finish();
+    std::fprintf(stderr, "fpisim: interrupted during %s: no index.html written; the preset runs finished so far are in %s\n",
+                 what, fs::absolute(dir).lexically_normal().string().c_str());
+    return 1;
+  };
   try {
     makeDirectory(dir);
     Options perRun = o;
@@ -130,23 +147,28 @@ int runPaperReport(const Options& o) {
       perRun.imageHeight = 530;
     }
     std::map<std::string, PresetRun> runs;
+    std::size_t presetsDone = 0;
     for (const auto& p : presets()) {
       const Scenario s = scenarioFromJson(p.scenarioJson);
       makeDirectory(dir / p.name);
-      PresetRun pr{&p, exportRun(s, dir / p.name, perRun, s.controller.adaptive ? "adaptive" : "non-adaptive")};
+      PresetRun pr{&p, exportRun(s, dir / p.name, perRun, s.controller.adaptive ? "adaptive" : "non-adaptive",
+                                 RunHooks{stop, nullptr, 0})};
       accelerationGaps(pr);
       const auto& m = pr.run.metrics;
-      std::printf("%-32s %s%s\n", p.name.c_str(), std::string(toString(m.outcome.status)).c_str(),
+      progress->clear();
+      std::printf("%-32s %s%s\n", p.name.c_str(), pr.run.stopped ? "stopped" : std::string(toString(m.outcome.status)).c_str(),
                   m.rmsError ? (", rms_error " + QString::number(*m.rmsError, 'g', 4).toStdString()).c_str() : "");
+      std::fflush(stdout);
+      if (pr.run.stopped) return interrupted(p.name.c_str());
+      progress->update(++presetsDone);
       runs.emplace(p.name, std::move(pr));
     }
 
-    // The stability map: the default (paper-L5-adaptive) scenario over L × λa.
-    Scenario base = scenarioFromJson(presetJson("paper-L5-adaptive"));
-    const std::vector<SweepAxis> axes = {parseSweepAxis("buffer_length=3:25:1"),
-                                         parseSweepAxis("controller.lambda_a=0.1:1:0.1")};
-    const SweepPlan plan = planSweep(base, axes);
-    const SweepResult map = runSweep(plan, 0, {});
+    progress->finish();
+    progress.emplace(plan.scenarios.size(), "runs", "stability map");
+    const SweepResult map = runSweep(plan, 0, [&](std::size_t done, std::size_t) { progress->update(done); }, stop);
+    if (map.cancelled) return interrupted("the stability map");
+    progress->finish();
     writeFileAtomically(dir / "stability-L-lambda_a.csv", sweepCsv(plan, map));
     QString error;
     if (!ui::saveSweepFigure(plan, map, ui::ImageFormat::Png, QString::fromStdString((dir / "stability-L-lambda_a.png").string()),

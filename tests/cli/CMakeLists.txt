@@ -8,3 +8,8 @@ target_compile_definitions(fpi_cli_tests PRIVATE
   FPI_TEST_DATA_DIR="${FPI_TEST_DATA_DIR}")
 add_dependencies(fpi_cli_tests fpisim)
 gtest_discover_tests(fpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS cli)
+
+# Unit tests of the command line's own parts: the progress reporter and the size check.
+add_executable(fpi_app_tests test_progress.cpp)
+target_link_libraries(fpi_app_tests PRIVATE fpi_app GTest::gtest GTest::gtest_main)
+gtest_discover_tests(fpi_app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60 LABELS cli)

@@ -7,7 +7,11 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QRegularExpression>
+#include <QElapsedTimer>
 #include <QThread>
+
+#include <csignal>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -87,6 +91,7 @@ TEST(Cli, HeadlessExportMatchesTheReferenceTrajectory) {
   const Result r = fpisim({"--headless", "--preset", "paper-L5-adaptive", "--set", "duration_s=2", "--out", out,
                            "--formats", "csv,json"});
   ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  EXPECT_TRUE(r.err.isEmpty()) << "a run of less than a second shows no progress: " << r.err.toStdString();
   EXPECT_TRUE(r.out.contains(QFileInfo(out).absoluteFilePath())) << r.out.toStdString();
   EXPECT_EQ(QDir(out).entryList(QDir::Files, QDir::Name), (QStringList{"metrics.json", "scenario.json", "trajectory.csv"}));
 
@@ -209,7 +214,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"seed 2^64", {"--headless", "--set", "seed=18446744073709551616", "--out", "@OUT@"}, "seed"},
         BadInput{"jobs without sweep", {"--headless", "--out", "@OUT@", "--jobs", "2"}, "--jobs"},
         BadInput{"cycle time above duration", {"--headless", "--set", "cycle_time_s=20", "--out", "@OUT@"},
-                 "cycle_time_s must be <= duration_s"}),
+                 "cycle_time_s must be <= duration_s"},
+        BadInput{"stride 0", {"--headless", "--csv-stride", "0", "--out", "@OUT@"},
+                 "--csv-stride must be an integer from 1 to 1000000000000, got '0'"},
+        BadInput{"stride not a number", {"--headless", "--csv-stride", "2.5", "--out", "@OUT@"}, "got '2.5'"},
+        BadInput{"window reversed", {"--headless", "--csv-window", "5:1", "--out", "@OUT@"},
+                 "--csv-window 5:1: START must not be after STOP"},
+        BadInput{"window not two numbers", {"--headless", "--csv-window", "1:x", "--out", "@OUT@"},
+                 "--csv-window must be START:STOP, two finite times in seconds, got '1:x'"},
+        BadInput{"window beyond the run", {"--headless", "--csv-window", "20:30", "--out", "@OUT@"},
+                 "--csv-window 20:30 holds no cycle of the run (t = 0 to 9.999 s)"},
+        BadInput{"stride without csv", {"--headless", "--csv-stride", "10", "--formats", "json", "--out", "@OUT@"},
+                 "it needs csv in --formats"},
+        BadInput{"window with a sweep", {"--headless", "--csv-window", "0:1", "--sweep", "seed=1,2", "--out", "@OUT@"},
+                 "which --sweep does not write"},
+        BadInput{"stride without headless", {"--csv-stride", "10"}, "--csv-stride needs --headless"},
+        BadInput{"a 10^8-cycle CSV", {"--headless", "--set", "duration_s=100000", "--out", "@OUT@"},
+                 "trajectory.csv would be about "}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
 
 TEST(Cli, MalformedScenarioFileNamesLineAndColumn) {
@@ -301,6 +322,233 @@ TEST(Cli, KilledExportLeavesEarlierOutputsIntact) {
               static_cast<long long>(leftover.size()), part.toUtf8().constData(), static_cast<long long>(before.size()));
 }
 
+// Runs fpisim in the background; waitForLines returns once stderr holds `count` lines.
+struct Background {
+  QProcess process;
+  QString err;
+  explicit Background(const QStringList& args) {
+    process.setProcessEnvironment(cleanEnvironment());
+    process.start(FPISIM_PATH, args);
+  }
+  ~Background() {
+    if (process.state() != QProcess::NotRunning) {
+      process.kill();
+      process.waitForFinished();
+    }
+  }
+  QStringList lines() const { return err.split('\n', Qt::SkipEmptyParts); }
+  bool waitForLines(int count, int timeoutMs = 60000) {
+    QElapsedTimer timer;
+    timer.start();
+    while (err.count('\n') < count && timer.elapsed() < timeoutMs && process.state() != QProcess::NotRunning) {
+      process.waitForReadyRead(100);
+      err += QString::fromUtf8(process.readAllStandardError());
+    }
+    return err.count('\n') >= count;
+  }
+  int finish(int signal) {
+    ::kill(static_cast<pid_t>(process.processId()), signal);
+    if (!process.waitForFinished(60000)) return -1;
+    err += QString::fromUtf8(process.readAllStandardError());
+    return process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
+  }
+};
+
+// A run slow enough to be stopped (10⁴ Euler substeps a cycle: some 30 µs a cycle here,
+// 10⁶ cycles) that keeps the scenario's behaviour; its CSV would be about 300 MB.
+const QStringList kSlowRun = {"--headless", "--set", "duration_s=1000", "--set", "plant.substeps=10000"};
+
+// Not a terminal: plain lines, at most one a second; each says how many of the cycles
+// are done, the rate and the time left, and they advance. SIGTERM stops the run.
+TEST(Cli, ProgressLinesAppearForALongRunWhenStderrIsNotATerminal) {
+  QTemporaryDir tmp;
+  Background run(kSlowRun + QStringList{"--out", tmp.filePath("out"), "--formats", "json"});
+  ASSERT_TRUE(run.waitForLines(2)) << run.err.toStdString();
+  EXPECT_EQ(run.finish(SIGTERM), 1) << run.err.toStdString();
+  const QRegularExpression line(R"(^(\d+)% \((\d+) of 1000000 cycles\), [0-9.]+ (k |M )?cycles/s, .+ left$)");
+  const QStringList lines = run.lines();
+  ASSERT_GE(lines.size(), 3);
+  std::uint64_t previous = 0;
+  for (int i = 0; i < 2; ++i) {
+    const auto m = line.match(lines[i]);
+    ASSERT_TRUE(m.hasMatch()) << lines[i].toStdString();
+    const std::uint64_t done = m.captured(2).toULongLong();
+    EXPECT_EQ(m.captured(1).toULongLong(), done * 100 / 1000000) << lines[i].toStdString();
+    EXPECT_GT(done, previous);
+    previous = done;
+  }
+  EXPECT_TRUE(lines.last().startsWith("fpisim: interrupted: the ")) << lines.last().toStdString();
+  const auto metrics = readJson(tmp.filePath("out/metrics.json"));
+  EXPECT_EQ(metrics["status"], "stopped");
+  EXPECT_GE(metrics["steps"].get<std::uint64_t>(), previous);
+}
+
+// Ctrl+C after the first progress line: the cycles computed are written — CSV, figures,
+// and metrics.json with status "stopped", reason "interrupted", steps and the metrics of
+// exactly those cycles (recomputed here from the CSV) — atomically; exit status 1.
+TEST(Cli, InterruptAfterTheFirstProgressLineWritesWhatWasComputed) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("out");
+  Background run(kSlowRun + QStringList{"--out", out, "--formats", "csv,json,png"});
+  ASSERT_TRUE(run.waitForLines(1)) << run.err.toStdString();
+  EXPECT_EQ(run.finish(SIGINT), 1) << run.err.toStdString();
+  EXPECT_TRUE(run.lines().last().startsWith("fpisim: interrupted: the ")) << run.err.toStdString();
+
+  const auto metrics = readJson(out + "/metrics.json");
+  EXPECT_EQ(metrics["status"], "stopped");
+  EXPECT_EQ(metrics["reason"], "interrupted");
+  const auto steps = metrics["steps"].get<std::int64_t>();
+  EXPECT_GT(steps, 0);
+  EXPECT_LT(steps, 1000000);
+  const auto csv = fpi::test::readCsv((out + "/trajectory.csv").toStdString());
+  ASSERT_EQ(static_cast<std::int64_t>(csv.rows.size()), steps);
+  EXPECT_EQ(csv.rows.back()[0], static_cast<double>(steps - 1) * 1e-3);
+  double sumE2 = 0;
+  for (const auto& row : csv.rows) sumE2 += (row[1] - row[4]) * (row[1] - row[4]);  // e = qN − q
+  EXPECT_NEAR(metrics["rms_error"].get<double>(), std::sqrt(sumE2 / static_cast<double>(steps)), 1e-12);
+  for (const char* fig : {"trajectory", "phase", "accelerations", "control", "rotation", "error"})
+    EXPECT_EQ(QImage(out + "/" + fig + ".png").size(), QSize(1200, 800)) << fig;
+  EXPECT_TRUE(QDir(out).entryList({"*.part*"}, QDir::Files | QDir::Hidden).isEmpty());
+}
+
+// --compare stopped during its first run: that run is written as stopped, the second is
+// not started, and the comparison's metrics.json says so.
+TEST(Cli, InterruptedCompareKeepsTheRunInHandAndStartsNoOther) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("out");
+  Background run(kSlowRun + QStringList{"--compare", "--out", out, "--formats", "json"});
+  ASSERT_TRUE(run.waitForLines(1)) << run.err.toStdString();
+  EXPECT_TRUE(run.lines().first().contains(" of 2000000 cycles)")) << run.err.toStdString();
+  EXPECT_EQ(run.finish(SIGINT), 1) << run.err.toStdString();
+  const auto metrics = readJson(out + "/metrics.json");
+  EXPECT_EQ(metrics["status"], "stopped");
+  EXPECT_EQ(metrics["adaptive"]["status"], "stopped");
+  EXPECT_FALSE(metrics.contains("nonadaptive"));
+  EXPECT_EQ(readJson(out + "/adaptive/metrics.json")["status"], "stopped");
+  EXPECT_FALSE(QFileInfo::exists(out + "/nonadaptive"));
+}
+
+// 10⁸ cycles would write about 29.8 GB (a real run's file): refused before any cycle is
+// computed — the output directory is never made — with the estimate and the ways out.
+TEST(Cli, AHundredMillionCycleCsvIsRefusedBeforeComputing) {
+  QTemporaryDir tmp;
+  QElapsedTimer timer;
+  timer.start();
+  const Result r = fpisim({"--headless", "--set", "duration_s=100000", "--out", tmp.filePath("out")});
+  EXPECT_LT(timer.elapsed(), 30000);  // generous; computing the run would take minutes
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(QFileInfo::exists(tmp.filePath("out")));
+  const auto size = QRegularExpression(R"(about ([0-9.]+) GB \(100000000 rows\))").match(r.err);
+  ASSERT_TRUE(size.hasMatch()) << r.err.toStdString();
+  EXPECT_NEAR(size.captured(1).toDouble(), 29.8, 0.05 * 29.8);
+  for (const char* way : {"--csv-stride N", "--csv-window START:STOP", "--yes"})
+    EXPECT_TRUE(r.err.contains(way)) << way;
+}
+
+// --csv-stride keeps cycles 0, N, 2N, … and the last; --csv-window the rows within it;
+// the metrics are those of every cycle either way.
+TEST(Cli, CsvStrideAndWindowWriteTheRowsAsked) {
+  QTemporaryDir tmp;
+  auto run = [&](const QString& name, const QStringList& extra, const char* preset = "paper-L5-adaptive") {
+    const Result r = fpisim(QStringList{"--headless", "--preset", preset, "--set", "duration_s=1", "--out",
+                                        tmp.filePath(name), "--formats", "csv,json"} + extra);
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    std::vector<double> t;
+    for (const auto& row : fpi::test::readCsv(tmp.filePath(name + "/trajectory.csv").toStdString()).rows)
+      t.push_back(row[0]);
+    return t;
+  };
+  const double dt = 1e-3;
+  const auto all = run("all", {});
+  ASSERT_EQ(all.size(), 1000u);
+  EXPECT_EQ(run("stride", {"--csv-stride", "300"}), (std::vector<double>{all[0], all[300], all[600], all[900], all[999]}));
+  EXPECT_EQ(readText(tmp.filePath("stride/metrics.json")), readText(tmp.filePath("all/metrics.json")));
+  const auto window = run("window", {"--csv-window", "0.25:0.5"});
+  ASSERT_EQ(window.size(), 251u);
+  EXPECT_EQ(window.front(), 250 * dt);
+  EXPECT_EQ(window.back(), 500 * dt);
+  EXPECT_EQ(readText(tmp.filePath("window/metrics.json")), readText(tmp.filePath("all/metrics.json")));
+  EXPECT_EQ(run("both", {"--csv-window", "0.25:0.55", "--csv-stride", "100"}),
+            (std::vector<double>{all[300], all[400], all[500], all[550]}));
+  // A diverged run keeps its last computed row.
+  const auto diverged = run("diverged", {"--csv-stride", "100"}, "paper-L10-adaptive");
+  const auto steps = readJson(tmp.filePath("diverged/metrics.json"))["steps"].get<std::int64_t>();
+  ASSERT_GT(steps % 100, 1);
+  EXPECT_EQ(static_cast<std::int64_t>(diverged.size()), (steps + 99) / 100 + 1);
+  EXPECT_EQ(diverged.back(), static_cast<double>(steps - 1) * dt);
+}
+
+// Any write error while the CSV streams (here the file-size limit of `ulimit -f`, whose
+// writes fail with EFBIG): one line naming the file and the cause, status 1, and neither
+// a partial file under the final name nor a temporary.
+TEST(Cli, AWriteErrorDuringTheCsvFailsCleanly) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("out");
+  QProcess p;
+  p.setProcessEnvironment(cleanEnvironment());
+  // SIGXFSZ ignored (an ignored signal stays ignored across exec), 256 KiB at most a file.
+  p.start("bash", QStringList{"-c", "trap '' XFSZ; ulimit -f 256; exec \"$0\" \"$@\"", FPISIM_PATH, "--headless",
+                              "--out", out, "--formats", "csv,json"});
+  ASSERT_TRUE(p.waitForFinished(60000));
+  const QString err = QString::fromUtf8(p.readAllStandardError());
+  EXPECT_EQ(p.exitCode(), 1) << err.toStdString();
+  EXPECT_EQ(err.toStdString(), "fpisim: cannot write '" + out.toStdString() + "/trajectory.csv': write failed: File too large\n");
+  EXPECT_TRUE(QDir(out).entryList(QDir::Files | QDir::Hidden).isEmpty()) << QDir(out).entryList(QDir::Files | QDir::Hidden).join(" ").toStdString();
+}
+
+// A file system that fills up while the CSV is written: a small tmpfs, mounted in a mount
+// namespace of its own (root, or an unprivileged user namespace where the system allows
+// one). fpisim is paused once its CSV has started, the rest of the tmpfs is filled, and it
+// goes on: its next block meets ENOSPC. Before that, a CSV larger than the tmpfs is
+// refused (status 2) naming both figures.
+TEST(Cli, AFullFileSystemFailsCleanly) {
+  QTemporaryDir tmp;
+  const QString mountPoint = tmp.filePath("disk");
+  ASSERT_TRUE(QDir().mkdir(mountPoint));
+  const QString script = R"sh(
+set -u
+disk=$1; fpisim=$2; logs=$3
+mount -t tmpfs -o size=16m fpi-test-disk "$disk" || exit 77
+"$fpisim" --headless --set duration_s=100 --out "$disk/big" --formats csv,json 2> "$logs/big.err"
+echo "big=$?"
+[ -e "$disk/big" ] && echo "big directory made"
+"$fpisim" --headless --set duration_s=10000 --csv-stride 200 --out "$disk/full" --formats csv,json 2> "$logs/full.err" &
+pid=$!
+for i in $(seq 1 3000); do
+  part=$(ls -A "$disk/full" 2>/dev/null | grep 'part' | head -n 1)
+  [ -n "$part" ] && [ -s "$disk/full/$part" ] && break
+  sleep 0.01
+done
+kill -STOP $pid
+dd if=/dev/zero of="$disk/filler" bs=64k 2>/dev/null
+kill -CONT $pid
+wait $pid
+echo "full=$?"
+echo "left: $(ls -A "$disk/full" | tr '\n' ' ')"
+)sh";
+  QProcess p;
+  p.setProcessEnvironment(cleanEnvironment());
+  const QStringList scriptArgs = {"bash", "-c", script, "fpi-full-disk", mountPoint, FPISIM_PATH, tmp.path()};
+  p.start("unshare", QStringList{"--mount", "--propagation", "private"} + scriptArgs);
+  if (!p.waitForFinished(120000) || p.exitCode() != 0) {
+    // Not root: an unprivileged user namespace, where the system allows one.
+    p.start("unshare", QStringList{"--user", "--map-root-user", "--mount", "--propagation", "private"} + scriptArgs);
+    if (!p.waitForFinished(120000) || p.exitCode() != 0)
+      GTEST_SKIP() << "cannot mount a tmpfs here (needs root or user namespaces): "
+                   << QString::fromUtf8(p.readAllStandardError()).toStdString();
+  }
+  const QString report = QString::fromUtf8(p.readAllStandardOutput());
+  EXPECT_TRUE(report.contains("big=2\n")) << report.toStdString();
+  EXPECT_FALSE(report.contains("big directory made"));
+  const QString big = readText(tmp.filePath("big.err"));
+  EXPECT_TRUE(big.contains("trajectory.csv would be about 30.0 MB (100000 rows), more than the 16.8 MB free on the file "
+                           "system of '" + mountPoint + "/big'")) << big.toStdString();
+  EXPECT_TRUE(report.contains("full=1\n")) << report.toStdString();
+  EXPECT_TRUE(report.contains("left: \n")) << "no partial file, no temporary: " << report.toStdString();
+  EXPECT_EQ(readText(tmp.filePath("full.err")).toStdString(),
+            "fpisim: cannot write '" + mountPoint.toStdString() + "/full/trajectory.csv': write failed: No space left on device\n");
+}
+
 // --compare: both controllers with one noise sequence, overlay figures and both metric sets.
 TEST(Cli, CompareRunsBothControllersWithTheSameNoise) {
   QTemporaryDir tmp;
@@ -349,6 +597,47 @@ TEST(Cli, SweepCsvIsTheSameForAnyNumberOfJobs) {
   const auto single = readJson(tmp.filePath("single/metrics.json"));
   const QString row = csv.split('\n')[1];
   EXPECT_EQ(row.split(',')[5].toDouble(), single["rms_error"].get<double>()) << row.toStdString();
+}
+
+// SPEC.md §7: 0.3:0.9:0.3 is 0.3, 0.6 and 0.9 exactly — in sweep.csv and in the runs,
+// whose rows equal single runs with --set controller.lambda_a=0.9 (the double nearest 0.9).
+TEST(Cli, SweepRangesAreTheDecimalsTypedInTheCsvAndTheRuns) {
+  QTemporaryDir tmp;
+  const Result r = fpisim({"--headless", "--set", "duration_s=0.5", "--sweep", "controller.lambda_a=0.3:0.9:0.3", "--out",
+                           tmp.filePath("sweep"), "--formats", "csv"});
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  const QStringList rows = readText(tmp.filePath("sweep/sweep.csv")).trimmed().split('\n');
+  ASSERT_EQ(rows.size(), 4);
+  QStringList values;
+  for (int i = 1; i < rows.size(); ++i) values << rows[i].section(',', 0, 0);
+  EXPECT_EQ(values, (QStringList{"0.3", "0.6", "0.9"}));
+  ASSERT_EQ(fpisim({"--headless", "--set", "duration_s=0.5", "--set", "controller.lambda_a=0.9", "--out",
+                    tmp.filePath("single"), "--formats", "json"}).exitCode, 0);
+  const auto single = readJson(tmp.filePath("single/metrics.json"));
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%.17g", single["rms_error"].get<double>());
+  EXPECT_EQ(rows[3].section(',', 4, 4).toStdString(), expected) << rows[3].toStdString();
+}
+
+// Three keys: one heat map per value of the third; beyond twelve maps no image, and
+// stderr says so (the run itself is made: status 0, sweep.csv complete).
+TEST(Cli, SweepsOfThreeKeysDrawSmallMultiplesOrSayWhyNot) {
+  QTemporaryDir tmp;
+  const QStringList common = {"--headless", "--set", "duration_s=0.2", "--sweep", "buffer_length=3,5", "--sweep",
+                              "controller.lambda_a=0.5,0.9", "--formats", "csv,png"};
+  const Result three = fpisim(common + QStringList{"--sweep", "noise_amplitude=0,0.01,0.02", "--out", tmp.filePath("three")});
+  ASSERT_EQ(three.exitCode, 0) << three.err.toStdString();
+  EXPECT_TRUE(three.err.isEmpty()) << three.err.toStdString();
+  EXPECT_EQ(QImage(tmp.filePath("three/sweep.png")).size(), QSize(1200, 800));
+  EXPECT_EQ(readText(tmp.filePath("three/sweep.csv")).count('\n'), 1 + 12);
+
+  const Result many = fpisim(common + QStringList{"--sweep", "seed=1:13:1", "--out", tmp.filePath("many")});
+  ASSERT_EQ(many.exitCode, 0) << many.err.toStdString();
+  EXPECT_EQ(many.err.toStdString(),
+            "fpisim: no sweep figure written: 13 maps, one per value of seed, would be too many for one figure (at most "
+            "12); the results are in sweep.csv\n");
+  EXPECT_EQ(QDir(tmp.filePath("many")).entryList(QDir::Files | QDir::Hidden), QStringList{"sweep.csv"});
+  EXPECT_EQ(readText(tmp.filePath("many/sweep.csv")).count('\n'), 1 + 52);
 }
 
 TEST(Cli, BadSweepsAreRefusedWithStatusTwo) {
