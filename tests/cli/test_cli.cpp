@@ -354,6 +354,12 @@ struct Background {
   }
 };
 
+// "12% (120000000 of 1000000000 cycles), 5.1 M cycles/s, 2 min 52 s left"
+bool isProgressLine(const QString& line) {
+  static const QRegularExpression progress(R"(^\d+% \(\d+ of \d+ cycles\), [0-9.]+ (k |M |G )?cycles/s(, .+ left)?$)");
+  return progress.match(line).hasMatch();
+}
+
 // A run slow enough to be stopped (10⁴ Euler substeps a cycle: some 30 µs a cycle here,
 // 10⁶ cycles) that keeps the scenario's behaviour; its CSV would be about 300 MB.
 const QStringList kSlowRun = {"--headless", "--set", "duration_s=1000", "--set", "plant.substeps=10000"};
@@ -492,7 +498,10 @@ TEST(Cli, AWriteErrorDuringTheCsvFailsCleanly) {
   ASSERT_TRUE(p.waitForFinished(60000));
   const QString err = QString::fromUtf8(p.readAllStandardError());
   EXPECT_EQ(p.exitCode(), 1) << err.toStdString();
-  EXPECT_EQ(err.toStdString(), "fpisim: cannot write '" + out.toStdString() + "/trajectory.csv': write failed: File too large\n");
+  const QStringList lines = err.split('\n', Qt::SkipEmptyParts);
+  ASSERT_FALSE(lines.isEmpty());
+  EXPECT_EQ(lines.last().toStdString(), "fpisim: cannot write '" + out.toStdString() + "/trajectory.csv': write failed: File too large");
+  for (int i = 0; i + 1 < lines.size(); ++i) EXPECT_TRUE(isProgressLine(lines[i])) << lines[i].toStdString();
   EXPECT_TRUE(QDir(out).entryList(QDir::Files | QDir::Hidden).isEmpty()) << QDir(out).entryList(QDir::Files | QDir::Hidden).join(" ").toStdString();
 }
 
@@ -545,8 +554,12 @@ echo "left: $(ls -A "$disk/full" | tr '\n' ' ')"
                            "system of '" + mountPoint + "/big'")) << big.toStdString();
   EXPECT_TRUE(report.contains("full=1\n")) << report.toStdString();
   EXPECT_TRUE(report.contains("left: \n")) << "no partial file, no temporary: " << report.toStdString();
-  EXPECT_EQ(readText(tmp.filePath("full.err")).toStdString(),
-            "fpisim: cannot write '" + mountPoint.toStdString() + "/full/trajectory.csv': write failed: No space left on device\n");
+  // The error is stderr's one line besides progress lines (a slow build prints some first).
+  const QStringList lines = readText(tmp.filePath("full.err")).split('\n', Qt::SkipEmptyParts);
+  ASSERT_FALSE(lines.isEmpty());
+  EXPECT_EQ(lines.last().toStdString(),
+            "fpisim: cannot write '" + mountPoint.toStdString() + "/full/trajectory.csv': write failed: No space left on device");
+  for (int i = 0; i + 1 < lines.size(); ++i) EXPECT_TRUE(isProgressLine(lines[i])) << lines[i].toStdString();
 }
 
 // --compare: both controllers with one noise sequence, overlay figures and both metric sets.
