@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Makes the pictures the README shows, with the program itself: the window with both
+# controllers overlaid (resources/screenshot-twin.png) and the two comparison figures
+# (resources/figure-compare-trajectory.png, resources/figure-compare-accelerations.png).
+# Needs the default build (cmake --preset default && cmake --build --preset default);
+# FPISIM=path/to/fpisim runs another build.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fpisim=${FPISIM:-build/default/app/fpisim}
+if [ ! -x "$fpisim" ]; then
+  echo "make-readme-images: $fpisim is not built (cmake --preset default && cmake --build --preset default)" >&2
+  exit 1
+fi
+
+QT_QPA_PLATFORM=offscreen "$fpisim" --screenshot resources/screenshot-twin.png --preset paper-L5-adaptive --twin
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$fpisim" --headless --preset paper-L5-adaptive --compare --out "$out" --formats png --image-size 1000x620 >/dev/null
+cp "$out/compare-trajectory.png" resources/figure-compare-trajectory.png
+cp "$out/compare-accelerations.png" resources/figure-compare-accelerations.png
+echo "make-readme-images: wrote resources/screenshot-twin.png, resources/figure-compare-trajectory.png and" \
+     "resources/figure-compare-accelerations.png"
