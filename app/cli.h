@@ -11,6 +11,7 @@
 #include "core/comparison.h"
 #include "core/scenario.h"
 #include "core/sweep.h"
+#include "core/trajectory_csv.h"
 
 namespace fpi::app {
 
@@ -41,8 +42,9 @@ struct Options {
   int jobs = 0;  // 0: the number of cores
   std::optional<SweepShard> shard;  // --shard K/N: run that slice of the sweep and write its part
   QStringList mergeDirs;            // --merge-sweep: the directories of the parts to join
-  bool yes = false;
-  bool keepRows = false;  // exportRun keeps the rows for figures its caller draws (the report)
+  bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB
+  CsvRowSelection csvRows;          // --csv-stride, --csv-window
+  bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
 };
 
 struct ParseOutcome {

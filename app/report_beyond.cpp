@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/headless.h"
+#include "app/progress.h"
 #include "core/comparison.h"
 #include "core/output_file.h"
 #include "core/presets.h"
@@ -101,7 +102,20 @@ Finding findingOf(const std::string& name, const ExportedRun& adaptive, const Ex
 
 }  // namespace
 
-QString beyondThePaper(const fs::path& dir, const Options& report) {
+std::size_t beyondThePaperRuns() {
+  std::size_t n = 1;  // paper-L5-adaptive, for RFPT's comparison
+  for (const Preset& p : presets()) n += p.figures.empty() ? 2 : 0;
+  return n;
+}
+
+std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report, const std::atomic<bool>* stop,
+                                      Progress* progress) {
+  const RunHooks hooks{stop, nullptr, 0};
+  std::size_t runsDone = 0;
+  auto ran = [&](const ExportedRun& r) {
+    if (progress) progress->update(++runsDone);
+    return !r.stopped;
+  };
   Options perRun = report;
   perRun.formats = OutputFormats{true, true, false, false, false};  // the page shows the overlays
   perRun.keepRows = true;
@@ -111,7 +125,8 @@ QString beyondThePaper(const fs::path& dir, const Options& report) {
   {
     const fs::path d = dir / "beyond-reference";
     makeDirectory(d);
-    rotation = exportRun(presetScenario("paper-L5-adaptive"), d, perRun, "abstract rotation");
+    rotation = exportRun(presetScenario("paper-L5-adaptive"), d, perRun, "abstract rotation", hooks);
+    if (!ran(rotation)) return std::nullopt;
   }
   for (const Preset& p : presets()) {
     if (!p.figures.empty()) continue;  // the paper's own
@@ -120,9 +135,11 @@ QString beyondThePaper(const fs::path& dir, const Options& report) {
     makeDirectory(d / c.variants[0].tag);
     makeDirectory(d / c.variants[1].tag);
     const ExportedRun a = exportRun(c.variants[0].scenario, d / c.variants[0].tag, perRun,
-                                    QString::fromStdString(c.variants[0].label));
+                                    QString::fromStdString(c.variants[0].label), hooks);
+    if (!ran(a)) return std::nullopt;
     const ExportedRun b = exportRun(c.variants[1].scenario, d / c.variants[1].tag, perRun,
-                                    QString::fromStdString(c.variants[1].label));
+                                    QString::fromStdString(c.variants[1].label), hooks);
+    if (!ran(b)) return std::nullopt;
     for (ui::Figure figure : {ui::Figure::Trajectory, ui::Figure::Error}) {
       const QString path = QString::fromStdString((d / ("compare-" + std::string(ui::figureName(figure)) + ".png")).string());
       QString error;
@@ -133,6 +150,7 @@ QString beyondThePaper(const fs::path& dir, const Options& report) {
     const Finding finding = findingOf(p.name, a, b, rotation);
     agreeing += finding.agrees;
     ++count;
+    if (progress) progress->clear();
     std::printf("%-32s %s / %s\n", p.name.c_str(), std::string(toString(a.metrics.outcome.status)).c_str(),
                 std::string(toString(b.metrics.outcome.status)).c_str());
     const double ratio = a.metrics.rmsError && b.metrics.rmsError ? *a.metrics.rmsError / *b.metrics.rmsError : NAN;

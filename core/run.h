@@ -9,8 +9,10 @@
 
 namespace fpi {
 
-// Runs `s` to its end (or until *cancel becomes true), calling onRow(const Sample&) for
-// every computed cycle. Returns the metrics with the run's outcome.
+// Runs `s` to its end (or until *cancel becomes true: it stops within the block of 256
+// cycles in hand, a few tens of microseconds),
+// calling onRow(const Sample&) for every computed cycle. Returns the metrics with the
+// run's outcome (status Running when cut short by *cancel).
 template <typename OnRow>
 Metrics runScenario(const Scenario& s, OnRow&& onRow, const std::atomic<bool>* cancel = nullptr) {
   Simulation sim(s);
