@@ -17,54 +17,9 @@
 
 #include "core/presets.h"
 #include "core/scenario.h"
+#include "cli_support.h"
 #include "test_support.h"
 
-namespace {
-
-struct Result {
-  int exitCode = -1;
-  QString out, err;
-};
-
-// The environment of every run: no display, no platform plugin chosen, so the headless
-// paths must manage on their own.
-QProcessEnvironment cleanEnvironment() {
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.remove("DISPLAY");
-  env.remove("WAYLAND_DISPLAY");
-  env.remove("QT_QPA_PLATFORM");
-  return env;
-}
-
-// Runs fpisim in a clean environment, bounded by a timeout.
-Result fpisim(const QStringList& args, const QString& workDir = {}, int timeoutMs = 120000,
-              const QProcessEnvironment& env = cleanEnvironment()) {
-  QProcess p;
-  p.setProcessEnvironment(env);
-  if (!workDir.isEmpty()) p.setWorkingDirectory(workDir);
-  p.start(FPISIM_PATH, args);
-  Result r;
-  if (!p.waitForFinished(timeoutMs)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
-
-QString readText(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return QString::fromUtf8(f.readAll());
-}
-
-nlohmann::json readJson(const QString& path) { return nlohmann::json::parse(readText(path).toStdString()); }
-
-}  // namespace
 
 TEST(Cli, ListPresetsPrintsTheTwentyFourWithADescriptionEach) {
   const Result r = fpisim({"--list-presets"});

@@ -10,32 +10,9 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "cli_support.h"
+
 namespace {
-
-struct Outcome {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Outcome fpisim(const QStringList& args) {
-  QProcess p;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.remove("DISPLAY");
-  env.remove("QT_QPA_PLATFORM");
-  p.setProcessEnvironment(env);
-  p.start(FPISIM_PATH, args);
-  Outcome r;
-  if (!p.waitForFinished(120000)) {
-    p.kill();
-    p.waitForFinished();
-    r.err = "timed out";
-    return r;
-  }
-  r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-  r.out = QString::fromUtf8(p.readAllStandardOutput());
-  r.err = QString::fromUtf8(p.readAllStandardError());
-  return r;
-}
 
 QByteArray readBytes(const QString& path) {
   QFile f(path);
@@ -57,17 +34,17 @@ class Shards : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(tmp_.isValid());
-    const Outcome whole = fpisim(kSweep + QStringList{"--formats", "csv,png", "--out", path("whole")});
+    const Result whole = fpisim(kSweep + QStringList{"--formats", "csv,png", "--out", path("whole")});
     ASSERT_EQ(whole.exitCode, 0) << whole.err.toStdString();
     // Three shards over two directories, as machines that write to different places.
     for (int k = 0; k < 3; ++k) {
-      const Outcome part = fpisim(kSweep + QStringList{"--shard", QString("%1/3").arg(k), "--jobs", "1", "--out",
+      const Result part = fpisim(kSweep + QStringList{"--shard", QString("%1/3").arg(k), "--jobs", "1", "--out",
                                                    path(k == 1 ? "b" : "a")});
       ASSERT_EQ(part.exitCode, 0) << part.err.toStdString();
     }
   }
   QString path(const QString& name) const { return tmp_.filePath(name); }
-  Outcome merge(const QStringList& dirs, const QString& out) {
+  Result merge(const QStringList& dirs, const QString& out) {
     return fpisim(QStringList{"--merge-sweep"} + dirs + QStringList{"--formats", "csv,png", "--out", path(out)});
   }
 
@@ -77,7 +54,7 @@ class Shards : public ::testing::Test {
 TEST_F(Shards, ThreeMergedPartsAreTheUnshardedSweepByteForByte) {
   EXPECT_EQ(QDir(path("a")).entryList(QDir::Files), (QStringList{"sweep.part-0-of-3.csv", "sweep.part-2-of-3.csv"}));
   EXPECT_EQ(QDir(path("b")).entryList(QDir::Files), QStringList{"sweep.part-1-of-3.csv"});
-  const Outcome r = merge({path("a"), path("b")}, "merged");
+  const Result r = merge({path("a"), path("b")}, "merged");
   ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
   const QByteArray whole = readBytes(path("whole/sweep.csv"));
   ASSERT_EQ(whole.count('\n'), 19);
@@ -104,7 +81,7 @@ TEST_F(Shards, APartHoldsTheRowsOfItsSliceAfterOneLineForTheMerge) {
 
 TEST_F(Shards, AMissingPartIsRefusedByNameAndNothingIsWritten) {
   ASSERT_TRUE(QFile::remove(path("b/sweep.part-1-of-3.csv")));
-  const Outcome r = merge({path("a"), path("b")}, "merged");
+  const Result r = merge({path("a"), path("b")}, "merged");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.trimmed(), "fpisim: missing 1 of the 3 parts: sweep.part-1-of-3.csv");
   EXPECT_FALSE(QFileInfo::exists(path("merged")));
@@ -112,7 +89,7 @@ TEST_F(Shards, AMissingPartIsRefusedByNameAndNothingIsWritten) {
 
 TEST_F(Shards, ADuplicatedPartIsRefusedByName) {
   ASSERT_TRUE(QFile::copy(path("b/sweep.part-1-of-3.csv"), path("a/sweep.part-1-of-3.csv")));
-  const Outcome r = merge({path("a"), path("b")}, "merged");
+  const Result r = merge({path("a"), path("b")}, "merged");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.trimmed(), "fpisim: sweep.part-1-of-3.csv is given twice: " + path("a/sweep.part-1-of-3.csv") + " and " +
                                  path("b/sweep.part-1-of-3.csv"));
@@ -121,10 +98,10 @@ TEST_F(Shards, ADuplicatedPartIsRefusedByName) {
 
 TEST_F(Shards, PartsOfAnotherSweepAreRefusedByName) {
   // Another scenario (--set), another split (4 parts), other values: each refused, naming the part.
-  const Outcome other = fpisim(QStringList(kSweep).replaceInStrings("duration_s=0.5", "duration_s=0.4") +
+  const Result other = fpisim(QStringList(kSweep).replaceInStrings("duration_s=0.5", "duration_s=0.4") +
                            QStringList{"--shard", "1/3", "--out", path("other")});
   ASSERT_EQ(other.exitCode, 0) << other.err.toStdString();
-  Outcome r = merge({path("a"), path("other")}, "merged");
+  Result r = merge({path("a"), path("other")}, "merged");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(r.err.contains(path("other/sweep.part-1-of-3.csv") + " is a part of another sweep than " +
                              path("a/sweep.part-0-of-3.csv") + " (its scenario differs)"))
@@ -135,7 +112,7 @@ TEST_F(Shards, PartsOfAnotherSweepAreRefusedByName) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(r.err.contains(path("four/sweep.part-1-of-4.csv") + " is one of 4 parts")) << r.err.toStdString();
 
-  const Outcome values = fpisim(QStringList(kSweep).replaceInStrings("controller.R=10000,0.5", "controller.R=10000,0.25") +
+  const Result values = fpisim(QStringList(kSweep).replaceInStrings("controller.R=10000,0.5", "controller.R=10000,0.25") +
                             QStringList{"--shard", "1/3", "--out", path("values")});
   ASSERT_EQ(values.exitCode, 0);
   r = merge({path("a"), path("values")}, "merged");
@@ -151,7 +128,7 @@ TEST_F(Shards, AnIncompleteOrEditedPartIsRefusedByName) {
   const QByteArray text = readBytes(part);
   // The last row cut off, as an interrupted run leaves its part.
   writeBytes(part, text.left(text.lastIndexOf('\n', text.size() - 2) + 1));
-  Outcome r = merge({path("a"), path("b")}, "merged");
+  Result r = merge({path("a"), path("b")}, "merged");
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(r.err.contains(part + " has 5 of the 6 rows of its shard")) << r.err.toStdString();
   // A swept value changed: combination 1 has buffer_length 3, not 5.
@@ -189,7 +166,7 @@ TEST(ShardOptions, BadShardsAndMergesAreRefusedWithStatusTwo) {
       {{"--headless", "--sweep", "buffer_length=3,4", "--out", out, "stray"}, "unexpected argument 'stray'"},
   };
   for (const auto& [args, message] : cases) {
-    const Outcome r = fpisim(args);
+    const Result r = fpisim(args);
     EXPECT_EQ(r.exitCode, 2) << message.toStdString();
     EXPECT_TRUE(r.err.contains(message)) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(out)) << message.toStdString();

@@ -2,7 +2,7 @@
 # needs no display.
 
 # ---- figures (ui/figures.h): drawing and exporting the six figures -------------------
-add_executable(fpi_figures_tests test_figures.cpp)
+add_executable(fpi_figures_tests test_figures.cpp gtest_qt_main.cpp)
 target_link_libraries(fpi_figures_tests PRIVATE fpi_figures fpi_core Qt6::Widgets Qt6::Svg
   QCustomPlotQt6::QCustomPlotQt6 GTest::gtest)
 target_compile_options(fpi_figures_tests PRIVATE -Wall -Wextra)
@@ -10,7 +10,7 @@ gtest_discover_tests(fpi_figures_tests
   TEST_PREFIX ui.figures.
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-add_executable(fpi_sweep_figure_tests test_sweep_figure.cpp)
+add_executable(fpi_sweep_figure_tests test_sweep_figure.cpp gtest_qt_main.cpp)
 target_link_libraries(fpi_sweep_figure_tests PRIVATE fpi_figures fpi_core Qt6::Widgets
   QCustomPlotQt6::QCustomPlotQt6 GTest::gtest)
 target_compile_options(fpi_sweep_figure_tests PRIVATE -Wall -Wextra)
@@ -32,7 +32,15 @@ set(FPI_GUI_TEST_ENV
   "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config"
   "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-home"
   "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan-qt.supp")
-foreach(case IN ITEMS
+# One CTest test per Qt Test function: PREFIX.CASE runs `exe CASE`, bounded by TIMEOUT.
+function(fpi_add_qt_test_cases exe prefix timeout)
+  foreach(case IN LISTS ARGN)
+    add_test(NAME ${prefix}.${case} COMMAND ${exe} ${case})
+    set_tests_properties(${prefix}.${case} PROPERTIES
+      TIMEOUT ${timeout} LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+  endforeach()
+endfunction()
+fpi_add_qt_test_cases(fpi_gui_tests ui.window 60
     presetRunCompletesAndCurvesHoldTheRecording
     lSliderRestartsWithADifferentTrajectory
     twinModeDrawsBothControllersFromOneNoiseSequence
@@ -46,10 +54,6 @@ foreach(case IN ITEMS
     sessionIsRememberedBetweenWindows
     exportsWriteFiles
     plotsZoomPanResetHideCurvesAndReadOut)
-  add_test(NAME ui.window.${case} COMMAND fpi_gui_tests ${case})
-  set_tests_properties(ui.window.${case} PROPERTIES
-    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
-endforeach()
 # 300 000 cycles, decimated in the window, then computed again for the CSV export.
 add_test(NAME ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow
   COMMAND fpi_gui_tests longRunIsDecimatedKeepsPeaksAndExportsEveryRow)
@@ -76,35 +80,23 @@ foreach(exe IN ITEMS map_view determinism stress beyond_window)
     QCustomPlotQt6::QCustomPlotQt6)
   target_compile_options(fpi_gui_${exe}_tests PRIVATE -Wall -Wextra)
 endforeach()
-foreach(case IN ITEMS
+fpi_add_qt_test_cases(fpi_gui_map_view_tests ui.window.map 120
     mapCellsEqualTheCoreSweep
     clickingACellRunsItsValues
     invalidRangesAreShownInline
     cancellingALargeMapStopsPromptly
     closingDuringAMapComputationIsClean
     twinMetricsShowTheirRatio)
-  add_test(NAME ui.window.map.${case} COMMAND fpi_gui_map_view_tests ${case})
-  set_tests_properties(ui.window.map.${case} PROPERTIES
-    TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
-endforeach()
-foreach(case IN ITEMS
+fpi_add_qt_test_cases(fpi_gui_determinism_tests ui.window.determinism 60
     windowRunEqualsHeadlessRun
     twinRunsEqualHeadlessRuns
     savedScenarioReproducesTheRun)
-  add_test(NAME ui.window.determinism.${case} COMMAND fpi_gui_determinism_tests ${case})
-  set_tests_properties(ui.window.determinism.${case} PROPERTIES
-    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
-endforeach()
-foreach(case IN ITEMS
+fpi_add_qt_test_cases(fpi_gui_beyond_window_tests ui.window.beyond 60
     kindSwitchRebuildsThePanel
     loadedValuesAreNotClampedByTheEditors
     liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun
     aChangeOfAnUnpacedOrFinishedRunRestartsIt
     threeControllersShareNoiseAndDivideByTheNonAdaptive)
-  add_test(NAME ui.window.beyond.${case} COMMAND fpi_gui_beyond_window_tests ${case})
-  set_tests_properties(ui.window.beyond.${case} PROPERTIES
-    TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
-endforeach()
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES
   TIMEOUT 300 LABELS "ui;threads;stress" ENVIRONMENT "${FPI_GUI_TEST_ENV}")

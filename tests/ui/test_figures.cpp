@@ -532,10 +532,3 @@ TEST(SaveFigure, InvalidSizeFails) {
 
 }  // namespace
 }  // namespace fpi::ui
-
-int main(int argc, char** argv) {
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -165,10 +165,3 @@ TEST(SweepFigure, MoreThanTwelveMapsAreNotDrawn) {
 
 }  // namespace
 }  // namespace fpi::ui
-
-int main(int argc, char** argv) {
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

@@ -1,0 +1,53 @@
+#pragma once
+// Running the real fpisim executable from a command-line test.
+
+#include <QFile>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+#include <nlohmann/json.hpp>
+
+struct Result {
+  int exitCode = -1;
+  QString out, err;
+};
+
+// The environment of every run: no display, no platform plugin chosen, so the headless
+// paths must manage on their own.
+inline QProcessEnvironment cleanEnvironment() {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove("DISPLAY");
+  env.remove("WAYLAND_DISPLAY");
+  env.remove("QT_QPA_PLATFORM");
+  return env;
+}
+
+// Runs fpisim in a clean environment, bounded by a timeout.
+inline Result fpisim(const QStringList& args, const QString& workDir = {}, int timeoutMs = 120000,
+              const QProcessEnvironment& env = cleanEnvironment()) {
+  QProcess p;
+  p.setProcessEnvironment(env);
+  if (!workDir.isEmpty()) p.setWorkingDirectory(workDir);
+  p.start(FPISIM_PATH, args);
+  Result r;
+  if (!p.waitForFinished(timeoutMs)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = "timed out";
+    return r;
+  }
+  r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+inline QString readText(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return QString::fromUtf8(f.readAll());
+}
+
+inline nlohmann::json readJson(const QString& path) { return nlohmann::json::parse(readText(path).toStdString()); }
+
