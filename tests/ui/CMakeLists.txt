@@ -32,8 +32,16 @@ set(FPI_GUI_TEST_ENV
   "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-config"
   "HOME=${CMAKE_CURRENT_BINARY_DIR}/gui-test-home"
   "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan-qt.supp")
+# Every program that a test labelled `threads` runs: the TSan stage of .ci/run builds this
+# target and runs those tests.
+add_custom_target(fpi_threads_tests)
+if(TARGET fpisim)
+  add_dependencies(fpi_threads_tests fpisim)
+endif()
+
 # One CTest test per Qt Test function: PREFIX.CASE runs `exe CASE`, bounded by TIMEOUT.
 function(fpi_add_qt_test_cases exe prefix timeout)
+  add_dependencies(fpi_threads_tests ${exe})
   foreach(case IN LISTS ARGN)
     add_test(NAME ${prefix}.${case} COMMAND ${exe} ${case})
     set_tests_properties(${prefix}.${case} PROPERTIES
@@ -97,6 +105,7 @@ fpi_add_qt_test_cases(fpi_gui_beyond_window_tests ui.window.beyond 60
     liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun
     aChangeOfAnUnpacedOrFinishedRunRestartsIt
     threeControllersShareNoiseAndDivideByTheNonAdaptive)
+add_dependencies(fpi_threads_tests fpi_gui_stress_tests)
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES
   TIMEOUT 300 LABELS "ui;threads;stress" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
