@@ -4,11 +4,14 @@
 #include <limits>
 
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QFileInfo>
 
 #include "app/sweep_shards.h"
 #include "core/keys.h"
 #include "core/presets.h"
+#include "ui/plot_list.h"
+#include "ui/presentation.h"
 
 namespace fpi::app {
 namespace {
@@ -83,8 +86,23 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                    "to trajectory.csv.", "START:STOP");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
+  auto tr = [](const char* text) { return QCoreApplication::translate("fpisim", text); };
+  const QCommandLineOption presentation(
+      "presentation", tr("The window or --screenshot: start in presentation mode (full screen; F11 in the window) with "
+                         "every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2)."),
+      "SCALE");
+  const QCommandLineOption layout("layout", tr("With --presentation: N plots to a screen, 1, 2, 4 or 6 (default 4); "
+                                               "more plots than fit go on pages (Page Down, Page Up)."), "N");
+  const QCommandLineOption plots(
+      "plots", tr("With --presentation: the plots shown, comma-separated, of %1 (default all).")
+                   .arg(fpi::ui::plotNames().join(", ")),
+      "LIST");
+  const QCommandLineOption page("page", tr("With --presentation: start on page N of the plots (from 1)."), "N");
+  const QCommandLineOption screenshotSize("screenshot-size",
+                                          tr("With --screenshot: the window's size in pixels (default 1600x1000)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, compareList, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin});
+                     screenshotSize, presentation, layout, plots, page, compare, compareList, sweep, jobs, yes, csvStride,
+                     csvWindow, paperReport, twin});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -107,7 +125,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     r.output = text +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
                "(nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes "
-               "what it computed).\n"
+               "what it computed).\n" +
+               tr("\nIn the window: Ctrl+Z and Ctrl+Shift+Z undo and redo every parameter change (a slider drag, a "
+                  "loaded preset or file is one step; Edit menu); F11 switches presentation mode (View menu: scale, "
+                  "plots per screen, plots shown; Page Down and Page Up flip pages).\n") +
                "\nScenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist for "
                "that plant or model kind only):\n" +
                QString::fromStdString(keyListing());
@@ -132,7 +153,15 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
-  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow})
+  for (const auto* opt : {&presentation, &layout, &plots, &page, &screenshotSize})
+    if (isHeadless && parser.isSet(*opt))
+      return usageError(tr("--%1 is for the window and --screenshot, not --headless").arg(opt->names().constLast()));
+  for (const auto* opt : {&layout, &plots, &page})
+    if (!parser.isSet(presentation) && parser.isSet(*opt))
+      return usageError(tr("--%1 needs --presentation").arg(opt->names().constLast()));
+  if (parser.isSet(screenshotSize) && !isScreenshot) return usageError(tr("--screenshot-size needs --screenshot"));
+  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
+                          &presentation, &layout, &plots, &page, &screenshotSize})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
 
@@ -171,6 +200,45 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   } catch (const ScenarioError& e) {
     return usageError(QString::fromUtf8(e.what()));
   }
+  if (parser.isSet(presentation)) {
+    bool ok = false;
+    const double scale = parser.value(presentation).toDouble(&ok);
+    if (!ok || !(scale >= fpi::ui::kMinPresentationScale && scale <= fpi::ui::kMaxPresentationScale))
+      return usageError(tr("--presentation must be a scale from %1 to %2, got '%3'")
+                            .arg(fpi::ui::kMinPresentationScale)
+                            .arg(fpi::ui::kMaxPresentationScale)
+                            .arg(parser.value(presentation)));
+    o.presentationScale = scale;
+  }
+  if (parser.isSet(layout)) {
+    bool ok = false;
+    o.plotsPerScreen = parser.value(layout).toInt(&ok);
+    if (!ok || !fpi::ui::isPlotsPerScreen(o.plotsPerScreen))
+      return usageError(tr("--layout must be 1, 2, 4 or 6 plots to a screen, got '%1'").arg(parser.value(layout)));
+  }
+  if (parser.isSet(plots)) {
+    QString why;
+    const auto list = fpi::ui::parsePlotList(parser.value(plots), &why);
+    if (!list) return usageError("--plots: " + why);
+    o.plots = *list;
+  }
+  if (parser.isSet(page)) {
+    bool ok = false;
+    const int n = parser.value(page).toInt(&ok);
+    const int chosen = static_cast<int>(o.plots.isEmpty() ? fpi::ui::plotNames().size() : o.plots.size());
+    const int pages = (chosen + o.plotsPerScreen - 1) / o.plotsPerScreen;
+    if (!ok || n < 1 || n > pages)
+      return usageError(tr("--page must be a page from 1 to %1 (%2 plots, %3 to a screen), got '%4'")
+                            .arg(pages)
+                            .arg(chosen)
+                            .arg(o.plotsPerScreen)
+                            .arg(parser.value(page)));
+    o.page = n - 1;
+  }
+  if (parser.isSet(screenshotSize) &&
+      !parseSize(parser.value(screenshotSize), o.screenshotWidth, o.screenshotHeight))
+    return usageError(tr("--screenshot-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '%1'")
+                          .arg(parser.value(screenshotSize)));
   if (isScreenshot) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))

@@ -45,6 +45,12 @@ struct Options {
   bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB
   CsvRowSelection csvRows;          // --csv-stride, --csv-window
   bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
+  // --presentation SCALE (the window and --screenshot), with --layout, --plots, --page.
+  std::optional<double> presentationScale;
+  int plotsPerScreen = 4;
+  QStringList plots;                // empty: all
+  int page = 0;                     // from 0 (--page counts from 1)
+  int screenshotWidth = 0, screenshotHeight = 0;  // --screenshot-size; 0: the default
 };
 
 struct ParseOutcome {

@@ -77,5 +77,9 @@ int main(int argc, char** argv) {
   gui.sourceDescription = options.sourceDescription;
   gui.scenarioGiven = options.scenarioGiven;
   gui.controllers = options.controllers;
+  if (options.presentationScale)
+    gui.presentation = fpi::ui::PresentationSettings{*options.presentationScale, options.plotsPerScreen, options.plots,
+                                                     options.page};
+  if (options.screenshotWidth > 0) gui.screenshotSize = QSize(options.screenshotWidth, options.screenshotHeight);
   return fpi::ui::runGui(app, options.scenario, gui);
 }

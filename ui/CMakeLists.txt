@@ -20,9 +20,12 @@ add_library(fpi_gui STATIC
   metrics_panel.cpp metrics_panel.h
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h
+  plot_list.cpp plot_list.h
   plot_panel.cpp plot_panel.h
+  presentation.cpp presentation.h
   run_worker.cpp run_worker.h
   screenshot.h
+  undo.cpp undo.h
   "${PROJECT_SOURCE_DIR}/resources/fpisim.qrc"
 )
 set_target_properties(fpi_gui PROPERTIES AUTOMOC ON AUTORCC ON)

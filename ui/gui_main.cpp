@@ -11,6 +11,7 @@
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
+#include "ui/presentation.h"
 #include "ui/screenshot.h"
 
 namespace fpi::ui {
@@ -34,12 +35,16 @@ bool grabToPng(QWidget& window, const QString& path, QString* error) {
 
 int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
                   const std::vector<ControllerChoice>& controllers,
-                  const QString& path, QSize size) {
+                  const QString& path, QSize size, const std::optional<PresentationSettings>& presentation) {
   MainWindow window(MainWindow::Options{/*useSettings=*/false});
   window.setAttribute(Qt::WA_DontShowOnScreen);  // rendered, never flashed on a real display
   window.resize(size);
   window.setSpeed(0.0);
   if (!controllers.empty()) window.setControllers(controllers);
+  if (presentation) {  // the window's size stands for the screen
+    window.presentation()->setSettings(*presentation);
+    window.presentation()->setOn(true, /*fullScreen=*/false);
+  }
   window.show();
 
   int status = 1;
@@ -72,10 +77,16 @@ int runScreenshot(QApplication& app, const Scenario& scenario, const QString& so
 
 int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options) {
   if (!options.screenshotPath.isEmpty())
-    return runScreenshot(app, initial, options.sourceDescription, options.controllers, options.screenshotPath);
+    return runScreenshot(app, initial, options.sourceDescription, options.controllers, options.screenshotPath,
+                         options.screenshotSize.isValid() ? options.screenshotSize : kScreenshotSize,
+                         options.presentation);
 
   MainWindow window;
   if (!options.controllers.empty()) window.setControllers(options.controllers);
+  if (options.presentation) {
+    window.presentation()->setSettings(*options.presentation);
+    window.presentation()->setOn(true);
+  }
   window.show();
   Scenario start = initial;
   QString source = options.sourceDescription;

@@ -1,12 +1,15 @@
 #pragma once
 // Entry point of the interactive window, called by app/main.cpp.
 
+#include <optional>
 #include <vector>
 
+#include <QSize>
 #include <QString>
 
 #include "core/comparison.h"
 #include "core/scenario.h"
+#include "ui/presentation.h"
 
 class QApplication;
 
@@ -24,6 +27,11 @@ struct GuiOptions {
   // The controllers to start with, overlaid (empty: the scenario's own; --twin: the
   // adaptive and non-adaptive twins; --compare LIST).
   std::vector<ControllerChoice> controllers;
+  // --presentation SCALE (with --layout, --plots, --page): start in presentation mode with
+  // these choices (a screenshot: at the screenshot's size rather than full screen).
+  std::optional<PresentationSettings> presentation;
+  // The window's size in screenshot mode (--screenshot-size); empty: kScreenshotSize.
+  QSize screenshotSize;
 };
 
 // Opens the main window on `initial` and runs the event loop. Returns the exit status.

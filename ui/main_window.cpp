@@ -49,7 +49,9 @@
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
 #include "ui/plot_panel.h"
+#include "ui/presentation.h"
 #include "ui/run_worker.h"
+#include "ui/undo.h"
 
 // Resources of a static library must be registered by hand (outside any namespace).
 static void initFpisimResources() { Q_INIT_RESOURCE(fpisim); }
@@ -175,6 +177,15 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   buildActions();
   buildToolBar();
   buildDocks();
+  presentation_ = new Presentation(this, plots_);
+  history_ = new ParameterHistory(params_, {[this](const Scenario& s) {
+                                              params_->setScenario(s);
+                                              applyParameters();
+                                            },
+                                            [this](const Scenario& s, const QString& source) { setScenario(s, source); }},
+                                  this);
+  addAction(history_->undoAction());  // shortcuts work while the menu bar is hidden too
+  addAction(history_->redoAction());
   buildMenus();
 
   // Status bar: cursor readout, state, progress of simulated time.
@@ -191,8 +202,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   progress_->setTextVisible(true);
   progress_->setToolTip(tr("Simulated time of the run so far, of its duration T"));
   statusBar()->addWidget(readoutLabel_, 1);
+  statusBar()->addPermanentWidget(presentation_->pageSelector());
   statusBar()->addPermanentWidget(stateLabel_);
   statusBar()->addPermanentWidget(progress_);
+  presentation_->addFixedWidth(progress_);
 
   frameTimer_.setInterval(kFrameInterval_ms);
   connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::onFrame);
@@ -208,6 +221,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   resize(1280, 800);
   if (options_.useSettings) restoreSettings();
   params_->setScenario(current_);
+  history_->sync(current_);
   updatePresetSelection();
   updateTitle();
   updateStatus();
@@ -392,6 +406,9 @@ void MainWindow::buildMenus() {
   file->addAction(actExportFigures_);
   file->addSeparator();
   file->addAction(actQuit_);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(history_->undoAction());
+  edit->addAction(history_->redoAction());
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(actRunPause_);
   run->addAction(actRun_);
@@ -405,6 +422,9 @@ void MainWindow::buildMenus() {
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
   view->addAction(map);
+  view->addSeparator();
+  view->addAction(presentation_->toggleAction());
+  view->addMenu(presentation_->menu());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
@@ -423,6 +443,7 @@ void MainWindow::restoreSettings() {
   }
   modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
   lastDir_ = settings.value(QStringLiteral("files/lastDirectory")).toString();
+  presentation_->restoreSettings(settings);
 }
 
 std::optional<Scenario> MainWindow::savedSessionScenario() const {
@@ -445,6 +466,7 @@ void MainWindow::saveSettings() {
   settings.setValue(QStringLiteral("window/state"), saveState());
   settings.setValue(QStringLiteral("run/controllers"), utf8(choiceNames(controllers_)));
   settings.setValue(QStringLiteral("files/lastDirectory"), lastDir_);
+  presentation_->saveSettings(settings);
   if (haveRun_) settings.setValue(QStringLiteral("session/scenario"), utf8(scenarioToJson(current_)));
 }
 
@@ -510,6 +532,7 @@ bool MainWindow::kick(double amplitude, double width_s) {
 void MainWindow::takeAppliedChanges() {
   if (!changes_.record(live_.takeApplied(), current_)) return;
   params_->setScenario(changes_.inForce());
+  history_->sync(changes_.inForce());
   updatePresetSelection();
   updateTitle();
 }
@@ -527,6 +550,8 @@ bool MainWindow::setScenario(const Scenario& s, const QString& sourceDescription
   debounce_.stop();
   params_->setScenario(s);
   params_->setError({});
+  if (haveRun_) history_->recordLoad(s, sourceDescription);  // the first scenario is where the history starts
+  else history_->sync(s, sourceDescription);
   current_ = withMode(s);
   source_ = sourceDescription;
   sourceScenario_ = s;
@@ -589,6 +614,7 @@ void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const Q
     }
   }
   params_->setScenario(s);
+  history_->recordEdit();
   applyParameters();
 }
 

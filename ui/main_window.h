@@ -34,8 +34,10 @@ class HelpPanel;
 class KickControl;
 class MapView;
 class MetricsPanel;
+class ParameterHistory;
 class ParameterPanel;
 class PlotPanel;
+class Presentation;
 class RunWorker;
 
 class MainWindow : public QMainWindow {
@@ -102,6 +104,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock() const { return helpDock_; }
   MapView* mapView() const { return map_; }
   QDockWidget* mapDock() const { return mapDock_; }
+  Presentation* presentation() const { return presentation_; }  // ui/presentation.h
+  ParameterHistory* history() const { return history_; }        // undo and redo, ui/undo.h
 
  signals:
   void runStarted(quint64 generation);
@@ -179,6 +183,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock_ = nullptr;
   MapView* map_ = nullptr;
   QDockWidget* mapDock_ = nullptr;
+  Presentation* presentation_ = nullptr;
+  ParameterHistory* history_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include <QEvent>
 #include <QHeaderView>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -63,17 +64,12 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
   table_->setToolTip(tr("Metrics of SPEC.md §7 over the computed cycles with t ≥ \"Metrics from\"; they grow "
                         "while the run streams in."));
   table_->setRowCount(static_cast<int>(rows().size()));
   setPlantKind(0);
   table_->setColumnCount(1);
   table_->setHorizontalHeaderItem(0, new QTableWidgetItem(QStringLiteral("run")));
-  table_->ensurePolished();
-  const int height = table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
-                     2 * table_->frameWidth() + 2;
-  table_->setFixedHeight(height);
   layout->addWidget(table_);
   setSides({tr("run")});
 }
@@ -119,6 +115,20 @@ void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {
       table_->setItem(r, c, item);
     }
   }
+  fitToFont();
+}
+
+void MetricsPanel::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::FontChange && table_) fitToFont();
+}
+
+void MetricsPanel::fitToFont() {
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
+  table_->ensurePolished();
+  const int height = table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
+                     2 * table_->frameWidth() + 2;
+  table_->setFixedHeight(height);
   // Wide enough for the longest number ("9.565e+04") and each header: the columns stretch
   // and would elide them otherwise (three columns in a narrow dock).
   const QFontMetrics fm = table_->fontMetrics();

@@ -33,10 +33,14 @@ class MetricsPanel : public QWidget {
   std::optional<double> ratio(int row, int variant = -1) const;
   int ratioColumnOf(int variant) const;  // -1 for the baseline
 
+ protected:
+  void changeEvent(QEvent* event) override;  // a larger font (presentation mode): larger rows
+
  private:
   void updateRatios();
+  void fitToFont();  // row height, table height and the columns' widths for the current font
 
-  QTableWidget* table_;
+  QTableWidget* table_ = nullptr;
   int sides_ = 0;
   int baseline_ = -1;
   std::vector<int> ratioOf_;  // per ratio column: its variant

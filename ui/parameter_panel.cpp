@@ -13,6 +13,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
@@ -241,6 +242,7 @@ QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayou
       e.linked->setObjectNames(key);
       e.linked->setToolTips(tip);
       connect(e.linked, &LinkedSlider::valueChanged, this, &ParameterPanel::edited);
+      connect(e.linked->slider(), &QSlider::sliderPressed, this, &ParameterPanel::dragStarted);
       field = e.linked;
     }
   }

@@ -64,6 +64,7 @@ class ParameterPanel : public QWidget {
  signals:
   void edited();                          // the user changed an editor
   void presetChosen(const QString& name);  // the user chose a preset
+  void dragStarted();                     // the user pressed a slider (its changes until release are one drag)
 
  private:
   struct KeyEditor {

@@ -71,9 +71,6 @@ int legendEntries(QCPLegend& legend) {
 
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   clock_.start();
-  auto* grid = new QGridLayout(this);
-  grid->setContentsMargins(0, 0, 0, 0);
-  grid->setSpacing(4);
   for (std::size_t i = 0; i < kFigures.size(); ++i) {
     PlotState& s = plots_[i];
     s.figure = kFigures[i];
@@ -88,7 +85,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
                           "click a legend entry to hide or show its curve; right-click for more."));
     s.plot->installEventFilter(this);
     setupFigure(*s.plot, s.figure, {QString()});
-    grid->addWidget(s.plot, static_cast<int>(i / 2), static_cast<int>(i % 2));
+    captureLook(s);
+    cells_.push_back({QString::fromUtf8(figureName(s.figure).data()), figureTitle(s.figure), s.plot, {}});
 
     QCustomPlot* plot = s.plot;
     connect(plot, &QCustomPlot::legendClick, this,
@@ -104,8 +102,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     });
     connect(plot, &QWidget::customContextMenuRequested, this, [this, &s](const QPoint& pos) { showContextMenu(s, pos); });
   }
-  for (int r = 0; r < 3; ++r) grid->setRowStretch(r, 1);
-  for (int c = 0; c < 2; ++c) grid->setColumnStretch(c, 1);
+  relayout();
 }
 
 // Zooming over an axis zooms that axis alone; elsewhere both.
@@ -136,12 +133,14 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
   for (PlotState& s : plots_) {
     const QCPRange x = s.plot->xAxis->range(), y = s.plot->yAxis->range();
     setupFigure(*s.plot, s.figure, labels);
+    captureLook(s);
     if (QCPTextElement* title = titleOf(*s.plot)) s.titlePt = title->font().pointSizeF();
     s.legendPt = s.plot->legend->font().pointSizeF();
     s.labelPt = s.plot->yAxis->labelFont().pointSizeF();
     s.legendColumns = std::max(1, s.plot->legend->wrap());
     s.legendIcon = s.plot->legend->iconSize();
     s.legendSpacing = s.plot->legend->columnSpacing();
+    applyScale(s);
     fitText(s);
     s.shown.assign(labels.size(), 0);
     s.shownRows.assign(labels.size(), 0);
@@ -217,6 +216,7 @@ void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, 
     }
     s.shown[r] = rows;
   }
+  scaleItems(s);  // the event and divergence marks are drawn anew with the data
   fitText(s);
   const QCPRange figureX = s.plot->xAxis->range();
   s.figureX[0] = figureX.lower;
@@ -324,6 +324,8 @@ void PlotPanel::hideStatusLine(QCustomPlot& plot) {
 void PlotPanel::fitText(PlotState& s) {
   QCustomPlot& plot = *s.plot;
   const int width = plot.width();
+  const double k = scale_;  // presentation: every size scaled, …
+  const double f = std::sqrt(k);  // … and the floors less, so a crowded legend still fits
   hideStatusLine(plot);
   if (QCPTextElement* title = titleOf(plot)) {
     // One line if it fits at 9 pt or more, else two lines broken at the middle space.
@@ -341,14 +343,14 @@ void PlotPanel::fitText(PlotState& s) {
       const QFontMetricsF metrics(font);
       double widest = 0;
       for (const QString& l : text.split(QLatin1Char('\n'))) widest = std::max(widest, metrics.horizontalAdvance(l));
-      return widest <= width - 16;
+      return widest <= width - 16 * k;
     };
     QString text = line;
-    double pt = s.titlePt;
-    while (pt > 9 && !fits(text, pt)) pt -= 0.5;
+    double pt = s.titlePt * k;
+    while (pt > 9 * f && !fits(text, pt)) pt -= 0.5;
     if (!fits(text, pt) && twoLines != line) {
       text = twoLines;
-      for (pt = s.titlePt; pt > 8 && !fits(text, pt);) pt -= 0.5;
+      for (pt = s.titlePt * k; pt > 8 * f && !fits(text, pt);) pt -= 0.5;
     }
     font.setPointSizeF(pt);
     title->setFont(font);
@@ -364,12 +366,14 @@ void PlotPanel::fitText(PlotState& s) {
       int rows, columns;
       bool compact;
       double pt;
-    } best{n + 1, 1, false, s.legendPt};
+    } best{n + 1, 1, false, s.legendPt * k};
+    const QSize compactIcon = QSize(24, 12) * k, icon = s.legendIcon * k;
+    const int compactSpacing = static_cast<int>(std::lround(10 * k)), spacing = static_cast<int>(std::lround(s.legendSpacing * k));
     QFont font = legend.font();
     for (bool compact : {false, true}) {
-      legend.setIconSize(compact ? QSize(24, 12) : s.legendIcon);
-      legend.setColumnSpacing(compact ? 10 : s.legendSpacing);
-      for (double pt = s.legendPt; pt >= 8; pt -= 0.5) {
+      legend.setIconSize(compact ? compactIcon : icon);
+      legend.setColumnSpacing(compact ? compactSpacing : spacing);
+      for (double pt = s.legendPt * k; pt >= 8 * f; pt -= 0.5) {
         font.setPointSizeF(pt);
         legend.setFont(font);
         const int widest = widestLegendItem(legend);
@@ -381,8 +385,8 @@ void PlotPanel::fitText(PlotState& s) {
     }
     font.setPointSizeF(best.pt);
     legend.setFont(font);
-    legend.setIconSize(best.compact ? QSize(24, 12) : s.legendIcon);
-    legend.setColumnSpacing(best.compact ? 10 : s.legendSpacing);
+    legend.setIconSize(best.compact ? compactIcon : icon);
+    legend.setColumnSpacing(best.compact ? compactSpacing : spacing);
     if (legend.wrap() != best.columns) {
       legend.setWrap(best.columns);
       legend.setFillOrder(legend.fillOrder(), true);
@@ -391,17 +395,214 @@ void PlotPanel::fitText(PlotState& s) {
 
   // The value axis label along the height of the axes.
   QFont label = plot.yAxis->labelFont();
-  label.setPointSizeF(s.labelPt);
+  label.setPointSizeF(s.labelPt * k);
   plot.yAxis->setLabelFont(label);
   layOut(plot);
   const int height = plot.axisRect()->height();
-  double pt = s.labelPt;
-  for (; pt > 8; pt -= 0.5) {
+  double pt = s.labelPt * k;
+  for (; pt > 8 * f; pt -= 0.5) {
     label.setPointSizeF(pt);
     if (QFontMetricsF(label).horizontalAdvance(plot.yAxis->label()) <= height - 4) break;
   }
   label.setPointSizeF(pt);
   plot.yAxis->setLabelFont(label);
+
+  // Larger tick labels: fewer ticks, so they do not run into each other.
+  const QList<QCPAxis*> axes = plot.axisRect()->axes();
+  for (qsizetype i = 0; i < axes.size() && i < static_cast<qsizetype>(s.axes.size()); ++i) {
+    QCPAxis* a = axes[i];
+    if (!a->ticker()) continue;
+    int count = s.axes[static_cast<std::size_t>(i)].tickCount;
+    if (k != 1.0) {
+      const bool horizontal = a->orientation() == Qt::Horizontal;
+      const int length = horizontal ? plot.axisRect()->width() : plot.axisRect()->height();
+      count = std::clamp(static_cast<int>(length / ((horizontal ? 90.0 : 30.0) * k)), horizontal ? 2 : 3, std::max(count, 3));
+    }
+    a->ticker()->setTickCount(count);
+  }
+}
+
+// ---- cells, pages and scale ----------------------------------------------------------
+
+namespace {
+
+// A pen `scale` times as wide; a cosmetic pen (width 0, one pixel) counts as 1.
+QPen scaledPen(QPen pen, double scale) {
+  if (scale == 1.0) return pen;
+  pen.setWidthF((pen.widthF() > 0 ? pen.widthF() : 1.0) * scale);
+  return pen;
+}
+
+QFont scaledFont(QFont font, double scale) {
+  if (font.pointSizeF() > 0) font.setPointSizeF(font.pointSizeF() * scale);
+  else if (font.pixelSize() > 0) font.setPixelSize(static_cast<int>(std::lround(font.pixelSize() * scale)));
+  return font;
+}
+
+int scaled(int v, double scale) { return static_cast<int>(std::lround(v * scale)); }
+
+// Rows × columns of a page of `perScreen` plots, for a wide screen.
+QSize pageGrid(int perScreen) {
+  switch (perScreen) {
+    case 1: return {1, 1};
+    case 2: return {2, 1};
+    case 4: return {2, 2};
+    default: return {3, 2};
+  }
+}
+
+const char* const kBasePenProp = "fpiBasePenWidth";
+
+}  // namespace
+
+void PlotPanel::captureLook(PlotState& s) {
+  QCustomPlot& plot = *s.plot;
+  s.axes.clear();
+  for (QCPAxis* a : plot.axisRect()->axes())
+    s.axes.push_back({a->tickLabelFont(), a->labelFont(), a->basePen(), a->tickPen(), a->subTickPen(), a->grid()->pen(),
+                      a->grid()->zeroLinePen(), a->tickLengthIn(), a->tickLengthOut(), a->subTickLengthIn(),
+                      a->subTickLengthOut(), a->labelPadding(), a->tickLabelPadding(),
+                      a->ticker() ? a->ticker()->tickCount() : 5});
+  s.penWidths.clear();
+  for (int i = 0; i < plot.plottableCount(); ++i) s.penWidths.push_back(plot.plottable(i)->pen().widthF());
+}
+
+void PlotPanel::applyScale(PlotState& s) {
+  QCustomPlot& plot = *s.plot;
+  const double k = scale_;
+  const QList<QCPAxis*> axes = plot.axisRect()->axes();
+  for (qsizetype i = 0; i < axes.size() && i < static_cast<qsizetype>(s.axes.size()); ++i) {
+    QCPAxis* a = axes[i];
+    const PlotState::AxisLook& look = s.axes[static_cast<std::size_t>(i)];
+    a->setTickLabelFont(scaledFont(look.tickFont, k));
+    a->setLabelFont(scaledFont(look.labelFont, k));  // the value axis label is fitted after this
+    a->setBasePen(scaledPen(look.basePen, k));
+    a->setTickPen(scaledPen(look.tickPen, k));
+    a->setSubTickPen(scaledPen(look.subTickPen, k));
+    a->grid()->setPen(scaledPen(look.gridPen, k));
+    a->grid()->setZeroLinePen(scaledPen(look.zeroPen, k));
+    a->setTickLength(scaled(look.tickIn, k), scaled(look.tickOut, k));
+    a->setSubTickLength(scaled(look.subTickIn, k), scaled(look.subTickOut, k));
+    a->setLabelPadding(scaled(look.labelPadding, k));
+    a->setTickLabelPadding(scaled(look.tickLabelPadding, k));
+  }
+  for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    QPen pen = p->pen();
+    pen.setWidthF(s.penWidths[static_cast<std::size_t>(i)] * k);
+    p->setPen(pen);
+  }
+  scaleItems(s);
+}
+
+// The marks of events and divergences (lines; their notes take the legend's font, which
+// is scaled already).
+void PlotPanel::scaleItems(PlotState& s) {
+  QCustomPlot& plot = *s.plot;
+  for (int i = 0; i < plot.itemCount(); ++i) {
+    auto* line = qobject_cast<QCPItemStraightLine*>(plot.item(i));
+    if (!line) continue;
+    if (!line->property(kBasePenProp).isValid()) line->setProperty(kBasePenProp, line->pen().widthF());
+    QPen pen = line->pen();
+    pen.setWidthF(line->property(kBasePenProp).toDouble() * scale_);
+    line->setPen(pen);
+  }
+}
+
+void PlotPanel::setScale(double scale) {
+  if (!(scale > 0)) return;
+  scale_ = scale;
+  for (PlotState& s : plots_) {
+    applyScale(s);
+    fitText(s);
+    s.plot->replot(QCustomPlot::rpQueuedReplot);
+  }
+  for (const Cell& c : cells_)
+    if (c.setScale) c.setScale(scale_);
+}
+
+QStringList PlotPanel::cellNames() const {
+  QStringList names;
+  for (const Cell& c : cells_) names << c.name;
+  return names;
+}
+
+QString PlotPanel::cellTitle(const QString& name) const {
+  for (const Cell& c : cells_)
+    if (c.name == name) return c.title;
+  return {};
+}
+
+QWidget* PlotPanel::cell(const QString& name) const {
+  for (const Cell& c : cells_)
+    if (c.name == name) return c.widget;
+  return nullptr;
+}
+
+void PlotPanel::addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale) {
+  widget->setParent(this);
+  if (setScale) setScale(scale_);
+  cells_.push_back({name, title, widget, std::move(setScale)});
+  relayout();
+}
+
+void PlotPanel::arrange(const QStringList& names, int perScreen, int page) {
+  chosen_ = names;
+  perScreen_ = perScreen;
+  page_ = page;
+  relayout();
+}
+
+// The cells arrange() chose, in the panel's order.
+QStringList PlotPanel::shownCells() const {
+  QStringList shown;
+  for (const Cell& c : cells_)
+    if (c.widget->isVisibleTo(const_cast<PlotPanel*>(this))) shown << c.name;
+  return shown;
+}
+
+int PlotPanel::pageCount() const {
+  if (perScreen_ <= 0) return 1;
+  int chosen = 0;
+  for (const Cell& c : cells_) chosen += chosen_.isEmpty() || chosen_.contains(c.name) ? 1 : 0;
+  return std::max(1, (chosen + perScreen_ - 1) / perScreen_);
+}
+
+void PlotPanel::relayout() {
+  std::vector<const Cell*> chosen;
+  for (const Cell& c : cells_)
+    if (perScreen_ <= 0 || chosen_.isEmpty() || chosen_.contains(c.name)) chosen.push_back(&c);
+  int columns = 2, rows = static_cast<int>((chosen.size() + 1) / 2);
+  std::vector<const Cell*> shown = chosen;
+  if (perScreen_ > 0) {
+    page_ = std::clamp(page_, 0, pageCount() - 1);
+    const QSize shape = pageGrid(perScreen_);
+    columns = shape.width(), rows = shape.height();
+    const std::size_t first = static_cast<std::size_t>(page_ * perScreen_);
+    shown.assign(chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first, chosen.size())),
+                 chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first + static_cast<std::size_t>(perScreen_), chosen.size())));
+  }
+  for (const Cell& c : cells_)
+    if (std::find(shown.begin(), shown.end(), &c) == shown.end()) c.widget->hide();
+  delete layout();  // the widgets stay, children of the panel
+  for (QWidget* f : fillers_) delete f;
+  fillers_.clear();
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setSpacing(4);
+  for (int i = 0; i < rows * columns; ++i) {
+    const int r = i / columns, c = i % columns;
+    if (i < static_cast<int>(shown.size())) {
+      grid->addWidget(shown[static_cast<std::size_t>(i)]->widget, r, c);
+      shown[static_cast<std::size_t>(i)]->widget->show();
+    } else if (perScreen_ > 0) {  // the last page keeps the size of the plots
+      auto* filler = new QWidget(this);
+      fillers_.push_back(filler);
+      grid->addWidget(filler, r, c);
+    }
+  }
+  for (int r = 0; r < rows; ++r) grid->setRowStretch(r, 1);
+  for (int c = 0; c < columns; ++c) grid->setColumnStretch(c, 1);
 }
 
 void PlotPanel::applyHidden(PlotState& s) {

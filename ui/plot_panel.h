@@ -9,12 +9,14 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <QElapsedTimer>
 #include <QSet>
 #include <qcustomplot.h>
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 
 #include "core/recording.h"
@@ -58,6 +60,29 @@ class PlotPanel : public QWidget {
 
   bool userView(Figure f) const { return plots_[static_cast<std::size_t>(f)].userView; }
 
+  // The cells of the grid, each a plot with a name (ui/plot_list.h): the six figures, then
+  // any other plot added. By default every cell is shown, two to a row.
+  QStringList cellNames() const;
+  QString cellTitle(const QString& name) const;
+  QWidget* cell(const QString& name) const;  // nullptr when there is no such cell
+  // Adds a plot after those there: `widget` (reparented into the panel), its title for
+  // menus, and how it scales its fonts and lines (called at once with the current scale).
+  void addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale);
+
+  // Shows only the cells `names` (in the panel's order; empty: all), `perScreen` to a
+  // screen (1, 2, 4 or 6: one, side by side, 2 × 2, 3 × 2), page `page` of them
+  // (clamped). perScreen = 0: every cell in the panel's own grid, two to a row.
+  void arrange(const QStringList& names, int perScreen, int page);
+  int perScreen() const { return perScreen_; }
+  int page() const { return page_; }
+  int pageCount() const;
+  QStringList shownCells() const;  // the cells on screen now
+
+  // Every font and line of the plots scaled by `scale` (1: the figures' own sizes): titles,
+  // axis and tick labels, legends, curves, axes, grids, ticks and marks.
+  void setScale(double scale);
+  double scale() const { return scale_; }
+
  signals:
   void readout(const QString& text);       // values under the cursor; empty when it left
   void exportRequested(Figure f);          // "Export this plot…" of the context menu
@@ -88,6 +113,20 @@ class PlotPanel : public QWidget {
     int legendColumns = 1;
     QSize legendIcon{40, 14};
     int legendSpacing = 24;
+    // What the figure set, before scaling (captured after each setupFigure).
+    struct AxisLook {
+      QFont tickFont, labelFont;
+      QPen basePen, tickPen, subTickPen, gridPen, zeroPen;
+      int tickIn = 0, tickOut = 0, subTickIn = 0, subTickOut = 0, labelPadding = 0, tickLabelPadding = 0;
+      int tickCount = 5;
+    };
+    std::vector<AxisLook> axes;
+    std::vector<double> penWidths;  // per plottable
+  };
+  struct Cell {
+    QString name, title;
+    QWidget* widget = nullptr;
+    std::function<void(double)> setScale;
   };
 
   void applyRanges(PlotState& s, bool final);
@@ -98,6 +137,10 @@ class PlotPanel : public QWidget {
   static bool visibleRanges(PlotState& s, QCPRange& keys, QCPRange& values);
   void applyHidden(PlotState& s);
   void fitText(PlotState& s);
+  void captureLook(PlotState& s);
+  void applyScale(PlotState& s);
+  void scaleItems(PlotState& s);
+  void relayout();
   static void hideStatusLine(QCustomPlot& plot);
   void onLegendClick(PlotState& s, QCPAbstractLegendItem* item);
   void onMouseMove(PlotState& s, QMouseEvent* event);
@@ -107,6 +150,11 @@ class PlotPanel : public QWidget {
   QElapsedTimer clock_;
   bool final_ = false;
   std::size_t nextPlot_ = 0;  // where the next showRuns starts, so every plot gets its turn
+  std::vector<Cell> cells_;   // the figures first, in kFigures order
+  QStringList chosen_;        // arrange(): the cells to show; empty: all
+  int perScreen_ = 0, page_ = 0;
+  double scale_ = 1.0;
+  std::vector<QWidget*> fillers_;  // empty places of a page's grid
 };
 
 }  // namespace fpi::ui

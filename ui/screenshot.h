@@ -2,11 +2,14 @@
 // Screenshot mode (SPEC.md §7 --screenshot): open the main window at a fixed size, let the
 // run finish, grab the whole window into a PNG file.
 
+#include <optional>
+
 #include <QSize>
 #include <QString>
 
 #include "core/comparison.h"
 #include "core/scenario.h"
+#include "ui/presentation.h"
 
 class QApplication;
 class QWidget;
@@ -22,9 +25,11 @@ inline constexpr QSize kScreenshotSize{1600, 1000};
 bool grabToPng(QWidget& window, const QString& path, QString* error);
 
 // Runs the window on `scenario` at `size` until its run has finished, then grabs it into
-// `path`. Returns the process exit status (0, or 1 with a message on stderr).
+// `path`; with `presentation`, in presentation mode at that size. Returns the process exit
+// status (0, or 1 with a message on stderr).
 int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
                   const std::vector<ControllerChoice>& controllers,
-                  const QString& path, QSize size = kScreenshotSize);
+                  const QString& path, QSize size = kScreenshotSize,
+                  const std::optional<PresentationSettings>& presentation = std::nullopt);
 
 }  // namespace fpi::ui
