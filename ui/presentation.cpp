@@ -135,7 +135,7 @@ void Presentation::addFixedWidth(QWidget* widget) { fixedWidths_.append({widget,
 void Presentation::setOn(bool on, bool fullScreen) {
   const bool wasOn = on_;
   on_ = on;
-  fullScreen_ = fullScreen;
+  if (on && !wasOn) fullScreen_ = fullScreen;  // leaving undoes what entering did
   if (on && !wasOn) stateBefore_ = window_->windowState();
   apply();
   applyWindow(wasOn);

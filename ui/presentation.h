@@ -44,7 +44,8 @@ class Presentation : public QObject {
 
   bool isOn() const { return on_; }
   // On: the choices take effect, full screen when `fullScreen` (a screenshot keeps the
-  // window's size, which stands for the screen). Off: the window as it was.
+  // window's size, which stands for the screen). Off: the window as it was (`fullScreen`
+  // is not looked at).
   void setOn(bool on, bool fullScreen = true);
   const PresentationSettings& settings() const { return settings_; }
   void setSettings(const PresentationSettings& s);

@@ -57,6 +57,29 @@ std::string singleKey(const Scenario& from, const Scenario& to) {
   return key;
 }
 
+// `now` with what a step changed from `from` to `to` taken to `to`'s values, so that a
+// step undone keeps what happened since (a change that took effect during the run and
+// became an event of it stays). A kind changed: all of `to` (a kind resets its keys).
+Scenario carried(const Scenario& now, const Scenario& from, const Scenario& to) {
+  for (const KeyRow* row : keysOf(to)) {
+    if (!isKindKey(row->key) || !row->get) continue;
+    const KeyRow* before = findKey(row->key, from);
+    if (!before || describe(before->get(from)) != describe(row->get(to))) return to;
+  }
+  Scenario s = now;
+  for (const KeyRow* row : keysOf(to)) {
+    if (row->type == ValueType::List || !row->get || !row->assign) continue;
+    const KeyRow* before = findKey(row->key, from);
+    const KeyRow* current = findKey(row->key, s);
+    if (!before || !current || describe(before->get(from)) == describe(row->get(to))) continue;
+    row->assign(s, row->get(to));
+  }
+  if (from.events != to.events) s.events = to.events;
+  if (from.disturbance != to.disturbance) s.disturbance = to.disturbance;
+  if (from.nominal.terms != to.nominal.terms) s.nominal.terms = to.nominal.terms;
+  return s;
+}
+
 }  // namespace
 
 QString describeChange(const Scenario& from, const Scenario& to) {
@@ -107,10 +130,10 @@ class EditStep : public QUndoCommand {
     setObsolete(before_ == after_);  // dragged back to where it started
     return true;
   }
-  void undo() override { history_->applyEdit(before_); }
+  void undo() override { history_->applyEdit(carried(history_->last_, after_, before_)); }
   void redo() override {
     if (first_) first_ = false;  // pushed after the panel changed: nothing to do
-    else history_->applyEdit(after_);
+    else history_->applyEdit(carried(history_->last_, before_, after_));
   }
 
  private:
