@@ -348,9 +348,10 @@ void PlotPanel::fitText(PlotState& s) {
     QString text = line;
     double pt = s.titlePt * k;
     while (pt > 9 * f && !fits(text, pt)) pt -= 0.5;
-    if (!fits(text, pt) && twoLines != line) {
-      text = twoLines;
-      for (pt = s.titlePt * k; pt > 8 * f && !fits(text, pt);) pt -= 0.5;
+    if ((!fits(text, pt) || k != 1.0) && twoLines != line) {  // scaled up: two lines if much larger
+      double pt2 = s.titlePt * k;
+      while (pt2 > 8 * f && !fits(twoLines, pt2)) pt2 -= 0.5;
+      if (!fits(text, pt) || pt2 > 1.25 * pt) text = twoLines, pt = pt2;
     }
     font.setPointSizeF(pt);
     title->setFont(font);
@@ -366,7 +367,19 @@ void PlotPanel::fitText(PlotState& s) {
       int rows, columns;
       bool compact;
       double pt;
+      bool clipped = true, tall = true;
     } best{n + 1, 1, false, s.legendPt * k};
+    // Scaled up (presentation), a legend keeps the scaled size when it fits in more rows, and
+    // goes below it only when its entries would be clipped or it would take more than a
+    // third of the plot's height otherwise.
+    auto better = [&](const Choice& c) {
+      if (k == 1.0) return c.rows < best.rows;
+      if (c.clipped != best.clipped) return !c.clipped;
+      if (c.tall != best.tall) return !c.tall;
+      const bool small = c.pt < 8 * k, bestSmall = best.pt < 8 * k;
+      if (small != bestSmall) return !small;
+      return c.rows < best.rows;
+    };
     const QSize compactIcon = QSize(24, 12) * k, icon = s.legendIcon * k;
     const int compactSpacing = static_cast<int>(std::lround(10 * k)), spacing = static_cast<int>(std::lround(s.legendSpacing * k));
     QFont font = legend.font();
@@ -380,7 +393,11 @@ void PlotPanel::fitText(PlotState& s) {
         int columns = std::min(s.legendColumns, n);
         while (columns > 1 && columns * widest + (columns - 1) * legend.columnSpacing() > available) --columns;
         const int rows = (n + columns - 1) / columns;
-        if (rows < best.rows) best = {rows, columns, compact, pt};
+        int rowHeight = 0;
+        for (int i = 0; i < legend.itemCount() && rowHeight == 0; ++i)
+          if (QCPLayoutElement* item = legend.item(i)) rowHeight = item->minimumOuterSizeHint().height();
+        const Choice c{rows, columns, compact, pt, columns == 1 && widest > available, rows * rowHeight > plot.height() / 3};
+        if (better(c)) best = c;
       }
     }
     font.setPointSizeF(best.pt);
