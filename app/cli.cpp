@@ -219,7 +219,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   if (parser.isSet(plots)) {
     QString why;
     const auto list = fpi::ui::parsePlotList(parser.value(plots), &why);
-    if (!list) return usageError("--plots: " + why);
+    if (!list) return usageError(tr("--plots: %1").arg(why));
     o.plots = *list;
   }
   if (parser.isSet(page)) {
