@@ -14,6 +14,7 @@
 
 #include "core/presets.h"
 #include "ui/events_editor.h"
+#include "ui/field_table.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
 #include "ui/undo.h"
@@ -184,7 +185,12 @@ void UndoTest::kindsEventsAndMapCellsAreNamedSteps() {
   undo->trigger();
   QCOMPARE(w->parameterPanel()->scenario().events, std::vector<Event>{e});
 
-  // Two keys at once (a cell of the stability map), and many.
+  w->parameterPanel()->disturbanceEditor()->addEntry(DisturbanceKind::Step);
+  QCOMPARE(undo->text(), QStringLiteral("Undo add disturbance"));
+  undo->trigger();
+  QVERIFY(w->parameterPanel()->scenario().disturbance.empty());
+
+    // Two keys at once (a cell of the stability map), and many.
   Scenario a, b;
   b.controller.lambda_a = 0.5;
   b.bufferLength = 8;
