@@ -42,7 +42,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(core)
 if(FPI_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test LinguistTools)
   find_package(QCustomPlotQt6 REQUIRED)
   add_subdirectory(ui)
   add_subdirectory(app)

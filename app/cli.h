@@ -44,6 +44,7 @@ struct Options {
   QStringList mergeDirs;            // --merge-sweep: the directories of the parts to join
   bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB
   CsvRowSelection csvRows;          // --csv-stride, --csv-window
+  QString language;                 // --lang: "hu", "en"; empty: the system's (or the window's saved choice)
   bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
 };
 

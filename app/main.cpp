@@ -9,6 +9,7 @@
 #include "app/cli.h"
 #include "app/headless.h"
 #include "ui/gui_main.h"
+#include "ui/language.h"
 
 namespace {
 
@@ -70,6 +71,11 @@ int main(int argc, char** argv) {
 
   defaultHandler = qInstallMessageHandler(filterMessages);
   QApplication app(argc, argv);
+  // --lang, else (in the window) the language its menu chose last, else the system's.
+  QString language = options.language;
+  if (language.isEmpty() && options.mode == fpi::app::Mode::Gui) language = fpi::ui::savedLanguage();
+  if (language.isEmpty()) language = fpi::ui::systemLanguage();
+  fpi::ui::setLanguage(language);
   if (options.mode == fpi::app::Mode::Headless) return fpi::app::runHeadless(options);
 
   fpi::ui::GuiOptions gui;

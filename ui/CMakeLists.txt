@@ -13,6 +13,8 @@ add_library(fpi_gui STATIC
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h
   kick_control.cpp kick_control.h
+  language.cpp language.h
+  language_menu.cpp language_menu.h
   live_changes.cpp live_changes.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
@@ -32,3 +34,14 @@ target_link_libraries(fpi_gui
 find_package(Threads REQUIRED)
 target_link_libraries(fpi_gui PRIVATE Threads::Threads)
 target_compile_options(fpi_gui PRIVATE -Wall -Wextra)
+
+# The translations (translations/*.ts, kept up to date by tools/update-translations.sh),
+# compiled by lrelease at build time and embedded under :/fpisim/i18n, so that the
+# installed program needs no files of its own for them.
+set(FPI_TS_FILES "${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts")
+qt_add_lrelease(fpi_gui TS_FILES ${FPI_TS_FILES} QM_FILES_OUTPUT_VARIABLE fpi_qm_files OPTIONS -silent)
+qt_add_resources(fpi_gui fpi_translations PREFIX /fpisim/i18n BASE "${CMAKE_CURRENT_BINARY_DIR}" FILES ${fpi_qm_files})
+
+# Writes translations/core_strings.cpp, the texts of core for lupdate (tools/core_strings.cpp).
+add_executable(fpi_core_strings "${PROJECT_SOURCE_DIR}/tools/core_strings.cpp")
+target_link_libraries(fpi_core_strings PRIVATE fpi_core)

@@ -11,13 +11,14 @@
 #include <QVBoxLayout>
 
 #include "core/rules.h"
+#include "ui/language.h"
 
 namespace fpi::ui {
 
 namespace {
 
 QString utf8(const std::string& s) { return QString::fromStdString(s); }
-QString kindName(DisturbanceKind k) { return QString::fromUtf8(toString(k).data(), static_cast<qsizetype>(toString(k).size())); }
+QString kindName(DisturbanceKind k) { return coreText(toString(k)); }
 QString number(double v) { return QString::fromStdString(formatNumber(v)); }
 
 }  // namespace
@@ -37,8 +38,8 @@ FieldTable::FieldTable(const std::vector<FieldRow>& fields, std::vector<Disturba
   }
   for (std::size_t f = 0; f < fields_.size(); ++f) {
     const FieldRow& row = fields_[f];
-    auto* h = new QTableWidgetItem(row.unit.empty() ? utf8(row.label) : QStringLiteral("%1 [%2]").arg(utf8(row.label), utf8(row.unit)));
-    h->setToolTip(QStringLiteral("<b>%1</b> (%2)<br>%3").arg(utf8(row.label), utf8(row.name), utf8(row.help)));
+    auto* h = new QTableWidgetItem(row.unit.empty() ? coreText(row.label) : QStringLiteral("%1 [%2]").arg(coreText(row.label), coreText(row.unit)));
+    h->setToolTip(QStringLiteral("<b>%1</b> (%2)<br>%3").arg(coreText(row.label), utf8(row.name), coreText(row.help)));
     table_->setHorizontalHeaderItem(static_cast<int>(f) + offset, h);
   }
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);

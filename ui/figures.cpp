@@ -59,23 +59,23 @@ struct FigureSpec {
 using C = Channel;
 // The nominal is drawn last and dashed, so a realised curve that lies on it shows through.
 constexpr SeriesSpec kTrajectory[] = {
-    {C::t, C::q, Value::Channel, false, 0, Qt::SolidLine, "realised"},
-    {C::t, C::qN, Value::Channel, true, 0, Qt::DashLine, "nominal"},
+    {C::t, C::q, Value::Channel, false, 0, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "realised")},
+    {C::t, C::qN, Value::Channel, true, 0, Qt::DashLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "nominal")},
 };
 // In the phase portrait the nominal ellipse repeats every period, so its dashes fill in:
 // it goes beneath, and the realised orbits stay visible where they reach it.
 constexpr SeriesSpec kPhase[] = {
-    {C::qN, C::qN_dot, Value::Channel, true, 0, Qt::DashLine, "nominal"},
-    {C::q, C::q_dot, Value::Channel, false, 0, Qt::SolidLine, "realised"},
+    {C::qN, C::qN_dot, Value::Channel, true, 0, Qt::DashLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "nominal")},
+    {C::q, C::q_dot, Value::Channel, false, 0, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "realised")},
 };
 // The realised q̈ is a wide band under the thin q̈ᴰᵉˢ: where the controller realises the
 // desired acceleration, both stay visible. q̈ᴰᵉˢ is solid, not dashed: with measurement
 // noise it is a dense zigzag, and dashing that is slow to draw and unreadable.
 constexpr SeriesSpec kAccelerations[] = {
-    {C::t, C::qdd_def, Value::Channel, false, 2, Qt::SolidLine, "deformed"},
-    {C::t, C::qdd, Value::Channel, false, 0, Qt::SolidLine, "realised", 2.0},
-    {C::t, C::qdd_des, Value::Channel, false, 1, Qt::SolidLine, "desired"},
-    {C::t, C::qN_ddot, Value::Channel, true, 0, Qt::DotLine, "nominal"},
+    {C::t, C::qdd_def, Value::Channel, false, 2, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "deformed")},
+    {C::t, C::qdd, Value::Channel, false, 0, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "realised"), 2.0},
+    {C::t, C::qdd_des, Value::Channel, false, 1, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "desired")},
+    {C::t, C::qN_ddot, Value::Channel, true, 0, Qt::DotLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "nominal")},
 };
 constexpr SeriesSpec kControl[] = {{C::t, C::u}};
 constexpr SeriesSpec kRotation[] = {{C::t, C::phi}};
@@ -83,19 +83,22 @@ constexpr SeriesSpec kError[] = {{C::t, C::q, Value::TrackingError}};
 
 const FigureSpec& spec(Figure f) {
   static const FigureSpec specs[] = {
-      {"trajectory", "Trajectory and nominal", false, "time", C::t, "position", C::q, kTrajectory},
-      {"phase", "Phase portrait", true, "position q", C::q, "velocity q̇", C::q_dot, kPhase},
-      {"accelerations", "Nominal, desired, deformed and realised acceleration", false, "time", C::t,
-       "acceleration", C::qdd, kAccelerations},
-      {"control", "Control force", false, "time", C::t, "control force u", C::u, kControl},
-      {"rotation", "Angle of the abstract rotation", false, "time", C::t, "rotation angle φ", C::phi,
+      {"trajectory", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Trajectory and nominal"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "position"), C::q, kTrajectory},
+      {"phase", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Phase portrait"), true, QT_TRANSLATE_NOOP("fpi::ui::Figures", "position q"), C::q, QT_TRANSLATE_NOOP("fpi::ui::Figures", "velocity q̇"), C::q_dot, kPhase},
+      {"accelerations", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Nominal, desired, deformed and realised acceleration"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "acceleration"), C::qdd, kAccelerations},
+      {"control", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Control force"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "control force u"), C::u, kControl},
+      {"rotation", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Angle of the abstract rotation"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "rotation angle φ"), C::phi,
        kRotation},
-      {"error", "Tracking error", false, "time", C::t, "tracking error e = qᴺ − q", C::q, kError},
+      {"error", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Tracking error"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "tracking error e = qᴺ − q"), C::q, kError},
   };
   return specs[static_cast<int>(f)];
 }
 
 QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+
+// A text of the tables above (marked with QT_TRANSLATE_NOOP) in the current language.
+QString translated(const char* english) { return QCoreApplication::translate("fpi::ui::Figures", english); }
 
 QString symbol(const SeriesSpec& s) {
   return s.kind == Value::TrackingError ? QStringLiteral("e") : text(info(s.value).label);
@@ -105,7 +108,7 @@ QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, i
   QString name = symbol(s);
   if (s.key != C::t)  // phase portrait: the pair of coordinates
     name = QStringLiteral("(%1, %2)").arg(text(info(s.key).label), name);
-  if (*s.role) name += QLatin1Char(' ') + QString::fromUtf8(s.role);
+  if (*s.role) name += QLatin1Char(' ') + translated(s.role);
   if (!s.nominal && runLabels.size() > 1 && !runLabels[run].isEmpty())
     name += QStringLiteral(" (%1)").arg(runLabels[run]);
   return name;
@@ -113,7 +116,7 @@ QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, i
 
 // The axis title with the unit of the plant's kind (an angle in rad for the pendulum).
 QString axisLabel(const char* quantity, Channel unitOf, int plantKind = 0) {
-  const QString q = QString::fromUtf8(quantity);
+  const QString q = translated(quantity);
   const QString sym = unitOf == C::t ? QStringLiteral(" ") + text(info(C::t).label) : QString();
   return QStringLiteral("%1%2 (%3)").arg(q, sym, QString::fromStdString(channelUnit(info(unitOf).unit, plantKind)));
 }
@@ -347,7 +350,8 @@ void updateStatusLine(QCustomPlot& plot) {
   bool diverged = false;
   for (int i = 0; i < status.size(); ++i) {
     if (status[i].isEmpty()) continue;
-    diverged = diverged || status[i].startsWith(QLatin1String("diverged"));
+    diverged = diverged || status[i].startsWith(QLatin1String("diverged")) ||
+               status[i].startsWith(QCoreApplication::translate("fpi::ui::Figures", "diverged"));
     parts << (labels.value(i).isEmpty() ? status[i] : labels[i] + QStringLiteral(" — ") + status[i]);
   }
   line->setText(parts.isEmpty() ? QStringLiteral(" ") : parts.join(QStringLiteral("     ·     ")));
@@ -458,7 +462,7 @@ void markDivergence(QCustomPlot& plot, int index, const RunRecord& run, const QS
   note->position->setCoords(t, 0.02 + 0.06 * index);
   note->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
   note->setPadding(QMargins(6, 2, 6, 2));
-  const QString when = QStringLiteral("diverged at t = %1 s").arg(QString::number(t, 'g', 6));
+  const QString when = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s").arg(QString::number(t, 'g', 6));
   note->setText(label.isEmpty() ? when : label + QLatin1Char(' ') + when);
   note->setFont(font);
   note->setColor(colour);
@@ -625,7 +629,7 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
       QCPAbstractPlottable* p = plot.plottable(i);
       if (runOf(p) != index) continue;
       const QString base = p->property(kBaseNameProp).toString();
-      p->setName(none ? base + QStringLiteral(" ≡ 0: no rotation without adaptation") : base);
+      p->setName(none ? base + QCoreApplication::translate("fpi::ui::Figures", " ≡ 0: no rotation without adaptation") : base);
     }
   }
   updateRanges(plot, fs);
@@ -679,7 +683,7 @@ bool writeSvg(QCustomPlot& plot, const QString& file, int width, int height, con
 
 std::string_view figureName(Figure f) { return spec(f).name; }
 
-QString figureTitle(Figure f) { return QString::fromUtf8(spec(f).title); }
+QString figureTitle(Figure f) { return translated(spec(f).title); }
 
 std::string_view formatExtension(ImageFormat f) {
   switch (f) {
@@ -701,13 +705,13 @@ QString statusText(const RunRecord& run) {
       const auto& t = run.recording[C::t];
       const QString at = num(t.empty() ? 0.0 : t.back()), of = num(run.scenario.duration_s);
       if (!o.reason.empty())
-        return QStringLiteral("stopped at t = %1 s of %2 s (%3)").arg(at, of, QString::fromStdString(o.reason));
-      return QStringLiteral("running: t = %1 s of %2 s").arg(at, of);
+        return QCoreApplication::translate("fpi::ui::Figures", "stopped at t = %1 s of %2 s (%3)").arg(at, of, QString::fromStdString(o.reason));
+      return QCoreApplication::translate("fpi::ui::Figures", "running: t = %1 s of %2 s").arg(at, of);
     }
     case RunStatus::Ok:
-      return QStringLiteral("completed, T = %1 s (%2 cycles)").arg(num(run.scenario.duration_s)).arg(o.steps);
+      return QCoreApplication::translate("fpi::ui::Figures", "completed, T = %1 s (%2 cycles)").arg(num(run.scenario.duration_s)).arg(o.steps);
     case RunStatus::Diverged: {
-      QString s = QStringLiteral("diverged at t = %1 s").arg(num(o.divergedAt_s.value_or(0.0)));
+      QString s = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s").arg(num(o.divergedAt_s.value_or(0.0)));
       if (!o.reason.empty()) s += QStringLiteral(": ") + QString::fromStdString(o.reason);
       return s;
     }
@@ -922,16 +926,16 @@ void thinNoisyLines(QCustomPlot& plot) {
 
 bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int width, int height, QString* error) {
   auto fail = [&](const QString& why) {
-    if (error) *error = QStringLiteral("cannot write '%1': %2").arg(qtPath(path), why);
+    if (error) *error = QCoreApplication::translate("fpi::ui::Figures", "cannot write '%1': %2").arg(qtPath(path), why);
     return false;
   };
-  if (width <= 0 || height <= 0) return fail(QStringLiteral("invalid image size %1 × %2").arg(width).arg(height));
+  if (width <= 0 || height <= 0) return fail(QCoreApplication::translate("fpi::ui::Figures", "invalid image size %1 × %2").arg(width).arg(height));
   if (QThread::currentThread() != plot.thread())
-    return fail(QStringLiteral("a plot can only be drawn in the GUI thread"));
+    return fail(QCoreApplication::translate("fpi::ui::Figures", "a plot can only be drawn in the GUI thread"));
   const QFileInfo target(path);
   const QDir dir = target.absoluteDir();
-  if (!dir.exists()) return fail(QStringLiteral("the directory '%1' does not exist").arg(qtPath(dir.path())));
-  if (target.isDir()) return fail(QStringLiteral("it is a directory"));
+  if (!dir.exists()) return fail(QCoreApplication::translate("fpi::ui::Figures", "the directory '%1' does not exist").arg(qtPath(dir.path())));
+  if (target.isDir()) return fail(QCoreApplication::translate("fpi::ui::Figures", "it is a directory"));
 
   // Hidden temporary in the same directory (same file system, so the rename is atomic);
   // the image format is passed explicitly, never guessed from this name.
@@ -964,8 +968,8 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
   for (auto& [curve, style] : dots) curve->setScatterStyle(style);
   if (!written || QFileInfo(part).size() <= 0) {
     QFile::remove(part);
-    return fail(QFileInfo(dir.path()).isWritable() ? QStringLiteral("the image could not be written")
-                                                   : QStringLiteral("the directory is not writable"));
+    return fail(QFileInfo(dir.path()).isWritable() ? QCoreApplication::translate("fpi::ui::Figures", "the image could not be written")
+                                                   : QCoreApplication::translate("fpi::ui::Figures", "the directory is not writable"));
   }
   std::error_code ec;
   std::filesystem::rename(partPath, finalPath, ec);  // replaces an existing file atomically
@@ -979,7 +983,7 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
 bool saveFigure(Figure f, const std::vector<RunView>& runs, ImageFormat format, const QString& path, int width,
                 int height, QString* error) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
-    if (error) *error = QStringLiteral("cannot write '%1': drawing a figure needs a QApplication").arg(qtPath(path));
+    if (error) *error = QCoreApplication::translate("fpi::ui::Figures", "cannot write '%1': drawing a figure needs a QApplication").arg(qtPath(path));
     return false;
   }
   QCustomPlot plot;

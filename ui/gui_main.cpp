@@ -74,7 +74,10 @@ int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options
   if (!options.screenshotPath.isEmpty())
     return runScreenshot(app, initial, options.sourceDescription, options.controllers, options.screenshotPath);
 
-  MainWindow window;
+  // On the heap: the Language menu replaces the window by a new one (ui/language_menu.h).
+  auto* first = new MainWindow;
+  first->setAttribute(Qt::WA_DeleteOnClose);
+  MainWindow& window = *first;
   if (!options.controllers.empty()) window.setControllers(options.controllers);
   window.show();
   Scenario start = initial;

@@ -6,6 +6,7 @@
 #include "core/keys.h"
 #include "core/plant_kinds.h"
 #include "core/rules.h"
+#include "ui/language.h"
 
 namespace fpi::ui {
 
@@ -14,24 +15,26 @@ namespace {
 QString utf8(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QString channelTable() {
-  QString t = QStringLiteral("<table><tr><th>Column</th><th>Symbol</th><th>Unit</th><th>Meaning</th></tr>");
+  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
+                  .arg(HelpPanel::tr("Column"), HelpPanel::tr("Symbol"), HelpPanel::tr("Unit"), HelpPanel::tr("Meaning"));
   for (const ChannelInfo& c : kChannels)
     t += QStringLiteral("<tr><td><code>%1</code></td><td>%2</td><td>%3</td><td>%4</td></tr>")
              .arg(utf8(c.csvName).toHtmlEscaped(), utf8(c.label).toHtmlEscaped(), utf8(c.unit).toHtmlEscaped(),
-                  utf8(c.description).toHtmlEscaped());
+                  coreText(c.description).toHtmlEscaped());
   return t + QStringLiteral("</table>");
 }
 
 // Every key of the scenario file, from the table of keys (core/keys.h).
 QString keyTableHtml() {
-  QString t = QStringLiteral("<table><tr><th>Key</th><th>Symbol</th><th>Unit</th><th>Values</th><th>Default</th>"
-                             "<th>Meaning</th></tr>");
+  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th><th>%5</th><th>%6</th></tr>")
+                  .arg(HelpPanel::tr("Key"), HelpPanel::tr("Symbol"), HelpPanel::tr("Unit"), HelpPanel::tr("Values"),
+                       HelpPanel::tr("Default"), HelpPanel::tr("Meaning"));
   const Scenario defaults;
   for (const KeyRow& row : keyTable()) {
     QString values;
     switch (row.type) {
-      case ValueType::Number: values = QString::fromStdString(ruleText(row.rule)); break;
-      case ValueType::Integer: values = QString::fromStdString(ruleOf(row)); break;
+      case ValueType::Number: values = coreText(ruleText(row.rule)); break;
+      case ValueType::Integer: values = HelpPanel::tr("an integer >= %1").arg(row.minimum); break;
       case ValueType::Boolean: values = QStringLiteral("true, false"); break;
       case ValueType::Choice: {
         QStringList c;
@@ -39,7 +42,7 @@ QString keyTableHtml() {
         values = c.join(QStringLiteral(", "));
         break;
       }
-      case ValueType::List: values = QStringLiteral("a list"); break;
+      case ValueType::List: values = HelpPanel::tr("a list"); break;
     }
     QString def;
     if (row.defaultValue) {
@@ -55,8 +58,8 @@ QString keyTableHtml() {
     if (!row.kindName.empty()) key += QStringLiteral("<br><small>%1</small>").arg(QString::fromStdString(row.kindName));
     if (!row.nominalKinds.empty())
       key += QStringLiteral("<br><small>%1</small>").arg(QString::fromStdString(row.nominalKinds));
-    QString meaning = QString::fromStdString(row.help).toHtmlEscaped();
-    if (row.eventable) meaning += QStringLiteral(" <i>An event may change it.</i>");
+    QString meaning = coreText(row.help).toHtmlEscaped();
+    if (row.eventable) meaning += QStringLiteral(" <i>%1</i>").arg(HelpPanel::tr("An event may change it."));
     t += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
              .arg(key, QString::fromStdString(row.symbol).toHtmlEscaped(), QString::fromStdString(row.unit).toHtmlEscaped(),
                   values.toHtmlEscaped(), def.toHtmlEscaped(), meaning);
@@ -66,10 +69,10 @@ QString keyTableHtml() {
 
 // The plant kinds and their restoring forces g(q, q̇).
 QString plantKindsHtml() {
-  QString t = QStringLiteral("<table><tr><th>Kind</th><th>Restoring force</th></tr>");
+  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th></tr>").arg(HelpPanel::tr("Kind"), HelpPanel::tr("Restoring force"));
   for (int k = 0; k < plantKindCount(); ++k)
     t += QStringLiteral("<tr><td><code>%1</code> — %2</td><td>%3</td></tr>")
-             .arg(QString::fromUtf8(plantKind(k).name), QString::fromUtf8(plantKind(k).title).toHtmlEscaped(),
+             .arg(QString::fromUtf8(plantKind(k).name), coreText(plantKind(k).title).toHtmlEscaped(),
                   QString::fromUtf8(plantKind(k).formula).toHtmlEscaped());
   return t + QStringLiteral("</table>");
 }
@@ -77,9 +80,11 @@ QString plantKindsHtml() {
 }  // namespace
 
 QString HelpPanel::html() {
-  QFile file(QStringLiteral(":/fpisim/help.html"));
+  // The page in the current language (help_hu.html), else the English one.
+  QFile file(QStringLiteral(":/fpisim/help_%1.html").arg(currentLanguage()));
+  if (!file.exists()) file.setFileName(QStringLiteral(":/fpisim/help.html"));
   QString page = file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll())
-                                                : QStringLiteral("<p>The help text is missing from this build.</p>");
+                                                : QStringLiteral("<p>%1</p>").arg(tr("The help text is missing from this build."));
   page.replace(QStringLiteral("<!--CHANNELS-->"), channelTable());
   page.replace(QStringLiteral("<!--KEYS-->"), keyTableHtml());
   page.replace(QStringLiteral("<!--PLANT-KINDS-->"), plantKindsHtml());

@@ -44,6 +44,8 @@
 #include "core/trajectory_csv.h"
 #include "ui/help_panel.h"
 #include "ui/kick_control.h"
+#include "ui/language.h"
+#include "ui/language_menu.h"
 #include "ui/map_view.h"
 #include "ui/metrics_panel.h"
 #include "ui/parameter_panel.h"
@@ -82,9 +84,16 @@ struct SpeedChoice {
   const char* text;
   double speed;
 };
-constexpr SpeedChoice kSpeeds[] = {{"0.1× real time", 0.1}, {"0.2× real time", 0.2}, {"0.5× real time", 0.5},
-                                   {"1× real time", 1.0},   {"2× real time", 2.0},   {"5× real time", 5.0},
-                                   {"10× real time", 10.0}, {"As fast as possible", 0.0}};
+constexpr SpeedChoice kSpeeds[] = {
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.1× real time"), 0.1},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.2× real time"), 0.2},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.5× real time"), 0.5},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "1× real time"), 1.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "2× real time"), 2.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "5× real time"), 5.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "10× real time"), 10.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "As fast as possible"), 0.0},
+};
 
 // A side of a run whose rows the window decimated: its first `cycles` cycles, computed
 // again from its scenario (runs are deterministic, so these are the rows it had).
@@ -405,6 +414,8 @@ void MainWindow::buildMenus() {
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
   view->addAction(map);
+  view->addSeparator();
+  addLanguageMenu(view, this);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
@@ -606,7 +617,7 @@ void MainWindow::startRun() {
   std::vector<QString> labels;
   for (const Variant& v : comparison_.variants) {
     sides.push_back(v.scenario);
-    labels.push_back(utf8(v.label));
+    labels.push_back(coreText(v.label));
   }
   changes_.reset(current_);
   const std::uint64_t generation = worker_->start(sides, speed_);

@@ -87,6 +87,8 @@ class MainWindow : public QMainWindow {
 
   // What tests (and screenshots) look at.
   const Scenario& scenario() const { return current_; }  // the scenario of the current run
+  const Options& options() const { return options_; }
+  const QString& sourceDescription() const { return source_; }
   const LiveRun& liveRun() const { return live_; }
   bool isRunActive() const { return live_.active(); }     // streaming (also while paused)
   // The run has ended and every plot shows all of it (runFinished has been emitted).

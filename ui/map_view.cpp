@@ -168,17 +168,17 @@ bool MapView::compute() {
         throw ScenarioError(e.key->currentText().toStdString() + ": " + error.detail());
       }
     }
-    if (axes[0].key == axes[1].key) throw ScenarioError("choose two different parameters for x and y");
+    if (axes[0].key == axes[1].key) throw ScenarioError(tr("choose two different parameters for x and y").toStdString());
     const std::uint64_t cells = combinationCount(axes);
     if (cells > kMaxMapCells)
-      throw ScenarioError(QStringLiteral("%1 × %2 = %3 cells; the map computes at most %4 — widen the steps or "
-                                         "narrow the ranges")
+      throw ScenarioError(tr("%1 × %2 = %3 cells; the map computes at most %4 — widen the steps or "
+                             "narrow the ranges")
                               .arg(axes[0].values.size())
                               .arg(axes[1].values.size())
                               .arg(cells)
                               .arg(kMaxMapCells)
                               .toStdString());
-    if (!source_) throw ScenarioError("there is no scenario to map");
+    if (!source_) throw ScenarioError(tr("there is no scenario to map").toStdString());
     plan = planSweep(source_(), axes);
   } catch (const ScenarioError& e) {
     // Without the command line's context ("--sweep combination …"): the detail names the key and value.

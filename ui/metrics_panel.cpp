@@ -69,7 +69,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->setRowCount(static_cast<int>(rows().size()));
   setPlantKind(0);
   table_->setColumnCount(1);
-  table_->setHorizontalHeaderItem(0, new QTableWidgetItem(QStringLiteral("run")));
+  table_->setHorizontalHeaderItem(0, new QTableWidgetItem(tr("run")));
   table_->ensurePolished();
   const int height = table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
                      2 * table_->frameWidth() + 2;

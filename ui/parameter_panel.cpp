@@ -19,6 +19,7 @@
 #include "core/presets.h"
 #include "ui/events_editor.h"
 #include "ui/field_table.h"
+#include "ui/language.h"
 #include "ui/parameter_widgets.h"
 
 namespace fpi::ui {
@@ -89,26 +90,26 @@ bool isKindKey(const KeyRow& row) {
 }  // namespace
 
 QString ParameterPanel::labelOf(const KeyRow& row) {
-  QString label = utf8(row.label);
-  if (!row.unit.empty()) label += QStringLiteral(" [%1]").arg(utf8(row.unit));
+  QString label = coreText(row.label);
+  if (!row.unit.empty()) label += QStringLiteral(" [%1]").arg(coreText(row.unit));
   return label;
 }
 
 QString ParameterPanel::toolTipOf(const KeyRow& row) {
   QString what;
   switch (row.type) {
-    case ValueType::Number: what = utf8(ruleText(row.rule)); break;
-    case ValueType::Integer: what = utf8(ruleOf(row)); break;
+    case ValueType::Number: what = coreText(ruleText(row.rule)); break;
+    case ValueType::Integer: what = tr("an integer >= %1").arg(row.minimum); break;
     default: break;
   }
-  QString head = QStringLiteral("<b>%1</b>").arg(utf8(row.label).toHtmlEscaped());
+  QString head = QStringLiteral("<b>%1</b>").arg(coreText(row.label).toHtmlEscaped());
   if (!row.symbol.empty() && row.label.find(row.symbol) == std::string::npos)
     head += QStringLiteral(" (%1)").arg(utf8(row.symbol).toHtmlEscaped());
   QStringList facts;
-  if (!row.unit.empty()) facts << utf8(row.unit).toHtmlEscaped();
+  if (!row.unit.empty()) facts << coreText(row.unit).toHtmlEscaped();
   if (!what.isEmpty()) facts << what.toHtmlEscaped();
   if (!facts.isEmpty()) head += QStringLiteral(" &nbsp;[%1]").arg(facts.join(QStringLiteral(", ")));
-  QString body = utf8(row.help).toHtmlEscaped();
+  QString body = coreText(row.help).toHtmlEscaped();
   if (row.eventable) body += tr(" An event may change it during a run.");
   return withMathFont(QStringLiteral("%1<br>%2<br><span style=\"color:gray\">%3</span>")
                           .arg(head, body, utf8(row.key).toHtmlEscaped()));
@@ -139,7 +140,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
       beyondHeader = true;
     }
     presetCombo_->addItem(QString::fromStdString(p.name), QString::fromStdString(p.name));
-    const QString description = QString::fromStdString(p.description).toHtmlEscaped();
+    const QString description = coreText(p.description).toHtmlEscaped();
     presetCombo_->setItemData(presetCombo_->count() - 1,
                               withMathFont(paper ? tr("Seed paper figures %1: %2").arg(QString::fromStdString(p.figures), description)
                                                  : description),
@@ -201,7 +202,7 @@ QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayou
   if (row.type == ValueType::Choice) {
     e.combo = new QComboBox(parent);
     e.combo->setObjectName(key);
-    for (const auto& c : row.choices) e.combo->addItem(utf8(c), utf8(c));
+    for (const auto& c : row.choices) e.combo->addItem(coreText(c), utf8(c));
     e.combo->setToolTip(tip);
     const KeyRow* r = &row;
     connect(e.combo, &QComboBox::activated, this, [this, r, combo = e.combo] {
@@ -413,7 +414,7 @@ QString ParameterPanel::presetName() const { return presetCombo_->currentData().
 void ParameterPanel::showPresetDescription() {
   const QString name = presetCombo_->currentData().toString();
   if (const Preset* p = name.isEmpty() ? nullptr : findPreset(name.toStdString())) {
-    const QString description = QString::fromStdString(p->description).toHtmlEscaped();
+    const QString description = coreText(p->description).toHtmlEscaped();
     presetDescription_->setText(withMathFont(p->figures.empty() ? tr("Beyond the paper — %1").arg(description)
                                                                 : tr("Seed figures %1 — %2")
                                                                       .arg(QString::fromStdString(p->figures), description)));

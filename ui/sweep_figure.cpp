@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <QCoreApplication>
+
 #include <qcustomplot.h>
 
 namespace fpi::ui {
@@ -78,7 +80,7 @@ QCPColorGradient viridis() {
 void addDivergedMarkers(QCustomPlot& plot, const QVector<double>& x, const QVector<double>& y, double size) {
   if (x.isEmpty()) return;
   auto* d = plot.addGraph();
-  d->setName(QString("diverged (%1)").arg(x.size()));
+  d->setName(QCoreApplication::translate("fpi::ui::SweepFigure", "diverged (%1)").arg(x.size()));
   d->setLineStyle(QCPGraph::lsNone);
   d->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, kDivergedColour, size));
   d->setPen(QPen(kDivergedColour, 2));
@@ -94,11 +96,11 @@ std::size_t divergedCount(const SweepResult& r) {
 
 QString titleOf(const SweepPlan& plan, const SweepResult& result) {
   const std::size_t diverged = divergedCount(result);
-  QString t = "rms tracking error over " + QString::number(plan.scenarios.size()) + " runs";
-  t += diverged ? QString(" — %1 of %2 diverged (marked ×)").arg(diverged).arg(result.completed)
-                : QString(" — none diverged");
+  QString t = QCoreApplication::translate("fpi::ui::SweepFigure", "rms tracking error over %1 runs").arg(plan.scenarios.size());
+  t += diverged ? QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 of %2 diverged (marked ×)").arg(diverged).arg(result.completed)
+                : QCoreApplication::translate("fpi::ui::SweepFigure", " — none diverged");
   if (result.completed < plan.scenarios.size())
-    t += QString(" — %1 not run").arg(plan.scenarios.size() - result.completed);
+    t += QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 not run").arg(plan.scenarios.size() - result.completed);
   return t;
 }
 
@@ -126,14 +128,14 @@ void drawLine(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resul
     }
   }
   auto* g = plot.addGraph();
-  g->setName("rms_error (converged runs)");
+  g->setName(QCoreApplication::translate("fpi::ui::SweepFigure", "rms_error (converged runs)"));
   g->setPen(QPen(QColor(0, 114, 178), 2));
   g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 6));
   g->setData(x, y, numeric);
   // Diverged runs have no rms error: crossed at the bottom of the converged ones.
   addDivergedMarkers(plot, dx, QVector<double>(dx.size(), std::isfinite(minY) ? minY : 1.0), 10);
   plot.xAxis->setLabel(QString::fromStdString(axis.key));
-  plot.yAxis->setLabel("rms error of q (m)");
+  plot.yAxis->setLabel(QCoreApplication::translate("fpi::ui::SweepFigure", "rms error of q (m)"));
   setRmsErrorAxis(plot.yAxis);
   plot.rescaleAxes();
   const double span = plot.xAxis->range().size();
@@ -232,7 +234,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
   scale->setType(QCPAxis::atRight);
   scale->setDataScaleType(QCPAxis::stLogarithmic);
   setRmsErrorAxis(scale->axis());
-  scale->axis()->setLabel("rms error of q (m), log scale");
+  scale->axis()->setLabel(QCoreApplication::translate("fpi::ui::SweepFigure", "rms error of q (m), log scale"));
   for (auto* map : maps) {
     map->setColorScale(scale);
     map->setGradient(viridis());
@@ -256,7 +258,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
   for (std::size_t p = 0; p < rects.size(); ++p) {
     if (dx[p].isEmpty()) continue;
     auto* d = plot.addGraph(rects[p]->axis(QCPAxis::atBottom), rects[p]->axis(QCPAxis::atLeft));
-    d->setName(QString("diverged (%1)").arg(diverged));
+    d->setName(QCoreApplication::translate("fpi::ui::SweepFigure", "diverged (%1)").arg(diverged));
     d->setLineStyle(QCPGraph::lsNone);
     d->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCross, kDivergedColour, panels == 1 ? 9 : 7));
     d->setPen(QPen(kDivergedColour, 2));
@@ -279,7 +281,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
     const auto ix = toIndex(ax, operatingPoint->first), iy = toIndex(ay, operatingPoint->second);
     if (ix && iy) {
       auto* p = plot.addGraph();
-      p->setName("current scenario");
+      p->setName(QCoreApplication::translate("fpi::ui::SweepFigure", "current scenario"));
       p->setLineStyle(QCPGraph::lsNone);
       p->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, Qt::white, QColor(0, 0, 0), 14));
       p->setPen(QPen(Qt::white, 3));
@@ -340,7 +342,7 @@ void drawSweep(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resu
     if (plan.axes.size() > 2) {
       QStringList keys;
       for (std::size_t a = 2; a < plan.axes.size(); ++a) keys << QString::fromStdString(plan.axes[a].key);
-      title->setText(titleOf(plan, result) + "\none map per value of " + keys.join(" × "));
+      title->setText(titleOf(plan, result) + "\n" + QCoreApplication::translate("fpi::ui::SweepFigure", "one map per value of %1").arg(keys.join(" × ")));
     }
     drawHeatMap(plot, plan, result, operatingPoint);
   }
@@ -352,7 +354,7 @@ std::optional<QString> sweepFigureUnavailable(const SweepPlan& plan) {
   if (panels <= kMaxSweepPanels) return std::nullopt;
   QStringList keys;
   for (std::size_t a = 2; a < plan.axes.size(); ++a) keys << QString::fromStdString(plan.axes[a].key);
-  return QString("%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in "
+  return QCoreApplication::translate("fpi::ui::SweepFigure", "%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in "
                  "sweep.csv")
       .arg(panels)
       .arg(keys.join(" × "))

@@ -68,6 +68,30 @@ add_test(NAME ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow
 set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES
   TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 
+# The Hungarian translation: the Language menu, and the translations of core's texts.
+add_executable(fpi_language_tests test_language.cpp)
+set_target_properties(fpi_language_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_language_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_language_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_language_tests ui.language 60
+    everyTextOfCoreHasAHungarianTranslation
+    unknownLanguageIsRefused
+    menuSwitchesTheWindowToHungarianAndBack
+    languageSetBeforeTheWindowOpens)
+# The committed translations/fpilab_hu.ts: complete, and up to date with the sources
+# (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what
+# tools/core_strings.cpp writes).
+add_test(NAME translations.complete
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_check.py
+          ${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts)
+add_test(NAME translations.upToDate
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_check.py
+          ${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts --lupdate $<TARGET_FILE:Qt6::lupdate>
+          --source-dir ${PROJECT_SOURCE_DIR} --core-strings $<TARGET_FILE:fpi_core_strings>
+          --work ${CMAKE_CURRENT_BINARY_DIR}/translations-check)
+set_tests_properties(translations.complete translations.upToDate PROPERTIES TIMEOUT 60 LABELS ui)
+
 # The real executable's --screenshot (SPEC.md §7), offscreen.
 if(TARGET fpisim)
   add_test(NAME ui.window.screenshotCommandLine

@@ -1,0 +1,2107 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="hu_HU">
+<context>
+    <name>EventsEditor</name>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>sets</source>
+        <translation>beállítja</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run: each takes effect at the start of the first cycle with t ≥ its time. Changes made while a paced run is in progress are added here.</source>
+        <translation>Paraméterváltozások futás közben: mindegyik az első olyan ciklus elején lép életbe, amelyre t ≥ az időpontja. Az ütemezett futás közben végzett változtatások ide kerülnek.</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Hozzáadás…</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Szerkesztés…</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Eltávolítás</translation>
+    </message>
+    <message>
+        <source>Event</source>
+        <translation>Esemény</translation>
+    </message>
+    <message>
+        <source>Time t [s]</source>
+        <translation>Időpont t [s]</translation>
+    </message>
+    <message>
+        <source>key</source>
+        <translation>kulcs</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>érték</translation>
+    </message>
+    <message>
+        <source>Add key</source>
+        <translation>Kulcs hozzáadása</translation>
+    </message>
+    <message>
+        <source>Remove key</source>
+        <translation>Kulcs eltávolítása</translation>
+    </message>
+</context>
+<context>
+    <name>FieldTable</name>
+    <message>
+        <source>Kind</source>
+        <translation>Fajta</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Hozzáadás</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Eltávolítás</translation>
+    </message>
+</context>
+<context>
+    <name>HelpPanel</name>
+    <message>
+        <source>Column</source>
+        <translation>Oszlop</translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation>Jel</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Mértékegység</translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation>Jelentés</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Kulcs</translation>
+    </message>
+    <message>
+        <source>Values</source>
+        <translation>Értékek</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Alapérték</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source>a list</source>
+        <translation>lista</translation>
+    </message>
+    <message>
+        <source>An event may change it.</source>
+        <translation>Esemény megváltoztathatja.</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>Fajta</translation>
+    </message>
+    <message>
+        <source>Restoring force</source>
+        <translation>Visszatérítő erő</translation>
+    </message>
+    <message>
+        <source>The help text is missing from this build.</source>
+        <translation>A súgó szövege hiányzik ebből a változatból.</translation>
+    </message>
+</context>
+<context>
+    <name>KickControl</name>
+    <message>
+        <source>Kick</source>
+        <translation>Lökés</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Kick&lt;/b&gt;&lt;br&gt;A pulse force on the plant, of this amplitude and width, from the current time of the run in progress on (&quot;a finger on the axle&quot;). It is added to the scenario&apos;s disturbance list, so saving the scenario keeps it; the run is not restarted.</source>
+        <translation>&lt;b&gt;Lökés&lt;/b&gt;&lt;br&gt;Ekkora amplitúdójú és szélességű impulzuserő a szakaszon, a folyamatban lévő futás aktuális időpontjától („egy ujj a tengelyen”). A forgatókönyv zavarási listájához adódik, így a forgatókönyv mentése megőrzi; a futás nem indul újra.</translation>
+    </message>
+    <message>
+        <source>Amplitude of the kick (N; a torque in N·m for the pendulum)</source>
+        <translation>A lökés amplitúdója (N; ingánál nyomaték N·m-ben)</translation>
+    </message>
+    <message>
+        <source>How long the kick lasts (ms)</source>
+        <translation>A lökés időtartama (ms)</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Values under the mouse cursor</source>
+        <translation>Az egérmutató alatti értékek</translation>
+    </message>
+    <message>
+        <source>Simulated time of the run so far, of its duration T</source>
+        <translation>A futás eddigi szimulált ideje a T időtartamból</translation>
+    </message>
+    <message>
+        <source>&amp;Open scenario…</source>
+        <translation>Forgatókönyv &amp;megnyitása…</translation>
+    </message>
+    <message>
+        <source>Load a scenario file (JSON, SPEC.md §6)</source>
+        <translation>Forgatókönyvfájl betöltése (JSON, SPEC.md §6)</translation>
+    </message>
+    <message>
+        <source>&amp;Save scenario…</source>
+        <translation>Forgatókönyv &amp;mentése…</translation>
+    </message>
+    <message>
+        <source>Save the current scenario as JSON</source>
+        <translation>Az aktuális forgatókönyv mentése JSON-ként</translation>
+    </message>
+    <message>
+        <source>&amp;Export data (CSV)…</source>
+        <translation>&amp;Adatok exportálása (CSV)…</translation>
+    </message>
+    <message>
+        <source>Write the recorded channels of the run as trajectory CSV (SPEC.md §7)</source>
+        <translation>A futás rögzített csatornáinak kiírása trajektória-CSV-ként (SPEC.md §7)</translation>
+    </message>
+    <message>
+        <source>Export &amp;figures…</source>
+        <translation>Á&amp;brák exportálása…</translation>
+    </message>
+    <message>
+        <source>Save one plot or all six as PNG, SVG or PDF</source>
+        <translation>Egy vagy mind a hat grafikon mentése PNG, SVG vagy PDF formátumban</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Kilépés</translation>
+    </message>
+    <message>
+        <source>Close the window</source>
+        <translation>Az ablak bezárása</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Futtatás</translation>
+    </message>
+    <message>
+        <source>Start the run from t = 0, or resume a paused run</source>
+        <translation>A futás indítása t = 0-tól, vagy a szüneteltetett futás folytatása</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Szünet</translation>
+    </message>
+    <message>
+        <source>Pause or resume the run</source>
+        <translation>A futás szüneteltetése vagy folytatása</translation>
+    </message>
+    <message>
+        <source>Run / pause</source>
+        <translation>Futtatás / szünet</translation>
+    </message>
+    <message>
+        <source>Pause a running run, otherwise run</source>
+        <translation>A futó futás szüneteltetése, egyébként futtatás</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Leállítás</translation>
+    </message>
+    <message>
+        <source>End the run here; the plots keep what was computed</source>
+        <translation>A futás befejezése itt; a grafikonok megtartják a kiszámított részt</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Újraindítás</translation>
+    </message>
+    <message>
+        <source>Restart the run from t = 0 and reset the plot views</source>
+        <translation>A futás újraindítása t = 0-tól és a grafikonnézetek visszaállítása</translation>
+    </message>
+    <message>
+        <source>Reset plot &amp;views</source>
+        <translation>Grafikon&amp;nézetek visszaállítása</translation>
+    </message>
+    <message>
+        <source>Undo zoom and pan in every plot</source>
+        <translation>Nagyítás és eltolás visszavonása minden grafikonon</translation>
+    </message>
+    <message>
+        <source>&amp;About FPI Lab</source>
+        <translation>Az FPI Lab &amp;névjegye</translation>
+    </message>
+    <message>
+        <source>Version and reference</source>
+        <translation>Verzió és hivatkozás</translation>
+    </message>
+    <message>
+        <source>About FPI Lab</source>
+        <translation>Az FPI Lab névjegye</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;FPI Lab %1&lt;/b&gt;&lt;p&gt;Simulator of the fixed point iteration-based adaptive controller in its multiple-components form (abstract rotation), controlling a time-delayed van der Pol oscillator through an imprecise model.&lt;/p&gt;&lt;p&gt;Method: “Multiple Components Fixed Point Iteration in the Adaptive Control of Single Variable 2nd Order Systems”, J. K. Tar’s school, Óbuda University.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;FPI Lab %1&lt;/b&gt;&lt;p&gt;A fixpont-iteráción alapuló adaptív szabályozó többkomponensű (absztrakt forgatásos) változatának szimulátora, amely egy késleltetett van der Pol-oszcillátort szabályoz pontatlan modell segítségével.&lt;/p&gt;&lt;p&gt;Módszer: „Multiple Components Fixed Point Iteration in the Adaptive Control of Single Variable 2nd Order Systems”, Tar József iskolája, Óbudai Egyetem.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source> Speed </source>
+        <translation> Sebesség </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Speed&lt;/b&gt;&lt;br&gt;Simulated time per wall-clock time. &quot;As fast as possible&quot; computes a whole run at once (a default run of 10 000 cycles takes milliseconds), so a parameter change shows its effect immediately; the real-time speeds let you watch a run unfold. Changing the speed does not restart the run.</source>
+        <translation>&lt;b&gt;Sebesség&lt;/b&gt;&lt;br&gt;Szimulált idő valós időegységenként. A „Lehető leggyorsabban” egyszerre számol ki egy teljes futást (egy 10 000 ciklusos alapfutás ezredmásodpercekig tart), így egy paraméter változtatásának hatása azonnal látszik; a valós idejű sebességekkel végig lehet követni a futást. A sebesség változtatása nem indítja újra a futást.</translation>
+    </message>
+    <message>
+        <source>  Controller </source>
+        <translation>  Szabályozó </translation>
+    </message>
+    <message>
+        <source>Adaptive</source>
+        <translation>Adaptív</translation>
+    </message>
+    <message>
+        <source>Non-adaptive</source>
+        <translation>Nem adaptív</translation>
+    </message>
+    <message>
+        <source>Both (twins, same noise)</source>
+        <translation>Mindkettő (ikrek, azonos zaj)</translation>
+    </message>
+    <message>
+        <source>Three: non-adaptive, rotation, RFPT</source>
+        <translation>Három: nem adaptív, forgatás, RFPT</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Controller&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptive: the deformation (the abstract rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. Three: the non-adaptive controller, the abstract rotation and RFPT on the same noise and events, with their metrics divided by the non-adaptive ones.</source>
+        <translation>&lt;b&gt;Szabályozó&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptív: a deformáció (az absztrakt forgatás vagy az RFPT) adaptálja a kívánt gyorsulást. Nem adaptív: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t. Mindkettő: a kettő egymás mellett fut azonos mérési zajjal, és minden grafikonon egymásra rajzolódik. Három: a nem adaptív szabályozó, az absztrakt forgatás és az RFPT azonos zajjal és eseményekkel, mérőszámaikat a nem adaptív mérőszámaival osztva.</translation>
+    </message>
+    <message>
+        <source>A kick needs a run in progress (Run at a real-time speed)</source>
+        <translation>A lökéshez folyamatban lévő futás kell (futtatás valós idejű sebességgel)</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Paraméterek</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>Mérőszámok</translation>
+    </message>
+    <message>
+        <source>SPEC.md §7 metrics of each run so far, side by side for twins</source>
+        <translation>Az egyes futások eddigi mérőszámai (SPEC.md §7), ikreknél egymás mellett</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Súgó</translation>
+    </message>
+    <message>
+        <source>Stability map</source>
+        <translation>Stabilitási térkép</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Súgó</translation>
+    </message>
+    <message>
+        <source>Show the explanation of the method, the plots and the symbols (F1)</source>
+        <translation>A módszer, a grafikonok és a jelölések magyarázata (F1)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fájl</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>F&amp;uttatás</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Nézet</translation>
+    </message>
+    <message>
+        <source>Stability &amp;map…</source>
+        <translation>Stabilitási &amp;térkép…</translation>
+    </message>
+    <message>
+        <source>Heat map of the rms error over two parameters of the current scenario</source>
+        <translation>Az rms hiba hőtérképe az aktuális forgatókönyv két paramétere szerint</translation>
+    </message>
+    <message>
+        <source>Not run: %1</source>
+        <translation>Nem futott: %1</translation>
+    </message>
+    <message>
+        <source>Invalid parameters — the plots show the last valid run</source>
+        <translation>Érvénytelen paraméterek — a grafikonok az utolsó érvényes futást mutatják</translation>
+    </message>
+    <message>
+        <source>Changed during the run: it goes on with the new values from the next cycle</source>
+        <translation>Futás közben módosítva: a következő ciklustól az új értékekkel folytatódik</translation>
+    </message>
+    <message>
+        <source>preset %1</source>
+        <translation>%1 előbeállítás</translation>
+    </message>
+    <message>
+        <source>custom scenario</source>
+        <translation>egyéni forgatókönyv</translation>
+    </message>
+    <message>
+        <source>FPI Lab — %1 (%2)</source>
+        <translation>FPI Lab — %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Not loaded from the map: %1</source>
+        <translation>Nem töltődött be a térképről: %1</translation>
+    </message>
+    <message>
+        <source>t = %1 s of %2 s</source>
+        <translation>t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Kész</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Szüneteltetve</translation>
+    </message>
+    <message>
+        <source>Running at %1× real time</source>
+        <translation>Fut %1× valós idejű sebességgel</translation>
+    </message>
+    <message>
+        <source>Running as fast as possible</source>
+        <translation>Fut a lehető leggyorsabban</translation>
+    </message>
+    <message>
+        <source>The run failed: %1</source>
+        <translation>A futás sikertelen: %1</translation>
+    </message>
+    <message>
+        <source>Stopped at t = %1 s</source>
+        <translation>Leállítva t = %1 s-nál</translation>
+    </message>
+    <message>
+        <source>Ended (diverged) after %1 ms</source>
+        <translation>Véget ért (divergált) %1 ms után</translation>
+    </message>
+    <message>
+        <source>Completed in %1 ms</source>
+        <translation>Befejeződött %1 ms alatt</translation>
+    </message>
+    <message>
+        <source>%1 run diverged at t = %2 s: %3 — the plots show the %4 computed cycles.</source>
+        <translation>A(z) %1 futás divergált t = %2 s-nál: %3 — a grafikonok a %4 kiszámított ciklust mutatják.</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Folytatás</translation>
+    </message>
+    <message>
+        <source>Not loaded: %1. The previous scenario is kept.</source>
+        <translation>Nem töltődött be: %1. Az előző forgatókönyv marad.</translation>
+    </message>
+    <message>
+        <source>Scenario saved to %1</source>
+        <translation>Forgatókönyv mentve: %1</translation>
+    </message>
+    <message>
+        <source>there is no run to export yet</source>
+        <translation>még nincs exportálható futás</translation>
+    </message>
+    <message>
+        <source>Data written to %1</source>
+        <translation>Adatok kiírva: %1</translation>
+    </message>
+    <message>
+        <source>Figure written to %1</source>
+        <translation>Ábra kiírva: %1</translation>
+    </message>
+    <message>
+        <source>cannot write figures into &apos;%1&apos;: the directory does not exist</source>
+        <translation>nem írhatók ábrák ide: &apos;%1&apos;: a mappa nem létezik</translation>
+    </message>
+    <message>
+        <source>Six figures written to %1</source>
+        <translation>Hat ábra kiírva ide: %1</translation>
+    </message>
+    <message>
+        <source>Open scenario</source>
+        <translation>Forgatókönyv megnyitása</translation>
+    </message>
+    <message>
+        <source>Scenario (*.json);;All files (*)</source>
+        <translation>Forgatókönyv (*.json);;Minden fájl (*)</translation>
+    </message>
+    <message>
+        <source>Save scenario</source>
+        <translation>Forgatókönyv mentése</translation>
+    </message>
+    <message>
+        <source>Scenario (*.json)</source>
+        <translation>Forgatókönyv (*.json)</translation>
+    </message>
+    <message>
+        <source>Export data</source>
+        <translation>Adatok exportálása</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export figures</source>
+        <translation>Ábrák exportálása</translation>
+    </message>
+    <message>
+        <source>All six plots (into a folder)</source>
+        <translation>Mind a hat grafikon (egy mappába)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Tallózás…</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Grafikon</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Formátum</translation>
+    </message>
+    <message>
+        <source>Size (px)</source>
+        <translation>Méret (px)</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Mentés ide</translation>
+    </message>
+    <message>
+        <source>Folder for the figures</source>
+        <translation>Az ábrák mappája</translation>
+    </message>
+    <message>
+        <source>Export figure</source>
+        <translation>Ábra exportálása</translation>
+    </message>
+    <message>
+        <source>Image (*.%1)</source>
+        <translation>Kép (*.%1)</translation>
+    </message>
+</context>
+<context>
+    <name>MapView</name>
+    <message>
+        <source>Parameter</source>
+        <translation>Paraméter</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>ettől</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>eddig</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>lépés</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <source>The scenario key on this axis (SPEC.md §6)</source>
+        <translation>A tengelyhez tartozó forgatókönyvkulcs (SPEC.md §6)</translation>
+    </message>
+    <message>
+        <source>Compute map</source>
+        <translation>Térkép számítása</translation>
+    </message>
+    <message>
+        <source>Run every combination of the two ranges from the current scenario, in parallel</source>
+        <translation>A két tartomány minden kombinációjának futtatása az aktuális forgatókönyvből, párhuzamosan</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Mégse</translation>
+    </message>
+    <message>
+        <source>%v of %m runs</source>
+        <translation>%v / %m futás</translation>
+    </message>
+    <message>
+        <source>Choose two parameters and their ranges, then compute the map.</source>
+        <translation>Válasszon két paramétert és tartományukat, majd számítsa ki a térképet.</translation>
+    </message>
+    <message>
+        <source>rms tracking error of each combination (log colour scale); × diverged; ○ the current scenario. Click a cell to run the simulation with its two values.</source>
+        <translation>Az egyes kombinációk rms követési hibája (logaritmikus színskála); × divergált; ○ az aktuális forgatókönyv. Egy cellára kattintva a szimuláció annak két értékével fut.</translation>
+    </message>
+    <message>
+        <source>choose two different parameters for x and y</source>
+        <translation>x-hez és y-hoz két különböző paramétert válasszon</translation>
+    </message>
+    <message>
+        <source>%1 × %2 = %3 cells; the map computes at most %4 — widen the steps or narrow the ranges</source>
+        <translation>%1 × %2 = %3 cella; a térkép legfeljebb %4 cellát számol — növelje a lépéseket vagy szűkítse a tartományokat</translation>
+    </message>
+    <message>
+        <source>there is no scenario to map</source>
+        <translation>nincs forgatókönyv a térképhez</translation>
+    </message>
+    <message>
+        <source>Not computed: %1</source>
+        <translation>Nem számolódott: %1</translation>
+    </message>
+    <message>
+        <source>Computing %1 runs…</source>
+        <translation>%1 futás számítása…</translation>
+    </message>
+    <message>
+        <source>Cancelled: %1 of %2 runs computed (grey cells were not run).</source>
+        <translation>Megszakítva: %2 futásból %1 számolódott ki (a szürke cellák nem futottak).</translation>
+    </message>
+    <message>
+        <source>%1 runs in %2 s. Click a cell to run the simulation with its values.</source>
+        <translation>%1 futás %2 s alatt. Egy cellára kattintva a szimuláció annak értékeivel fut.</translation>
+    </message>
+</context>
+<context>
+    <name>MetricsPanel</name>
+    <message>
+        <source>status</source>
+        <translation>állapot</translation>
+    </message>
+    <message>
+        <source>running, ok, stopped, or diverged at t (SPEC.md §5)</source>
+        <translation>fut, rendben, leállítva, vagy divergált t-nél (SPEC.md §5)</translation>
+    </message>
+    <message>
+        <source>cycles</source>
+        <translation>ciklusok</translation>
+    </message>
+    <message>
+        <source>control cycles computed</source>
+        <translation>kiszámított szabályozási ciklusok</translation>
+    </message>
+    <message>
+        <source>rms error</source>
+        <translation>rms hiba</translation>
+    </message>
+    <message>
+        <source>root mean square of e = qᴺ − q (exact q)</source>
+        <translation>e = qᴺ − q négyzetes középértéke (pontos q)</translation>
+    </message>
+    <message>
+        <source>max |e|</source>
+        <translation>max |e|</translation>
+    </message>
+    <message>
+        <source>largest tracking error</source>
+        <translation>legnagyobb követési hiba</translation>
+    </message>
+    <message>
+        <source>IAE</source>
+        <translation>IAE</translation>
+    </message>
+    <message>
+        <source>integrated absolute error Σ|e|·δt</source>
+        <translation>integrált abszolút hiba Σ|e|·δt</translation>
+    </message>
+    <message>
+        <source>ISE</source>
+        <translation>ISE</translation>
+    </message>
+    <message>
+        <source>integrated squared error Σe²·δt</source>
+        <translation>integrált négyzetes hiba Σe²·δt</translation>
+    </message>
+    <message>
+        <source>rms u</source>
+        <translation>rms u</translation>
+    </message>
+    <message>
+        <source>root mean square of the control force</source>
+        <translation>a vezérlő erő négyzetes középértéke</translation>
+    </message>
+    <message>
+        <source>max |u|</source>
+        <translation>max |u|</translation>
+    </message>
+    <message>
+        <source>largest control force</source>
+        <translation>legnagyobb vezérlő erő</translation>
+    </message>
+    <message>
+        <source>control effort</source>
+        <translation>beavatkozási energia</translation>
+    </message>
+    <message>
+        <source>Σu²·δt</source>
+        <translation>Σu²·δt</translation>
+    </message>
+    <message>
+        <source>diverged at</source>
+        <translation>divergált ekkor</translation>
+    </message>
+    <message>
+        <source>t of the cycle that broke a rule of SPEC.md §5</source>
+        <translation>annak a ciklusnak a t-je, amely megsértette a SPEC.md §5 egy szabályát</translation>
+    </message>
+    <message>
+        <source>Metrics of SPEC.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
+        <translation>A SPEC.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>futás</translation>
+    </message>
+    <message>
+        <source>ratio</source>
+        <translation>arány</translation>
+    </message>
+    <message>
+        <source>%1 ÷</source>
+        <translation>%1 ÷</translation>
+    </message>
+    <message>
+        <source>%1 ÷ %2: below 1 where the %1 run has the smaller value</source>
+        <translation>%1 ÷ %2: 1 alatti, ahol a(z) %1 futás értéke a kisebb</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>leállítva</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>fut</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>rendben</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergált</translation>
+    </message>
+    <message>
+        <source>diverged at t = %1 s: %2</source>
+        <translation>divergált t = %1 s-nál: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterPanel</name>
+    <message>
+        <source>Controller</source>
+        <translation>Szabályozó</translation>
+    </message>
+    <message>
+        <source>RFPT deformation</source>
+        <translation>RFPT-deformáció</translation>
+    </message>
+    <message>
+        <source>Timing &amp;&amp; noise</source>
+        <translation>Időzítés &amp;&amp; zaj</translation>
+    </message>
+    <message>
+        <source>Plant (exact)</source>
+        <translation>Szakasz (pontos)</translation>
+    </message>
+    <message>
+        <source>Model (approximate)</source>
+        <translation>Modell (közelítő)</translation>
+    </message>
+    <message>
+        <source>Nominal trajectory</source>
+        <translation>Névleges trajektória</translation>
+    </message>
+    <message>
+        <source>Disturbance forces</source>
+        <translation>Zavaró erők</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Események</translation>
+    </message>
+    <message>
+        <source>The fixed point iteration-based adaptive controller (SPEC.md §2, §3, §9.2)</source>
+        <translation>A fixpont-iteráción alapuló adaptív szabályozó (SPEC.md §2, §3, §9.2)</translation>
+    </message>
+    <message>
+        <source>The Robust Fixed Point Transformation (SPEC.md §9.2)</source>
+        <translation>A robusztus fixpont-transzformáció (RFPT, SPEC.md §9.2)</translation>
+    </message>
+    <message>
+        <source>Control cycle, run length and measurement noise (SPEC.md §2, §4)</source>
+        <translation>Szabályozási ciklus, futáshossz és mérési zaj (SPEC.md §2, §4)</translation>
+    </message>
+    <message>
+        <source>The system that is really controlled (SPEC.md §1, §9.1)</source>
+        <translation>A ténylegesen szabályozott rendszer (SPEC.md §1, §9.1)</translation>
+    </message>
+    <message>
+        <source>The imprecise model the controller computes its force from (hatted symbols)</source>
+        <translation>A pontatlan modell, amelyből a szabályozó az erőt számítja (kalapos jelölések)</translation>
+    </message>
+    <message>
+        <source>The motion to track (SPEC.md §2, §9.4)</source>
+        <translation>A követendő mozgás (SPEC.md §2, §9.4)</translation>
+    </message>
+    <message>
+        <source>Forces on the plant that the model does not know (SPEC.md §9.3)</source>
+        <translation>A szakaszra ható erők, amelyeket a modell nem ismer (SPEC.md §9.3)</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run (SPEC.md §9.3)</source>
+        <translation>Paraméterváltozások futás közben (SPEC.md §9.3)</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source> An event may change it during a run.</source>
+        <translation> Futás közben esemény megváltoztathatja.</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Egyéni</translation>
+    </message>
+    <message>
+        <source>— the seed paper —</source>
+        <translation>— a kiinduló cikk —</translation>
+    </message>
+    <message>
+        <source>— beyond the paper —</source>
+        <translation>— a cikken túl —</translation>
+    </message>
+    <message>
+        <source>Seed paper figures %1: %2</source>
+        <translation>A kiinduló cikk ábrái (%1): %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Preset&lt;/b&gt;&lt;br&gt;The simulations of the seed paper (SPEC.md §8) and twelve beyond it (§9.5). Choosing one replaces every parameter and restarts the run; editing any parameter afterwards shows &quot;Custom&quot;.</source>
+        <translation>&lt;b&gt;Előbeállítás&lt;/b&gt;&lt;br&gt;A kiinduló cikk szimulációi (SPEC.md §8) és tizenkettő azon túl (§9.5). Kiválasztása minden paramétert lecserél és újraindítja a futást; ha utána bármelyik paramétert módosítja, az „Egyéni” jelenik meg.</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Előbeállítás</translation>
+    </message>
+    <message>
+        <source>Beyond the paper — %1</source>
+        <translation>A cikken túl — %1</translation>
+    </message>
+    <message>
+        <source>Seed figures %1 — %2</source>
+        <translation>A cikk ábrái (%1) — %2</translation>
+    </message>
+    <message>
+        <source>Parameters edited by hand or loaded from a file.</source>
+        <translation>Kézzel szerkesztett vagy fájlból betöltött paraméterek.</translation>
+    </message>
+</context>
+<context>
+    <name>PlotPanel</name>
+    <message>
+        <source>Drag to pan, wheel to zoom (over an axis: that axis only), double-click to reset the view; click a legend entry to hide or show its curve; right-click for more.</source>
+        <translation>Húzással eltolás, görgővel nagyítás (tengely fölött csak azt a tengelyt), dupla kattintással a nézet visszaállítása; a jelmagyarázat egy elemére kattintva a görbe elrejthető vagy megjeleníthető; jobb kattintással további lehetőségek.</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Nézet visszaállítása</translation>
+    </message>
+    <message>
+        <source>Reset all views</source>
+        <translation>Minden nézet visszaállítása</translation>
+    </message>
+    <message>
+        <source>Show all curves</source>
+        <translation>Minden görbe megjelenítése</translation>
+    </message>
+    <message>
+        <source>Export this plot…</source>
+        <translation>E grafikon exportálása…</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>last session</source>
+        <translation>legutóbbi munkamenet</translation>
+    </message>
+    <message>
+        <source>default scenario</source>
+        <translation>alapértelmezett forgatókönyv</translation>
+    </message>
+    <message>
+        <source>%1 — %2 is not shown; this is the default scenario.</source>
+        <translation>%1 — a(z) %2 nem jeleníthető meg; ez az alapértelmezett forgatókönyv.</translation>
+    </message>
+    <message>
+        <source>Computing the run again for its full trajectory…</source>
+        <translation>A futás újraszámítása a teljes trajektóriáért…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Mégse</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::keys</name>
+    <message>
+        <source>Duration T</source>
+        <extracomment>label of duration_s</extracomment>
+        <translation>Időtartam T</translation>
+    </message>
+    <message>
+        <source>Simulated time; the run has N = round(T/δt) control cycles and the time axes span it.</source>
+        <extracomment>help of duration_s</extracomment>
+        <translation>Szimulált idő; a futás N = round(T/δt) szabályozási ciklusból áll, és az időtengelyek ezt fogják át.</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <extracomment>unit</extracomment>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Cycle time δt</source>
+        <extracomment>label of cycle_time_s</extracomment>
+        <translation>Ciklusidő δt</translation>
+    </message>
+    <message>
+        <source>The controller measures and sets u once per cycle (and must not exceed T). The accelerations are estimated by dividing by δt², so a finer δt amplifies measurement noise into the control force; the paper finds δt = 10 ms far calmer than 1 ms with noise.</source>
+        <extracomment>help of cycle_time_s</extracomment>
+        <translation>A szabályozó ciklusonként egyszer mér és állítja be u-t (δt nem lehet nagyobb T-nél). A gyorsulásokat δt²-tel osztva becsli, ezért finomabb δt a mérési zajt felerősítve viszi át a vezérlő erőre; a cikk szerint zajjal δt = 10 ms sokkal nyugodtabb, mint 1 ms.</translation>
+    </message>
+    <message>
+        <source>Buffer length L</source>
+        <extracomment>label of buffer_length</extracomment>
+        <translation>Pufferhossz L</translation>
+    </message>
+    <message>
+        <source>How many of the latest measured positions the quadratic least-squares filter fits and the deformation works on. A longer buffer smooths noise better but lags behind the motion: the paper finds L = 5 good and L = 25 too long. L = 3 means no smoothing.</source>
+        <extracomment>help of buffer_length</extracomment>
+        <translation>Hány legutóbb mért pozícióra illeszt a másodfokú legkisebb négyzetes szűrő, és hányon dolgozik a deformáció. Hosszabb puffer jobban simítja a zajt, de késik a mozgáshoz képest: a cikk szerint L = 5 jó, L = 25 túl hosszú. L = 3 simítás nélküli.</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <extracomment>unit</extracomment>
+        <translation>minta</translation>
+    </message>
+    <message>
+        <source>Noise amplitude</source>
+        <extracomment>label of noise_amplitude</extracomment>
+        <translation>Zajamplitúdó</translation>
+    </message>
+    <message>
+        <source>The controller sees q̃ = q + A_noise·2(0.5 − r), r uniform in [0, 1): uniform noise in ±A_noise (in the unit of q). The paper uses 0.02. More noise makes the estimated accelerations and the control force fluctuate.</source>
+        <extracomment>help of noise_amplitude</extracomment>
+        <translation>A szabályozó q̃ = q + A_noise·2(0.5 − r) értéket lát, r egyenletes eloszlású [0, 1)-ben: egyenletes zaj ±A_noise között (q mértékegységében). A cikk 0.02-t használ. Több zaj mellett a becsült gyorsulások és a vezérlő erő ingadoznak.</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <extracomment>unit</extracomment>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <extracomment>label of seed</extracomment>
+        <translation>Mag (seed)</translation>
+    </message>
+    <message>
+        <source>SplitMix64 seed of the measurement noise (SPEC.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence.</source>
+        <extracomment>help of seed</extracomment>
+        <translation>A mérési zaj SplitMix64-magja (SPEC.md §4): ugyanaz a mag minden gépen ugyanazt a zajt adja, és egy összehasonlítás minden szabályozója ugyanazt a sorozatot kapja.</translation>
+    </message>
+    <message>
+        <source>Metrics from</source>
+        <extracomment>label of metrics_from_s</extracomment>
+        <translation>Mérőszámok ettől</translation>
+    </message>
+    <message>
+        <source>The metrics (rms error, IAE, control effort, …) count only the cycles with t ≥ this time, e.g. to leave out the initial transient.</source>
+        <extracomment>help of metrics_from_s</extracomment>
+        <translation>A mérőszámok (rms hiba, IAE, beavatkozási energia, …) csak a t ≥ ezen időpont ciklusokat veszik figyelembe, pl. a kezdeti tranziens kihagyására.</translation>
+    </message>
+    <message>
+        <source>Adaptive</source>
+        <extracomment>label of controller.adaptive</extracomment>
+        <translation>Adaptív</translation>
+    </message>
+    <message>
+        <source>true: the deformation adapts the demand to the plant; false: the approximate model gets q̈ᴰᵉˢ unchanged (the non-adaptive twin).</source>
+        <extracomment>help of controller.adaptive</extracomment>
+        <translation>true: a deformáció a szakaszhoz igazítja az előírt értéket; false: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t (a nem adaptív iker).</translation>
+    </message>
+    <message>
+        <source>Kinematic block</source>
+        <extracomment>label of controller.kinematic</extracomment>
+        <translation>Kinematikai blokk</translation>
+    </message>
+    <message>
+        <source>PID: q̈ᴰᵉˢ = q̈ᴺ + 3Λė + 3Λ²e + Λ³∫e (with the error integral, removes steady errors). PD: q̈ᴰᵉˢ = q̈ᴺ + 2Λė + Λ²e.</source>
+        <extracomment>help of controller.kinematic</extracomment>
+        <translation>PID: q̈ᴰᵉˢ = q̈ᴺ + 3Λė + 3Λ²e + Λ³∫e (a hibaintegrállal megszünteti a maradó hibát). PD: q̈ᴰᵉˢ = q̈ᴺ + 2Λė + Λ²e.</translation>
+    </message>
+    <message>
+        <source>PID</source>
+        <extracomment>a choice of controller.kinematic</extracomment>
+        <translation>PID</translation>
+    </message>
+    <message>
+        <source>PD</source>
+        <extracomment>a choice of controller.kinematic</extracomment>
+        <translation>PD</translation>
+    </message>
+    <message>
+        <source>Λ</source>
+        <extracomment>label of controller.Lambda_per_s</extracomment>
+        <translation>Λ</translation>
+    </message>
+    <message>
+        <source>Pole of the kinematic block: the tracking error is prescribed to decay like (d/dt + Λ)³∫e = 0 (PID) or (d/dt + Λ)²e = 0 (PD). Larger Λ corrects errors faster but asks for larger accelerations and forces.</source>
+        <extracomment>help of controller.Lambda_per_s</extracomment>
+        <translation>A kinematikai blokk pólusa: a követési hiba előírt lecsengése (d/dt + Λ)³∫e = 0 (PID) vagy (d/dt + Λ)²e = 0 (PD). Nagyobb Λ gyorsabban javítja a hibát, de nagyobb gyorsulásokat és erőket igényel.</translation>
+    </message>
+    <message>
+        <source>1/s</source>
+        <extracomment>unit</extracomment>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <extracomment>label of controller.R</extracomment>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>The buffers are lifted onto a sphere of radius R in one more dimension, where the abstract rotation works. Larger R makes each rotation smaller and the adaptation gentler; R must exceed the norm of every buffer, or the run stops with &quot;buffer norm ≥ R&quot;. Unused by RFPT.</source>
+        <extracomment>help of controller.R</extracomment>
+        <translation>A pufferek egy dimenzióval magasabb térben egy R sugarú gömbre kerülnek, ott dolgozik az absztrakt forgatás. Nagyobb R mellett minden forgatás kisebb, az adaptáció szelídebb; R-nek minden puffer normájánál nagyobbnak kell lennie, különben a futás „buffer norm ≥ R” üzenettel leáll. Az RFPT nem használja.</translation>
+    </message>
+    <message>
+        <source>λₐ</source>
+        <extracomment>label of controller.lambda_a</extracomment>
+        <translation>λₐ</translation>
+    </message>
+    <message>
+        <source>Fraction of the angle between the observed and the desired buffer that each cycle&apos;s rotation applies. 0 switches the adaptation off; 1 rotates fully. Smaller values converge more slowly but more calmly; the paper uses 0.9. Unused by RFPT.</source>
+        <extracomment>help of controller.lambda_a</extracomment>
+        <translation>A megfigyelt és a kívánt puffer közötti szögnek az a hányada, amellyel az egyes ciklusok forgatása elfordít. 0 kikapcsolja az adaptációt; 1 teljesen elforgat. Kisebb értékek lassabban, de nyugodtabban konvergálnak; a cikk 0.9-et használ. Az RFPT nem használja.</translation>
+    </message>
+    <message>
+        <source>Deformation</source>
+        <extracomment>label of controller.deformation</extracomment>
+        <translation>Deformáció</translation>
+    </message>
+    <message>
+        <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (SPEC.md §9.2).</source>
+        <extracomment>help of controller.deformation</extracomment>
+        <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (SPEC.md §9.2).</translation>
+    </message>
+    <message>
+        <source>abstract-rotation</source>
+        <extracomment>a choice of controller.deformation</extracomment>
+        <translation>absztrakt forgatás</translation>
+    </message>
+    <message>
+        <source>rfpt</source>
+        <extracomment>a choice of controller.deformation</extracomment>
+        <translation>RFPT</translation>
+    </message>
+    <message>
+        <source>RFPT K</source>
+        <extracomment>label of controller.rfpt.K</extracomment>
+        <translation>RFPT K</translation>
+    </message>
+    <message>
+        <source>The shift of the fixed point transformation: it needs |K| far above |q̈ᴰᵉᶠ|; with noise a larger K (and a smaller A) keeps the iteration contracting.</source>
+        <extracomment>help of controller.rfpt.K</extracomment>
+        <translation>A fixpont-transzformáció eltolása: |K| legyen sokkal nagyobb |q̈ᴰᵉᶠ|-nél; zajjal nagyobb K (és kisebb A) tartja kontraktívnak az iterációt.</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <extracomment>unit</extracomment>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>RFPT B</source>
+        <extracomment>label of controller.rfpt.B</extracomment>
+        <translation>RFPT B</translation>
+    </message>
+    <message>
+        <source>The sign and size (−1 … 1, not 0) of the correction per cycle; it must have the sign that makes the iteration contract.</source>
+        <extracomment>help of controller.rfpt.B</extracomment>
+        <translation>A ciklusonkénti korrekció előjele és nagysága (−1 … 1, nem 0); olyan előjelűnek kell lennie, amely mellett az iteráció kontraktív.</translation>
+    </message>
+    <message>
+        <source>RFPT A</source>
+        <extracomment>label of controller.rfpt.A</extracomment>
+        <translation>RFPT A</translation>
+    </message>
+    <message>
+        <source>Scales the acceleration error inside the sigmoid: each cycle adds about A·K·|B| times (q̈ᴰᵉˢ − q̈ᴼᵇˢ) to q̈ᴰᵉᶠ.</source>
+        <extracomment>help of controller.rfpt.A</extracomment>
+        <translation>A gyorsulási hibát skálázza a szigmoidon belül: minden ciklus nagyjából A·K·|B|-szer (q̈ᴰᵉˢ − q̈ᴼᵇˢ)-t ad q̈ᴰᵉᶠ-hez.</translation>
+    </message>
+    <message>
+        <source>s²/m</source>
+        <extracomment>unit</extracomment>
+        <translation>s²/m</translation>
+    </message>
+    <message>
+        <source>RFPT sigmoid</source>
+        <extracomment>label of controller.rfpt.sigmoid</extracomment>
+        <translation>RFPT szigmoid</translation>
+    </message>
+    <message>
+        <source>tanh, or the algebraic σ(x) = x/(1 + |x|).</source>
+        <extracomment>help of controller.rfpt.sigmoid</extracomment>
+        <translation>tanh, vagy az algebrai σ(x) = x/(1 + |x|).</translation>
+    </message>
+    <message>
+        <source>tanh</source>
+        <extracomment>a choice of controller.rfpt.sigmoid</extracomment>
+        <translation>tanh</translation>
+    </message>
+    <message>
+        <source>algebraic</source>
+        <extracomment>a choice of controller.rfpt.sigmoid</extracomment>
+        <translation>algebrai</translation>
+    </message>
+    <message>
+        <source>Plant kind</source>
+        <extracomment>label of plant.kind</extracomment>
+        <translation>Szakasz fajtája</translation>
+    </message>
+    <message>
+        <source>The system really controlled: m·q̈ = −g(q(t−τ), q̇(t−τ)) + u + d. Choosing a kind gives its parameters their defaults; the model follows while it has the plant&apos;s kind.</source>
+        <extracomment>help of plant.kind</extracomment>
+        <translation>A ténylegesen szabályozott rendszer: m·q̈ = −g(q(t−τ), q̇(t−τ)) + u + d. Egy fajta kiválasztása a paramétereit alapértékre állítja; a modell követi, amíg a szakasz fajtája az övé is.</translation>
+    </message>
+    <message>
+        <source>van-der-pol</source>
+        <extracomment>a choice of plant.kind</extracomment>
+        <translation>van der Pol</translation>
+    </message>
+    <message>
+        <source>duffing</source>
+        <extracomment>a choice of plant.kind</extracomment>
+        <translation>Duffing</translation>
+    </message>
+    <message>
+        <source>pendulum</source>
+        <extracomment>a choice of plant.kind</extracomment>
+        <translation>inga</translation>
+    </message>
+    <message>
+        <source>mass-spring-damper</source>
+        <extracomment>a choice of plant.kind</extracomment>
+        <translation>tömeg–rugó–csillapító</translation>
+    </message>
+    <message>
+        <source>Stiffness k</source>
+        <extracomment>label of plant.k</extracomment>
+        <translation>Merevség k</translation>
+    </message>
+    <message>
+        <source>Restoring force −k·q(t−τ). Larger k makes the free oscillation faster. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.k</extracomment>
+        <translation>Visszatérítő erő: −k·q(t−τ). Nagyobb k gyorsabb szabad lengést ad. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>N/m</source>
+        <extracomment>unit</extracomment>
+        <translation>N/m</translation>
+    </message>
+    <message>
+        <source>Inertia m</source>
+        <extracomment>label of plant.m</extracomment>
+        <translation>Tehetetlenség m</translation>
+    </message>
+    <message>
+        <source>Divides the sum of the forces: m·q̈ = −g + u + d. A larger m responds more slowly to u; the adaptive iteration contracts only while the model&apos;s m̂ is not far above it. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.m</extracomment>
+        <translation>Az erők összegét osztja: m·q̈ = −g + u + d. Nagyobb m lassabban reagál u-ra; az adaptív iteráció csak addig kontraktív, amíg a modell m̂ értéke nem sokkal nagyobb nála. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>kg</source>
+        <extracomment>unit</extracomment>
+        <translation>kg</translation>
+    </message>
+    <message>
+        <source>Delay τ</source>
+        <extracomment>label of plant.tau_s</extracomment>
+        <translation>Késleltetés τ</translation>
+    </message>
+    <message>
+        <source>The restoring force acts on the state of τ seconds ago. A longer delay makes the system harder to control. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.tau_s</extracomment>
+        <translation>A visszatérítő erő a τ másodperccel korábbi állapotra hat. Hosszabb késleltetés mellett a rendszer nehezebben szabályozható. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Separator a</source>
+        <extracomment>label of plant.a</extracomment>
+        <translation>Elválasztó a</translation>
+    </message>
+    <message>
+        <source>Where the van der Pol term changes sign: it pumps energy in for |q| &lt; a and damps for |q| &gt; a. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.a</extracomment>
+        <translation>Ahol a van der Pol-tag előjelet vált: |q| &lt; a esetén energiát táplál be, |q| &gt; a esetén csillapít. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Excitation b₁</source>
+        <extracomment>label of plant.b1</extracomment>
+        <translation>Gerjesztés b₁</translation>
+    </message>
+    <message>
+        <source>Strength of the van der Pol term b₁(a² − q²)q̇; larger b₁ means a stronger self-excited oscillation. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.b1</extracomment>
+        <translation>A b₁(a² − q²)q̇ van der Pol-tag erőssége; nagyobb b₁ erősebb öngerjesztett lengést jelent. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>N·s/m</source>
+        <extracomment>unit</extracomment>
+        <translation>N·s/m</translation>
+    </message>
+    <message>
+        <source>Damping b₂</source>
+        <extracomment>label of plant.b2</extracomment>
+        <translation>Csillapítás b₂</translation>
+    </message>
+    <message>
+        <source>Ordinary viscous damping −b₂·q̇. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.b2</extracomment>
+        <translation>Közönséges viszkózus csillapítás: −b₂·q̇. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Linear stiffness k</source>
+        <extracomment>label of plant.k</extracomment>
+        <translation>Lineáris merevség k</translation>
+    </message>
+    <message>
+        <source>The linear part k·q of the spring. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.k</extracomment>
+        <translation>A rugó lineáris része, k·q. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Cubic stiffness k₃</source>
+        <extracomment>label of plant.k3</extracomment>
+        <translation>Köbös merevség k₃</translation>
+    </message>
+    <message>
+        <source>The cubic part k₃·q³ of the spring: the spring hardens for k₃ &gt; 0 and softens for k₃ &lt; 0. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.k3</extracomment>
+        <translation>A rugó köbös része, k₃·q³: k₃ &gt; 0 esetén a rugó keményedő, k₃ &lt; 0 esetén lágyuló. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>N/m³</source>
+        <extracomment>unit</extracomment>
+        <translation>N/m³</translation>
+    </message>
+    <message>
+        <source>Damping b</source>
+        <extracomment>label of plant.b</extracomment>
+        <translation>Csillapítás b</translation>
+    </message>
+    <message>
+        <source>Viscous damping b·q̇. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.b</extracomment>
+        <translation>Viszkózus csillapítás: b·q̇. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Gravity torque G</source>
+        <extracomment>label of plant.G</extracomment>
+        <translation>Gravitációs nyomaték G</translation>
+    </message>
+    <message>
+        <source>G = m·g·l, the largest torque gravity exerts on the pendulum (at q = ±π/2). The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.G</extracomment>
+        <translation>G = m·g·l, a legnagyobb nyomaték, amelyet a gravitáció az ingára kifejt (q = ±π/2-nél). A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>N·m</source>
+        <extracomment>unit</extracomment>
+        <translation>N·m</translation>
+    </message>
+    <message>
+        <source>Viscous friction b·q̇ in the pivot. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.b</extracomment>
+        <translation>Viszkózus súrlódás a csuklóban: b·q̇. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>N·m·s</source>
+        <extracomment>unit</extracomment>
+        <translation>N·m·s</translation>
+    </message>
+    <message>
+        <source>The spring&apos;s restoring force k·q. The controller does not know this value; it uses the model&apos;s.</source>
+        <extracomment>help of plant.k</extracomment>
+        <translation>A rugó visszatérítő ereje, k·q. A szabályozó nem ismeri ezt az értéket; a modellét használja.</translation>
+    </message>
+    <message>
+        <source>Initial position</source>
+        <extracomment>label of plant.q0</extracomment>
+        <translation>Kezdeti pozíció</translation>
+    </message>
+    <message>
+        <source>The plant&apos;s position at t = 0 (and its history before).</source>
+        <extracomment>help of plant.q0</extracomment>
+        <translation>A szakasz pozíciója t = 0-ban (és az azt megelőző előzmény).</translation>
+    </message>
+    <message>
+        <source>Initial velocity</source>
+        <extracomment>label of plant.qdot0</extracomment>
+        <translation>Kezdeti sebesség</translation>
+    </message>
+    <message>
+        <source>The plant&apos;s velocity at t = 0 (and its history before).</source>
+        <extracomment>help of plant.qdot0</extracomment>
+        <translation>A szakasz sebessége t = 0-ban (és az azt megelőző előzmény).</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <extracomment>unit</extracomment>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>Integrator</source>
+        <extracomment>label of plant.integrator</extracomment>
+        <translation>Integrátor</translation>
+    </message>
+    <message>
+        <source>Semi-implicit Euler (default) updates q̇ first and q with the new q̇; explicit Euler uses the old q̇. Both hold u constant over a cycle.</source>
+        <extracomment>help of plant.integrator</extracomment>
+        <translation>A félimplicit Euler-módszer (alapértelmezés) először q̇-t frissíti, majd q-t az új q̇-vel; az explicit Euler a régi q̇-t használja. Mindkettő egy cikluson át állandónak tartja u-t.</translation>
+    </message>
+    <message>
+        <source>semi-implicit-euler</source>
+        <extracomment>a choice of plant.integrator</extracomment>
+        <translation>félimplicit Euler</translation>
+    </message>
+    <message>
+        <source>explicit-euler</source>
+        <extracomment>a choice of plant.integrator</extracomment>
+        <translation>explicit Euler</translation>
+    </message>
+    <message>
+        <source>Substeps</source>
+        <extracomment>label of plant.substeps</extracomment>
+        <translation>Allépések</translation>
+    </message>
+    <message>
+        <source>The plant is integrated with steps h = δt/substeps; more substeps integrate it more accurately (and resolve its delay on a finer grid) at a higher cost.</source>
+        <extracomment>help of plant.substeps</extracomment>
+        <translation>A szakasz integrálása h = δt/allépések lépésközzel történik; több allépés pontosabb integrálást ad (és a késleltetést finomabb rácson bontja fel), nagyobb számítási költséggel.</translation>
+    </message>
+    <message>
+        <source>Model kind</source>
+        <extracomment>label of model.kind</extracomment>
+        <translation>Modell fajtája</translation>
+    </message>
+    <message>
+        <source>The structure the controller believes the plant has; it may differ from the plant&apos;s (a structurally wrong model). By default the plant&apos;s kind.</source>
+        <extracomment>help of model.kind</extracomment>
+        <translation>Az a szerkezet, amelyet a szabályozó a szakasznak tulajdonít; eltérhet a szakaszétól (szerkezetileg hibás modell). Alapértelmezés szerint a szakasz fajtája.</translation>
+    </message>
+    <message>
+        <source>Restoring force −k·q(t−τ). Larger k makes the free oscillation faster. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.k</extracomment>
+        <translation>Visszatérítő erő: −k·q(t−τ). Nagyobb k gyorsabb szabad lengést ad. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Divides the sum of the forces: m·q̈ = −g + u + d. A larger m responds more slowly to u; the adaptive iteration contracts only while the model&apos;s m̂ is not far above it. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.m</extracomment>
+        <translation>Az erők összegét osztja: m·q̈ = −g + u + d. Nagyobb m lassabban reagál u-ra; az adaptív iteráció csak addig kontraktív, amíg a modell m̂ értéke nem sokkal nagyobb nála. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>The restoring force acts on the state of τ seconds ago. A longer delay makes the system harder to control. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.tau_s</extracomment>
+        <translation>A visszatérítő erő a τ másodperccel korábbi állapotra hat. Hosszabb késleltetés mellett a rendszer nehezebben szabályozható. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Where the van der Pol term changes sign: it pumps energy in for |q| &lt; a and damps for |q| &gt; a. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.a</extracomment>
+        <translation>Ahol a van der Pol-tag előjelet vált: |q| &lt; a esetén energiát táplál be, |q| &gt; a esetén csillapít. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Strength of the van der Pol term b₁(a² − q²)q̇; larger b₁ means a stronger self-excited oscillation. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.b1</extracomment>
+        <translation>A b₁(a² − q²)q̇ van der Pol-tag erőssége; nagyobb b₁ erősebb öngerjesztett lengést jelent. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Ordinary viscous damping −b₂·q̇. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.b2</extracomment>
+        <translation>Közönséges viszkózus csillapítás: −b₂·q̇. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>The linear part k·q of the spring. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.k</extracomment>
+        <translation>A rugó lineáris része, k·q. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>The cubic part k₃·q³ of the spring: the spring hardens for k₃ &gt; 0 and softens for k₃ &lt; 0. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.k3</extracomment>
+        <translation>A rugó köbös része, k₃·q³: k₃ &gt; 0 esetén a rugó keményedő, k₃ &lt; 0 esetén lágyuló. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Viscous damping b·q̇. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.b</extracomment>
+        <translation>Viszkózus csillapítás: b·q̇. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>G = m·g·l, the largest torque gravity exerts on the pendulum (at q = ±π/2). This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.G</extracomment>
+        <translation>G = m·g·l, a legnagyobb nyomaték, amelyet a gravitáció az ingára kifejt (q = ±π/2-nél). Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Viscous friction b·q̇ in the pivot. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.b</extracomment>
+        <translation>Viszkózus súrlódás a csuklóban: b·q̇. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>The spring&apos;s restoring force k·q. This is the approximate model&apos;s value (hatted), which the controller computes its force from; the further it is from the plant&apos;s, the more the adaptive deformation has to do.</source>
+        <extracomment>help of model.k</extracomment>
+        <translation>A rugó visszatérítő ereje, k·q. Ez a közelítő modell (kalapos) értéke, amelyből a szabályozó az erőt számítja; minél messzebb van a szakaszétól, annál többet kell tennie az adaptív deformációnak.</translation>
+    </message>
+    <message>
+        <source>Nominal kind</source>
+        <extracomment>label of nominal.kind</extracomment>
+        <translation>Névleges pálya fajtája</translation>
+    </message>
+    <message>
+        <source>sine: c + A·sin(ωt); multisine: c + Σ A·sin(ωt + φ) over 1 to 8 terms; smooth-step: a quintic rise from one position to another with zero velocity and acceleration at both ends.</source>
+        <extracomment>help of nominal.kind</extracomment>
+        <translation>sine: c + A·sin(ωt); multisine: c + Σ A·sin(ωt + φ) 1–8 tagon át; smooth-step: ötödfokú átmenet egyik pozícióból a másikba, mindkét végén nulla sebességgel és gyorsulással.</translation>
+    </message>
+    <message>
+        <source>sine</source>
+        <extracomment>a choice of nominal.kind</extracomment>
+        <translation>szinusz</translation>
+    </message>
+    <message>
+        <source>multisine</source>
+        <extracomment>a choice of nominal.kind</extracomment>
+        <translation>többszinuszos</translation>
+    </message>
+    <message>
+        <source>smooth-step</source>
+        <extracomment>a choice of nominal.kind</extracomment>
+        <translation>sima lépcső</translation>
+    </message>
+    <message>
+        <source>Amplitude A</source>
+        <extracomment>label of nominal.amplitude</extracomment>
+        <translation>Amplitúdó A</translation>
+    </message>
+    <message>
+        <source>Amplitude of the nominal sine. Larger amplitudes ask for larger accelerations.</source>
+        <extracomment>help of nominal.amplitude</extracomment>
+        <translation>A névleges szinusz amplitúdója. Nagyobb amplitúdó nagyobb gyorsulásokat igényel.</translation>
+    </message>
+    <message>
+        <source>Frequency ω</source>
+        <extracomment>label of nominal.omega_rad_per_s</extracomment>
+        <translation>Frekvencia ω</translation>
+    </message>
+    <message>
+        <source>Angular frequency of the nominal sine. Faster motions ask for accelerations growing like ω² and make the buffer&apos;s lag more visible.</source>
+        <extracomment>help of nominal.omega_rad_per_s</extracomment>
+        <translation>A névleges szinusz körfrekvenciája. A gyorsabb mozgások ω²-tel növekvő gyorsulásokat igényelnek, és jobban láthatóvá teszik a puffer késését.</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <extracomment>unit</extracomment>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <source>Offset c</source>
+        <extracomment>label of nominal.offset</extracomment>
+        <translation>Eltolás c</translation>
+    </message>
+    <message>
+        <source>Shifts the whole nominal trajectory.</source>
+        <extracomment>help of nominal.offset</extracomment>
+        <translation>A teljes névleges trajektóriát eltolja.</translation>
+    </message>
+    <message>
+        <source>Terms</source>
+        <extracomment>label of nominal.terms</extracomment>
+        <translation>Tagok</translation>
+    </message>
+    <message>
+        <source>The multisine&apos;s terms, each {&quot;amplitude&quot;: A, &quot;omega_rad_per_s&quot;: ω, &quot;phase_rad&quot;: φ} (A and ω required, φ defaults to 0): 1 to 8 of them.</source>
+        <extracomment>help of nominal.terms</extracomment>
+        <translation>A többszinuszos pálya tagjai, mindegyik {&quot;amplitude&quot;: A, &quot;omega_rad_per_s&quot;: ω, &quot;phase_rad&quot;: φ} (A és ω kötelező, φ alapértéke 0): 1–8 darab.</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <extracomment>label of nominal.from</extracomment>
+        <translation>Kezdőérték</translation>
+    </message>
+    <message>
+        <source>Where the smooth step starts (qᴺ before t_s).</source>
+        <extracomment>help of nominal.from</extracomment>
+        <translation>Ahonnan a sima lépcső indul (qᴺ t_s előtt).</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <extracomment>label of nominal.to</extracomment>
+        <translation>Végérték</translation>
+    </message>
+    <message>
+        <source>Where the smooth step ends (qᴺ after t_s + rise_s).</source>
+        <extracomment>help of nominal.to</extracomment>
+        <translation>Ahol a sima lépcső véget ér (qᴺ t_s + rise_s után).</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <extracomment>label of nominal.t_s</extracomment>
+        <translation>Kezdet</translation>
+    </message>
+    <message>
+        <source>When the smooth step starts.</source>
+        <extracomment>help of nominal.t_s</extracomment>
+        <translation>Amikor a sima lépcső elindul.</translation>
+    </message>
+    <message>
+        <source>Rise time</source>
+        <extracomment>label of nominal.rise_s</extracomment>
+        <translation>Felfutási idő</translation>
+    </message>
+    <message>
+        <source>How long the smooth step takes; shorter rises ask for larger accelerations.</source>
+        <extracomment>help of nominal.rise_s</extracomment>
+        <translation>Meddig tart a sima lépcső; rövidebb felfutás nagyobb gyorsulásokat igényel.</translation>
+    </message>
+    <message>
+        <source>Disturbance forces</source>
+        <extracomment>label of disturbance</extracomment>
+        <translation>Zavaró erők</translation>
+    </message>
+    <message>
+        <source>Force terms d(t) acting on the exact plant, unknown to the model: {&quot;kind&quot;: &quot;step&quot;, &quot;t_s&quot;, &quot;amplitude&quot;}, {&quot;kind&quot;: &quot;pulse&quot;, &quot;t_s&quot;, &quot;width_s&quot;, &quot;amplitude&quot;}, {&quot;kind&quot;: &quot;sine&quot;, &quot;amplitude&quot;, &quot;omega_rad_per_s&quot;, &quot;phase_rad&quot;, &quot;t_s&quot;}.</source>
+        <extracomment>help of disturbance</extracomment>
+        <translation>A pontos szakaszra ható, a modell számára ismeretlen d(t) erőtagok: {&quot;kind&quot;: &quot;step&quot;, &quot;t_s&quot;, &quot;amplitude&quot;}, {&quot;kind&quot;: &quot;pulse&quot;, &quot;t_s&quot;, &quot;width_s&quot;, &quot;amplitude&quot;}, {&quot;kind&quot;: &quot;sine&quot;, &quot;amplitude&quot;, &quot;omega_rad_per_s&quot;, &quot;phase_rad&quot;, &quot;t_s&quot;}.</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <extracomment>label of events</extracomment>
+        <translation>Események</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run: {&quot;t_s&quot;: T, &quot;set&quot;: {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, or controller.rfpt.K, B, A.</source>
+        <extracomment>help of events</extracomment>
+        <translation>Paraméterváltozások futás közben: {&quot;t_s&quot;: T, &quot;set&quot;: {KULCS: ÉRTÉK, …}} az első olyan ciklus elején lép életbe, amelyre t ≥ T. A KULCS a szakasz vagy a modell egy paramétere (a tau_s kivételével), noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, vagy controller.rfpt.K, B, A.</translation>
+    </message>
+    <message>
+        <source>Onset t_s</source>
+        <extracomment>label of the field t_s</extracomment>
+        <translation>Kezdet t_s</translation>
+    </message>
+    <message>
+        <source>When the term starts acting (≥ 0).</source>
+        <extracomment>help of the field t_s</extracomment>
+        <translation>Amikor a tag hatni kezd (≥ 0).</translation>
+    </message>
+    <message>
+        <source>Amplitude F</source>
+        <extracomment>label of the field amplitude</extracomment>
+        <translation>Amplitúdó F</translation>
+    </message>
+    <message>
+        <source>The force (the peak force of a sine).</source>
+        <extracomment>help of the field amplitude</extracomment>
+        <translation>Az erő (szinusznál a csúcserő).</translation>
+    </message>
+    <message>
+        <source>N</source>
+        <extracomment>unit</extracomment>
+        <translation>N</translation>
+    </message>
+    <message>
+        <source>Width W</source>
+        <extracomment>label of the field width_s</extracomment>
+        <translation>Szélesség W</translation>
+    </message>
+    <message>
+        <source>How long the pulse lasts (&gt; 0).</source>
+        <extracomment>help of the field width_s</extracomment>
+        <translation>Az impulzus időtartama (&gt; 0).</translation>
+    </message>
+    <message>
+        <source>Angular frequency of the sine.</source>
+        <extracomment>help of the field omega_rad_per_s</extracomment>
+        <translation>A szinusz körfrekvenciája.</translation>
+    </message>
+    <message>
+        <source>Phase φ₀</source>
+        <extracomment>label of the field phase_rad</extracomment>
+        <translation>Fázis φ₀</translation>
+    </message>
+    <message>
+        <source>Phase of the sine at its onset.</source>
+        <extracomment>help of the field phase_rad</extracomment>
+        <translation>A szinusz fázisa a kezdetekor.</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <extracomment>unit</extracomment>
+        <translation>rad</translation>
+    </message>
+    <message>
+        <source>Amplitude of the term.</source>
+        <extracomment>help of the field amplitude</extracomment>
+        <translation>A tag amplitúdója.</translation>
+    </message>
+    <message>
+        <source>Angular frequency of the term.</source>
+        <extracomment>help of the field omega_rad_per_s</extracomment>
+        <translation>A tag körfrekvenciája.</translation>
+    </message>
+    <message>
+        <source>Phase φ</source>
+        <extracomment>label of the field phase_rad</extracomment>
+        <translation>Fázis φ</translation>
+    </message>
+    <message>
+        <source>Phase of the term at t = 0.</source>
+        <extracomment>help of the field phase_rad</extracomment>
+        <translation>A tag fázisa t = 0-ban.</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <extracomment>a kind of disturbance</extracomment>
+        <translation>ugrás</translation>
+    </message>
+    <message>
+        <source>pulse</source>
+        <extracomment>a kind of disturbance</extracomment>
+        <translation>impulzus</translation>
+    </message>
+    <message>
+        <source>van der Pol oscillator</source>
+        <extracomment>title of a plant kind</extracomment>
+        <translation>van der Pol-oszcillátor</translation>
+    </message>
+    <message>
+        <source>Duffing oscillator</source>
+        <extracomment>title of a plant kind</extracomment>
+        <translation>Duffing-oszcillátor</translation>
+    </message>
+    <message>
+        <source>mass–spring–damper</source>
+        <extracomment>title of a plant kind</extracomment>
+        <translation>tömeg–rugó–csillapító</translation>
+    </message>
+    <message>
+        <source>time of the control cycle, t_i = i·δt</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a szabályozási ciklus időpontja, t_i = i·δt</translation>
+    </message>
+    <message>
+        <source>nominal position qᴺ(t_i)</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>névleges pozíció qᴺ(t_i)</translation>
+    </message>
+    <message>
+        <source>nominal velocity q̇ᴺ(t_i)</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>névleges sebesség q̇ᴺ(t_i)</translation>
+    </message>
+    <message>
+        <source>nominal acceleration q̈ᴺ(t_i)</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>névleges gyorsulás q̈ᴺ(t_i)</translation>
+    </message>
+    <message>
+        <source>exact plant position q_i</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a pontos szakasz pozíciója q_i</translation>
+    </message>
+    <message>
+        <source>exact plant velocity q̇_i</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a pontos szakasz sebessége q̇_i</translation>
+    </message>
+    <message>
+        <source>measured (noisy) position q̃_i</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>mért (zajos) pozíció q̃_i</translation>
+    </message>
+    <message>
+        <source>filtered position q̄_i = F_i[L]</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>szűrt pozíció q̄_i = F_i[L]</translation>
+    </message>
+    <message>
+        <source>filtered velocity (F_i[L] − F_i[L−1])/δt</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>szűrt sebesség (F_i[L] − F_i[L−1])/δt</translation>
+    </message>
+    <message>
+        <source>desired acceleration of the kinematic block</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a kinematikai blokk kívánt gyorsulása</translation>
+    </message>
+    <message>
+        <source>deformed acceleration fed to the approximate model</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a közelítő modellnek átadott deformált gyorsulás</translation>
+    </message>
+    <message>
+        <source>observed (filtered) acceleration of the controller</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a szabályozó megfigyelt (szűrt) gyorsulása</translation>
+    </message>
+    <message>
+        <source>realised acceleration (q̇_{i+1} − q̇_i)/δt</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>megvalósult gyorsulás (q̇_{i+1} − q̇_i)/δt</translation>
+    </message>
+    <message>
+        <source>control force u_i from the approximate model</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>a közelítő modellből számított u_i vezérlő erő</translation>
+    </message>
+    <message>
+        <source>angle of the abstract rotation φ_i (0 when none was made)</source>
+        <extracomment>description of a channel</extracomment>
+        <translation>az absztrakt forgatás szöge φ_i (0, ha nem történt forgatás)</translation>
+    </message>
+    <message>
+        <source>L = 5, no adaptation: the imprecise model alone</source>
+        <extracomment>description of the preset paper-L5-nonadaptive</extracomment>
+        <translation>L = 5, adaptáció nélkül: csak a pontatlan modell</translation>
+    </message>
+    <message>
+        <source>L = 5, adaptive (R = 1e4, λa = 0.9): the default scenario</source>
+        <extracomment>description of the preset paper-L5-adaptive</extracomment>
+        <translation>L = 5, adaptív (R = 1e4, λa = 0.9): az alapértelmezett forgatókönyv</translation>
+    </message>
+    <message>
+        <source>L = 25, no adaptation: a long filter window</source>
+        <extracomment>description of the preset paper-L25-nonadaptive</extracomment>
+        <translation>L = 25, adaptáció nélkül: hosszú szűrőablak</translation>
+    </message>
+    <message>
+        <source>L = 25, adaptive: a long filter window</source>
+        <extracomment>description of the preset paper-L25-adaptive</extracomment>
+        <translation>L = 25, adaptív: hosszú szűrőablak</translation>
+    </message>
+    <message>
+        <source>L = 10, adaptive</source>
+        <extracomment>description of the preset paper-L10-adaptive</extracomment>
+        <translation>L = 10, adaptív</translation>
+    </message>
+    <message>
+        <source>L = 10, no adaptation</source>
+        <extracomment>description of the preset paper-L10-nonadaptive</extracomment>
+        <translation>L = 10, adaptáció nélkül</translation>
+    </message>
+    <message>
+        <source>L = 5, measurement noise 0.02, no adaptation</source>
+        <extracomment>description of the preset paper-L5-noise-nonadaptive</extracomment>
+        <translation>L = 5, mérési zaj 0.02, adaptáció nélkül</translation>
+    </message>
+    <message>
+        <source>L = 5, measurement noise 0.02, adaptive</source>
+        <extracomment>description of the preset paper-L5-noise-adaptive</extracomment>
+        <translation>L = 5, mérési zaj 0.02, adaptív</translation>
+    </message>
+    <message>
+        <source>L = 10, measurement noise 0.02, no adaptation</source>
+        <extracomment>description of the preset paper-L10-noise-nonadaptive</extracomment>
+        <translation>L = 10, mérési zaj 0.02, adaptáció nélkül</translation>
+    </message>
+    <message>
+        <source>L = 10, measurement noise 0.02, adaptive</source>
+        <extracomment>description of the preset paper-L10-noise-adaptive</extracomment>
+        <translation>L = 10, mérési zaj 0.02, adaptív</translation>
+    </message>
+    <message>
+        <source>δt = 10 ms, L = 5, measurement noise 0.02, adaptive</source>
+        <extracomment>description of the preset paper-dt10ms-noise-adaptive</extracomment>
+        <translation>δt = 10 ms, L = 5, mérési zaj 0.02, adaptív</translation>
+    </message>
+    <message>
+        <source>δt = 10 ms, L = 5, measurement noise 0.02, no adaptation</source>
+        <extracomment>description of the preset paper-dt10ms-noise-nonadaptive</extracomment>
+        <translation>δt = 10 ms, L = 5, mérési zaj 0.02, adaptáció nélkül</translation>
+    </message>
+    <message>
+        <source>RFPT instead of the rotation, no noise: it tracks as the rotation does</source>
+        <extracomment>description of the preset beyond-rfpt-L5</extracomment>
+        <translation>RFPT a forgatás helyett, zaj nélkül: úgy követ, mint a forgatás</translation>
+    </message>
+    <message>
+        <source>RFPT with measurement noise 0.02 and the default K = 1e5: it diverges</source>
+        <extracomment>description of the preset beyond-rfpt-L5-noise</extracomment>
+        <translation>RFPT 0.02 mérési zajjal és az alapértelmezett K = 1e5-tel: divergál</translation>
+    </message>
+    <message>
+        <source>RFPT with noise 0.02, K = 1e7 and A = 1e-7: a larger K keeps it tracking</source>
+        <extracomment>description of the preset beyond-rfpt-L5-noise-K1e7</extracomment>
+        <translation>RFPT 0.02 zajjal, K = 1e7 és A = 1e-7: nagyobb K mellett követ</translation>
+    </message>
+    <message>
+        <source>the load quadruples at 5 s (m = 1.5 → 6): the adaptation absorbs it</source>
+        <extracomment>description of the preset beyond-mass-jump</extracomment>
+        <translation>a terhelés 5 s-nál megnégyszereződik (m = 1.5 → 6): az adaptáció kiegyenlíti</translation>
+    </message>
+    <message>
+        <source>m falls below the model&apos;s m̂ = 1 at 5 s (m = 0.5): the iteration stops contracting</source>
+        <extracomment>description of the preset beyond-mass-drop</extracomment>
+        <translation>m 5 s-nál a modell m̂ = 1 értéke alá esik (m = 0.5): az iteráció megszűnik kontraktív lenni</translation>
+    </message>
+    <message>
+        <source>a finger on the axle: the damping b₂ rises eightfold at 5 s (2.5 → 20)</source>
+        <extracomment>description of the preset beyond-damping-jump</extracomment>
+        <translation>egy ujj a tengelyen: a b₂ csillapítás 5 s-nál nyolcszorosára nő (2.5 → 20)</translation>
+    </message>
+    <message>
+        <source>a constant load of 50 N from 4 s on</source>
+        <extracomment>description of the preset beyond-load-step</extracomment>
+        <translation>állandó 50 N terhelés 4 s-tól</translation>
+    </message>
+    <message>
+        <source>a kick of 400 N for 50 ms at 3 s</source>
+        <extracomment>description of the preset beyond-kick</extracomment>
+        <translation>400 N-os, 50 ms-os lökés 3 s-nál</translation>
+    </message>
+    <message>
+        <source>a hardening-spring Duffing plant with its Duffing model</source>
+        <extracomment>description of the preset beyond-duffing</extracomment>
+        <translation>keményedő rugós Duffing-szakasz a saját Duffing-modelljével</translation>
+    </message>
+    <message>
+        <source>a Duffing plant with a model that lacks the cubic term (a mass-spring-damper)</source>
+        <extracomment>description of the preset beyond-duffing-linear-model</extracomment>
+        <translation>Duffing-szakasz köbös tag nélküli modellel (tömeg–rugó–csillapító)</translation>
+    </message>
+    <message>
+        <source>a pendulum swung smoothly from 0 to 1 rad (t = 1 s, rise 1 s)</source>
+        <extracomment>description of the preset beyond-pendulum-step</extracomment>
+        <translation>simán 0-ról 1 rad-ra lendített inga (t = 1 s, felfutás 1 s)</translation>
+    </message>
+    <message>
+        <source>a two-tone nominal: 0.1 + 0.7·sin 2t + 0.3·sin(5t + 0.5)</source>
+        <extracomment>description of the preset beyond-multisine</extracomment>
+        <translation>kéthangú névleges pálya: 0.1 + 0.7·sin 2t + 0.3·sin(5t + 0.5)</translation>
+    </message>
+    <message>
+        <source>a finite number</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>véges szám</translation>
+    </message>
+    <message>
+        <source>a finite number &gt; 0</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>véges szám, &gt; 0</translation>
+    </message>
+    <message>
+        <source>a finite number &gt;= 0</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>véges szám, &gt;= 0</translation>
+    </message>
+    <message>
+        <source>a number from 0 to 1</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>szám 0 és 1 között</translation>
+    </message>
+    <message>
+        <source>a finite number other than 0</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>0-tól különböző véges szám</translation>
+    </message>
+    <message>
+        <source>a number from -1 to 1 other than 0</source>
+        <extracomment>what a value must be</extracomment>
+        <translation>0-tól különböző szám −1 és 1 között</translation>
+    </message>
+    <message>
+        <source>non-adaptive</source>
+        <extracomment>a controller, as legends and the metrics table name it</extracomment>
+        <translation>nem adaptív</translation>
+    </message>
+    <message>
+        <source>adaptive</source>
+        <extracomment>a controller, as legends and the metrics table name it</extracomment>
+        <translation>adaptív</translation>
+    </message>
+    <message>
+        <source>abstract rotation</source>
+        <extracomment>a controller, as legends and the metrics table name it</extracomment>
+        <translation>absztrakt forgatás</translation>
+    </message>
+    <message>
+        <source>RFPT</source>
+        <extracomment>a controller, as legends and the metrics table name it</extracomment>
+        <translation>RFPT</translation>
+    </message>
+    <message>
+        <source>adaptive (RFPT)</source>
+        <extracomment>a controller, as legends and the metrics table name it</extracomment>
+        <translation>adaptív (RFPT)</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::EventMarkers</name>
+    <message>
+        <source>step %1 N</source>
+        <translation>ugrás %1 N</translation>
+    </message>
+    <message>
+        <source>pulse %1 N, %2 ms</source>
+        <translation>impulzus %1 N, %2 ms</translation>
+    </message>
+    <message>
+        <source>sine %1 N, ω = %2 rad/s</source>
+        <translation>szinusz %1 N, ω = %2 rad/s</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::Figures</name>
+    <message>
+        <source>realised</source>
+        <translation>megvalósult</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>névleges</translation>
+    </message>
+    <message>
+        <source>deformed</source>
+        <translation>deformált</translation>
+    </message>
+    <message>
+        <source>desired</source>
+        <translation>kívánt</translation>
+    </message>
+    <message>
+        <source>Trajectory and nominal</source>
+        <translation>Trajektória és névleges pálya</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>idő</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>pozíció</translation>
+    </message>
+    <message>
+        <source>Phase portrait</source>
+        <translation>Fázisportré</translation>
+    </message>
+    <message>
+        <source>position q</source>
+        <translation>pozíció q</translation>
+    </message>
+    <message>
+        <source>velocity q̇</source>
+        <translation>sebesség q̇</translation>
+    </message>
+    <message>
+        <source>Nominal, desired, deformed and realised acceleration</source>
+        <translation>Névleges, kívánt, deformált és megvalósult gyorsulás</translation>
+    </message>
+    <message>
+        <source>acceleration</source>
+        <translation>gyorsulás</translation>
+    </message>
+    <message>
+        <source>Control force</source>
+        <translation>Vezérlő erő</translation>
+    </message>
+    <message>
+        <source>control force u</source>
+        <translation>vezérlő erő u</translation>
+    </message>
+    <message>
+        <source>Angle of the abstract rotation</source>
+        <translation>Az absztrakt forgatás szöge</translation>
+    </message>
+    <message>
+        <source>rotation angle φ</source>
+        <translation>forgatási szög φ</translation>
+    </message>
+    <message>
+        <source>Tracking error</source>
+        <translation>Követési hiba</translation>
+    </message>
+    <message>
+        <source>tracking error e = qᴺ − q</source>
+        <translation>követési hiba e = qᴺ − q</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergált</translation>
+    </message>
+    <message>
+        <source>diverged at t = %1 s</source>
+        <translation>divergált t = %1 s-nál</translation>
+    </message>
+    <message>
+        <source> ≡ 0: no rotation without adaptation</source>
+        <translation> ≡ 0: adaptáció nélkül nincs forgatás</translation>
+    </message>
+    <message>
+        <source>stopped at t = %1 s of %2 s (%3)</source>
+        <translation>leállítva t = %1 s-nál (%2 s-ból) (%3)</translation>
+    </message>
+    <message>
+        <source>running: t = %1 s of %2 s</source>
+        <translation>fut: t = %1 s / %2 s</translation>
+    </message>
+    <message>
+        <source>completed, T = %1 s (%2 cycles)</source>
+        <translation>befejeződött, T = %1 s (%2 ciklus)</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nem írható: &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <source>invalid image size %1 × %2</source>
+        <translation>érvénytelen képméret: %1 × %2</translation>
+    </message>
+    <message>
+        <source>a plot can only be drawn in the GUI thread</source>
+        <translation>grafikon csak a GUI-szálban rajzolható</translation>
+    </message>
+    <message>
+        <source>the directory &apos;%1&apos; does not exist</source>
+        <translation>a(z) &apos;%1&apos; mappa nem létezik</translation>
+    </message>
+    <message>
+        <source>it is a directory</source>
+        <translation>ez egy mappa</translation>
+    </message>
+    <message>
+        <source>the image could not be written</source>
+        <translation>a kép nem írható ki</translation>
+    </message>
+    <message>
+        <source>the directory is not writable</source>
+        <translation>a mappa nem írható</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: drawing a figure needs a QApplication</source>
+        <translation>nem írható: &apos;%1&apos;: az ábra rajzolásához QApplication kell</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::LanguageMenu</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Nyelv</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::MainWindow</name>
+    <message>
+        <source>0.1× real time</source>
+        <translation>0,1× valós idő</translation>
+    </message>
+    <message>
+        <source>0.2× real time</source>
+        <translation>0,2× valós idő</translation>
+    </message>
+    <message>
+        <source>0.5× real time</source>
+        <translation>0,5× valós idő</translation>
+    </message>
+    <message>
+        <source>1× real time</source>
+        <translation>1× valós idő</translation>
+    </message>
+    <message>
+        <source>2× real time</source>
+        <translation>2× valós idő</translation>
+    </message>
+    <message>
+        <source>5× real time</source>
+        <translation>5× valós idő</translation>
+    </message>
+    <message>
+        <source>10× real time</source>
+        <translation>10× valós idő</translation>
+    </message>
+    <message>
+        <source>As fast as possible</source>
+        <translation>Lehető leggyorsabban</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::SweepFigure</name>
+    <message>
+        <source>diverged (%1)</source>
+        <translation>divergált (%1)</translation>
+    </message>
+    <message>
+        <source>rms tracking error over %1 runs</source>
+        <translation>rms követési hiba %1 futáson</translation>
+    </message>
+    <message>
+        <source> — %1 of %2 diverged (marked ×)</source>
+        <translation> — %2 futásból %1 divergált (× jelöli)</translation>
+    </message>
+    <message>
+        <source> — none diverged</source>
+        <translation> — egyik sem divergált</translation>
+    </message>
+    <message>
+        <source> — %1 not run</source>
+        <translation> — %1 nem futott</translation>
+    </message>
+    <message>
+        <source>rms_error (converged runs)</source>
+        <translation>rms_error (konvergált futások)</translation>
+    </message>
+    <message>
+        <source>rms error of q (m)</source>
+        <translation>q rms hibája (m)</translation>
+    </message>
+    <message>
+        <source>rms error of q (m), log scale</source>
+        <translation>q rms hibája (m), logaritmikus skála</translation>
+    </message>
+    <message>
+        <source>current scenario</source>
+        <translation>aktuális forgatókönyv</translation>
+    </message>
+    <message>
+        <source>one map per value of %1</source>
+        <translation>%1 minden értékére egy térkép</translation>
+    </message>
+    <message>
+        <source>%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in sweep.csv</source>
+        <translation>%1 térkép (%2 minden értékére egy) túl sok lenne egy ábrához (legfeljebb %3); az eredmények a sweep.csv fájlban vannak</translation>
+    </message>
+</context>
+</TS>
