@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include <QCoreApplication>
 #include <QString>
 
 #include "app/headless.h"
@@ -15,6 +16,7 @@
 #include "core/presets.h"
 #include "core/sweep.h"
 #include "ui/figures.h"
+#include "ui/language.h"
 #include "ui/sweep_figure.h"
 
 namespace fpi::app {
@@ -261,7 +263,7 @@ int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
 
     QString page;
     page += R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>FPI Lab — reproduction of the seed paper</title>
+<html lang="@LANG@"><head><meta charset="utf-8"><title>@TITLE@</title>
 <style>
 body{font-family:"DejaVu Sans",Helvetica,Arial,sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
 h1{font-size:1.6em}h2{margin-top:2em;border-bottom:1px solid #ccc}
@@ -273,7 +275,7 @@ figure{margin:1.5em 0;border:1px solid #ddd;padding:0.5em;background:#fafafa}
 figure img{width:49.5%}figcaption{font-size:0.9em;color:#444}
 .map img{width:100%;max-width:1100px}
 </style></head><body>
-<h1>Reproduction of the seed paper's simulations</h1>
+<h1>@H1@</h1>
 <p>This report was written by <code>fpisim --headless --paper-report</code>. It runs the twelve presets of the
 seed paper — <em>Multiple Components Fixed Point Iteration in the Adaptive Control of Single Variable 2nd Order
 Systems</em> (J.&nbsp;K.&nbsp;Tar's school, Óbuda University) — with the rules of this program's specification,
@@ -281,9 +283,19 @@ rebuilds the paper's figures 2–22 from them, and checks each qualitative claim
 then it goes <a href="#beyond">beyond the paper</a> with twelve more presets.
 Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folder of the same name.</p>
 )";
-    page += "<h2>Metrics of every preset</h2>\n<table><tr><th>preset</th><th>seed figures</th><th>controller</th><th>L</th>"
-            "<th>δt (s)</th><th>noise</th><th>status</th><th>rms error (m)</th><th>max |e| (m)</th><th>rms u (N)</th>"
-            "<th>max |u| (N)</th><th>control effort (N²s)</th></tr>\n";
+    page.replace("@LANG@", ui::currentLanguage())
+        .replace("@TITLE@", QCoreApplication::translate("fpi::app::PaperReport", "FPI Lab — reproduction of the seed paper"))
+        .replace("@H1@", QCoreApplication::translate("fpi::app::PaperReport", "Reproduction of the seed paper's simulations"));
+    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Metrics of every preset") + "</h2>\n<table><tr>";
+    for (const char* head : {QT_TRANSLATE_NOOP("fpi::app::PaperReport", "preset"),
+                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "seed figures"),
+                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "controller"), "L", "δt (s)",
+                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "noise"),
+                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "status"),
+                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "rms error (m)"), "max |e| (m)", "rms u (N)",
+                             "max |u| (N)", QT_TRANSLATE_NOOP("fpi::app::PaperReport", "control effort (N²s)")})
+      page += "<th>" + QCoreApplication::translate("fpi::app::PaperReport", head) + "</th>";
+    page += "</tr>\n";
     for (const auto& p : presets()) {
       if (p.figures.empty()) continue;
       const PresetRun& pr = runs.at(p.name);
@@ -301,17 +313,19 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
     page += "</table>\n<p>Metrics are taken over the computed cycles (all of them: metrics_from_s = 0); a diverged run's "
             "metrics cover the cycles before it stopped.</p>\n";
 
-    page += "<h2>The paper's claims and what these runs show</h2>\n<table class=claims><tr><th>the paper says</th><th>these runs show</th>"
-            "<th>agrees?</th></tr>\n";
+    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "The paper's claims and what these runs show") +
+            "</h2>\n<table class=claims><tr><th>" + QCoreApplication::translate("fpi::app::PaperReport", "the paper says") + "</th><th>" +
+            QCoreApplication::translate("fpi::app::PaperReport", "these runs show") + "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "agrees?") + "</th></tr>\n";
     for (const auto& c : claims)
       page += "<tr><td style=\"text-align:left\">" + c.paper.toHtmlEscaped() + "</td><td style=\"text-align:left\">" + c.shown +
               "</td><td>" +
-              (c.verdict == Yes ? "<span class=ok>yes</span>" : c.verdict == Partly ? "<span class=part>partly</span>"
-                                                                                  : "<span class=bad>no</span>") +
+              (c.verdict == Yes      ? "<span class=ok>" + QCoreApplication::translate("fpi::app::PaperReport", "yes") + "</span>"
+               : c.verdict == Partly ? "<span class=part>" + QCoreApplication::translate("fpi::app::PaperReport", "partly") + "</span>"
+                                     : "<span class=bad>" + QCoreApplication::translate("fpi::app::PaperReport", "no") + "</span>") +
               "</td></tr>\n";
     page += "</table>\n";
 
-    page += "<h2>Why some presets diverge: the stability map of L × λa</h2>\n<div class=map><img src=\"stability-L-lambda_a.png\" "
+    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Why some presets diverge: the stability map of L × λa") + "</h2>\n<div class=map><img src=\"stability-L-lambda_a.png\" "
             "alt=\"heat map of the rms error over L and lambda_a\"></div>\n";
     QString boundary;
     for (const auto& [lambda, best] : largestStable)
@@ -326,7 +340,7 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
             boundary.toHtmlEscaped() + "the presets with λa = 0.9 and L = 10 or 25 lie beyond the boundary, L = 5 inside "
             "it. Data: <a href=\"stability-L-lambda_a.csv\">stability-L-lambda_a.csv</a>.</p>\n";
 
-    page += "<h2>Figures 2–22 of the paper, rebuilt</h2>\n<p>Each figure shows the two plots the paper pairs, from the "
+    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Figures 2–22 of the paper, rebuilt") + "</h2>\n<p>Each figure shows the two plots the paper pairs, from the "
             "preset named in its caption.</p>\n";
     for (const auto& pf : kPaperFigures) {
       const auto [left, right] = plotsOf(pf.pair);
@@ -337,9 +351,10 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
                                  .arg(html(pr.run.metrics.outcome.reason))
                            : QString();
       page += QString("<figure id=\"fig%1\"><img src=\"%2/%3.png\" alt=\"%3\"><img src=\"%2/%4.png\" alt=\"%4\">"
-                      "<figcaption><strong>Figure %1</strong> — %5: %6 (%7).%8</figcaption></figure>\n")
+                      "<figcaption><strong>%9</strong> — %5: %6 (%7).%8</figcaption></figure>\n")
                   .arg(pf.number)
-                  .arg(html(pf.preset), left, right, html(pr.preset->description), pairCaption(pf.pair), html(pf.preset), status);
+                  .arg(html(pf.preset), left, right, html(pr.preset->description), pairCaption(pf.pair), html(pf.preset), status,
+                       QCoreApplication::translate("fpi::app::PaperReport", "Figure %1").arg(pf.number));
     }
     progress.emplace(beyondThePaperRuns(), "runs", "beyond the paper");
     const std::optional<QString> beyond = beyondThePaper(dir, perRun, stop, &*progress);

@@ -393,7 +393,7 @@
     </message>
     <message>
         <source>Stopped at t = %1 s</source>
-        <translation>Leállítva t = %1 s-nál</translation>
+        <translation>Leállítva: t = %1 s</translation>
     </message>
     <message>
         <source>Ended (diverged) after %1 ms</source>
@@ -405,7 +405,7 @@
     </message>
     <message>
         <source>%1 run diverged at t = %2 s: %3 — the plots show the %4 computed cycles.</source>
-        <translation>A(z) %1 futás divergált t = %2 s-nál: %3 — a grafikonok a %4 kiszámított ciklust mutatják.</translation>
+        <translation>%1: a futás divergált, t = %2 s: %3 — a grafikonok a %4 kiszámított ciklust mutatják.</translation>
     </message>
     <message>
         <source>Resume</source>
@@ -711,7 +711,7 @@
     </message>
     <message>
         <source>diverged at t = %1 s: %2</source>
-        <translation>divergált t = %1 s-nál: %2</translation>
+        <translation>divergált: t = %1 s, %2</translation>
     </message>
 </context>
 <context>
@@ -869,6 +869,113 @@
     <message>
         <source>Cancel</source>
         <translation>Mégse</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::app::PaperReport</name>
+    <message>
+        <source>FPI Lab — reproduction of the seed paper</source>
+        <translation>FPI Lab — a kiinduló cikk reprodukciója</translation>
+    </message>
+    <message>
+        <source>Reproduction of the seed paper&apos;s simulations</source>
+        <translation>A kiinduló cikk szimulációinak reprodukciója</translation>
+    </message>
+    <message>
+        <source>Metrics of every preset</source>
+        <translation>Minden előbeállítás mérőszámai</translation>
+    </message>
+    <message>
+        <source>preset</source>
+        <translation>előbeállítás</translation>
+    </message>
+    <message>
+        <source>seed figures</source>
+        <translation>a cikk ábrái</translation>
+    </message>
+    <message>
+        <source>controller</source>
+        <translation>szabályozó</translation>
+    </message>
+    <message>
+        <source>noise</source>
+        <translation>zaj</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>állapot</translation>
+    </message>
+    <message>
+        <source>rms error (m)</source>
+        <translation>rms hiba (m)</translation>
+    </message>
+    <message>
+        <source>control effort (N²s)</source>
+        <translation>beavatkozási energia (N²s)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s claims and what these runs show</source>
+        <translation>A cikk állításai és amit ezek a futások mutatnak</translation>
+    </message>
+    <message>
+        <source>the paper says</source>
+        <translation>a cikk szerint</translation>
+    </message>
+    <message>
+        <source>these runs show</source>
+        <translation>ezek a futások szerint</translation>
+    </message>
+    <message>
+        <source>agrees?</source>
+        <translation>egyezik?</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>igen</translation>
+    </message>
+    <message>
+        <source>partly</source>
+        <translation>részben</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nem</translation>
+    </message>
+    <message>
+        <source>Why some presets diverge: the stability map of L × λa</source>
+        <translation>Miért divergál néhány előbeállítás: az L × λa stabilitási térkép</translation>
+    </message>
+    <message>
+        <source>Figures 2–22 of the paper, rebuilt</source>
+        <translation>A cikk 2–22. ábrái újraszámolva</translation>
+    </message>
+    <message>
+        <source>Figure %1</source>
+        <translation>%1. ábra</translation>
+    </message>
+    <message>
+        <source>Beyond the paper</source>
+        <translation>A cikken túl</translation>
+    </message>
+    <message>
+        <source>what it shows</source>
+        <translation>mit mutat</translation>
+    </message>
+    <message>
+        <source>adaptive</source>
+        <translation>adaptív</translation>
+    </message>
+    <message>
+        <source>non-adaptive twin</source>
+        <translation>nem adaptív iker</translation>
+    </message>
+    <message>
+        <source>rms error ratio</source>
+        <translation>rms hibaarány</translation>
+    </message>
+    <message>
+        <source>as expected?</source>
+        <translation>a várt módon?</translation>
     </message>
 </context>
 <context>
@@ -1771,27 +1878,27 @@
     <message>
         <source>the load quadruples at 5 s (m = 1.5 → 6): the adaptation absorbs it</source>
         <extracomment>description of the preset beyond-mass-jump</extracomment>
-        <translation>a terhelés 5 s-nál megnégyszereződik (m = 1.5 → 6): az adaptáció kiegyenlíti</translation>
+        <translation>a terhelés az 5. másodpercben megnégyszereződik (m = 1.5 → 6): az adaptáció kiegyenlíti</translation>
     </message>
     <message>
         <source>m falls below the model&apos;s m̂ = 1 at 5 s (m = 0.5): the iteration stops contracting</source>
         <extracomment>description of the preset beyond-mass-drop</extracomment>
-        <translation>m 5 s-nál a modell m̂ = 1 értéke alá esik (m = 0.5): az iteráció megszűnik kontraktív lenni</translation>
+        <translation>m az 5. másodpercben a modell m̂ = 1 értéke alá esik (m = 0.5): az iteráció megszűnik kontraktív lenni</translation>
     </message>
     <message>
         <source>a finger on the axle: the damping b₂ rises eightfold at 5 s (2.5 → 20)</source>
         <extracomment>description of the preset beyond-damping-jump</extracomment>
-        <translation>egy ujj a tengelyen: a b₂ csillapítás 5 s-nál nyolcszorosára nő (2.5 → 20)</translation>
+        <translation>egy ujj a tengelyen: a b₂ csillapítás az 5. másodpercben nyolcszorosára nő (2.5 → 20)</translation>
     </message>
     <message>
         <source>a constant load of 50 N from 4 s on</source>
         <extracomment>description of the preset beyond-load-step</extracomment>
-        <translation>állandó 50 N terhelés 4 s-tól</translation>
+        <translation>állandó 50 N terhelés a 4. másodperctől</translation>
     </message>
     <message>
         <source>a kick of 400 N for 50 ms at 3 s</source>
         <extracomment>description of the preset beyond-kick</extracomment>
-        <translation>400 N-os, 50 ms-os lökés 3 s-nál</translation>
+        <translation>400 N-os, 50 ms-os lökés a 3. másodpercben</translation>
     </message>
     <message>
         <source>a hardening-spring Duffing plant with its Duffing model</source>
@@ -1964,7 +2071,7 @@
     </message>
     <message>
         <source>diverged at t = %1 s</source>
-        <translation>divergált t = %1 s-nál</translation>
+        <translation>divergált: t = %1 s</translation>
     </message>
     <message>
         <source> ≡ 0: no rotation without adaptation</source>
@@ -1972,7 +2079,7 @@
     </message>
     <message>
         <source>stopped at t = %1 s of %2 s (%3)</source>
-        <translation>leállítva t = %1 s-nál (%2 s-ból) (%3)</translation>
+        <translation>leállítva: t = %1 s / %2 s (%3)</translation>
     </message>
     <message>
         <source>running: t = %1 s of %2 s</source>

@@ -231,8 +231,32 @@ INSTANTIATE_TEST_SUITE_P(
                  "which --sweep does not write"},
         BadInput{"stride without headless", {"--csv-stride", "10"}, "--csv-stride needs --headless"},
         BadInput{"a 10^8-cycle CSV", {"--headless", "--set", "duration_s=100000", "--out", "@OUT@"},
-                 "trajectory.csv would be about "}),
+                 "trajectory.csv would be about "},
+        BadInput{"unknown language", {"--headless", "--lang", "de", "--out", "@OUT@"}, "--lang must be hu or en, got 'de'"},
+        BadInput{"language given twice", {"--headless", "--lang", "hu", "--lang", "en", "--out", "@OUT@"},
+                 "--lang given more than once"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });
+
+// --lang hu titles the figures in Hungarian; the data files are the same bytes in either
+// language (no decimal commas, no translated keys).
+TEST(Cli, LanguageChangesTheFiguresButNotTheFiles) {
+  QTemporaryDir tmp;
+  const QString hu = tmp.filePath("hu"), en = tmp.filePath("en");
+  for (const auto& [lang, out] : {std::pair{"hu", hu}, std::pair{"en", en}}) {
+    const Result r = fpisim({"--headless", "--lang", lang, "--preset", "paper-L5-adaptive", "--set", "duration_s=1",
+                             "--formats", "csv,json,svg", "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  }
+  for (const char* file : {"trajectory.csv", "metrics.json", "scenario.json"}) {
+    const QString a = readText(hu + "/" + file), b = readText(en + "/" + file);
+    EXPECT_FALSE(a.isEmpty()) << file;
+    EXPECT_EQ(a, b) << file;
+  }
+  EXPECT_TRUE(readText(hu + "/phase.svg").contains(QString::fromUtf8("Fázisportré")));
+  EXPECT_FALSE(readText(hu + "/phase.svg").contains("Phase portrait"));
+  EXPECT_TRUE(readText(en + "/phase.svg").contains("Phase portrait"));
+  EXPECT_TRUE(readText(hu + "/control.svg").contains(QString::fromUtf8("Vezérlő erő")));
+}
 
 TEST(Cli, MalformedScenarioFileNamesLineAndColumn) {
   QTemporaryDir tmp;
