@@ -78,7 +78,8 @@ fpi_add_qt_test_cases(fpi_language_tests ui.language 60
     everyTextOfCoreHasAHungarianTranslation
     unknownLanguageIsRefused
     menuSwitchesTheWindowToHungarianAndBack
-    languageSetBeforeTheWindowOpens)
+    languageSetBeforeTheWindowOpens
+    reviewScreenshotsInHungarian)
 # The committed translations/fpilab_hu.ts: complete, and up to date with the sources
 # (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what
 # tools/core_strings.cpp writes).

@@ -10,6 +10,7 @@
 #include <QMenuBar>
 #include <QSet>
 #include <QTest>
+#include <QToolTip>
 #include <QTranslator>
 
 #include <qcustomplot.h>
@@ -20,7 +21,9 @@
 #include "core/plant_kinds.h"
 #include "core/presets.h"
 #include "core/rules.h"
+#include "ui/gui_main.h"
 #include "ui/help_panel.h"
+#include "ui/screenshot.h"
 #include "ui/language.h"
 #include "ui/language_menu.h"
 #include "ui/main_window.h"
@@ -177,6 +180,36 @@ class LanguageTest : public QObject {
     auto w = fpi::test::makeWindow();
     QVERIFY(menuTitles(*w).contains(QStringLiteral("&File")));
     QVERIFY(plotTitles(*w).contains(QStringLiteral("Control force")));
+  }
+
+  // Pictures of the Hungarian window for a reader to look at (help, stability map, a
+  // tooltip), written only when FPI_REVIEW_SCREENSHOTS names a directory.
+  void reviewScreenshotsInHungarian() {
+    const QString dir = qEnvironmentVariable("FPI_REVIEW_SCREENSHOTS");
+    if (dir.isEmpty()) QSKIP("set FPI_REVIEW_SCREENSHOTS=DIR to write review screenshots");
+    QDir().mkpath(dir);
+    QVERIFY(fpi::ui::setLanguage(QStringLiteral("hu")));
+    auto w = fpi::test::makeWindow();
+    QVERIFY(w->setScenario(fpi::scenarioFromJson(fpi::presetJson("paper-L5-adaptive"))));
+    QVERIFY(fpi::test::waitForFinishedRun(*w));
+    QString error;
+    w->helpDock()->show();
+    QTest::qWait(100);
+    QVERIFY2(fpi::ui::grabToPng(*w, dir + QStringLiteral("/hu-help.png"), &error), qPrintable(error));
+    w->helpDock()->hide();
+    w->mapDock()->show();
+    QTest::qWait(100);
+    QVERIFY2(fpi::ui::grabToPng(*w, dir + QStringLiteral("/hu-map.png"), &error), qPrintable(error));
+    QLabel* label = nullptr;
+    for (QLabel* l : w->parameterPanel()->findChildren<QLabel*>())
+      if (l->text().contains(QStringLiteral("Pufferhossz"))) label = l;
+    QVERIFY(label);
+    QToolTip::showText(label->mapToGlobal(QPoint(4, 4)), label->toolTip(), label);
+    QTest::qWait(100);
+    for (QWidget* top : QApplication::topLevelWidgets())
+      if (top->inherits("QTipLabel") && top->isVisible())
+        QVERIFY(top->grab().save(dir + QStringLiteral("/hu-tooltip.png")));
+    QVERIFY(fpi::ui::setLanguage(QStringLiteral("en")));
   }
 
  private:
