@@ -353,7 +353,7 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
       page += QString("<figure id=\"fig%1\"><img src=\"%2/%3.png\" alt=\"%3\"><img src=\"%2/%4.png\" alt=\"%4\">"
                       "<figcaption><strong>%9</strong> — %5: %6 (%7).%8</figcaption></figure>\n")
                   .arg(pf.number)
-                  .arg(html(pf.preset), left, right, html(pr.preset->description), pairCaption(pf.pair), html(pf.preset), status,
+                  .arg(html(pf.preset), left, right, ui::coreText(pr.preset->description).toHtmlEscaped(), pairCaption(pf.pair), html(pf.preset), status,
                        QCoreApplication::translate("fpi::app::PaperReport", "Figure %1").arg(pf.number));
     }
     progress.emplace(beyondThePaperRuns(), "runs", "beyond the paper");

@@ -11,6 +11,7 @@
 #include "core/output_file.h"
 #include "core/presets.h"
 #include "ui/figures.h"
+#include "ui/language.h"
 
 namespace fpi::app {
 namespace {
@@ -157,7 +158,7 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
                 std::string(toString(b.metrics.outcome.status)).c_str());
     const double ratio = a.metrics.rmsError && b.metrics.rmsError ? *a.metrics.rmsError / *b.metrics.rmsError : NAN;
     rows += QString("<tr><td><a href=\"#%1\">%1</a></td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>\n")
-                .arg(html(p.name), html(p.description), outcome(a), outcome(b), diverged(a) ? "—" : f(ratio),
+                .arg(html(p.name), ui::coreText(p.description).toHtmlEscaped(), outcome(a), outcome(b), diverged(a) ? "—" : f(ratio),
                      finding.agrees ? "<span class=ok>" + QCoreApplication::translate("fpi::app::PaperReport", "yes") + "</span>"
                                     : "<span class=bad>" + QCoreApplication::translate("fpi::app::PaperReport", "no") + "</span>");
     figures += QString("<figure id=\"%1\"><img src=\"%1/compare-trajectory.png\" alt=\"trajectory\"><img "

@@ -847,6 +847,10 @@
         <source>Export this plot…</source>
         <translation>E grafikon exportálása…</translation>
     </message>
+    <message>
+        <source>(cursor at %1)</source>
+        <translation>(a mutató helye: %1)</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>

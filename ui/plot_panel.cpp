@@ -462,7 +462,7 @@ void PlotPanel::onMouseMove(PlotState& s, QMouseEvent* event) {
   }
   text += QStringLiteral("t = %1 s").arg(number(sampleKey));
   if (!values.isEmpty()) text += QStringLiteral(":  ") + values.join(QStringLiteral(",  "));
-  text += QStringLiteral("   (cursor at %1)").arg(number(y));
+  text += QStringLiteral("   ") + tr("(cursor at %1)").arg(number(y));
   emit readout(text);
 }
 
