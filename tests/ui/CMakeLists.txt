@@ -79,6 +79,7 @@ fpi_add_qt_test_cases(fpi_language_tests ui.language 60
     unknownLanguageIsRefused
     menuSwitchesTheWindowToHungarianAndBack
     languageSetBeforeTheWindowOpens
+    helpPagesHaveTheSameSectionsInBothLanguages
     reviewScreenshotsInHungarian)
 # The committed translations/fpilab_hu.ts: complete, and up to date with the sources
 # (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what

@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QSet>
 #include <QTest>
 #include <QToolTip>
@@ -180,6 +181,31 @@ class LanguageTest : public QObject {
     auto w = fpi::test::makeWindow();
     QVERIFY(menuTitles(*w).contains(QStringLiteral("&File")));
     QVERIFY(plotTitles(*w).contains(QStringLiteral("Control force")));
+  }
+
+  // help_hu.html keeps in step with help.html: the same sections, anchors and generated
+  // tables (the keys, channels and plant kinds, filled in from core's tables).
+  void helpPagesHaveTheSameSectionsInBothLanguages() {
+    auto w = fpi::test::makeWindow();  // registers the window's resources
+    auto anchors = [](const QString& page) {
+      QStringList names;
+      static const QRegularExpression anchor(QStringLiteral("<a name=\"([^\"]+)\""));
+      for (auto it = anchor.globalMatch(page); it.hasNext();) names << it.next().captured(1);
+      return names;
+    };
+    QVERIFY(fpi::ui::setLanguage(QStringLiteral("en")));
+    const QString english = fpi::ui::HelpPanel::html();
+    QVERIFY(fpi::ui::setLanguage(QStringLiteral("hu")));
+    const QString hungarian = fpi::ui::HelpPanel::html();
+    QVERIFY(fpi::ui::setLanguage(QStringLiteral("en")));
+    QVERIFY(english.contains(QStringLiteral("The method")));
+    QVERIFY(hungarian.contains(QStringLiteral("A módszer")));
+    QVERIFY(anchors(english).size() >= 8);
+    QCOMPARE(anchors(hungarian), anchors(english));
+    QCOMPARE(hungarian.count(QStringLiteral("<h2>")), english.count(QStringLiteral("<h2>")));
+    QCOMPARE(hungarian.count(QStringLiteral("<tr>")), english.count(QStringLiteral("<tr>")));
+    QVERIFY(!hungarian.contains(QStringLiteral("<!--KEYS-->")));
+    QVERIFY(hungarian.contains(QStringLiteral("Pufferhossz")) || hungarian.contains(QStringLiteral("pufferhossz")));
   }
 
   // Pictures of the Hungarian window for a reader to look at (help, stability map, a
