@@ -180,6 +180,9 @@ if(FPI_BUILD_PYTHON)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
       "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${fpi_python_next}), python3-numpy")
 endif()
+# Qt's own translations: the buttons of Qt's dialogs (Open, Cancel) in Hungarian too, when
+# the window runs in Hungarian (ui/language.cpp loads them if they are installed).
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "qt6-translations-l10n")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_DEBIAN_COMPRESSION_TYPE xz)
 include(CPack)
