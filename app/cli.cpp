@@ -82,7 +82,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption csvWindow("csv-window", "With --headless: write only the rows with START <= t <= STOP (s) "
                                                    "to trajectory.csv.", "START:STOP");
   const QCommandLineOption lang("lang", "The language of the window, the figures and the report: hu or en "
-                                        "(default: the system's language, or the one the window's menu chose).", "LANG");
+                                        "(default: the system's, or the one the window's menu chose).", "LANG");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
@@ -134,7 +134,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
-  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow, &lang})
+  for (const auto* opt :
+       {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow, &lang})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
   if (parser.isSet(lang)) {

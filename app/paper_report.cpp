@@ -283,18 +283,21 @@ rebuilds the paper's figures 2–22 from them, and checks each qualitative claim
 then it goes <a href="#beyond">beyond the paper</a> with twelve more presets.
 Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folder of the same name.</p>
 )";
-    page.replace("@LANG@", ui::currentLanguage())
-        .replace("@TITLE@", QCoreApplication::translate("fpi::app::PaperReport", "FPI Lab — reproduction of the seed paper"))
-        .replace("@H1@", QCoreApplication::translate("fpi::app::PaperReport", "Reproduction of the seed paper's simulations"));
-    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Metrics of every preset") + "</h2>\n<table><tr>";
-    for (const char* head : {QT_TRANSLATE_NOOP("fpi::app::PaperReport", "preset"),
-                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "seed figures"),
-                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "controller"), "L", "δt (s)",
-                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "noise"),
-                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "status"),
-                             QT_TRANSLATE_NOOP("fpi::app::PaperReport", "rms error (m)"), "max |e| (m)", "rms u (N)",
-                             "max |u| (N)", QT_TRANSLATE_NOOP("fpi::app::PaperReport", "control effort (N²s)")})
-      page += "<th>" + QCoreApplication::translate("fpi::app::PaperReport", head) + "</th>";
+    // The report's fixed texts in the language of --lang (its headings and table heads).
+    auto text = [](const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); };
+    const QString title = text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "FPI Lab — reproduction of the seed paper"));
+    const QString heading =
+        text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Reproduction of the seed paper's simulations"));
+    page.replace("@LANG@", ui::currentLanguage()).replace("@TITLE@", title).replace("@H1@", heading);
+    page += "<h2>" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Metrics of every preset")) + "</h2>\n<table><tr>";
+    for (const char* head :
+         {QT_TRANSLATE_NOOP("fpi::app::PaperReport", "preset"),
+          QT_TRANSLATE_NOOP("fpi::app::PaperReport", "seed figures"),
+          QT_TRANSLATE_NOOP("fpi::app::PaperReport", "controller"), "L", "δt (s)",
+          QT_TRANSLATE_NOOP("fpi::app::PaperReport", "noise"), QT_TRANSLATE_NOOP("fpi::app::PaperReport", "status"),
+          QT_TRANSLATE_NOOP("fpi::app::PaperReport", "rms error (m)"), "max |e| (m)", "rms u (N)", "max |u| (N)",
+          QT_TRANSLATE_NOOP("fpi::app::PaperReport", "control effort (N²s)")})
+      page += "<th>" + text(head) + "</th>";
     page += "</tr>\n";
     for (const auto& p : presets()) {
       if (p.figures.empty()) continue;
@@ -313,19 +316,25 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
     page += "</table>\n<p>Metrics are taken over the computed cycles (all of them: metrics_from_s = 0); a diverged run's "
             "metrics cover the cycles before it stopped.</p>\n";
 
-    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "The paper's claims and what these runs show") +
-            "</h2>\n<table class=claims><tr><th>" + QCoreApplication::translate("fpi::app::PaperReport", "the paper says") + "</th><th>" +
-            QCoreApplication::translate("fpi::app::PaperReport", "these runs show") + "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "agrees?") + "</th></tr>\n";
+    page += "<h2>" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "The paper's claims and what these runs show")) +
+            "</h2>\n<table class=claims><tr><th>" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "the paper says")) +
+            "</th><th>" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "these runs show")) + "</th><th>" +
+            text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "agrees?")) + "</th></tr>\n";
+    const QString yes = text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "yes"));
+    const QString partly = text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "partly"));
+    const QString no = text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "no"));
     for (const auto& c : claims)
-      page += "<tr><td style=\"text-align:left\">" + c.paper.toHtmlEscaped() + "</td><td style=\"text-align:left\">" + c.shown +
-              "</td><td>" +
-              (c.verdict == Yes      ? "<span class=ok>" + QCoreApplication::translate("fpi::app::PaperReport", "yes") + "</span>"
-               : c.verdict == Partly ? "<span class=part>" + QCoreApplication::translate("fpi::app::PaperReport", "partly") + "</span>"
-                                     : "<span class=bad>" + QCoreApplication::translate("fpi::app::PaperReport", "no") + "</span>") +
+      page += "<tr><td style=\"text-align:left\">" + c.paper.toHtmlEscaped() + "</td><td style=\"text-align:left\">" +
+              c.shown + "</td><td>" +
+              (c.verdict == Yes      ? "<span class=ok>" + yes + "</span>"
+               : c.verdict == Partly ? "<span class=part>" + partly + "</span>"
+                                     : "<span class=bad>" + no + "</span>") +
               "</td></tr>\n";
     page += "</table>\n";
 
-    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Why some presets diverge: the stability map of L × λa") + "</h2>\n<div class=map><img src=\"stability-L-lambda_a.png\" "
+    page += "<h2>" +
+            text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Why some presets diverge: the stability map of L × λa")) +
+            "</h2>\n<div class=map><img src=\"stability-L-lambda_a.png\" "
             "alt=\"heat map of the rms error over L and lambda_a\"></div>\n";
     QString boundary;
     for (const auto& [lambda, best] : largestStable)
@@ -340,7 +349,8 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
             boundary.toHtmlEscaped() + "the presets with λa = 0.9 and L = 10 or 25 lie beyond the boundary, L = 5 inside "
             "it. Data: <a href=\"stability-L-lambda_a.csv\">stability-L-lambda_a.csv</a>.</p>\n";
 
-    page += "<h2>" + QCoreApplication::translate("fpi::app::PaperReport", "Figures 2–22 of the paper, rebuilt") + "</h2>\n<p>Each figure shows the two plots the paper pairs, from the "
+    page += "<h2>" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Figures 2–22 of the paper, rebuilt")) +
+            "</h2>\n<p>Each figure shows the two plots the paper pairs, from the "
             "preset named in its caption.</p>\n";
     for (const auto& pf : kPaperFigures) {
       const auto [left, right] = plotsOf(pf.pair);
@@ -350,11 +360,13 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
                                  .arg(pr.run.metrics.outcome.divergedAt_s.value_or(0), 0, 'f', 3)
                                  .arg(html(pr.run.metrics.outcome.reason))
                            : QString();
-      page += QString("<figure id=\"fig%1\"><img src=\"%2/%3.png\" alt=\"%3\"><img src=\"%2/%4.png\" alt=\"%4\">"
-                      "<figcaption><strong>%9</strong> — %5: %6 (%7).%8</figcaption></figure>\n")
+      page += QString(
+                  "<figure id=\"fig%1\"><img src=\"%2/%3.png\" alt=\"%3\"><img src=\"%2/%4.png\" alt=\"%4\">"
+                  "<figcaption><strong>%9</strong> — %5: %6 (%7).%8</figcaption></figure>\n")
                   .arg(pf.number)
-                  .arg(html(pf.preset), left, right, ui::coreText(pr.preset->description).toHtmlEscaped(), pairCaption(pf.pair), html(pf.preset), status,
-                       QCoreApplication::translate("fpi::app::PaperReport", "Figure %1").arg(pf.number));
+                  .arg(html(pf.preset), left, right, ui::coreText(pr.preset->description).toHtmlEscaped(),
+                       pairCaption(pf.pair), html(pf.preset), status,
+                       text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Figure %1")).arg(pf.number));
     }
     progress.emplace(beyondThePaperRuns(), "runs", "beyond the paper");
     const std::optional<QString> beyond = beyondThePaper(dir, perRun, stop, &*progress);

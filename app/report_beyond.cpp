@@ -158,25 +158,37 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
                 std::string(toString(b.metrics.outcome.status)).c_str());
     const double ratio = a.metrics.rmsError && b.metrics.rmsError ? *a.metrics.rmsError / *b.metrics.rmsError : NAN;
     rows += QString("<tr><td><a href=\"#%1\">%1</a></td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>\n")
-                .arg(html(p.name), ui::coreText(p.description).toHtmlEscaped(), outcome(a), outcome(b), diverged(a) ? "—" : f(ratio),
-                     finding.agrees ? "<span class=ok>" + QCoreApplication::translate("fpi::app::PaperReport", "yes") + "</span>"
-                                    : "<span class=bad>" + QCoreApplication::translate("fpi::app::PaperReport", "no") + "</span>");
+                .arg(html(p.name), ui::coreText(p.description).toHtmlEscaped(), outcome(a), outcome(b),
+                     diverged(a) ? "—" : f(ratio),
+                     "<span class=" + QString(finding.agrees ? "ok>" : "bad>") +
+                         (finding.agrees ? QCoreApplication::translate("fpi::app::PaperReport", "yes")
+                                         : QCoreApplication::translate("fpi::app::PaperReport", "no")) +
+                         "</span>");
     figures += QString("<figure id=\"%1\"><img src=\"%1/compare-trajectory.png\" alt=\"trajectory\"><img "
                        "src=\"%1/compare-error.png\" alt=\"tracking error\"><figcaption><strong>%1</strong> — %2 "
                        "(data: <a href=\"%1/adaptive/\">adaptive</a>, <a href=\"%1/nonadaptive/\">non-adaptive</a>)"
                        "</figcaption></figure>\n")
                    .arg(html(p.name), finding.sentence);
   }
-  QString page = "<h2 id=\"beyond\">" + QCoreApplication::translate("fpi::app::PaperReport", "Beyond the paper") + "</h2>\n<p>Twelve presets that ask the method new questions "
+  // The headings and table heads in the language of --lang; the explanations stay English.
+  auto text = [](const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); };
+  QString heads;
+  for (const char* head : {QT_TRANSLATE_NOOP("fpi::app::PaperReport", "preset"),
+                           QT_TRANSLATE_NOOP("fpi::app::PaperReport", "what it shows"),
+                           QT_TRANSLATE_NOOP("fpi::app::PaperReport", "adaptive"),
+                           QT_TRANSLATE_NOOP("fpi::app::PaperReport", "non-adaptive twin"),
+                           QT_TRANSLATE_NOOP("fpi::app::PaperReport", "rms error ratio"),
+                           QT_TRANSLATE_NOOP("fpi::app::PaperReport", "as expected?")})
+    heads += "<th>" + text(head) + "</th>";
+  QString page = "<h2 id=\"beyond\">" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Beyond the paper")) +
+                 "</h2>\n<p>Twelve presets that ask the method new questions "
                  "(SPEC.md §9.5): the single-variable RFPT deformation that the rotation generalises, plants that change "
                  "while they run (events), disturbance forces the model does not know, other plants and models, and "
                  "other nominal motions. Each starts from paper-L5-adaptive (10 s) and runs against its non-adaptive "
                  "twin with the same noise and the same events; the dotted lines in the figures mark the events and "
                  "disturbances. " +
                  QString("%1 of %2 findings as expected.").arg(agreeing).arg(count) +
-                 "</p>\n<table class=claims><tr><th>" + QCoreApplication::translate("fpi::app::PaperReport", "preset") + "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "what it shows") +
-                 "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "adaptive") + "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "non-adaptive twin") + "</th><th>" +
-                 QCoreApplication::translate("fpi::app::PaperReport", "rms error ratio") + "</th><th>" + QCoreApplication::translate("fpi::app::PaperReport", "as expected?") + "</th></tr>\n" +
+                 "</p>\n<table class=claims><tr>" + heads + "</tr>\n" +
                  rows + "</table>\n" + figures;
   return page;
 }

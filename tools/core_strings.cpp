@@ -62,16 +62,16 @@ int main(int argc, char** argv) {
     }
   for (DisturbanceKind k : {DisturbanceKind::Step, DisturbanceKind::Pulse, DisturbanceKind::Sine})
     add(std::string(toString(k)), "a kind of disturbance");
-  for (ControllerChoice c : {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive, ControllerChoice::AbstractRotation,
-                             ControllerChoice::Rfpt}) {
+  for (ControllerChoice c : {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive,
+                             ControllerChoice::AbstractRotation, ControllerChoice::Rfpt}) {
     add(std::string(choiceLabel(c)), "a controller, as legends and the metrics table name it");
     add(controllerLabel(withController(Scenario{}, c)), "a controller, as legends and the metrics table name it");
   }
   for (int k = 0; k < plantKindCount(); ++k) add(plantKind(k).title, "title of a plant kind");
   for (const ChannelInfo& c : kChannels) add(std::string(c.description), "description of a channel");
   for (const Preset& p : presets()) add(p.description, ("description of the preset " + p.name).c_str());
-  for (Rule r : {Rule::Finite, Rule::Positive, Rule::NonNegative, Rule::UnitInterval, Rule::NonZero,
-                 Rule::SignedUnitNonZero})
+  for (Rule r :
+       {Rule::Finite, Rule::Positive, Rule::NonNegative, Rule::UnitInterval, Rule::NonZero, Rule::SignedUnitNonZero})
     add(ruleText(r), "what a value must be");
 
   std::ostringstream file;

@@ -19,11 +19,14 @@ QString number(double v) { return QString::number(v, 'g', 4); }
 
 QString describe(const Disturbance& d) {
   switch (d.kind) {
-    case DisturbanceKind::Step: return QCoreApplication::translate("fpi::ui::EventMarkers", "step %1 N").arg(number(d.amplitude));
+    case DisturbanceKind::Step:
+      return QCoreApplication::translate("fpi::ui::EventMarkers", "step %1 N").arg(number(d.amplitude));
     case DisturbanceKind::Pulse:
-      return QCoreApplication::translate("fpi::ui::EventMarkers", "pulse %1 N, %2 ms").arg(number(d.amplitude), number(d.width_s * 1e3));
+      return QCoreApplication::translate("fpi::ui::EventMarkers", "pulse %1 N, %2 ms")
+          .arg(number(d.amplitude), number(d.width_s * 1e3));
     case DisturbanceKind::Sine:
-      return QCoreApplication::translate("fpi::ui::EventMarkers", "sine %1 N, ω = %2 rad/s").arg(number(d.amplitude), number(d.omega_rad_per_s));
+      return QCoreApplication::translate("fpi::ui::EventMarkers", "sine %1 N, ω = %2 rad/s")
+          .arg(number(d.amplitude), number(d.omega_rad_per_s));
   }
   return {};
 }

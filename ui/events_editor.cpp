@@ -136,7 +136,9 @@ bool EventsEditor::editInDialog(Event& e) {
     auto* combo = new QComboBox(rows);
     for (const KeyRow* k : keys) {
       combo->addItem(utf8(k->key), utf8(k->key));
-      combo->setItemData(combo->count() - 1, coreText(k->label) + (k->unit.empty() ? QString() : " [" + coreText(k->unit) + "]"), Qt::ToolTipRole);
+      combo->setItemData(combo->count() - 1,
+                         coreText(k->label) + (k->unit.empty() ? QString() : " [" + coreText(k->unit) + "]"),
+                         Qt::ToolTipRole);
     }
     combo->setCurrentIndex(std::max(0, combo->findData(utf8(key))));
     rows->setCellWidget(row, 0, combo);

@@ -38,7 +38,9 @@ FieldTable::FieldTable(const std::vector<FieldRow>& fields, std::vector<Disturba
   }
   for (std::size_t f = 0; f < fields_.size(); ++f) {
     const FieldRow& row = fields_[f];
-    auto* h = new QTableWidgetItem(row.unit.empty() ? coreText(row.label) : QStringLiteral("%1 [%2]").arg(coreText(row.label), coreText(row.unit)));
+    auto* h =
+        new QTableWidgetItem(row.unit.empty() ? coreText(row.label)
+                                              : QStringLiteral("%1 [%2]").arg(coreText(row.label), coreText(row.unit)));
     h->setToolTip(QStringLiteral("<b>%1</b> (%2)<br>%3").arg(coreText(row.label), utf8(row.name), coreText(row.help)));
     table_->setHorizontalHeaderItem(static_cast<int>(f) + offset, h);
   }

@@ -83,14 +83,24 @@ constexpr SeriesSpec kError[] = {{C::t, C::q, Value::TrackingError}};
 
 const FigureSpec& spec(Figure f) {
   static const FigureSpec specs[] = {
-      {"trajectory", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Trajectory and nominal"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "position"), C::q, kTrajectory},
-      {"phase", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Phase portrait"), true, QT_TRANSLATE_NOOP("fpi::ui::Figures", "position q"), C::q, QT_TRANSLATE_NOOP("fpi::ui::Figures", "velocity q̇"), C::q_dot, kPhase},
-      {"accelerations", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Nominal, desired, deformed and realised acceleration"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t,
+      {"trajectory", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Trajectory and nominal"), false,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "position"), C::q,
+       kTrajectory},
+      {"phase", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Phase portrait"), true,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "position q"), C::q, QT_TRANSLATE_NOOP("fpi::ui::Figures", "velocity q̇"),
+       C::q_dot, kPhase},
+      {"accelerations", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Nominal, desired, deformed and realised acceleration"),
+       false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t,
        QT_TRANSLATE_NOOP("fpi::ui::Figures", "acceleration"), C::qdd, kAccelerations},
-      {"control", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Control force"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "control force u"), C::u, kControl},
-      {"rotation", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Angle of the abstract rotation"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "rotation angle φ"), C::phi,
-       kRotation},
-      {"error", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Tracking error"), false, QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "tracking error e = qᴺ − q"), C::q, kError},
+      {"control", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Control force"), false,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "control force u"),
+       C::u, kControl},
+      {"rotation", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Angle of the abstract rotation"), false,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t, QT_TRANSLATE_NOOP("fpi::ui::Figures", "rotation angle φ"),
+       C::phi, kRotation},
+      {"error", QT_TRANSLATE_NOOP("fpi::ui::Figures", "Tracking error"), false,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "time"), C::t,
+       QT_TRANSLATE_NOOP("fpi::ui::Figures", "tracking error e = qᴺ − q"), C::q, kError},
   };
   return specs[static_cast<int>(f)];
 }
@@ -462,7 +472,8 @@ void markDivergence(QCustomPlot& plot, int index, const RunRecord& run, const QS
   note->position->setCoords(t, 0.02 + 0.06 * index);
   note->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
   note->setPadding(QMargins(6, 2, 6, 2));
-  const QString when = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s").arg(QString::number(t, 'g', 6));
+  const QString when =
+      QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s").arg(QString::number(t, 'g', 6));
   note->setText(label.isEmpty() ? when : label + QLatin1Char(' ') + when);
   note->setFont(font);
   note->setColor(colour);
@@ -629,7 +640,8 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
       QCPAbstractPlottable* p = plot.plottable(i);
       if (runOf(p) != index) continue;
       const QString base = p->property(kBaseNameProp).toString();
-      p->setName(none ? base + QCoreApplication::translate("fpi::ui::Figures", " ≡ 0: no rotation without adaptation") : base);
+      p->setName(none ? base + QCoreApplication::translate("fpi::ui::Figures", " ≡ 0: no rotation without adaptation")
+                      : base);
     }
   }
   updateRanges(plot, fs);
@@ -705,13 +717,17 @@ QString statusText(const RunRecord& run) {
       const auto& t = run.recording[C::t];
       const QString at = num(t.empty() ? 0.0 : t.back()), of = num(run.scenario.duration_s);
       if (!o.reason.empty())
-        return QCoreApplication::translate("fpi::ui::Figures", "stopped at t = %1 s of %2 s (%3)").arg(at, of, QString::fromStdString(o.reason));
+        return QCoreApplication::translate("fpi::ui::Figures", "stopped at t = %1 s of %2 s (%3)")
+            .arg(at, of, QString::fromStdString(o.reason));
       return QCoreApplication::translate("fpi::ui::Figures", "running: t = %1 s of %2 s").arg(at, of);
     }
     case RunStatus::Ok:
-      return QCoreApplication::translate("fpi::ui::Figures", "completed, T = %1 s (%2 cycles)").arg(num(run.scenario.duration_s)).arg(o.steps);
+      return QCoreApplication::translate("fpi::ui::Figures", "completed, T = %1 s (%2 cycles)")
+          .arg(num(run.scenario.duration_s))
+          .arg(o.steps);
     case RunStatus::Diverged: {
-      QString s = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s").arg(num(o.divergedAt_s.value_or(0.0)));
+      QString s = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s")
+                      .arg(num(o.divergedAt_s.value_or(0.0)));
       if (!o.reason.empty()) s += QStringLiteral(": ") + QString::fromStdString(o.reason);
       return s;
     }
@@ -929,12 +945,15 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
     if (error) *error = QCoreApplication::translate("fpi::ui::Figures", "cannot write '%1': %2").arg(qtPath(path), why);
     return false;
   };
-  if (width <= 0 || height <= 0) return fail(QCoreApplication::translate("fpi::ui::Figures", "invalid image size %1 × %2").arg(width).arg(height));
+  if (width <= 0 || height <= 0)
+    return fail(QCoreApplication::translate("fpi::ui::Figures", "invalid image size %1 × %2").arg(width).arg(height));
   if (QThread::currentThread() != plot.thread())
     return fail(QCoreApplication::translate("fpi::ui::Figures", "a plot can only be drawn in the GUI thread"));
   const QFileInfo target(path);
   const QDir dir = target.absoluteDir();
-  if (!dir.exists()) return fail(QCoreApplication::translate("fpi::ui::Figures", "the directory '%1' does not exist").arg(qtPath(dir.path())));
+  if (!dir.exists())
+    return fail(
+        QCoreApplication::translate("fpi::ui::Figures", "the directory '%1' does not exist").arg(qtPath(dir.path())));
   if (target.isDir()) return fail(QCoreApplication::translate("fpi::ui::Figures", "it is a directory"));
 
   // Hidden temporary in the same directory (same file system, so the rename is atomic);
@@ -968,8 +987,9 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
   for (auto& [curve, style] : dots) curve->setScatterStyle(style);
   if (!written || QFileInfo(part).size() <= 0) {
     QFile::remove(part);
-    return fail(QFileInfo(dir.path()).isWritable() ? QCoreApplication::translate("fpi::ui::Figures", "the image could not be written")
-                                                   : QCoreApplication::translate("fpi::ui::Figures", "the directory is not writable"));
+    return fail(QFileInfo(dir.path()).isWritable()
+                    ? QCoreApplication::translate("fpi::ui::Figures", "the image could not be written")
+                    : QCoreApplication::translate("fpi::ui::Figures", "the directory is not writable"));
   }
   std::error_code ec;
   std::filesystem::rename(partPath, finalPath, ec);  // replaces an existing file atomically
@@ -983,7 +1003,10 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
 bool saveFigure(Figure f, const std::vector<RunView>& runs, ImageFormat format, const QString& path, int width,
                 int height, QString* error) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
-    if (error) *error = QCoreApplication::translate("fpi::ui::Figures", "cannot write '%1': drawing a figure needs a QApplication").arg(qtPath(path));
+    if (error)
+      *error =
+          QCoreApplication::translate("fpi::ui::Figures", "cannot write '%1': drawing a figure needs a QApplication")
+              .arg(qtPath(path));
     return false;
   }
   QCustomPlot plot;

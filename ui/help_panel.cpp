@@ -15,8 +15,9 @@ namespace {
 QString utf8(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
 
 QString channelTable() {
-  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
-                  .arg(HelpPanel::tr("Column"), HelpPanel::tr("Symbol"), HelpPanel::tr("Unit"), HelpPanel::tr("Meaning"));
+  QString t =
+      QStringLiteral("<table><tr><th>%1</th><th>%2</th><th>%3</th><th>%4</th></tr>")
+          .arg(HelpPanel::tr("Column"), HelpPanel::tr("Symbol"), HelpPanel::tr("Unit"), HelpPanel::tr("Meaning"));
   for (const ChannelInfo& c : kChannels)
     t += QStringLiteral("<tr><td><code>%1</code></td><td>%2</td><td>%3</td><td>%4</td></tr>")
              .arg(utf8(c.csvName).toHtmlEscaped(), utf8(c.label).toHtmlEscaped(), utf8(c.unit).toHtmlEscaped(),
@@ -69,7 +70,8 @@ QString keyTableHtml() {
 
 // The plant kinds and their restoring forces g(q, q̇).
 QString plantKindsHtml() {
-  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th></tr>").arg(HelpPanel::tr("Kind"), HelpPanel::tr("Restoring force"));
+  QString t = QStringLiteral("<table><tr><th>%1</th><th>%2</th></tr>")
+                  .arg(HelpPanel::tr("Kind"), HelpPanel::tr("Restoring force"));
   for (int k = 0; k < plantKindCount(); ++k)
     t += QStringLiteral("<tr><td><code>%1</code> — %2</td><td>%3</td></tr>")
              .arg(QString::fromUtf8(plantKind(k).name), coreText(plantKind(k).title).toHtmlEscaped(),
@@ -83,8 +85,9 @@ QString HelpPanel::html() {
   // The page in the current language (help_hu.html), else the English one.
   QFile file(QStringLiteral(":/fpisim/help_%1.html").arg(currentLanguage()));
   if (!file.exists()) file.setFileName(QStringLiteral(":/fpisim/help.html"));
-  QString page = file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll())
-                                                : QStringLiteral("<p>%1</p>").arg(tr("The help text is missing from this build."));
+  QString page = file.open(QIODevice::ReadOnly)
+                     ? QString::fromUtf8(file.readAll())
+                     : QStringLiteral("<p>%1</p>").arg(tr("The help text is missing from this build."));
   page.replace(QStringLiteral("<!--CHANNELS-->"), channelTable());
   page.replace(QStringLiteral("<!--KEYS-->"), keyTableHtml());
   page.replace(QStringLiteral("<!--PLANT-KINDS-->"), plantKindsHtml());

@@ -78,9 +78,8 @@ bool setLanguage(const QString& code) {
 }
 
 QString savedLanguage() {
-  const QString code = QSettings(QStringLiteral("FPI Lab"), QStringLiteral("fpisim"))
-                           .value(QStringLiteral("ui/language"))
-                           .toString();
+  const QString code =
+      QSettings(QStringLiteral("FPI Lab"), QStringLiteral("fpisim")).value(QStringLiteral("ui/language")).toString();
   return isLanguage(code) ? code : QString();
 }
 

@@ -168,7 +168,8 @@ bool MapView::compute() {
         throw ScenarioError(e.key->currentText().toStdString() + ": " + error.detail());
       }
     }
-    if (axes[0].key == axes[1].key) throw ScenarioError(tr("choose two different parameters for x and y").toStdString());
+    if (axes[0].key == axes[1].key)
+      throw ScenarioError(tr("choose two different parameters for x and y").toStdString());
     const std::uint64_t cells = combinationCount(axes);
     if (cells > kMaxMapCells)
       throw ScenarioError(tr("%1 × %2 = %3 cells; the map computes at most %4 — widen the steps or "

@@ -96,11 +96,15 @@ std::size_t divergedCount(const SweepResult& r) {
 
 QString titleOf(const SweepPlan& plan, const SweepResult& result) {
   const std::size_t diverged = divergedCount(result);
-  QString t = QCoreApplication::translate("fpi::ui::SweepFigure", "rms tracking error over %1 runs").arg(plan.scenarios.size());
-  t += diverged ? QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 of %2 diverged (marked ×)").arg(diverged).arg(result.completed)
+  QString t =
+      QCoreApplication::translate("fpi::ui::SweepFigure", "rms tracking error over %1 runs").arg(plan.scenarios.size());
+  t += diverged ? QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 of %2 diverged (marked ×)")
+                      .arg(diverged)
+                      .arg(result.completed)
                 : QCoreApplication::translate("fpi::ui::SweepFigure", " — none diverged");
   if (result.completed < plan.scenarios.size())
-    t += QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 not run").arg(plan.scenarios.size() - result.completed);
+    t += QCoreApplication::translate("fpi::ui::SweepFigure", " — %1 not run")
+             .arg(plan.scenarios.size() - result.completed);
   return t;
 }
 
@@ -342,7 +346,9 @@ void drawSweep(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resu
     if (plan.axes.size() > 2) {
       QStringList keys;
       for (std::size_t a = 2; a < plan.axes.size(); ++a) keys << QString::fromStdString(plan.axes[a].key);
-      title->setText(titleOf(plan, result) + "\n" + QCoreApplication::translate("fpi::ui::SweepFigure", "one map per value of %1").arg(keys.join(" × ")));
+      title->setText(
+          titleOf(plan, result) + "\n" +
+          QCoreApplication::translate("fpi::ui::SweepFigure", "one map per value of %1").arg(keys.join(" × ")));
     }
     drawHeatMap(plot, plan, result, operatingPoint);
   }
@@ -354,8 +360,10 @@ std::optional<QString> sweepFigureUnavailable(const SweepPlan& plan) {
   if (panels <= kMaxSweepPanels) return std::nullopt;
   QStringList keys;
   for (std::size_t a = 2; a < plan.axes.size(); ++a) keys << QString::fromStdString(plan.axes[a].key);
-  return QCoreApplication::translate("fpi::ui::SweepFigure", "%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in "
-                 "sweep.csv")
+  return QCoreApplication::translate(
+             "fpi::ui::SweepFigure",
+             "%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in "
+             "sweep.csv")
       .arg(panels)
       .arg(keys.join(" × "))
       .arg(kMaxSweepPanels);

@@ -232,7 +232,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"stride without headless", {"--csv-stride", "10"}, "--csv-stride needs --headless"},
         BadInput{"a 10^8-cycle CSV", {"--headless", "--set", "duration_s=100000", "--out", "@OUT@"},
                  "trajectory.csv would be about "},
-        BadInput{"unknown language", {"--headless", "--lang", "de", "--out", "@OUT@"}, "--lang must be hu or en, got 'de'"},
+        BadInput{"unknown language", {"--headless", "--lang", "de", "--out", "@OUT@"},
+                 "--lang must be hu or en, got 'de'"},
         BadInput{"language given twice", {"--headless", "--lang", "hu", "--lang", "en", "--out", "@OUT@"},
                  "--lang given more than once"}),
     [](const auto& info) { return "case" + std::to_string(info.index); });

@@ -144,7 +144,8 @@ class LanguageTest : public QObject {
     QCOMPARE(fpi::ui::currentLanguage(), QStringLiteral("hu"));
     QVERIFY2(menuTitles(*hungarian).contains(QStringLiteral("&Nézet")), qPrintable(menuTitles(*hungarian).join(',')));
     QVERIFY(!menuTitles(*hungarian).contains(QStringLiteral("&View")));
-    QVERIFY2(plotTitles(*hungarian).contains(QStringLiteral("Fázisportré")), qPrintable(plotTitles(*hungarian).join(',')));
+    QVERIFY2(plotTitles(*hungarian).contains(QStringLiteral("Fázisportré")),
+             qPrintable(plotTitles(*hungarian).join(',')));
     QVERIFY(plotTitles(*hungarian).contains(QStringLiteral("Követési hiba")));
     QVERIFY(panelHasLabel(*hungarian, QStringLiteral("Pufferhossz L")));
     QVERIFY(!panelHasLabel(*hungarian, QStringLiteral("Buffer length L")));
