@@ -257,6 +257,16 @@ TEST(Cli, LanguageChangesTheFiguresButNotTheFiles) {
   EXPECT_FALSE(readText(hu + "/phase.svg").contains("Phase portrait"));
   EXPECT_TRUE(readText(en + "/phase.svg").contains("Phase portrait"));
   EXPECT_TRUE(readText(hu + "/control.svg").contains(QString::fromUtf8("Vezérlő erő")));
+
+  // Without --lang the language is the system's; --lang overrides it.
+  QProcessEnvironment hungarianSystem = cleanEnvironment();
+  hungarianSystem.insert("LC_ALL", "hu_HU.UTF-8");
+  const QString system = tmp.filePath("system"), overridden = tmp.filePath("overridden");
+  const QStringList run = {"--headless", "--preset", "paper-L5-adaptive", "--set", "duration_s=1", "--formats", "svg"};
+  ASSERT_EQ(fpisim(run + QStringList{"--out", system}, {}, 120000, hungarianSystem).exitCode, 0);
+  ASSERT_EQ(fpisim(run + QStringList{"--lang", "en", "--out", overridden}, {}, 120000, hungarianSystem).exitCode, 0);
+  EXPECT_TRUE(readText(system + "/phase.svg").contains(QString::fromUtf8("Fázisportré")));
+  EXPECT_TRUE(readText(overridden + "/phase.svg").contains("Phase portrait"));
 }
 
 TEST(Cli, MalformedScenarioFileNamesLineAndColumn) {
