@@ -213,7 +213,7 @@
     </message>
     <message>
         <source>Pause a running run, otherwise run</source>
-        <translation>A futó futás szüneteltetése, egyébként futtatás</translation>
+        <translation>Futás közben szünet, egyébként indítás</translation>
     </message>
     <message>
         <source>Stop</source>
@@ -663,7 +663,7 @@
     </message>
     <message>
         <source>diverged at</source>
-        <translation>divergált ekkor</translation>
+        <translation>divergencia ideje</translation>
     </message>
     <message>
         <source>t of the cycle that broke a rule of SPEC.md §5</source>
@@ -845,7 +845,7 @@
     </message>
     <message>
         <source>Export this plot…</source>
-        <translation>E grafikon exportálása…</translation>
+        <translation>A grafikon exportálása…</translation>
     </message>
     <message>
         <source>(cursor at %1)</source>

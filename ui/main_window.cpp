@@ -153,7 +153,7 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
 
 QString controllersName(const std::vector<ControllerChoice>& controllers) {
   QStringList names;
-  for (ControllerChoice c : controllers) names << utf8(std::string(choiceLabel(c)));
+  for (ControllerChoice c : controllers) names << coreText(choiceLabel(c));
   return names.join(QStringLiteral(", "));
 }
 
