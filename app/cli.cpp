@@ -84,6 +84,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                    "always the last row); the metrics use every cycle.", "N");
   const QCommandLineOption csvWindow("csv-window", "With --headless: write only the rows with START <= t <= STOP (s) "
                                                    "to trajectory.csv.", "START:STOP");
+  const QCommandLineOption lang("lang", "The language of the window, the figures and the report: hu or en "
+                                        "(default: the system's, or the one the window's menu chose).", "LANG");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   auto tr = [](const char* text) { return QCoreApplication::translate("fpisim", text); };
@@ -102,7 +104,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                           tr("With --screenshot: the window's size in pixels (default 1600x1000)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      screenshotSize, presentation, layout, plots, page, compare, compareList, sweep, jobs, yes, csvStride,
-                     csvWindow, paperReport, twin});
+                     csvWindow, paperReport, twin, lang});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -161,9 +163,14 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError(tr("--%1 needs --presentation").arg(opt->names().constLast()));
   if (parser.isSet(screenshotSize) && !isScreenshot) return usageError(tr("--screenshot-size needs --screenshot"));
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
-                          &presentation, &layout, &plots, &page, &screenshotSize})
+                          &presentation, &layout, &plots, &page, &screenshotSize, &lang})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
+  if (parser.isSet(lang)) {
+    o.language = parser.value(lang);
+    if (o.language != "hu" && o.language != "en")
+      return usageError("--lang must be hu or en, got '" + o.language + "'");
+  }
 
   try {
     std::vector<Override> overrides;

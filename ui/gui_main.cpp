@@ -81,7 +81,10 @@ int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options
                          options.screenshotSize.isValid() ? options.screenshotSize : kScreenshotSize,
                          options.presentation);
 
-  MainWindow window;
+  // On the heap: the Language menu replaces the window by a new one (ui/language_menu.h).
+  auto* first = new MainWindow;
+  first->setAttribute(Qt::WA_DeleteOnClose);
+  MainWindow& window = *first;
   if (!options.controllers.empty()) window.setControllers(options.controllers);
   if (options.presentation) {
     window.presentation()->setSettings(*options.presentation);
