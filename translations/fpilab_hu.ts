@@ -503,6 +503,10 @@
         <source>Image (*.%1)</source>
         <translation>Kép (*.%1)</translation>
     </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>S&amp;zerkesztés</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -715,6 +719,75 @@
     </message>
 </context>
 <context>
+    <name>ParameterHistory</name>
+    <message>
+        <source>%1 %2 → %3</source>
+        <translation>%1 %2 → %3</translation>
+    </message>
+    <message>
+        <source>add event</source>
+        <translation>esemény hozzáadása</translation>
+    </message>
+    <message>
+        <source>remove event</source>
+        <translation>esemény törlése</translation>
+    </message>
+    <message>
+        <source>edit event</source>
+        <translation>esemény szerkesztése</translation>
+    </message>
+    <message>
+        <source>add disturbance</source>
+        <translation>zavarás hozzáadása</translation>
+    </message>
+    <message>
+        <source>remove disturbance</source>
+        <translation>zavarás törlése</translation>
+    </message>
+    <message>
+        <source>edit disturbance</source>
+        <translation>zavarás szerkesztése</translation>
+    </message>
+    <message>
+        <source>add multisine term</source>
+        <translation>multiszinusz-tag hozzáadása</translation>
+    </message>
+    <message>
+        <source>remove multisine term</source>
+        <translation>multiszinusz-tag törlése</translation>
+    </message>
+    <message>
+        <source>edit multisine term</source>
+        <translation>multiszinusz-tag szerkesztése</translation>
+    </message>
+    <message>
+        <source>change of parameters</source>
+        <translation>paraméterek módosítása</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameters</source>
+        <translation>
+            <numerusform>%n paraméter</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>load scenario</source>
+        <translation>forgatókönyv betöltése</translation>
+    </message>
+    <message>
+        <source>load %1</source>
+        <translation>%1 betöltése</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Visszavonás:</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Újra:</translation>
+    </message>
+</context>
+<context>
     <name>ParameterPanel</name>
     <message>
         <source>Controller</source>
@@ -853,6 +926,63 @@
     </message>
 </context>
 <context>
+    <name>Presentation</name>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>&amp;Presentation mode</source>
+        <translation>&amp;Bemutató mód</translation>
+    </message>
+    <message>
+        <source>Full screen with larger text and lines, and only the plots chosen (F11)</source>
+        <translation>Teljes képernyő nagyobb szöveggel és vonalakkal, csak a kiválasztott grafikonokkal (F11)</translation>
+    </message>
+    <message>
+        <source>Leave presentation mode</source>
+        <translation>Kilépés a bemutató módból</translation>
+    </message>
+    <message>
+        <source>&amp;Next page of plots</source>
+        <translation>&amp;Következő grafikonoldal</translation>
+    </message>
+    <message>
+        <source>P&amp;revious page of plots</source>
+        <translation>&amp;Előző grafikonoldal</translation>
+    </message>
+    <message>
+        <source>Presentation &amp;settings</source>
+        <translation>Bemutató &amp;beállításai</translation>
+    </message>
+    <message>
+        <source>Size of text and lines</source>
+        <translation>Szöveg és vonalak mérete</translation>
+    </message>
+    <message>
+        <source>Plots per screen</source>
+        <translation>Grafikonok képernyőnként</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n plot(s)</source>
+        <translation>
+            <numerusform>%n grafikon</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plots &amp;shown</source>
+        <translation>&amp;Megjelenített grafikonok</translation>
+    </message>
+    <message>
+        <source>All plots</source>
+        <translation>Minden grafikon</translation>
+    </message>
+    <message>
+        <source>Page %1 of %2</source>
+        <translation>%1. oldal / %2</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>last session</source>
@@ -873,6 +1003,69 @@
     <message>
         <source>Cancel</source>
         <translation>Mégse</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::app</name>
+    <message>
+        <source>The window or --screenshot: start in presentation mode (full screen; F11 in the window) with every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2).</source>
+        <translation>Az ablak vagy a --screenshot: indulás bemutató módban (teljes képernyő; az ablakban F11), a grafikonok és panelek minden betűje és vonala SCALE-szeresére nagyítva, 1 és 3 között (pl. 1.5 vagy 2).</translation>
+    </message>
+    <message>
+        <source>With --presentation: N plots to a screen, 1, 2, 4 or 6 (default 4); more plots than fit go on pages (Page Down, Page Up).</source>
+        <translation>A --presentation mellett: N grafikon képernyőnként, 1, 2, 4 vagy 6 (alapértelmezés 4); ami nem fér el, további oldalakra kerül (Page Down, Page Up).</translation>
+    </message>
+    <message>
+        <source>With --presentation: the plots shown, comma-separated, of %1 (default all).</source>
+        <translation>A --presentation mellett: a megjelenített grafikonok vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind).</translation>
+    </message>
+    <message>
+        <source>With --presentation: start on page N of the plots (from 1).</source>
+        <translation>A --presentation mellett: indulás a grafikonok N. oldalán (1-től).</translation>
+    </message>
+    <message>
+        <source>With --screenshot: the window&apos;s size in pixels (default 1600x1000).</source>
+        <translation>A --screenshot mellett: az ablak mérete képpontban (alapértelmezés 1600x1000).</translation>
+    </message>
+    <message>
+        <source>
+In the window: Ctrl+Z and Ctrl+Shift+Z undo and redo every parameter change (a slider drag, a loaded preset or file is one step; Edit menu); F11 switches presentation mode (View menu: scale, plots per screen, plots shown; Page Down and Page Up flip pages).
+</source>
+        <translation>
+Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon, illetve újra végrehajt (egy csúszkahúzás, egy betöltött előbeállítás vagy fájl egy lépés; Szerkesztés menü); az F11 be- és kikapcsolja a bemutató módot (Nézet menü: méret, grafikonok képernyőnként, megjelenített grafikonok; a Page Down és a Page Up lapoz).
+</translation>
+    </message>
+    <message>
+        <source>--%1 is for the window and --screenshot, not --headless</source>
+        <translation>a --%1 az ablakhoz és a --screenshot-hoz való, nem a --headless-hez</translation>
+    </message>
+    <message>
+        <source>--%1 needs --presentation</source>
+        <translation>a --%1 a --presentation mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--screenshot-size needs --screenshot</source>
+        <translation>a --screenshot-size a --screenshot mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--presentation must be a scale from %1 to %2, got &apos;%3&apos;</source>
+        <translation>a --presentation %1 és %2 közötti nagyítás legyen, kapott érték: &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>--layout must be 1, 2, 4 or 6 plots to a screen, got &apos;%1&apos;</source>
+        <translation>a --layout 1, 2, 4 vagy 6 grafikon legyen képernyőnként, kapott érték: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--plots: %1</source>
+        <translation>--plots: %1</translation>
+    </message>
+    <message>
+        <source>--page must be a page from 1 to %1 (%2 plots, %3 to a screen), got &apos;%4&apos;</source>
+        <translation>a --page 1 és %1 közötti oldal legyen (%2 grafikon, képernyőnként %3), kapott érték: &apos;%4&apos;</translation>
+    </message>
+    <message>
+        <source>--screenshot-size must be WxH with 200 &lt;= W, 150 &lt;= H, both &lt;= 10000, got &apos;%1&apos;</source>
+        <translation>a --screenshot-size WxH alakú legyen, 200 &lt;= W, 150 &lt;= H, mindkettő &lt;= 10000, kapott érték: &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -2213,6 +2406,21 @@
     <message>
         <source>%1 maps, one per value of %2, would be too many for one figure (at most %3); the results are in sweep.csv</source>
         <translation>%1 térkép (%2 minden értékére egy) túl sok lenne egy ábrához (legfeljebb %3); az eredmények a sweep.csv fájlban vannak</translation>
+    </message>
+</context>
+<context>
+    <name>fpisim</name>
+    <message>
+        <source>empty plot name in &apos;%1&apos; (valid: %2)</source>
+        <translation>üres grafikonnév itt: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>unknown plot &apos;%1&apos; (valid: %2)</source>
+        <translation>ismeretlen grafikon: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>plot &apos;%1&apos; named twice</source>
+        <translation>a(z) &apos;%1&apos; grafikon kétszer szerepel</translation>
     </message>
 </context>
 </TS>
