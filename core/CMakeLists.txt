@@ -9,6 +9,7 @@ configure_file(presets_data.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp
 
 add_library(fpi_core STATIC
   abstract_rotation.cpp
+  buffer_replay.cpp
   channels.cpp
   comparison.cpp
   decimated_recording.cpp

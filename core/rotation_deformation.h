@@ -58,6 +58,7 @@ class RotationDeformation {
     deformed_ = desired_;
   }
 
+  bool keepsDesired() const { return keepDesired_; }
   const Eigen::VectorXd& desiredBuffer() const { return desired_; }
   const Eigen::VectorXd& deformedBuffer() const { return deformed_; }
 

@@ -169,8 +169,13 @@ class EngineFor final : public Engine {
     const int L = controller_.length();
     b.measured.assign(controller_.measuredBuffer(), controller_.measuredBuffer() + L);
     b.fitted.assign(controller_.fittedBuffer().data(), controller_.fittedBuffer().data() + L);
+    b.adaptive = live_.controller.adaptive;
+    b.deformation = live_.controller.deformation;
+    b.R = live_.controller.R;
+    b.lambdaA = live_.controller.lambda_a;
     if constexpr (std::is_same_v<Deformation, RotationDeformation>) {
       const auto& d = controller_.deformation();
+      if (!b.adaptive && !d.keepsDesired()) return b;  // D and X are not kept: no rotation can follow
       b.desired.assign(d.desiredBuffer().data(), d.desiredBuffer().data() + L);
       b.deformed.assign(d.deformedBuffer().data(), d.deformedBuffer().data() + L);
     }

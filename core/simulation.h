@@ -38,6 +38,10 @@ struct BufferSnapshot {
   std::vector<double> measured;           // W_i, oldest first
   std::vector<double> fitted;             // F_i = O_i
   std::vector<double> desired, deformed;  // D_i and X_i of the rotation (empty for RFPT, or unused)
+  // The controller's parameters in force at that cycle (events may change them).
+  bool adaptive = false;
+  DeformationKind deformation = DeformationKind::AbstractRotation;
+  double R = 0.0, lambdaA = 0.0;
 };
 
 namespace detail {

@@ -5,6 +5,7 @@ set(FPI_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(fpi_core_tests
   core/test_abstract_rotation.cpp
+  core/test_buffer_replay.cpp
   core/test_beyond.cpp
   core/test_conformance.cpp
   core/test_decimated_recording.cpp
