@@ -1,6 +1,6 @@
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
-add_library(fpi_figures STATIC event_markers.cpp event_markers.h figures.cpp figures.h sweep_figure.cpp sweep_figure.h)
+add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h sweep_figure.cpp sweep_figure.h)
 target_link_libraries(fpi_figures
   PUBLIC fpi_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE Qt6::Svg Qt6::PrintSupport)
@@ -9,6 +9,7 @@ target_compile_options(fpi_figures PRIVATE -Wall -Wextra)
 # The interactive window (main window, parameter panel, worker thread, help).
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
+  buffer_view.cpp buffer_view.h
   events_editor.cpp events_editor.h
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h

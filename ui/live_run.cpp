@@ -56,6 +56,10 @@ bool LiveRun::append(RunBatch& batch, std::chrono::steady_clock::duration budget
     }
     batch.applied.clear();
     batch.resize(sides_.size());
+    for (std::size_t i = 0; i < sides_.size(); ++i) {
+      if (batch.buffers[i]) sides_[i].latest = std::move(batch.buffers[i]);
+      if (batch.ended[i] && batch.ended[i]->status == RunStatus::Diverged) sides_[i].latest.reset();
+    }
     if (!haveBacklog_) {
       backlog_ = std::move(batch);
       consumed_.assign(sides_.size(), 0);

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,12 @@ class LiveRun {
   // run began): a plot that has drawn rows [0, n) of the record must redraw from row 0.
   std::uint64_t rowsGeneration(int side) const { return sides_[static_cast<std::size_t>(side)].rowsGeneration; }
   std::vector<std::uint64_t> rowsGenerations() const;
+  // The controller's buffers after the newest cycle of `side` the worker handed over
+  // (maybe a batch ahead of the rows taken so far); none before the first, or once the
+  // side diverged.
+  const std::optional<CycleBuffers>& latestBuffers(int side) const {
+    return sides_[static_cast<std::size_t>(side)].latest;
+  }
   // Cycles computed so far (every one of them went into the metrics).
   std::int64_t cycles(int side) const { return sides_[static_cast<std::size_t>(side)].rows.cyclesSeen(); }
   // The record of `side` lacks rows: an exact export must compute the run again.
@@ -84,6 +91,7 @@ class LiveRun {
     std::uint64_t rowsGeneration = 0;  // for the plots: bumped on every mirror rebuild
     MetricsAccumulator metrics{0.0, 1.0};
     QString label;
+    std::optional<CycleBuffers> latest;
   };
   void mirror(Side& side);
 

@@ -42,6 +42,7 @@
 #include "core/presets.h"
 #include "core/simulation.h"
 #include "core/trajectory_csv.h"
+#include "ui/buffer_view.h"
 #include "ui/help_panel.h"
 #include "ui/kick_control.h"
 #include "ui/map_view.h"
@@ -371,6 +372,15 @@ void MainWindow::buildDocks() {
   connect(map_, &MapView::cellChosen, this, &MainWindow::loadMapCell);
   connect(this, &MainWindow::runStarted, map_, &MapView::updateOperatingPoint);
 
+  bufferDock_ = new QDockWidget(tr("Buffer view"), this);
+  bufferDock_->setObjectName(QStringLiteral("bufferDock"));
+  buffer_ = new BufferView(bufferDock_);
+  buffer_->setRun(&live_, [this] { return isPaused(); });
+  for (Figure f : kFigures)
+    if (f != Figure::Phase) buffer_->watchTimePlot(plots_->plot(f));
+  bufferDock_->setWidget(buffer_);
+  addDockWidget(Qt::RightDockWidgetArea, bufferDock_);
+
   actHelp_ = helpDock_->toggleViewAction();
   actHelp_->setText(tr("&Help"));
   actHelp_->setShortcut(QKeySequence::HelpContents);
@@ -401,6 +411,7 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(actResetViews_);
   view->addAction(paramDock_->toggleViewAction());
+  view->addAction(bufferDock_->toggleViewAction());
   QAction* map = mapDock_->toggleViewAction();
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));

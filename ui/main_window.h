@@ -30,6 +30,7 @@ class QProgressBar;
 
 namespace fpi::ui {
 
+class BufferView;
 class HelpPanel;
 class KickControl;
 class MapView;
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock() const { return helpDock_; }
   MapView* mapView() const { return map_; }
   QDockWidget* mapDock() const { return mapDock_; }
+  BufferView* bufferView() const { return buffer_; }
+  QDockWidget* bufferDock() const { return bufferDock_; }
 
  signals:
   void runStarted(quint64 generation);
@@ -179,6 +182,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock_ = nullptr;
   MapView* map_ = nullptr;
   QDockWidget* mapDock_ = nullptr;
+  BufferView* buffer_ = nullptr;
+  QDockWidget* bufferDock_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;

@@ -29,6 +29,7 @@ bool RunBatch::empty() const {
 void RunBatch::resize(std::size_t variants) {
   rows.resize(variants);
   ended.resize(variants);
+  buffers.resize(variants);
 }
 
 RunWorker::RunWorker() : thread_([this] { threadMain(); }) {}
@@ -150,7 +151,7 @@ void RunWorker::threadMain() {
 }
 
 bool RunWorker::deliver(std::uint64_t generation, std::vector<std::vector<Sample>>& chunk,
-                        std::vector<std::optional<RunOutcome>>& ended, std::vector<AppliedChange>& applied,
+                        std::vector<std::optional<CycleBuffers>>& buffers, std::vector<std::optional<RunOutcome>>& ended, std::vector<AppliedChange>& applied,
                         bool finished, bool stopped) {
   std::unique_lock lock(mutex_);
   // Bounded hand-over: wait while the GUI has not taken the previous rows.
@@ -168,6 +169,8 @@ bool RunWorker::deliver(std::uint64_t generation, std::vector<std::vector<Sample
     chunk[s].clear();
     if (ended[s]) pending_.ended[s] = ended[s];
     ended[s].reset();
+    if (buffers[s]) pending_.buffers[s] = std::move(buffers[s]);
+    buffers[s].reset();
   }
   for (AppliedChange& a : applied) pending_.applied.push_back(std::move(a));
   applied.clear();
@@ -188,10 +191,11 @@ void RunWorker::compute(const Request& request) {
 
   std::vector<std::vector<Sample>> chunk(count);
   std::vector<std::optional<RunOutcome>> endedNow(count);
+  std::vector<std::optional<CycleBuffers>> buffers(count);
   std::vector<AppliedChange> applied;
   std::vector<bool> ended(count, false);
 
-  auto flush = [&](bool finished, bool stopped) { return deliver(gen, chunk, endedNow, applied, finished, stopped); };
+  auto flush = [&](bool finished, bool stopped) { return deliver(gen, chunk, buffers, endedNow, applied, finished, stopped); };
 
   // Live changes take effect at the next cycle of every variant still running; they all
   // stand at the same cycle here, between two chunks.
@@ -272,6 +276,9 @@ void RunWorker::compute(const Request& request) {
       rows.resize(before + static_cast<std::size_t>(budget));
       const std::size_t n = sims[s].run(std::span<Sample>(rows.data() + before, static_cast<std::size_t>(budget)));
       rows.resize(before + n);
+      // O(L): the buffers of the variant's newest cycle, unless that cycle's successor
+      // diverged (its attempt changed them; the view replays a diverged run instead).
+      if (n > 0 && sims[s].outcome().status != RunStatus::Diverged) buffers[s] = CycleBuffers{sims[s].buffers(), rows.back()};
       advanced = std::max<std::int64_t>(advanced, static_cast<std::int64_t>(n));
       if (!sims[s].running()) {
         ended[s] = true;

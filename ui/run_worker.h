@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/buffer_replay.h"
 #include "core/channels.h"
 #include "core/scenario.h"
 #include "core/simulation.h"
@@ -48,6 +49,9 @@ struct RunBatch {
   // Set in the batch in which that variant ended (all cycles done or diverged).
   std::vector<std::optional<RunOutcome>> ended;
   std::vector<AppliedChange> applied;      // live changes, in the order they took effect
+  // Per variant: the controller's buffers after its last row in this batch (the buffer
+  // view follows the run with them); none for a variant that brought no rows or diverged.
+  std::vector<std::optional<CycleBuffers>> buffers;
   bool finished = false;                   // every variant ended, or the run was stopped
   bool stopped = false;                    // ended by stop() before its last cycle
   std::string error;                       // set when the run could not be computed
@@ -100,7 +104,7 @@ class RunWorker {
   // Moves `chunk` into the pending batch; waits while it is full. False when the run was
   // cancelled meanwhile.
   bool deliver(std::uint64_t generation, std::vector<std::vector<Sample>>& chunk,
-               std::vector<std::optional<RunOutcome>>& ended, std::vector<AppliedChange>& applied, bool finished,
+               std::vector<std::optional<CycleBuffers>>& buffers, std::vector<std::optional<RunOutcome>>& ended, std::vector<AppliedChange>& applied, bool finished,
                bool stopped);
   bool cancelled(std::uint64_t generation) const {
     return quit_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_relaxed) != generation;

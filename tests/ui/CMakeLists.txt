@@ -81,7 +81,7 @@ endif()
 
 # ---- the stability map in the window, the window against the core, and the stress ---
 # One executable each; each Qt Test function is a CTest test of its own.
-foreach(exe IN ITEMS map_view determinism stress beyond_window)
+foreach(exe IN ITEMS map_view determinism stress beyond_window buffer_view)
   add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
   set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -105,6 +105,11 @@ fpi_add_qt_test_cases(fpi_gui_beyond_window_tests ui.window.beyond 60
     liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun
     aChangeOfAnUnpacedOrFinishedRunRestartsIt
     threeControllersShareNoiseAndDivideByTheNonAdaptive)
+fpi_add_qt_test_cases(fpi_gui_buffer_view_tests ui.window.buffer 60
+    followsTheRunAndPauseChoosesWithTheSlider
+    clickOnATimePlotChoosesTheCycle
+    overlaidRunsHaveASelectorAndSayWhyNoRotation
+    readableAtTheDefaultSizeAndExportable)
 add_dependencies(fpi_threads_tests fpi_gui_stress_tests)
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES

@@ -1,0 +1,111 @@
+#pragma once
+// The buffer view: the controller's buffers at one cycle (ui/buffer_figure.h), beside the
+// six plots. While a run streams it shows the newest cycle the worker handed over (the
+// worker sends the buffers with its rows); when the run is paused or has ended, the time
+// slider under it, or a click on any time plot, chooses the cycle shown — its buffers are
+// computed again from the run's scenario (core/buffer_replay.h: runs are deterministic,
+// and the scenario holds the live changes as events), so any past cycle can be shown
+// without keeping the buffers of every cycle.
+//
+// With several runs overlaid (twins, three controllers) a selector chooses the run; the
+// adaptive run with the abstract rotation is shown first.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include <QPoint>
+#include <QTimer>
+#include <QWidget>
+
+#include "core/buffer_replay.h"
+#include "ui/figures.h"
+
+class QComboBox;
+class QCustomPlot;
+class QLabel;
+class QMouseEvent;
+class QSlider;
+
+namespace fpi::ui {
+
+class LiveRun;
+
+class BufferView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit BufferView(QWidget* parent = nullptr);
+
+  // The run to show (the window's LiveRun, which outlives this view) and how to know
+  // whether it is paused. The view looks at it ~10 times per second.
+  void setRun(const LiveRun* run, std::function<bool()> paused);
+  // A click (press and release without a drag) on `plot`, whose bottom axis is time,
+  // chooses the cycle at that time when the run is paused or has ended.
+  void watchTimePlot(QCustomPlot* plot);
+
+  // Scales every text of the view (presentation mode); 1 is the default size.
+  void setScale(double scale);
+  double scale() const { return scale_; }
+
+  // Paused or ended: shows `cycle` of the chosen run (clamped to the cycles computed).
+  // False (and nothing changes) while the run streams or before it has a cycle.
+  bool chooseCycle(std::int64_t cycle);
+  // The cycle at time t (the nearest t_i).
+  bool chooseTime(double t_s);
+  // Which of the overlaid runs is shown.
+  void chooseSide(int side);
+
+  // What is shown.
+  int side() const { return side_; }
+  std::int64_t shownCycle() const { return shown_ ? shown_->buffers.cycle : -1; }
+  const std::optional<CycleBuffers>& shown() const { return shown_; }
+  bool following() const { return following_; }  // the run streams: its newest cycle
+
+  QSize sizeHint() const override { return {440, 640}; }
+
+  QCustomPlot* plot() const { return plot_; }
+  QSlider* slider() const { return slider_; }
+  QComboBox* sideSelector() const { return sides_; }
+
+  // The figure of the cycle shown, at width × height pixels (as the exports of the plots).
+  bool exportTo(ImageFormat format, const QString& path, int width, int height, QString* error = nullptr) const;
+
+ public slots:
+  // Looks at the run: follows it, or keeps the chosen cycle. Called by the view's timer.
+  void refresh();
+
+ signals:
+  void cycleShown(qint64 cycle);
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void beginRun();
+  void show(std::optional<CycleBuffers> cycle);
+  void redraw();
+  std::int64_t lastCycle() const;  // the newest cycle of the side that can be shown; −1: none
+  void updateSlider();
+  void showContextMenu(const QPoint& pos);
+  void exportDialog();
+
+  const LiveRun* run_ = nullptr;
+  std::function<bool()> paused_;
+  std::uint64_t generation_ = 0;
+  int side_ = 0;
+  bool following_ = false;
+  std::optional<CycleBuffers> shown_;
+  BufferReplay replay_;
+  double scale_ = 1.0;
+  QString lastDir_;
+
+  QCustomPlot* plot_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QLabel* cycleLabel_ = nullptr;
+  QComboBox* sides_ = nullptr;
+  QTimer timer_;
+  QPoint pressAt_;
+  QCustomPlot* pressedPlot_ = nullptr;
+};
+
+}  // namespace fpi::ui
