@@ -58,7 +58,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption headless("headless", "Run without a window and export into --out.");
   const QCommandLineOption out("out", "Output directory of --headless (created if missing).", "DIR");
   const QCommandLineOption formats("formats", "Comma-separated outputs of --headless: csv,json,png,svg,pdf "
-                                              "(default csv,json,png).", "LIST");
+                                              "(default csv,json,png). Each image format writes the six plots and "
+                                              "buffer.<format>, the controller's buffers at the last cycle.", "LIST");
   const QCommandLineOption imageSize("image-size", "Size of exported figures in pixels (default 1200x800).", "WxH");
   const QCommandLineOption listPresets("list-presets", "List the presets with a line of description each.");
   const QCommandLineOption screenshot("screenshot", "Open the window, let the run finish, save the window to FILE.png, "

@@ -22,6 +22,7 @@
 #include "core/sweep.h"
 #include "core/sweep_parts.h"
 #include "core/trajectory_csv.h"
+#include "ui/buffer_figure.h"
 #include "ui/figures.h"
 #include "ui/sweep_figure.h"
 
@@ -274,6 +275,21 @@ ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, 
       if (!ui::saveFigure(figure, {ui::RunView{&result.record, label}}, format, path, o.imageWidth, o.imageHeight, &error))
         throw OutputError(error.toStdString());
     }
+  // The buffer figure of the last computed cycle: the run replayed to it (a diverged run's
+  // last cycle is the one before the divergence). Not for a run cut short by a stop
+  // request: replaying it would make the user wait as long again.
+  if (!imageFormats(o.formats).empty() && !result.stopped) {
+    const std::optional<CycleBuffers> last =
+        result.metrics.outcome.steps > 0 ? BufferReplay().at(s, result.metrics.outcome.steps - 1) : std::nullopt;
+    ui::BufferFigureInput in{last ? &*last : nullptr, s.cycleTime_s, s.plant.kind, label, {}};
+    for (auto format : imageFormats(o.formats)) {
+      const QString path = QString::fromStdString(
+          (dir / (std::string(ui::kBufferFigureName) + "." + std::string(ui::formatExtension(format)))).string());
+      QString error;
+      if (!ui::saveBufferFigure(in, format, path, o.imageWidth, o.imageHeight, &error))
+        throw OutputError(error.toStdString());
+    }
+  }
   return result;
 }
 

@@ -347,6 +347,12 @@ void drawBufferFigure(QCustomPlot& plot, const BufferFigureInput& in, double pen
     auto* m = new QCPTextElement(&plot, message, font(10, true));
     m->setTextColor(QColor(90, 90, 90));
     side->addElement(at++, 0, m);
+    sideStretch << 0.001;
+  }
+  // Text elements have a fixed height: without an element that may grow, the side's
+  // height would cap the row of the buffers beside it.
+  if (!planeRect_) {
+    side->addElement(at++, 0, new QCPLayoutElement(&plot));
     sideStretch << 1.0;
   }
   side->setRowStretchFactors(sideStretch);

@@ -106,6 +106,17 @@ TEST(Cli, DivergedRunExitsZeroAndSaysWhenAndWhy) {
   EXPECT_EQ(readText(out + "/trajectory.csv").count('\n'), steps + 1);
   EXPECT_TRUE(r.out.contains("diverged at t = "));
   EXPECT_TRUE(QFileInfo::exists(out + "/trajectory.png"));
+  // The buffer figure shows the last cycle computed, the one before the divergence.
+  EXPECT_TRUE(QFileInfo::exists(out + "/buffer.png"));
+}
+
+TEST(Cli, ACsvOnlyExportWritesNoBufferFigure) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("csv");
+  const Result r = fpisim({"--headless", "--preset", "paper-L5-adaptive", "--set", "duration_s=0.1", "--out", out,
+                           "--formats", "csv"});
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(out + "/buffer.png"));
 }
 
 TEST(Cli, ImageFormatsAreWrittenForEveryFigure) {
@@ -122,6 +133,10 @@ TEST(Cli, ImageFormatsAreWrittenForEveryFigure) {
     ASSERT_TRUE(pdf.open(QIODevice::ReadOnly)) << fig;
     EXPECT_TRUE(pdf.read(5) == "%PDF-") << fig;
   }
+  // The buffer figure of the last cycle, in every image format (README "Buffer view").
+  EXPECT_EQ(QImage(out + "/buffer.png").size(), QSize(800, 600));
+  EXPECT_TRUE(readText(out + "/buffer.svg").contains("Buffers at cycle i = 999,"));
+  EXPECT_TRUE(QFileInfo(out + "/buffer.pdf").size() > 1000);
   EXPECT_FALSE(QFileInfo::exists(out + "/trajectory.csv"));
   EXPECT_TRUE(QFileInfo::exists(out + "/scenario.json"));
   // No temporary file is left behind.

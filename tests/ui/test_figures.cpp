@@ -25,6 +25,8 @@
 #include "core/recording.h"
 #include "core/scenario.h"
 #include "core/simulation.h"
+#include "core/buffer_replay.h"
+#include "ui/buffer_figure.h"
 #include "ui/figures.h"
 
 namespace fpi::ui {
@@ -532,3 +534,62 @@ TEST(SaveFigure, InvalidSizeFails) {
 
 }  // namespace
 }  // namespace fpi::ui
+
+// ---- the buffer figure (ui/buffer_figure.h) -------------------------------------------
+
+namespace {
+QStringList bufferTexts(QCustomPlot& plot) {
+  QStringList out;
+  for (auto* e : plot.findChildren<QCPTextElement*>()) out << e->text();
+  return out;
+}
+bool anyContains(const QStringList& list, const QString& part) {
+  for (const QString& s : list)
+    if (s.contains(part)) return true;
+  return false;
+}
+}  // namespace
+
+// SPEC.md §2 step 6: before the buffer holds L real samples X = D and no rotation is made;
+// afterwards the figure draws the plane, wide (beside the buffers) or tall (below them).
+TEST(BufferFigure, SaysWhenThereIsNoRotationYetAndLaysOutBySize) {
+  fpi::Scenario s = fpi::presetScenario("paper-L5-adaptive");
+  s.duration_s = 0.05;
+  fpi::BufferReplay replay;
+  const auto early = replay.at(s, 2);  // L = 5: cycles 0 … 3 hold fewer than L samples
+  const auto later = replay.at(s, 40);
+  ASSERT_TRUE(early && later);
+  for (QSize size : {QSize(1200, 800), QSize(420, 640)}) {
+    QCustomPlot plot;
+    plot.resize(size);
+    fpi::ui::drawBufferFigure(plot, {&*early, s.cycleTime_s, 0, {}, {}});
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    EXPECT_TRUE(anyContains(bufferTexts(plot), "does not hold L samples yet")) << size.width();
+    EXPECT_EQ(plot.findChild<QCPAxisRect*>("bufferPlane"), nullptr);
+    fpi::ui::drawBufferFigure(plot, {&*later, s.cycleTime_s, 0, {}, {}});
+    plot.replot(QCustomPlot::rpImmediateRefresh);
+    auto* plane = plot.findChild<QCPAxisRect*>("bufferPlane");
+    ASSERT_NE(plane, nullptr);
+    const QRect buffers = plot.axisRect(0)->outerRect(), drawn = plane->outerRect();
+    if (size.width() > size.height()) EXPECT_GE(drawn.left(), buffers.right()) << "beside";
+    else EXPECT_GE(drawn.top(), buffers.bottom()) << "below";
+    // Equal scales: a unit length is as long across as up.
+    const double across = plane->axis(QCPAxis::atBottom)->coordToPixel(1) - plane->axis(QCPAxis::atBottom)->coordToPixel(0);
+    const double up = plane->axis(QCPAxis::atLeft)->coordToPixel(0) - plane->axis(QCPAxis::atLeft)->coordToPixel(1);
+    EXPECT_NEAR(across, up, 1.0);
+    EXPECT_GT(across, 50);
+    EXPECT_EQ(plot.graphCount(), 4);  // W, F, D, X
+  }
+  // No cycle yet: says so, draws nothing, and still exports.
+  QCustomPlot plot;
+  plot.resize(600, 400);
+  fpi::ui::drawBufferFigure(plot, {});
+  EXPECT_TRUE(anyContains(bufferTexts(plot), "No cycle computed yet"));
+  EXPECT_EQ(plot.graphCount(), 0);
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  QString error;
+  EXPECT_TRUE(fpi::ui::saveBufferFigure({}, fpi::ui::ImageFormat::Png, dir.filePath("b.png"), 600, 400, &error))
+      << error.toStdString();
+  EXPECT_EQ(QImage(dir.filePath("b.png")).size(), QSize(600, 400));
+}
