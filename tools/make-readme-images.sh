@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Makes the pictures the README shows, with the program itself: the window with both
 # controllers overlaid (resources/screenshot-twin.png) and the two comparison figures
-# (resources/figure-compare-trajectory.png, resources/figure-compare-accelerations.png).
+# (resources/figure-compare-trajectory.png, resources/figure-compare-accelerations.png), and
+# the buffer view of the adaptive run's last cycle (resources/figure-buffer.png).
 # Needs the default build (cmake --preset default && cmake --build --preset default);
 # FPISIM=path/to/fpisim runs another build.
 set -euo pipefail
@@ -19,5 +20,6 @@ trap 'rm -rf "$out"' EXIT
 "$fpisim" --headless --preset paper-L5-adaptive --compare --out "$out" --formats png --image-size 1000x620 >/dev/null
 cp "$out/compare-trajectory.png" resources/figure-compare-trajectory.png
 cp "$out/compare-accelerations.png" resources/figure-compare-accelerations.png
-echo "make-readme-images: wrote resources/screenshot-twin.png, resources/figure-compare-trajectory.png and" \
-     "resources/figure-compare-accelerations.png"
+cp "$out/adaptive/buffer.png" resources/figure-buffer.png
+echo "make-readme-images: wrote resources/screenshot-twin.png, resources/figure-compare-trajectory.png," \
+     "resources/figure-compare-accelerations.png and resources/figure-buffer.png"
