@@ -15,7 +15,7 @@ BufferReplay::~BufferReplay() = default;
 BufferReplay::BufferReplay(BufferReplay&&) noexcept = default;
 BufferReplay& BufferReplay::operator=(BufferReplay&&) noexcept = default;
 
-std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cycle) {
+std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cycle, const std::atomic<bool>* cancel) {
   if (cycle < 0) return std::nullopt;
   // Continue the last replay when it is of this scenario and not past the cycle.
   if (!sim_ || !scenario_ || !(*scenario_ == s) || sim_->cyclesDone() > cycle + 1) {
@@ -25,6 +25,7 @@ std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cyc
   constexpr std::int64_t kBlock = 4096;
   scratch_.resize(static_cast<std::size_t>(kBlock));
   while (sim_->cyclesDone() < cycle + 1) {
+    if (cancel && cancel->load(std::memory_order_relaxed)) return std::nullopt;
     const std::int64_t want = std::min(kBlock, cycle + 1 - sim_->cyclesDone());
     const std::size_t n = sim_->run(std::span<Sample>(scratch_.data(), static_cast<std::size_t>(want)));
     if (n > 0) last_ = scratch_[n - 1];

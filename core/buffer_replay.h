@@ -7,6 +7,7 @@
 //
 // Also the geometry the view draws: the rotation's plane (e1, e2) of SPEC.md §3.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -34,7 +35,9 @@ class BufferReplay {
   // The buffers after cycle `cycle` (0-based) of the run of `s` (a valid scenario);
   // nullopt when the run ends (all cycles done, or diverged) before computing that cycle.
   // The cycle that diverged is never shown: the last one is the cycle before it.
-  std::optional<CycleBuffers> at(const Scenario& s, std::int64_t cycle);
+  // `cancel` (looked at every 4096 cycles) gives up early, also with nullopt; a later call
+  // continues from where this one stopped.
+  std::optional<CycleBuffers> at(const Scenario& s, std::int64_t cycle, const std::atomic<bool>* cancel = nullptr);
 
  private:
   std::optional<Scenario> scenario_;  // of sim_

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include <QComboBox>
 #include <QDir>
@@ -28,7 +31,78 @@ constexpr int kRefresh_ms = 100;  // the view follows a run ~10 times per second
 constexpr int kClickSlop_px = 3;  // a press and release farther apart is a drag (a pan)
 }  // namespace
 
-BufferView::BufferView(QWidget* parent) : QWidget(parent) {
+// One thread that replays runs to the cycle asked for, the newest request first: a new
+// request cancels the replay in hand. Results go back to the view by a queued call (the
+// thread is joined before the view goes, so none arrives after it).
+class BufferView::Replayer {
+ public:
+  explicit Replayer(BufferView* view) : view_(view), thread_([this] { loop(); }) {}
+  ~Replayer() {
+    {
+      std::lock_guard lock(mutex_);
+      quit_ = true;
+      cancel_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void request(std::uint64_t id, const Scenario& s, std::int64_t cycle) {
+    {
+      std::lock_guard lock(mutex_);
+      pending_ = Request{id, s, cycle};
+      cancel_ = true;  // the replay in hand is of an older choice
+    }
+    wake_.notify_all();
+  }
+  // A new run: replays of the old one are useless.
+  void forget() {
+    std::lock_guard lock(mutex_);
+    pending_.reset();
+    cancel_ = true;
+    reset_ = true;
+  }
+
+ private:
+  struct Request {
+    std::uint64_t id;
+    Scenario scenario;
+    std::int64_t cycle;
+  };
+  void loop() {
+    BufferReplay replay;
+    for (;;) {
+      Request r;
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
+        if (quit_) return;
+        r = std::move(*pending_);
+        pending_.reset();
+        cancel_ = false;
+        if (reset_) replay = BufferReplay{};
+        reset_ = false;
+      }
+      std::optional<CycleBuffers> result = replay.at(r.scenario, r.cycle, &cancel_);
+      if (cancel_.load()) continue;  // a newer request came in meanwhile
+      QMetaObject::invokeMethod(
+          view_, [view = view_, id = r.id, result = std::move(result)]() mutable { view->replayed(id, std::move(result)); },
+          Qt::QueuedConnection);
+    }
+  }
+
+  BufferView* view_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<Request> pending_;  // guarded by mutex_
+  bool quit_ = false;               // guarded by mutex_
+  bool reset_ = false;              // guarded by mutex_
+  std::atomic<bool> cancel_{false};
+  std::thread thread_;  // last: starts after every member above exists
+};
+
+BufferView::~BufferView() { replayer_.reset(); }
+
+BufferView::BufferView(QWidget* parent) : QWidget(parent), replayer_(std::make_unique<Replayer>(this)) {
   setObjectName(QStringLiteral("bufferView"));
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(2, 2, 2, 2);
@@ -111,7 +185,9 @@ void BufferView::beginRun() {
   generation_ = run_->generation();
   shown_.reset();
   following_ = false;
-  replay_ = BufferReplay{};
+  replayer_->forget();
+  ++request_;
+  requestedCycle_ = -1;
   // The adaptive run with the abstract rotation first (the view's subject), else an adaptive one.
   int preferred = -1;
   for (int pass = 0; pass < 2 && preferred < 0; ++pass)
@@ -143,6 +219,7 @@ void BufferView::refresh() {
   }
   if (run_->active() && !(paused_ && paused_())) {
     following_ = true;
+    requestedCycle_ = -1;
     const auto& latest = run_->latestBuffers(side_);
     if (latest && (!shown_ || shown_->buffers.cycle != latest->buffers.cycle)) show(latest);
     updateSlider();
@@ -151,9 +228,7 @@ void BufferView::refresh() {
   // Just paused, or ended: the newest cycle, until one is chosen.
   if (following_ || !shown_) {
     following_ = false;
-    if (!chooseCycle(lastCycle()) && shown_) {
-      show(std::nullopt);
-    }
+    if (!chooseCycle(lastCycle()) && shown_) show(std::nullopt);
   }
   updateSlider();
 }
@@ -166,15 +241,28 @@ bool BufferView::chooseCycle(std::int64_t cycle) {
   const std::int64_t last = lastCycle();
   if (last < 0) return false;
   cycle = std::clamp<std::int64_t>(cycle, 0, last);
-  if (shown_ && shown_->buffers.cycle == cycle) {
+  if (shown_ && shown_->buffers.cycle == cycle && requestedCycle_ < 0) {
     updateSlider();
     return true;
   }
+  ++request_;  // whatever was asked before is answered by this
   const auto& latest = run_->latestBuffers(side_);
-  if (latest && latest->buffers.cycle == cycle) show(latest);
-  else show(replay_.at(run_->record(side_).scenario, cycle));
+  if (latest && latest->buffers.cycle == cycle) {
+    requestedCycle_ = -1;
+    show(latest);
+  } else {
+    requestedCycle_ = cycle;
+    replayer_->request(request_, run_->record(side_).scenario, cycle);
+  }
   updateSlider();
   return true;
+}
+
+void BufferView::replayed(std::uint64_t request, std::optional<CycleBuffers> cycle) {
+  if (request != request_ || following_) return;  // an older choice, or the run goes on
+  requestedCycle_ = -1;
+  show(std::move(cycle));
+  updateSlider();
 }
 
 bool BufferView::chooseTime(double t_s) {
@@ -228,10 +316,12 @@ void BufferView::updateSlider() {
   const std::int64_t last = lastCycle();
   const QSignalBlocker block(slider_);
   slider_->setRange(0, static_cast<int>(std::clamp<std::int64_t>(last, 0, std::numeric_limits<int>::max())));
-  if (shown_) slider_->setValue(static_cast<int>(std::min<std::int64_t>(shown_->buffers.cycle, slider_->maximum())));
+  const std::int64_t at = requestedCycle_ >= 0 ? requestedCycle_ : shownCycle();
+  if (at >= 0) slider_->setValue(static_cast<int>(std::min<std::int64_t>(at, slider_->maximum())));
   slider_->setPageStep(std::max(1, slider_->maximum() / 20));
   slider_->setEnabled(!following_ && last >= 0);
-  cycleLabel_->setText(shown_ ? tr("t = %1 s").arg(QString::number(shown_->row.t(), 'f', 3)) : QString());
+  if (requestedCycle_ >= 0) cycleLabel_->setText(tr("computing…"));
+  else cycleLabel_->setText(shown_ ? tr("t = %1 s").arg(QString::number(shown_->row.t(), 'f', 3)) : QString());
 }
 
 void BufferView::resizeEvent(QResizeEvent* event) {

@@ -5,13 +5,15 @@
 // slider under it, or a click on any time plot, chooses the cycle shown — its buffers are
 // computed again from the run's scenario (core/buffer_replay.h: runs are deterministic,
 // and the scenario holds the live changes as events), so any past cycle can be shown
-// without keeping the buffers of every cycle.
+// without keeping the buffers of every cycle. The replay runs on a thread of the view's
+// own (the GUI thread computes no simulation); a newer choice cancels an older replay.
 //
 // With several runs overlaid (twins, three controllers) a selector chooses the run; the
 // adaptive run with the abstract rotation is shown first.
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include <QPoint>
@@ -35,6 +37,7 @@ class BufferView : public QWidget {
   Q_OBJECT
  public:
   explicit BufferView(QWidget* parent = nullptr);
+  ~BufferView() override;  // cancels a replay and joins its thread
 
   // The run to show (the window's LiveRun, which outlives this view) and how to know
   // whether it is paused. The view looks at it ~10 times per second.
@@ -81,7 +84,9 @@ class BufferView : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  class Replayer;
   void beginRun();
+  void replayed(std::uint64_t request, std::optional<CycleBuffers> cycle);
   void show(std::optional<CycleBuffers> cycle);
   void redraw();
   std::int64_t lastCycle() const;  // the newest cycle of the side that can be shown; −1: none
@@ -95,7 +100,9 @@ class BufferView : public QWidget {
   int side_ = 0;
   bool following_ = false;
   std::optional<CycleBuffers> shown_;
-  BufferReplay replay_;
+  std::unique_ptr<Replayer> replayer_;
+  std::uint64_t request_ = 0;     // the newest replay asked for; older answers are dropped
+  std::int64_t requestedCycle_ = -1;
   double scale_ = 1.0;
   QString lastDir_;
 

@@ -142,12 +142,12 @@ void BufferViewTest::followsTheRunAndPauseChoosesWithTheSlider() {
   // The slider chooses any computed cycle; its buffers are those of the core.
   const int k = static_cast<int>(pausedAt / 3);
   view->slider()->setValue(k);
-  QCOMPARE(view->shownCycle(), static_cast<std::int64_t>(k));
+  QTRY_COMPARE_WITH_TIMEOUT(view->shownCycle(), static_cast<std::int64_t>(k), 5000);  // replayed on a thread
   QVERIFY2(differs(*view->shown(), steppedTo(s, k)).isEmpty(), qPrintable(differs(*view->shown(), steppedTo(s, k))));
   QVERIFY(holds(view->plot(), view->shown()->buffers.fitted));
   QVERIFY(anyContains(texts(view->plot()), QStringLiteral("cycle i = %1,").arg(k)));
   view->slider()->setValue(view->slider()->maximum());
-  QVERIFY(view->shownCycle() >= pausedAt);
+  QTRY_VERIFY_WITH_TIMEOUT(view->shownCycle() >= pausedAt, 5000);
 
   // Resumed, it follows the run again.
   w->setPaused(false);
@@ -172,15 +172,15 @@ void BufferViewTest::clickOnATimePlotChoosesTheCycle() {
   clickAtTime(trajectory, 2.5);
   // The nearest cycle to the click's time, within the pixel's width of time.
   const double perPixel = s.duration_s / trajectory->axisRect()->width();
-  QVERIFY2(std::abs(view->shownCycle() * s.cycleTime_s - 2.5) <= perPixel + s.cycleTime_s,
-           qPrintable(QString::number(view->shownCycle())));
+  QTRY_VERIFY2_WITH_TIMEOUT(std::abs(view->shownCycle() * s.cycleTime_s - 2.5) <= perPixel + s.cycleTime_s,
+                            qPrintable(QString::number(view->shownCycle())), 5000);
   const std::int64_t chosen = view->shownCycle();
   QVERIFY2(differs(*view->shown(), steppedTo(s, chosen)).isEmpty(), qPrintable(differs(*view->shown(), steppedTo(s, chosen))));
   QCOMPARE(static_cast<std::int64_t>(view->slider()->value()), chosen);
 
   // Another time plot, earlier.
   clickAtTime(w->plotPanel()->plot(Figure::Error), 0.8);
-  QVERIFY(std::abs(view->shownCycle() * s.cycleTime_s - 0.8) <= perPixel + s.cycleTime_s);
+  QTRY_VERIFY_WITH_TIMEOUT(std::abs(view->shownCycle() * s.cycleTime_s - 0.8) <= perPixel + s.cycleTime_s, 5000);
   const std::int64_t second = view->shownCycle();
   QVERIFY(second < chosen);
   QVERIFY2(differs(*view->shown(), steppedTo(s, second)).isEmpty(), "second click");
@@ -190,9 +190,11 @@ void BufferViewTest::clickOnATimePlotChoosesTheCycle() {
   QTest::mousePress(trajectory, Qt::LeftButton, Qt::NoModifier, rect->center());
   QTest::mouseMove(trajectory, rect->center() + QPoint(60, 0));
   QTest::mouseRelease(trajectory, Qt::LeftButton, Qt::NoModifier, rect->center() + QPoint(60, 0));
+  QTest::qWait(200);  // time for a replay, had one been asked for
   QCOMPARE(view->shownCycle(), second);
   QTest::mouseClick(w->plotPanel()->plot(Figure::Phase), Qt::LeftButton, Qt::NoModifier,
                     w->plotPanel()->plot(Figure::Phase)->axisRect()->center());
+  QTest::qWait(200);
   QCOMPARE(view->shownCycle(), second);
 
   // The rotation's φ beside the buffers is the recorded φ of that cycle.
@@ -223,7 +225,7 @@ void BufferViewTest::overlaidRunsHaveASelectorAndSayWhyNoRotation() {
     const Scenario& side = w->liveRun().record(i).scenario;
     view->chooseSide(i);
     QCOMPARE(view->side(), i);
-    QCOMPARE(view->shownCycle(), cycle);  // the same cycle of the other run
+    QTRY_COMPARE_WITH_TIMEOUT(view->shownCycle(), cycle, 5000);  // the same cycle of the other run
     QVERIFY(differs(*view->shown(), steppedTo(side, cycle)).isEmpty());
     const QStringList t = texts(view->plot());
     if (!side.controller.adaptive) {
