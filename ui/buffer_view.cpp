@@ -104,6 +104,7 @@ BufferView::~BufferView() { replayer_.reset(); }
 
 BufferView::BufferView(QWidget* parent) : QWidget(parent), replayer_(std::make_unique<Replayer>(this)) {
   setObjectName(QStringLiteral("bufferView"));
+  baseFontPt_ = font().pointSizeF() > 0 ? font().pointSizeF() : 10.0;
   auto* column = new QVBoxLayout(this);
   column->setContentsMargins(2, 2, 2, 2);
   column->setSpacing(2);
@@ -178,6 +179,10 @@ void BufferView::watchTimePlot(QCustomPlot* plot) {
 void BufferView::setScale(double scale) {
   if (!(scale > 0.0) || !std::isfinite(scale)) return;
   scale_ = std::clamp(scale, 0.5, 4.0);
+  // The slider's caption and the cycle's time grow with the figure's text.
+  QFont f = font();
+  f.setPointSizeF(baseFontPt_ * scale_);
+  setFont(f);
   redraw();
 }
 

@@ -104,6 +104,7 @@ class BufferView : public QWidget {
   std::uint64_t request_ = 0;     // the newest replay asked for; older answers are dropped
   std::int64_t requestedCycle_ = -1;
   double scale_ = 1.0;
+  double baseFontPt_ = 10.0;  // the widget's own text at scale 1
   QString lastDir_;
 
   QCustomPlot* plot_ = nullptr;

@@ -277,8 +277,10 @@ void BufferViewTest::readableAtTheDefaultSizeAndExportable() {
 
   // Larger text for presentations: the same view, larger fonts.
   const double before = plot->xAxis->labelFont().pointSizeF();
+  const double sliderPt = view->slider()->font().pointSizeF();
   view->setScale(1.5);
   QCOMPARE(plot->xAxis->labelFont().pointSizeF(), 1.5 * before);
+  QCOMPARE(view->slider()->font().pointSizeF(), 1.5 * sliderPt);  // the caption and time too
   view->setScale(1.0);
 
   // The export of the plot writes the figure of the cycle shown.
