@@ -351,10 +351,12 @@ void drawBufferFigure(QCustomPlot& plot, const BufferFigureInput& in, double pen
   }
   // Text elements have a fixed height: without an element that may grow, the side's
   // height would cap the row of the buffers beside it.
-  if (!planeRect_) {
+  // Below the buffers (tall), the side takes only the height its text needs instead.
+  if (!planeRect_ && wide) {
     side->addElement(at++, 0, new QCPLayoutElement(&plot));
     sideStretch << 1.0;
   }
+  if (!planeRect_ && !wide) body->setRowStretchFactors({1.0, 0.001});
   side->setRowStretchFactors(sideStretch);
   side->setRowSpacing(0);
 }
