@@ -160,6 +160,7 @@ void BufferView::setRun(const LiveRun* run, std::function<bool()> paused) {
 }
 
 void BufferView::watchTimePlot(QCustomPlot* plot) {
+  markers_.push_back({plot, nullptr});
   connect(plot, &QCustomPlot::mousePress, this, [this, plot](QMouseEvent* e) {
     if (e->button() != Qt::LeftButton) return;
     pressedPlot_ = plot;
@@ -223,7 +224,10 @@ void BufferView::refresh() {
     redraw();
   }
   if (run_->active() && !(paused_ && paused_())) {
-    following_ = true;
+    if (!following_) {
+      following_ = true;
+      updateMarkers();
+    }
     requestedCycle_ = -1;
     const auto& latest = run_->latestBuffers(side_);
     if (latest && (!shown_ || shown_->buffers.cycle != latest->buffers.cycle)) show(latest);
@@ -298,6 +302,7 @@ void BufferView::chooseSide(int side) {
 void BufferView::show(std::optional<CycleBuffers> cycle) {
   shown_ = std::move(cycle);
   redraw();
+  updateMarkers();
   emit cycleShown(shownCycle());
 }
 
@@ -327,6 +332,36 @@ void BufferView::updateSlider() {
   slider_->setEnabled(!following_ && last >= 0);
   if (requestedCycle_ >= 0) cycleLabel_->setText(tr("computing…"));
   else cycleLabel_->setText(shown_ ? tr("t = %1 s").arg(QString::number(shown_->row.t(), 'f', 3)) : QString());
+}
+
+// The chosen cycle's time on every watched time plot; none while the view follows the run.
+void BufferView::updateMarkers() {
+  const bool on = shown_ && !following_;
+  for (Marker& m : markers_) {
+    if (!m.plot || !m.plot->axisRect()) continue;
+    if (!on) {
+      if (m.line && m.line->visible()) {
+        m.line->setVisible(false);
+        m.plot->replot(QCustomPlot::rpQueuedReplot);
+      }
+      continue;
+    }
+    QCPAxisRect* rect = m.plot->axisRect();
+    if (!m.line) {
+      m.line = new QCPItemStraightLine(m.plot);
+      m.line->setProperty("fpiBufferCycle", true);
+      m.line->setPen(QPen(QColor(204, 121, 167), 1.5, Qt::DashLine));  // reddish purple: no curve has it
+      m.line->setSelectable(false);
+      m.line->setClipAxisRect(rect);
+      for (QCPItemPosition* p : {m.line->point1, m.line->point2})
+        p->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    }
+    const double t = shown_->row.t();
+    m.line->point1->setCoords(t, 0.0);
+    m.line->point2->setCoords(t, 1.0);
+    m.line->setVisible(true);
+    m.plot->replot(QCustomPlot::rpQueuedReplot);
+  }
 }
 
 void BufferView::resizeEvent(QResizeEvent* event) {

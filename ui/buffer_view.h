@@ -15,8 +15,10 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <QPoint>
+#include <QPointer>
 #include <QTimer>
 #include <QWidget>
 
@@ -24,6 +26,7 @@
 #include "ui/figures.h"
 
 class QComboBox;
+class QCPItemStraightLine;
 class QCustomPlot;
 class QLabel;
 class QMouseEvent;
@@ -43,7 +46,8 @@ class BufferView : public QWidget {
   // whether it is paused. The view looks at it ~10 times per second.
   void setRun(const LiveRun* run, std::function<bool()> paused);
   // A click (press and release without a drag) on `plot`, whose bottom axis is time,
-  // chooses the cycle at that time when the run is paused or has ended.
+  // chooses the cycle at that time when the run is paused or has ended; a dashed line
+  // marks the chosen cycle's time there.
   void watchTimePlot(QCustomPlot* plot);
 
   // Scales every text of the view (presentation mode); 1 is the default size.
@@ -91,6 +95,7 @@ class BufferView : public QWidget {
   void redraw();
   std::int64_t lastCycle() const;  // the newest cycle of the side that can be shown; −1: none
   void updateSlider();
+  void updateMarkers();
   void showContextMenu(const QPoint& pos);
   void exportDialog();
 
@@ -112,6 +117,11 @@ class BufferView : public QWidget {
   QLabel* cycleLabel_ = nullptr;
   QComboBox* sides_ = nullptr;
   QTimer timer_;
+  struct Marker {
+    QPointer<QCustomPlot> plot;
+    QPointer<QCPItemStraightLine> line;  // made again after the plot cleared its items
+  };
+  std::vector<Marker> markers_;
   QPoint pressAt_;
   QCustomPlot* pressedPlot_ = nullptr;
 };

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <QComboBox>
 #include <QDockWidget>
@@ -85,6 +86,15 @@ bool holds(QCustomPlot* plot, const std::vector<double>& values) {
 }
 
 // A left click at time t on a time plot, at mid-height of its axes.
+// The time the dashed line of the chosen cycle marks on `plot`; none when it is hidden.
+std::optional<double> markedTime(QCustomPlot* plot) {
+  for (int i = 0; i < plot->itemCount(); ++i)
+    if (auto* line = qobject_cast<QCPItemStraightLine*>(plot->item(i));
+        line && line->property("fpiBufferCycle").toBool() && line->visible())
+      return line->point1->coords().x();
+  return std::nullopt;
+}
+
 void clickAtTime(QCustomPlot* plot, double t) {
   QCPAxisRect* rect = plot->axisRect();
   const QPoint at(static_cast<int>(std::lround(rect->axis(QCPAxis::atBottom)->coordToPixel(t))), rect->center().y());
@@ -118,6 +128,7 @@ void BufferViewTest::followsTheRunAndPauseChoosesWithTheSlider() {
   QTRY_VERIFY_WITH_TIMEOUT(view->shownCycle() > 20, 5000);
   QVERIFY(view->following());
   QVERIFY(!view->slider()->isEnabled());
+  QVERIFY(!markedTime(w->plotPanel()->plot(Figure::Trajectory)));  // no chosen cycle while it follows
   const std::int64_t first = view->shownCycle();
   QTRY_VERIFY_WITH_TIMEOUT(view->shownCycle() > first + 50, 5000);  // it moves with the run
   // What it follows is the core's buffers of that cycle, drawn.
@@ -146,12 +157,14 @@ void BufferViewTest::followsTheRunAndPauseChoosesWithTheSlider() {
   QVERIFY2(differs(*view->shown(), steppedTo(s, k)).isEmpty(), qPrintable(differs(*view->shown(), steppedTo(s, k))));
   QVERIFY(holds(view->plot(), view->shown()->buffers.fitted));
   QVERIFY(anyContains(texts(view->plot()), QStringLiteral("cycle i = %1,").arg(k)));
+  QCOMPARE(markedTime(w->plotPanel()->plot(Figure::Error)).value_or(-1.0), view->shown()->row.t());
   view->slider()->setValue(view->slider()->maximum());
   QTRY_VERIFY_WITH_TIMEOUT(view->shownCycle() >= pausedAt, 5000);
 
   // Resumed, it follows the run again.
   w->setPaused(false);
   QTRY_VERIFY_WITH_TIMEOUT(view->following() && view->shownCycle() > pausedAt + 20, 5000);
+  QVERIFY(!markedTime(w->plotPanel()->plot(Figure::Error)));
   QSignalSpy finished(w.get(), &MainWindow::runFinished);
   w->stopRun();
   QVERIFY(finished.wait(5000));
@@ -175,6 +188,9 @@ void BufferViewTest::clickOnATimePlotChoosesTheCycle() {
   QTRY_VERIFY2_WITH_TIMEOUT(std::abs(view->shownCycle() * s.cycleTime_s - 2.5) <= perPixel + s.cycleTime_s,
                             qPrintable(QString::number(view->shownCycle())), 5000);
   const std::int64_t chosen = view->shownCycle();
+  // Every time plot marks the chosen cycle's time.
+  for (Figure f : {Figure::Trajectory, Figure::Accelerations, Figure::Control, Figure::Rotation, Figure::Error})
+    QCOMPARE(markedTime(w->plotPanel()->plot(f)).value_or(-1.0), view->shown()->row.t());
   QVERIFY2(differs(*view->shown(), steppedTo(s, chosen)).isEmpty(), qPrintable(differs(*view->shown(), steppedTo(s, chosen))));
   QCOMPARE(static_cast<std::int64_t>(view->slider()->value()), chosen);
 
