@@ -30,6 +30,7 @@ class QProgressBar;
 
 namespace fpi::ui {
 
+class BufferView;
 class HelpPanel;
 class KickControl;
 class MapView;
@@ -108,6 +109,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* mapDock() const { return mapDock_; }
   Presentation* presentation() const { return presentation_; }  // ui/presentation.h
   ParameterHistory* history() const { return history_; }        // undo and redo, ui/undo.h
+  BufferView* bufferView() const { return buffer_; }
+  QDockWidget* bufferDock() const { return bufferDock_; }
 
  signals:
   void runStarted(quint64 generation);
@@ -187,6 +190,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* mapDock_ = nullptr;
   Presentation* presentation_ = nullptr;
   ParameterHistory* history_ = nullptr;
+  BufferView* buffer_ = nullptr;
+  QDockWidget* bufferDock_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;
