@@ -137,7 +137,41 @@ QString drawPlane(Plane& p, const RotationPlane& r, double lambdaA) {
 
 QString bufferFigureTitle() { return T::tr("Buffers of the controller"); }
 
+namespace {
+void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale);
+
+// How much wider than its place the widest text is (1: every text fits), after a layout.
+double overflow(QCustomPlot& plot) {
+  plot.plotLayout()->setOuterRect(plot.viewport());
+  plot.plotLayout()->update(QCPLayoutElement::upPreparation);
+  plot.plotLayout()->update(QCPLayoutElement::upMargins);
+  plot.plotLayout()->update(QCPLayoutElement::upLayout);
+  double worst = 1.0;
+  for (QCPLayoutElement* e : plot.plotLayout()->elements(true)) {
+    auto* t = qobject_cast<QCPTextElement*>(e);
+    if (!t || t->text().isEmpty() || t->outerRect().width() <= 0) continue;
+    const QFontMetrics fm(t->font());
+    const int need = fm.boundingRect(QRect(), Qt::TextDontClip | t->textFlags(), t->text()).width() +
+                     t->margins().left() + t->margins().right();
+    worst = std::max(worst, static_cast<double>(need) / t->outerRect().width());
+  }
+  return worst;
+}
+}  // namespace
+
+// A large scale (presentation mode) in a narrow place: the text shrinks until it fits.
 void drawBufferFigure(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale) {
+  drawOnce(plot, in, penWidth, fontScale);
+  for (int i = 0; i < 4; ++i) {
+    const double over = overflow(plot);
+    if (over <= 1.0 || fontScale <= 0.6) break;
+    fontScale = std::max(0.6, fontScale / over * 0.97);
+    drawOnce(plot, in, penWidth, fontScale);
+  }
+}
+
+namespace {
+void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale) {
   plot.clearPlottables();
   plot.clearItems();
   plot.setLocale(QLocale::c());
@@ -360,6 +394,8 @@ void drawBufferFigure(QCustomPlot& plot, const BufferFigureInput& in, double pen
   side->setRowStretchFactors(sideStretch);
   side->setRowSpacing(0);
 }
+
+}  // namespace
 
 bool saveBufferFigure(const BufferFigureInput& in, ImageFormat format, const QString& path, int width, int height,
                       QString* error) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -23,6 +24,8 @@
 
 #include "ui/buffer_figure.h"
 #include "ui/live_run.h"
+#include "ui/plot_panel.h"
+#include "ui/presentation.h"
 
 namespace fpi::ui {
 
@@ -403,6 +406,36 @@ void BufferView::exportDialog() {
   QString error;
   if (!exportTo(format, path, 1200, 800, &error)) QMessageBox::warning(this, tr("Export the buffer view"), error);
   else lastDir_ = QFileInfo(path).absolutePath();
+}
+
+void attachToPresentation(BufferView* view, QDockWidget* dock, PlotPanel* plots, Presentation* presentation) {
+  auto* cell = new QWidget;
+  auto* layout = new QVBoxLayout(cell);
+  layout->setContentsMargins(0, 0, 0, 0);
+  plots->addCell(QStringLiteral("buffer"), BufferView::tr("Buffer view"), cell, {}, /*presentationOnly=*/true);
+  struct State {
+    bool on = false, dockWasVisible = true;
+  };
+  auto state = std::make_shared<State>();
+  QObject::connect(presentation, &Presentation::changed, view, [=] {
+    const PresentationSettings& s = presentation->settings();
+    const bool on = presentation->isOn();
+    if (on && !state->on) state->dockWasVisible = dock->isVisible();
+    const bool inCell = on && (s.plots.isEmpty() || s.plots.contains(QStringLiteral("buffer")));
+    view->setScale(on ? s.scale : 1.0);
+    if (inCell && view->parentWidget() != cell) {
+      dock->setWidget(nullptr);
+      layout->addWidget(view);
+      view->setVisible(true);
+    } else if (!inCell && view->parentWidget() == cell) {
+      layout->removeWidget(view);
+      dock->setWidget(view);
+    }
+    // Presentation mode shows only the plots chosen: the dock hides while it is on.
+    if (on) dock->hide();
+    else if (state->on) dock->setVisible(state->dockWasVisible);
+    state->on = on;
+  });
 }
 
 }  // namespace fpi::ui

@@ -20,6 +20,7 @@
 #include <QPoint>
 #include <QPointer>
 #include <QTimer>
+#include <QDockWidget>
 #include <QWidget>
 
 #include "core/buffer_replay.h"
@@ -125,5 +126,13 @@ class BufferView : public QWidget {
   QPoint pressAt_;
   QCustomPlot* pressedPlot_ = nullptr;
 };
+
+class PlotPanel;
+class Presentation;
+// The buffer view in presentation mode: a plot among the others, "buffer" of --plots. While
+// presentation mode is on and the buffer is among the plots chosen, the view moves from its
+// dock into a cell of the plot panel (and the dock hides); when the mode ends it returns to
+// the dock, shown as it was. Its text follows the presentation's scale in either place.
+void attachToPresentation(BufferView* view, QDockWidget* dock, PlotPanel* plots, Presentation* presentation);
 
 }  // namespace fpi::ui

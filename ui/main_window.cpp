@@ -188,6 +188,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   buildToolBar();
   buildDocks();
   presentation_ = new Presentation(this, plots_);
+  attachToPresentation(buffer_, bufferDock_, plots_, presentation_);  // "buffer" among the plots
   history_ = new ParameterHistory(params_, {[this](const Scenario& s) {
                                               params_->setScenario(s);
                                               applyParameters();
@@ -403,9 +404,6 @@ void MainWindow::buildDocks() {
     if (f != Figure::Phase) buffer_->watchTimePlot(plots_->plot(f));
   bufferDock_->setWidget(buffer_);
   addDockWidget(Qt::RightDockWidgetArea, bufferDock_);
-  // Presentation mode scales the buffer view's own drawing with the plots.
-  connect(presentation_, &Presentation::changed, buffer_,
-          [this] { buffer_->setScale(presentation_->isOn() ? presentation_->settings().scale : 1.0); });
 
   actHelp_ = helpDock_->toggleViewAction();
   actHelp_->setText(tr("&Help"));

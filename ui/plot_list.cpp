@@ -9,6 +9,7 @@ namespace fpi::ui {
 QStringList plotNames() {
   QStringList names;
   for (Figure f : kFigures) names << QString::fromLatin1(figureName(f).data(), static_cast<qsizetype>(figureName(f).size()));
+  names << QStringLiteral("buffer");  // the buffer view (ui/buffer_view.h)
   return names;
 }
 

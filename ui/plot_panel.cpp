@@ -556,10 +556,11 @@ QWidget* PlotPanel::cell(const QString& name) const {
   return nullptr;
 }
 
-void PlotPanel::addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale) {
+void PlotPanel::addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale,
+                        bool presentationOnly) {
   widget->setParent(this);
   if (setScale) setScale(scale_);
-  cells_.push_back({name, title, widget, std::move(setScale)});
+  cells_.push_back({name, title, widget, std::move(setScale), presentationOnly});
   relayout();
 }
 
@@ -588,7 +589,7 @@ int PlotPanel::pageCount() const {
 void PlotPanel::relayout() {
   std::vector<const Cell*> chosen;
   for (const Cell& c : cells_)
-    if (perScreen_ <= 0 || chosen_.isEmpty() || chosen_.contains(c.name)) chosen.push_back(&c);
+    if (perScreen_ <= 0 ? !c.presentationOnly : chosen_.isEmpty() || chosen_.contains(c.name)) chosen.push_back(&c);
   int columns = 2, rows = static_cast<int>((chosen.size() + 1) / 2);
   std::vector<const Cell*> shown = chosen;
   if (perScreen_ > 0) {

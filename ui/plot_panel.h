@@ -67,7 +67,10 @@ class PlotPanel : public QWidget {
   QWidget* cell(const QString& name) const;  // nullptr when there is no such cell
   // Adds a plot after those there: `widget` (reparented into the panel), its title for
   // menus, and how it scales its fonts and lines (called at once with the current scale).
-  void addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale);
+  // `presentationOnly`: the cell is laid out only when presentation mode arranges the
+  // plots (the buffer view, which is a dock otherwise).
+  void addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale,
+               bool presentationOnly = false);
 
   // Shows only the cells `names` (in the panel's order; empty: all), `perScreen` to a
   // screen (1, 2, 4 or 6: one, side by side, 2 × 2, 3 × 2), page `page` of them
@@ -127,6 +130,7 @@ class PlotPanel : public QWidget {
     QString name, title;
     QWidget* widget = nullptr;
     std::function<void(double)> setScale;
+    bool presentationOnly = false;
   };
 
   void applyRanges(PlotState& s, bool final);

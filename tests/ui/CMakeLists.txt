@@ -135,6 +135,7 @@ fpi_add_qt_test_cases(fpi_gui_presentation_tests ui.window.presentation 60
     fontsAndLinesOfPlotsAndPanelsAreScaled
     onlyTheChosenPlotsAreShownInTheirLayoutAndPages
     aPlotAddedLaterCanBeChosenAndScaled
+    theBufferViewMovesFromItsDockIntoACellAndBack
     choicesAreRememberedBetweenSessions
     f11GoesFullScreenAndBack)
 fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60

@@ -295,7 +295,9 @@ void BufferViewTest::readableAtTheDefaultSizeAndExportable() {
   const double before = plot->xAxis->labelFont().pointSizeF();
   const double sliderPt = view->slider()->font().pointSizeF();
   view->setScale(1.5);
-  QCOMPARE(plot->xAxis->labelFont().pointSizeF(), 1.5 * before);
+  // ×1.5, or less where the dock is too narrow for the text at ×1.5 (it shrinks to fit).
+  QVERIFY(plot->xAxis->labelFont().pointSizeF() > before);
+  QVERIFY(plot->xAxis->labelFont().pointSizeF() <= 1.5 * before + 1e-9);
   QCOMPARE(view->slider()->font().pointSizeF(), 1.5 * sliderPt);  // the caption and time too
   view->setScale(1.0);
 

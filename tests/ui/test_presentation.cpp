@@ -15,6 +15,7 @@
 #include <qcustomplot.h>
 
 #include "core/presets.h"
+#include "ui/buffer_view.h"
 #include "ui/metrics_panel.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
@@ -48,6 +49,7 @@ class PresentationTest : public QObject {
   void fontsAndLinesOfPlotsAndPanelsAreScaled();
   void onlyTheChosenPlotsAreShownInTheirLayoutAndPages();
   void aPlotAddedLaterCanBeChosenAndScaled();
+  void theBufferViewMovesFromItsDockIntoACellAndBack();
   void choicesAreRememberedBetweenSessions();
   void f11GoesFullScreenAndBack();
 
@@ -114,7 +116,9 @@ void PresentationTest::fontsAndLinesOfPlotsAndPanelsAreScaled() {
 void PresentationTest::onlyTheChosenPlotsAreShownInTheirLayoutAndPages() {
   auto w = test::makeWindow(QSize(1600, 1000));
   PlotPanel* panel = w->plotPanel();
-  QCOMPARE(panel->cellNames(), (QStringList{"trajectory", "phase", "accelerations", "control", "rotation", "error"}));
+  // The six figures, then the buffer view: a dock outside presentation mode, not a cell shown.
+  QCOMPARE(panel->cellNames(),
+           (QStringList{"trajectory", "phase", "accelerations", "control", "rotation", "error", "buffer"}));
   QCOMPARE(panel->shownCells().size(), 6);
 
   Presentation* p = w->presentation();
@@ -161,9 +165,11 @@ void PresentationTest::onlyTheChosenPlotsAreShownInTheirLayoutAndPages() {
   p->setPage(5);
   QTest::qWait(50);
   QCOMPARE(panel->shownCells(), QStringList{"error"});
-  QCOMPARE(p->pageCount(), 6);
+  QCOMPARE(p->pageCount(), 7);  // the six figures and the buffer view
   QCOMPARE(panel->plot(Figure::Error)->size(), panel->size());
   p->setPlotsPerScreen(6);
+  QCOMPARE(p->pageCount(), 2);
+  p->setPlots({"trajectory", "phase", "accelerations", "control", "rotation", "error"});
   QCOMPARE(p->pageCount(), 1);
   QVERIFY(!pageLabel->isVisible());  // one page: no selector
   QCOMPARE(panel->shownCells().size(), 6);
@@ -183,7 +189,7 @@ void PresentationTest::aPlotAddedLaterCanBeChosenAndScaled() {
   w->plotPanel()->addCell(QStringLiteral("extra"), QStringLiteral("Extra plot"), extra,
                           [&scaleSeen](double s) { scaleSeen = s; });
   QCOMPARE(scaleSeen, 1.0);
-  QCOMPARE(w->plotPanel()->cellNames().size(), 7);
+  QCOMPARE(w->plotPanel()->cellNames().size(), 8);  // the six figures, the buffer view, this one
   QCOMPARE(w->plotPanel()->cellTitle(QStringLiteral("extra")), QStringLiteral("Extra plot"));
   QTest::qWait(20);
   QVERIFY(extra->isVisible());
@@ -193,6 +199,33 @@ void PresentationTest::aPlotAddedLaterCanBeChosenAndScaled() {
   QCOMPARE(scaleSeen, 2.0);
   w->presentation()->setOn(false);
   QCOMPARE(scaleSeen, 1.0);
+}
+
+// "buffer" of --plots: in presentation mode the buffer view leaves its dock for a cell of
+// the plot panel, scaled with the plots, and returns to the dock (shown as before) after.
+void PresentationTest::theBufferViewMovesFromItsDockIntoACellAndBack() {
+  auto w = test::makeWindow();
+  QTest::qWait(20);
+  QVERIFY(w->bufferDock()->isVisible());
+  QVERIFY(w->bufferDock()->isAncestorOf(w->bufferView()));
+  QVERIFY(!w->plotPanel()->shownCells().contains(QStringLiteral("buffer")));  // a dock, not a cell
+  w->presentation()->setSettings(settings(2.0, 2, {"trajectory", "buffer"}));
+  w->presentation()->setOn(true, false);
+  QTest::qWait(20);
+  QCOMPARE(w->plotPanel()->shownCells(), (QStringList{"trajectory", "buffer"}));
+  QVERIFY(w->plotPanel()->isAncestorOf(w->bufferView()));
+  QVERIFY(w->bufferView()->isVisible());
+  QVERIFY(!w->bufferDock()->isVisible());
+  QCOMPARE(w->bufferView()->scale(), 2.0);
+  w->presentation()->setPlots({"phase"});  // the buffer not chosen: back to its dock, hidden
+  QTest::qWait(20);
+  QVERIFY(w->bufferDock()->isAncestorOf(w->bufferView()));
+  QVERIFY(!w->bufferDock()->isVisible());
+  w->presentation()->setOn(false);
+  QTest::qWait(20);
+  QVERIFY(w->bufferDock()->isVisible());
+  QVERIFY(w->bufferDock()->isAncestorOf(w->bufferView()));
+  QCOMPARE(w->bufferView()->scale(), 1.0);
 }
 
 void PresentationTest::choicesAreRememberedBetweenSessions() {
