@@ -169,7 +169,7 @@ int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
     }
 
     progress->finish();
-    progress.emplace(plan.scenarios.size(), "runs", "stability map");
+    progress.emplace(plan.size(), "runs", "stability map");
     const SweepResult map = runSweep(plan, 0, [&](std::size_t done, std::size_t) { progress->update(done); }, stop);
     if (map.cancelled) return interrupted("the stability map");
     progress->finish();
@@ -182,9 +182,9 @@ int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
     std::vector<std::pair<std::string, int>> largestStable;
     for (std::size_t j = 0; j < axes[1].values.size(); ++j) {
       int best = 0;
-      for (std::size_t c = 0; c < plan.scenarios.size(); ++c)
-        if (plan.index[c][1] == j && map.metrics[c].outcome.status == RunStatus::Ok)
-          best = std::max(best, plan.scenarios[c].bufferLength);
+      for (std::size_t c = 0; c < plan.size(); ++c)
+        if (plan.valueIndex(c, 1) == j && map.metrics[c].outcome.status == RunStatus::Ok)
+          best = std::max(best, plan.scenario(c).bufferLength);
       largestStable.emplace_back(axes[1].values[j], best);
     }
     auto stableAt = [&](double lambda) {

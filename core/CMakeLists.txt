@@ -13,6 +13,8 @@ add_library(fpi_core STATIC
   comparison.cpp
   decimated_recording.cpp
   keys.cpp
+  lockstep.cpp
+  lockstep_sse2.cpp
   metrics.cpp
   nominal.cpp
   output_file.cpp
@@ -34,6 +36,15 @@ target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlo
 # sqrt and friends need not set errno (the results are the same, the checks go away).
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The lockstep sweep's kernels (core/lockstep.h): the same cycle for SSE2 (the x86-64
+# baseline) and AVX2 (chosen at run time where the processor has it). No fused multiply-add
+# in either (no -mfma, no contraction): each lane computes the single run's operations.
+set_source_files_properties(lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(fpi_core PRIVATE lockstep_avx2.cpp)
+  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS FPI_LOCKSTEP_AVX2)
+endif()
 # The control cycle crosses three translation units (simulation with the controller and
 # the plant, filter, rotation); inlined across them at link time it needs 8 % fewer instructions. No
 # result changes: no reassociation, and no fused multiply-add on the x86-64 baseline.

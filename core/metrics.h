@@ -31,6 +31,15 @@ class MetricsAccumulator {
   }
 
   Metrics finish(const RunOutcome& outcome) const;
+  // The sums as another loop accumulated them, in the order of add() (the lockstep sweep).
+  void setSums(std::int64_t count, double sumE2, double sumAbsE, double maxAbsE, double sumU2, double maxAbsU) {
+    count_ = count;
+    sumE2_ = sumE2;
+    sumAbsE_ = sumAbsE;
+    maxAbsE_ = maxAbsE;
+    sumU2_ = sumU2;
+    maxAbsU_ = maxAbsU;
+  }
   std::int64_t count() const { return count_; }
 
  private:

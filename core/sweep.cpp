@@ -4,11 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <thread>
 
 #include "core/keys.h"
+#include "core/lockstep.h"
 #include "core/run.h"
 
 namespace fpi {
@@ -167,35 +170,144 @@ std::uint64_t combinationCount(const std::vector<SweepAxis>& axes) {
   return n;
 }
 
+std::vector<std::size_t> SweepPlan::indexOf(std::size_t c) const {
+  std::vector<std::size_t> idx(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) idx[a] = valueIndex(c, a);
+  return idx;
+}
+
+Scenario SweepPlan::scenario(std::size_t c) const {
+  if (typed_) {
+    Scenario s = base_;
+    for (std::size_t a = 0; a < axes.size(); ++a) rows_[a]->assign(s, values_[a][valueIndex(c, a)]);
+    return s;
+  }
+  std::vector<Override> overrides;
+  for (std::size_t a = 0; a < axes.size(); ++a) overrides.push_back({axes[a].key, axes[a].values[valueIndex(c, a)]});
+  return applyOverrides(base_, overrides);
+}
+
+namespace {
+
+// Runs drawn ahead of their batch (of another shape than the batch running), per thread.
+constexpr std::size_t kWaitingRuns = 16;
+// Cycles between two looks at *cancel in a batch (a few hundred microseconds).
+constexpr int kLockstepCycles = 1024;
+
+std::string combinationName(const SweepPlan& plan, std::size_t c) {
+  std::string where;
+  for (std::size_t a = 0; a < plan.axes.size(); ++a)
+    where += (where.empty() ? "" : ", ") + plan.axes[a].key + "=" + plan.axes[a].values[plan.valueIndex(c, a)];
+  return where;
+}
+
+// The keys a scenario has, as rows of the table.
+std::vector<const KeyRow*> rowsOf(const Scenario& s) { return keysOf(s); }
+
+}  // namespace
+
 SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes) {
   SweepPlan plan;
   plan.axes = axes;
+  plan.base_ = base;
   const std::uint64_t total = combinationCount(axes);
-  std::vector<std::size_t> idx(axes.size(), 0);
-  for (std::uint64_t c = 0; c < total; ++c) {
-    std::vector<Override> overrides;
-    std::string where;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      overrides.push_back({axes[a].key, axes[a].values[idx[a]]});
-      where += (where.empty() ? "" : ", ") + axes[a].key + "=" + axes[a].values[idx[a]];
+  if (total >= std::numeric_limits<std::size_t>::max())
+    throw ScenarioError("the sweep has more than " + std::to_string(std::numeric_limits<std::size_t>::max()) +
+                        " combinations");
+  plan.size_ = static_cast<std::size_t>(total);
+  plan.strides_.assign(axes.size(), 1);
+  for (std::size_t a = axes.size(); a-- > 1;) plan.strides_[a - 1] = plan.strides_[a] * std::max<std::size_t>(axes[a].values.size(), 1);
+  if (total == 0) return plan;
+  auto refuse = [&](std::size_t c, const ScenarioError& e) -> ScenarioError {
+    return e.withoutContext().within("--sweep combination " + combinationName(plan, c));
+  };
+
+  // Typed when every axis's key has one row of the base's kinds whatever the values.
+  const std::vector<const KeyRow*> baseRows = rowsOf(base);
+  bool typed = true;
+  std::vector<const KeyRow*> rows;
+  std::vector<std::vector<KeyValue>> values(axes.size());
+  std::optional<std::size_t> firstBad;  // the first combination holding a refused value
+  std::optional<ScenarioError> badError;
+  for (std::size_t a = 0; a < axes.size() && typed; ++a) {
+    const KeyRow* row = findKey(axes[a].key, base);
+    if (!row || row->type == ValueType::List) {
+      typed = false;
+      break;
     }
+    rows.push_back(row);
+    for (std::size_t v = 0; v < axes[a].values.size(); ++v) {
+      try {
+        values[a].push_back(parseValue(*row, axes[a].values[v]));
+        Scenario alone = base;
+        row->assign(alone, values[a].back());
+        if (rowsOf(alone) != baseRows) typed = false;
+      } catch (const ScenarioError& e) {
+        const std::size_t c = v * plan.strides_[a];
+        if (!firstBad || c < *firstBad) {
+          firstBad = c;
+          badError = e;
+        }
+        break;
+      }
+    }
+  }
+  if (typed && firstBad) throw refuse(*firstBad, *badError);
+  plan.typed_ = typed;
+  if (typed) {
+    plan.rows_ = std::move(rows);
+    plan.values_ = std::move(values);
+  }
+
+  auto check = [&](std::size_t c) {
     try {
-      plan.scenarios.push_back(applyOverrides(base, overrides));
+      validate(plan.scenario(c));
     } catch (const ScenarioError& e) {
-      throw e.withoutContext().within("--sweep combination " + where);
+      throw refuse(c, e);
     }
-    plan.index.push_back(idx);
-    for (std::size_t a = axes.size(); a-- > 0;) {  // the last axis varies fastest
-      if (++idx[a] < axes[a].values.size()) break;
-      idx[a] = 0;
+  };
+  if (plan.size_ <= kCheckEveryCombination) {
+    for (std::size_t c = 0; c < plan.size_; ++c) check(c);
+    return plan;
+  }
+  // The corners: per axis, the least and greatest value of a numeric key, every value of
+  // any other.
+  std::vector<std::vector<std::size_t>> corners(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const KeyRow* row = findKey(axes[a].key, base);
+    const bool numeric = typed && row && (row->type == ValueType::Number || row->type == ValueType::Integer);
+    if (!numeric) {
+      for (std::size_t v = 0; v < axes[a].values.size(); ++v) corners[a].push_back(v);
+      continue;
     }
+    std::size_t least = 0, greatest = 0;
+    for (std::size_t v = 1; v < plan.values_[a].size(); ++v) {
+      const double x = numberOf(plan.values_[a][v]);
+      if (x < numberOf(plan.values_[a][least])) least = v;
+      if (x > numberOf(plan.values_[a][greatest])) greatest = v;
+    }
+    corners[a] = {std::min(least, greatest), std::max(least, greatest)};
+    if (least == greatest) corners[a].pop_back();
+  }
+  std::vector<std::size_t> at(axes.size(), 0);
+  for (;;) {
+    std::size_t c = 0;
+    for (std::size_t a = 0; a < axes.size(); ++a) c += corners[a][at[a]] * plan.strides_[a];
+    check(c);
+    std::size_t a = axes.size();
+    while (a-- > 0) {
+      if (++at[a] < corners[a].size()) break;
+      at[a] = 0;
+    }
+    if (a == static_cast<std::size_t>(-1)) break;
   }
   return plan;
 }
 
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
-                     const std::atomic<bool>* cancel, SweepShard shard) {
-  const std::size_t total = plan.scenarios.size();
+                     const std::atomic<bool>* cancel, SweepShard shard,
+                     const std::function<void(std::size_t, const Metrics&)>& finished) {
+  const std::size_t total = plan.size();
   std::vector<std::size_t> todo;  // the shard's combinations, in order
   for (std::size_t i = 0; i < total; ++i)
     if (shard.contains(i)) todo.push_back(i);
@@ -208,19 +320,61 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::vector<char> done(total, 0);
+  auto record = [&](std::size_t i, Metrics m) {
+    std::lock_guard lock(mutex);
+    result.metrics[i] = std::move(m);
+    done[i] = 1;
+    ++result.completed;
+    if (finished) finished(i, result.metrics[i]);
+    if (progress) progress(result.completed, todo.size());
+  };
+  const lockstep::Path path = lockstep::chosenPath();
   auto worker = [&] {
+    // Runs in lockstep where the kernel covers them (core/lockstep.h), the others singly.
+    std::optional<lockstep::Runner> batch;
+    if (path != lockstep::Path::Off) batch.emplace(path);
+    std::deque<std::pair<std::size_t, Scenario>> waiting;  // drawn, for a batch of their shape
+    bool drawnAll = false;
     for (;;) {
       if (cancel && cancel->load()) return;
+      while (batch && !batch->full()) {
+        const auto fits = std::find_if(waiting.begin(), waiting.end(), [&](const auto& w) { return batch->accepts(w.second); });
+        if (fits != waiting.end()) {
+          batch->add(fits->first, fits->second);
+          waiting.erase(fits);
+          continue;
+        }
+        if (drawnAll || waiting.size() >= kWaitingRuns) break;
+        const std::size_t k = next.fetch_add(1);
+        if (k >= todo.size()) {
+          drawnAll = true;
+          break;
+        }
+        const std::size_t i = todo[k];
+        Scenario s = plan.scenario(i);
+        if (lockstep::eligible(s)) {
+          waiting.emplace_back(i, std::move(s));
+          continue;
+        }
+        Metrics m = runScenario(s, [](const Sample&) {}, cancel);
+        if (m.outcome.status == RunStatus::Running) return;  // cut short by *cancel: no result
+        record(i, std::move(m));
+        if (cancel && cancel->load()) return;
+      }
+      if (batch && batch->running() > 0) {
+        batch->advance(kLockstepCycles, record);
+        continue;
+      }
+      if (batch) {
+        if (waiting.empty() && drawnAll) return;
+        continue;
+      }
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const std::size_t i = todo[k];
-      Metrics m = runScenario(plan.scenarios[i], [](const Sample&) {}, cancel);
+      Metrics m = runScenario(plan.scenario(i), [](const Sample&) {}, cancel);
       if (m.outcome.status == RunStatus::Running) return;  // cut short by *cancel: no result
-      std::lock_guard lock(mutex);
-      result.metrics[i] = std::move(m);
-      done[i] = 1;
-      ++result.completed;
-      if (progress) progress(result.completed, todo.size());
+      record(i, std::move(m));
     }
   };
   std::vector<std::thread> threads;
@@ -240,10 +394,10 @@ std::string sweepCsv(const SweepPlan& plan, const SweepResult& result) {
     if (v) out += formatValue(*v);
     out += ',';
   };
-  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!result.done[i]) continue;
     for (std::size_t a = 0; a < plan.axes.size(); ++a) {
-      std::string v = plan.axes[a].values[plan.index[i][a]];
+      std::string v = plan.axes[a].values[plan.valueIndex(i, a)];
       if (v.find_first_of(",\"") != std::string::npos) {  // RFC 4180 quoting
         std::string q = "\"";
         for (char ch : v) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);

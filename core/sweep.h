@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/keys.h"
 #include "core/metrics.h"
 #include "core/scenario.h"
 
@@ -25,13 +26,41 @@ struct SweepAxis {
 // KEY=V1,V2,...; throws ScenarioError naming the problem.
 SweepAxis parseSweepAxis(const std::string& spec);
 
-struct SweepPlan {
+// The combinations of a sweep, made one at a time when asked for (the last axis varying
+// fastest): a combination is its index, its scenario the base with the combination's
+// values assigned through the table of keys. Nothing per combination is kept, so a plan
+// of 10⁷ combinations costs its axes and a few vectors of their size.
+class SweepPlan {
+ public:
   std::vector<SweepAxis> axes;
-  std::vector<Scenario> scenarios;             // one per combination, the last axis varying fastest
-  std::vector<std::vector<std::size_t>> index;  // per combination: the value index on each axis
+
+  std::size_t size() const { return size_; }
+  // The index on `axis` of the value that combination `c` takes.
+  std::size_t valueIndex(std::size_t c, std::size_t axis) const { return c / strides_[axis] % axes[axis].values.size(); }
+  std::vector<std::size_t> indexOf(std::size_t c) const;
+  // The scenario of combination c (valid: planSweep checked it).
+  Scenario scenario(std::size_t c) const;
+  const Scenario& base() const { return base_; }
+
+ private:
+  friend SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes);
+  Scenario base_;
+  std::size_t size_ = 0;
+  std::vector<std::size_t> strides_;  // combinations per step of each axis
+  // When no axis changes which keys a scenario has (a kind), each axis's row and its
+  // values, checked once; otherwise each combination applies its values as --set does.
+  bool typed_ = false;
+  std::vector<const KeyRow*> rows_;
+  std::vector<std::vector<KeyValue>> values_;
 };
 
-// Builds and validates every combination; throws ScenarioError naming the combination.
+// Builds the plan and checks the combinations; throws ScenarioError naming the first
+// combination refused. Every value is checked against its key's rule; the rules between
+// keys (δt ≤ T, the number of cycles, the delay lines) are checked for every combination
+// of plans up to kCheckEveryCombination combinations and, beyond, for the combinations of
+// each numeric axis's least and greatest value with every value of the other axes: those
+// rules are monotone in each key, so a combination passes when those corners do.
+inline constexpr std::size_t kCheckEveryCombination = 65536;
 SweepPlan planSweep(const Scenario& base, const std::vector<SweepAxis>& axes);
 // The number of combinations (the product of the axes' sizes), saturating.
 std::uint64_t combinationCount(const std::vector<SweepAxis>& axes);
@@ -55,8 +84,15 @@ struct SweepShard {
 // `progress(completed, total)` is called from the worker threads, serialised; total
 // counts the shard's combinations. Stops as soon as *cancel is true: no new combination
 // starts, and running ones stop within a block of cycles and count as not run.
+// `finished(c, metrics)`, when given, is called (serialised, before progress) for each
+// combination as it finishes: a view can draw the cells as they come.
+//
+// Runs of van der Pol plant and model with the abstract rotation (no events, no
+// disturbances) run kLanes at a time in lockstep (core/lockstep.h), the others singly;
+// every row is the single run's, bit for bit. FPI_LOCKSTEP=off|sse2|avx2 chooses the kernel.
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
-                     const std::atomic<bool>* cancel = nullptr, SweepShard shard = {});
+                     const std::atomic<bool>* cancel = nullptr, SweepShard shard = {},
+                     const std::function<void(std::size_t, const Metrics&)>& finished = {});
 
 // sweep.csv: the swept keys (named as given), status, diverged_at_s, steps, the metrics,
 // and the reason; one row per finished combination, in combination order.

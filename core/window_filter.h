@@ -29,6 +29,14 @@ class QuadraticWindowFilter {
   // registers, so bit for bit). Both are laid out as in lanes.h. No allocation.
   void evaluate(Fit fit, double* fitted, double* shifted = nullptr) const;
 
+  // The basis polynomials at s = 1…L and the inverse norms of the basis (the lockstep sweep
+  // runs this filter on its own layout, with the same numbers).
+  const Eigen::VectorXd& basis1() const { return p1_; }
+  const Eigen::VectorXd& basis2() const { return p2_; }
+  double invNorm0() const { return invNorm0_; }
+  double invNorm1() const { return invNorm1_; }
+  double invNorm2() const { return invNorm2_; }
+
   // fitted = H·window; both of size L.
   void apply(const Eigen::VectorXd& window, Eigen::VectorXd& fitted) const;
 

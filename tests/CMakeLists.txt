@@ -9,6 +9,7 @@ add_executable(fpi_core_tests
   core/test_conformance.cpp
   core/test_decimated_recording.cpp
   core/test_delayed_plant.cpp
+  core/test_lockstep.cpp
   core/test_metrics.cpp
   core/test_nominal.cpp
   core/test_numerical_edges.cpp

@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <qcustomplot.h>
@@ -121,6 +122,9 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     if (cell) chooseCell(static_cast<int>(cell->first), static_cast<int>(cell->second));
   });
   connect(this, &MapView::progressed, this, &MapView::onProgress, Qt::QueuedConnection);
+  drawTimer_ = new QTimer(this);
+  drawTimer_->setInterval(kProgressiveDrawMs);
+  connect(drawTimer_, &QTimer::timeout, this, &MapView::drawFinishedCells);
 
   setAxis(0, QStringLiteral("buffer_length"), QStringLiteral("3"), QStringLiteral("25"), QStringLiteral("1"));
   setAxis(1, QStringLiteral("controller.lambda_a"), QStringLiteral("0.1"), QStringLiteral("1.0"), QStringLiteral("0.1"));
@@ -153,6 +157,7 @@ bool MapView::compute() {
     cancel_ = true;
     joinThread();  // prompt: runSweep gives up within 1024 cycles of each running combination
     computing_ = false;
+    drawTimer_->stop();
   }
   std::vector<SweepAxis> axes;
   SweepPlan plan;
@@ -190,14 +195,26 @@ bool MapView::compute() {
   computing_ = true;
   cancel_ = false;
   const std::uint64_t generation = ++generation_;
-  progress_->setRange(0, static_cast<int>(plan.scenarios.size()));
+  progress_->setRange(0, static_cast<int>(plan.size()));
   progress_->setValue(0);
   cancelButton_->setEnabled(true);
-  status_->setText(tr("Computing %1 runs…").arg(plan.scenarios.size()));
+  status_->setText(tr("Computing %1 runs…").arg(plan.size()));
   clock_.start();
+  partial_ = SweepResult{};
+  partial_.metrics.resize(plan.size());
+  partial_.done.assign(plan.size(), false);
+  {
+    std::lock_guard lock(mutex_);
+    finishedCells_.clear();
+  }
+  drawTimer_->start();
   thread_ = std::thread([this, generation, plan = std::move(plan)] {
     SweepResult r = runSweep(
-        plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel_);
+        plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel_, {},
+        [this](std::size_t cell, const Metrics& m) {  // a previous thread was joined, its cells cleared
+          std::lock_guard lock(mutex_);
+          finishedCells_.emplace_back(cell, m);
+        });
     {
       std::lock_guard lock(mutex_);
       delivered_.emplace(generation, std::move(r));
@@ -216,7 +233,7 @@ void MapView::joinThread() {
 }
 
 void MapView::onProgress(qulonglong done, qulonglong total) {
-  if (!computing_ || total != pending_.scenarios.size()) return;
+  if (!computing_ || total != pending_.size()) return;
   progress_->setValue(static_cast<int>(done));
 }
 
@@ -230,6 +247,11 @@ void MapView::onThreadDone(quint64 generation) {
   if (!taken || taken->first != generation) return;
   joinThread();  // it has left runSweep; only its return remains
   computing_ = false;
+  drawTimer_->stop();
+  {
+    std::lock_guard lock(mutex_);
+    finishedCells_.clear();
+  }
   cancelButton_->setEnabled(false);
   plan_ = std::move(pending_);
   pending_ = {};
@@ -239,30 +261,53 @@ void MapView::onThreadDone(quint64 generation) {
   status_->setText(result_.cancelled
                        ? tr("Cancelled: %1 of %2 runs computed (grey cells were not run).")
                              .arg(result_.completed)
-                             .arg(plan_.scenarios.size())
+                             .arg(plan_.size())
                        : tr("%1 runs in %2 s. Click a cell to run the simulation with its values.")
-                             .arg(plan_.scenarios.size())
+                             .arg(plan_.size())
                              .arg(seconds, 0, 'f', 1));
   redraw();
   emit computed();
 }
 
-std::optional<std::pair<double, double>> MapView::operatingPoint() const {
-  if (!source_ || plan_.axes.size() != 2) return std::nullopt;
+std::optional<std::pair<double, double>> MapView::operatingPoint(const SweepPlan& plan) const {
+  if (!source_ || plan.axes.size() != 2) return std::nullopt;
   const Scenario s = source_();
-  const auto x = numberAt(s, plan_.axes[0].key);
-  const auto y = numberAt(s, plan_.axes[1].key);
+  const auto x = numberAt(s, plan.axes[0].key);
+  const auto y = numberAt(s, plan.axes[1].key);
   if (!x || !y) return std::nullopt;
   return std::make_pair(*x, *y);
 }
 
 void MapView::redraw() {
   if (!hasMap()) return;
-  drawSweep(*plot_, plan_, result_, operatingPoint());
+  drawSweep(*plot_, plan_, result_, operatingPoint(plan_));
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
-void MapView::updateOperatingPoint() { redraw(); }
+void MapView::updateOperatingPoint() {
+  if (computing_) drawFinishedCells();
+  else redraw();
+}
+
+void MapView::drawFinishedCells() {
+  if (!computing_) return;
+  std::vector<std::pair<std::size_t, Metrics>> cells;
+  {
+    std::lock_guard lock(mutex_);
+    cells.swap(finishedCells_);
+  }
+  if (cells.empty()) return;
+  for (auto& [cell, m] : cells) {
+    if (cell >= partial_.metrics.size()) continue;
+    partial_.metrics[cell] = std::move(m);
+    partial_.done[cell] = true;
+    ++partial_.completed;
+  }
+  partial_.cancelled = partial_.completed < partial_.metrics.size();
+  drawSweep(*plot_, pending_, partial_, operatingPoint(pending_));
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+  ++progressiveDraws_;
+}
 
 bool MapView::chooseCell(int i, int j) {
   if (!hasMap() || i < 0 || j < 0 || i >= static_cast<int>(plan_.axes[0].values.size()) ||

@@ -6,7 +6,9 @@
 // recomputed.
 //
 // Threads: the computing thread owns a copy of the plan, reports progress through a
-// queued signal and leaves its result under a mutex; only the GUI thread touches widgets.
+// queued signal, hands each finished cell over under a mutex (drawn at most every
+// kProgressiveDrawMs while the map is computed: the cells appear as they finish) and leaves
+// its result under the mutex; only the GUI thread touches widgets.
 // Destroying the view cancels the computation and joins the thread.
 
 #include <atomic>
@@ -23,6 +25,7 @@
 #include "core/sweep.h"
 
 class QComboBox;
+class QTimer;
 class QCustomPlot;
 class QLabel;
 class QLineEdit;
@@ -33,6 +36,8 @@ namespace fpi::ui {
 
 // The map refuses plans with more cells than this (a 50 × 50 grid).
 inline constexpr std::uint64_t kMaxMapCells = 2500;
+// The finished cells of a map being computed are drawn at most this often.
+inline constexpr int kProgressiveDrawMs = 33;
 
 class MapView : public QWidget {
   Q_OBJECT
@@ -66,6 +71,11 @@ class MapView : public QWidget {
   QProgressBar* progressBar() const { return progress_; }
   QPushButton* computeButton() const { return computeButton_; }
   QPushButton* cancelButton() const { return cancelButton_; }
+  // The map being computed as far as it is drawn: its cells finished so far.
+  const SweepResult& partialResult() const { return partial_; }
+  int progressiveDraws() const { return progressiveDraws_; }
+  // Draws the cells finished since the last drawing (the timer's slot).
+  void drawFinishedCells();
 
  public slots:
   // Emits cellChosen for the cell (value index on x, on y) of the map shown; false when
@@ -92,7 +102,7 @@ class MapView : public QWidget {
   void joinThread();
   void redraw();
   void setError(const QString& message);
-  std::optional<std::pair<double, double>> operatingPoint() const;
+  std::optional<std::pair<double, double>> operatingPoint(const SweepPlan& plan) const;
 
   std::function<Scenario()> source_;
   AxisEditors axes_[2];
@@ -112,8 +122,12 @@ class MapView : public QWidget {
 
   std::thread thread_;
   std::atomic<bool> cancel_{false};
-  std::mutex mutex_;  // guards delivered_
+  std::mutex mutex_;  // guards delivered_ and finishedCells_
   std::optional<std::pair<std::uint64_t, SweepResult>> delivered_;
+  std::vector<std::pair<std::size_t, Metrics>> finishedCells_;  // of generation_, not drawn yet
+  SweepResult partial_;  // of pending_: the cells drawn so far
+  QTimer* drawTimer_ = nullptr;
+  int progressiveDraws_ = 0;
 };
 
 }  // namespace fpi::ui

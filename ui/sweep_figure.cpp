@@ -94,11 +94,11 @@ std::size_t divergedCount(const SweepResult& r) {
 
 QString titleOf(const SweepPlan& plan, const SweepResult& result) {
   const std::size_t diverged = divergedCount(result);
-  QString t = "rms tracking error over " + QString::number(plan.scenarios.size()) + " runs";
+  QString t = "rms tracking error over " + QString::number(plan.size()) + " runs";
   t += diverged ? QString(" — %1 of %2 diverged (marked ×)").arg(diverged).arg(result.completed)
                 : QString(" — none diverged");
-  if (result.completed < plan.scenarios.size())
-    t += QString(" — %1 not run").arg(plan.scenarios.size() - result.completed);
+  if (result.completed < plan.size())
+    t += QString(" — %1 not run").arg(plan.size() - result.completed);
   return t;
 }
 
@@ -113,10 +113,10 @@ void drawLine(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resul
   }
   QVector<double> x, y, dx;
   double minY = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
     if (!result.done[i]) continue;
     const Metrics& m = result.metrics[i];
-    const double xi = xs[plan.index[i][0]];
+    const double xi = xs[plan.valueIndex(i, 0)];
     if (m.outcome.status == RunStatus::Diverged) {
       dx << xi;
     } else if (m.rmsError && *m.rmsError > 0) {
@@ -154,7 +154,7 @@ std::size_t panelCount(const SweepPlan& plan) {
 std::size_t panelOf(const SweepPlan& plan, std::size_t combination) {
   std::size_t panel = 0;
   for (std::size_t a = 2; a < plan.axes.size(); ++a)
-    panel = panel * plan.axes[a].values.size() + plan.index[combination][a];
+    panel = panel * plan.axes[a].values.size() + plan.valueIndex(combination, a);
   return panel;
 }
 
@@ -162,7 +162,7 @@ QString panelTitle(const SweepPlan& plan, std::size_t combination) {
   QStringList parts;
   for (std::size_t a = 2; a < plan.axes.size(); ++a)
     parts << QString::fromStdString(plan.axes[a].key) + " = " +
-                 QString::fromStdString(plan.axes[a].values[plan.index[combination][a]]);
+                 QString::fromStdString(plan.axes[a].values[plan.valueIndex(combination, a)]);
   return parts.join(", ");
 }
 
@@ -185,7 +185,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
     plot.plotLayout()->addElement(2, 0, grid);
     for (std::size_t p = 0; p < panels; ++p) {
       std::size_t first = 0;  // a combination of this panel, for its title
-      while (first + 1 < plan.scenarios.size() && panelOf(plan, first) != p) ++first;
+      while (first + 1 < plan.size() && panelOf(plan, first) != p) ++first;
       auto* cell = new QCPLayoutGrid;
       grid->addElement(static_cast<int>(p) / columns, static_cast<int>(p) % columns, cell);
       auto* caption = new QCPTextElement(&plot, panelTitle(plan, first), QFont("DejaVu Sans", 9, QFont::Bold));
@@ -212,10 +212,10 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
     maps.push_back(map);
   }
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
-  for (std::size_t c = 0; c < plan.scenarios.size(); ++c) {
+  for (std::size_t c = 0; c < plan.size(); ++c) {
     if (!result.done[c]) continue;
     const std::size_t p = panelOf(plan, c);
-    const int i = static_cast<int>(plan.index[c][0]), j = static_cast<int>(plan.index[c][1]);
+    const int i = static_cast<int>(plan.valueIndex(c, 0)), j = static_cast<int>(plan.valueIndex(c, 1));
     const Metrics& m = result.metrics[c];
     if (m.outcome.status == RunStatus::Diverged) {
       dx[p] << i;

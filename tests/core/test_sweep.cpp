@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <malloc.h>
 
 #include "core/run.h"
 #include "core/sweep.h"
@@ -57,10 +58,10 @@ TEST(Sweep, RangesAreTheDecimalsTyped) {
 // The runs use the values the CSV shows: the doubles nearest to 0.3, 0.6 and 0.9.
 TEST(Sweep, RunsUseTheRoundedValues) {
   const auto plan = planSweep(shortScenario(), {parseSweepAxis("controller.lambda_a=0.3:0.9:0.3")});
-  ASSERT_EQ(plan.scenarios.size(), 3u);
-  EXPECT_EQ(plan.scenarios[0].controller.lambda_a, 0.3);
-  EXPECT_EQ(plan.scenarios[1].controller.lambda_a, 0.6);
-  EXPECT_EQ(plan.scenarios[2].controller.lambda_a, 0.9);
+  ASSERT_EQ(plan.size(), 3u);
+  EXPECT_EQ(plan.scenario(0).controller.lambda_a, 0.3);
+  EXPECT_EQ(plan.scenario(1).controller.lambda_a, 0.6);
+  EXPECT_EQ(plan.scenario(2).controller.lambda_a, 0.9);
   SweepResult none;
   none.metrics.resize(3);
   none.done.assign(3, true);
@@ -84,12 +85,12 @@ TEST(Sweep, BadSpecificationsNameTheProblem) {
 
 TEST(Sweep, PlanIsTheProductWithTheLastKeyFastest) {
   const auto plan = planSweep(shortScenario(), {parseSweepAxis("buffer_length=3,4"), parseSweepAxis("seed=1:3:1")});
-  ASSERT_EQ(plan.scenarios.size(), 6u);
-  EXPECT_EQ(plan.scenarios[0].bufferLength, 3);
-  EXPECT_EQ(plan.scenarios[0].seed, 1u);
-  EXPECT_EQ(plan.scenarios[2].seed, 3u);
-  EXPECT_EQ(plan.scenarios[3].bufferLength, 4);
-  EXPECT_EQ(plan.scenarios[3].seed, 1u);
+  ASSERT_EQ(plan.size(), 6u);
+  EXPECT_EQ(plan.scenario(0).bufferLength, 3);
+  EXPECT_EQ(plan.scenario(0).seed, 1u);
+  EXPECT_EQ(plan.scenario(2).seed, 3u);
+  EXPECT_EQ(plan.scenario(3).bufferLength, 4);
+  EXPECT_EQ(plan.scenario(3).seed, 1u);
 }
 
 TEST(Sweep, InvalidCombinationIsRefusedBeforeAnythingRuns) {
@@ -99,6 +100,63 @@ TEST(Sweep, InvalidCombinationIsRefusedBeforeAnythingRuns) {
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "--sweep combination buffer_length=1: buffer_length must be an integer >= 3, got 1");
   }
+}
+
+// The plan is made lazily: 10⁷ combinations are their axes (about 1200 values), not 10⁷
+// scenarios (a scenario is about 1 KiB: 10 GB). The combination's scenario is the base
+// with its values, made when asked for.
+TEST(Sweep, TenMillionCombinationsArePlannedWithoutKeepingThem) {
+  const std::vector<SweepAxis> axes{parseSweepAxis("buffer_length=3:102:1"), parseSweepAxis("controller.lambda_a=0.001:1:0.001"),
+                                    parseSweepAxis("noise_amplitude=0:0.099:0.001")};
+  ASSERT_EQ(axes[0].values.size(), 100u);
+  ASSERT_EQ(axes[1].values.size(), 1000u);
+  ASSERT_EQ(axes[2].values.size(), 100u);
+  const std::size_t before = mallinfo2().uordblks;
+  const SweepPlan plan = planSweep(shortScenario(), axes);
+  const std::size_t used = mallinfo2().uordblks - before;
+  EXPECT_EQ(plan.size(), 10'000'000u);
+  EXPECT_LT(used, std::size_t{1} << 20) << "bytes held by the plan";
+  // Combination c = (i·1000 + j)·100 + k: L = 3 + i, λa = (j + 1)/1000, noise k/1000.
+  const std::size_t c = (57 * 1000 + 431) * 100 + 9;
+  EXPECT_EQ(plan.indexOf(c), (std::vector<std::size_t>{57, 431, 9}));
+  const Scenario s = plan.scenario(c);
+  EXPECT_EQ(s.bufferLength, 60);
+  EXPECT_EQ(s.controller.lambda_a, 0.432);
+  EXPECT_EQ(s.noiseAmplitude, 0.009);
+  Scenario expected = shortScenario();
+  expected.bufferLength = 60;
+  expected.controller.lambda_a = 0.432;
+  expected.noiseAmplitude = 0.009;
+  EXPECT_TRUE(s == expected);
+  EXPECT_TRUE(plan.scenario(plan.size() - 1).bufferLength == 102);
+}
+
+// Beyond kCheckEveryCombination combinations the rules between keys are checked at the
+// corners of the numeric axes: a cycle time above the shortest duration is refused.
+TEST(Sweep, LargePlansRefuseCombinationsThatBreakARuleBetweenKeys) {
+  const std::vector<SweepAxis> axes{parseSweepAxis("duration_s=0.01:10:0.01"), parseSweepAxis("cycle_time_s=0.001:0.02:0.001"),
+                                    parseSweepAxis("seed=1:10:1")};
+  ASSERT_GT(combinationCount(axes), kCheckEveryCombination);
+  try {
+    planSweep(shortScenario(), axes);
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "--sweep combination duration_s=0.01, cycle_time_s=0.02, seed=1: cycle_time_s must be <= "
+                           "duration_s (0.01), got 0.02");
+  }
+  // The same axes without the too long cycle times are accepted.
+  const std::vector<SweepAxis> fine{axes[0], parseSweepAxis("cycle_time_s=0.001:0.01:0.001"), axes[2]};
+  EXPECT_EQ(planSweep(shortScenario(), fine).size(), 1000u * 10u * 10u);
+}
+
+// A swept kind changes which keys a combination has: such a plan applies each
+// combination's values as --set does, in the order of the axes.
+TEST(Sweep, SweptKindsApplyTheirValuesInAxisOrder) {
+  const auto plan = planSweep(shortScenario(), {parseSweepAxis("plant.kind=duffing,van-der-pol"), parseSweepAxis("plant.m=1,2")});
+  ASSERT_EQ(plan.size(), 4u);
+  EXPECT_EQ(plan.scenario(1).plant.m, 2.0);
+  EXPECT_EQ(plan.scenario(1).plant.kind, plan.scenario(0).plant.kind);
+  EXPECT_NE(plan.scenario(2).plant.kind, plan.scenario(0).plant.kind);
 }
 
 // Each row equals the single run with the same values, and the CSV does not depend on
@@ -112,9 +170,9 @@ TEST(Sweep, RowsEqualSingleRunsForAnyNumberOfJobs) {
   const auto three = runSweep(plan, 3, {});
   EXPECT_EQ(sweepCsv(plan, one), sweepCsv(plan, two));
   EXPECT_EQ(sweepCsv(plan, one), sweepCsv(plan, three));
-  ASSERT_EQ(one.completed, plan.scenarios.size());
-  for (std::size_t i = 0; i < plan.scenarios.size(); ++i) {
-    const Metrics single = runScenario(plan.scenarios[i], [](const Sample&) {});
+  ASSERT_EQ(one.completed, plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Metrics single = runScenario(plan.scenario(i), [](const Sample&) {});
     EXPECT_EQ(std::memcmp(&*single.rmsError, &*two.metrics[i].rmsError, sizeof(double)), 0) << i;
     EXPECT_EQ(single.outcome.steps, two.metrics[i].outcome.steps);
   }
@@ -153,7 +211,7 @@ TEST(Sweep, CancelKeepsTheFinishedRows) {
 TEST(Sweep, CancelStopsRunningCombinations) {
   Scenario base = shortScenario();
   const auto plan = planSweep(base, {parseSweepAxis("duration_s=1,100000")});
-  ASSERT_EQ(plan.scenarios[1].cycleCount(), 100'000'000);
+  ASSERT_EQ(plan.scenario(1).cycleCount(), 100'000'000);
   std::atomic<bool> cancel{false};
   const auto result = runSweep(plan, 2, [&](std::size_t, std::size_t) { cancel = true; }, &cancel);
   EXPECT_TRUE(result.cancelled);
@@ -167,13 +225,13 @@ TEST(Sweep, CancelStopsRunningCombinations) {
 // together give every row of the whole sweep, with the same metrics.
 TEST(Sweep, ShardsAreInterleavedSlicesThatMakeTheWholeSweep) {
   const auto plan = planSweep(shortScenario(), {parseSweepAxis("buffer_length=3:9:1"), parseSweepAxis("seed=1,2")});
-  ASSERT_EQ(plan.scenarios.size(), 14u);
+  ASSERT_EQ(plan.size(), 14u);
   const auto whole = runSweep(plan, 2, {});
-  std::vector<int> runs(plan.scenarios.size(), 0);
+  std::vector<int> runs(plan.size(), 0);
   for (std::uint64_t k = 0; k < 3; ++k) {
     const auto part = runSweep(plan, 1, {}, nullptr, SweepShard{k, 3});
     EXPECT_FALSE(part.cancelled);
-    for (std::size_t c = 0; c < plan.scenarios.size(); ++c) {
+    for (std::size_t c = 0; c < plan.size(); ++c) {
       EXPECT_EQ(part.done[c], c % 3 == k) << "shard " << k << " combination " << c;
       if (!part.done[c]) continue;
       ++runs[c];

@@ -112,8 +112,8 @@ void MapViewTest::mapCellsEqualTheCoreSweep() {
   const SweepPlan expectedPlan = planSweep(w->scenario(), {parseSweepAxis("buffer_length=3:6:1"),
                                                            parseSweepAxis("controller.lambda_a=0.5:1.0:0.5")});
   const SweepResult expected = runSweep(expectedPlan, 1, nullptr);
-  QCOMPARE(map->plan().scenarios.size(), std::size_t{8});
-  QVERIFY(map->plan().scenarios == expectedPlan.scenarios);
+  QCOMPARE(map->plan().size(), std::size_t{8});
+  for (std::size_t c = 0; c < expectedPlan.size(); ++c) QVERIFY(map->plan().scenario(c) == expectedPlan.scenario(c));
   const SweepResult& got = map->result();
   QVERIFY(!got.cancelled);
   QCOMPARE(got.completed, std::size_t{8});
@@ -132,7 +132,7 @@ void MapViewTest::mapCellsEqualTheCoreSweep() {
     QCOMPARE(a.outcome.steps, b.outcome.steps);
     QVERIFY(a.rmsError == b.rmsError && a.maxAbsError == b.maxAbsError && a.iae == b.iae && a.ise == b.ise &&
             a.rmsU == b.rmsU && a.maxAbsU == b.maxAbsU && a.controlEffort == b.controlEffort);
-    const int i = static_cast<int>(expectedPlan.index[c][0]), j = static_cast<int>(expectedPlan.index[c][1]);
+    const int i = static_cast<int>(expectedPlan.valueIndex(c, 0)), j = static_cast<int>(expectedPlan.valueIndex(c, 1));
     if (b.outcome.status == RunStatus::Diverged) ++diverged;
     else QCOMPARE(heat->data()->cell(i, j), *b.rmsError);
   }
@@ -176,7 +176,7 @@ void MapViewTest::clickingACellRunsItsValues() {
   QCOMPARE(w->liveRun().record(0).scenario.bufferLength, 4);
   // That run is the map's cell (1, 0): the same metrics.
   const std::size_t cell = 1 * 2 + 0;  // the last axis varies fastest
-  QVERIFY(map->plan().scenarios[cell] == w->scenario());
+  QVERIFY(map->plan().scenario(cell) == w->scenario());
   QVERIFY(w->liveRun().metrics(0).rmsError == map->result().metrics[cell].rmsError);
 
   // The map was not recomputed, and its marker moved to the cell.
@@ -205,7 +205,7 @@ void MapViewTest::invalidRangesAreShownInline() {
   MapView* map = w->mapView();
   setSmallMap(*map);
   QVERIFY(computeAndWait(*map));
-  const std::size_t shown = map->plan().scenarios.size();
+  const std::size_t shown = map->plan().size();
 
   struct Case {
     const char* what;
@@ -237,7 +237,7 @@ void MapViewTest::invalidRangesAreShownInline() {
                  !map->errorLabel()->text().contains(QLatin1String("combination")),
              qPrintable(map->errorLabel()->text()));
     QVERIFY(!map->isComputing());
-    QCOMPARE(map->plan().scenarios.size(), shown);  // the last map stays
+    QCOMPARE(map->plan().size(), shown);  // the last map stays
   }
   // A good range clears the message.
   setSmallMap(*map);
@@ -260,6 +260,14 @@ void MapViewTest::cancellingALargeMapStopsPromptly() {
   QCOMPARE(map->progressBar()->maximum(), 2500);
   QTRY_VERIFY_WITH_TIMEOUT(map->progressBar()->value() > 0, kTimeout_ms);  // progress arrives while it runs
   QVERIFY(map->cancelButton()->isEnabled());
+  // The cells finished so far are drawn while the map is computed (a cell is handed over
+  // before its progress is reported; the timer may have drawn it already).
+  map->drawFinishedCells();
+  QVERIFY(map->progressiveDraws() > 0);
+  const SweepResult drawn = map->partialResult();
+  QVERIFY(drawn.completed > 0);
+  QCPColorMap* heat = colorMapOf(map->plot());
+  QVERIFY(heat);
   QTest::mouseClick(map->cancelButton(), Qt::LeftButton);
   QVERIFY(computed.wait(5000));  // each running cell stops within 1024 cycles
   QVERIFY(!map->isComputing());
@@ -275,6 +283,12 @@ void MapViewTest::cancellingALargeMapStopsPromptly() {
       QVERIFY(map->result().metrics[c].outcome.status != RunStatus::Running);
     }
   QCOMPARE(done, map->result().completed);
+  // What was drawn while computing is what the map holds.
+  for (std::size_t c = 0; c < drawn.done.size(); ++c)
+    if (drawn.done[c]) {
+      QVERIFY(map->result().done[c]);
+      QVERIFY(map->result().metrics[c].rmsError == drawn.metrics[c].rmsError);
+    }
 }
 
 void MapViewTest::closingDuringAMapComputationIsClean() {

@@ -31,7 +31,7 @@ Made made(const std::vector<std::string>& specs, Rms rms) {
   std::vector<SweepAxis> axes;
   for (const auto& s : specs) axes.push_back(parseSweepAxis(s));
   m.plan = planSweep(Scenario{}, axes);
-  const std::size_t n = m.plan.scenarios.size();
+  const std::size_t n = m.plan.size();
   m.result.metrics.resize(n);
   m.result.done.assign(n, true);
   m.result.completed = n;
@@ -84,8 +84,8 @@ TEST(SweepFigure, ThreeKeysDrawOneHeatMapPerValueOfTheThird) {
   // rms error 0.01·(1 + i + 10·j + 100·k): every cell tells which combination it shows.
   Made m = made({"buffer_length=3:6:1", "controller.lambda_a=0.5,0.7", "noise_amplitude=0,0.01,0.02"},
                 [](std::size_t) { return 0.0; });
-  for (std::size_t c = 0; c < m.plan.scenarios.size(); ++c) {
-    const auto& idx = m.plan.index[c];
+  for (std::size_t c = 0; c < m.plan.size(); ++c) {
+    const auto idx = m.plan.indexOf(c);
     m.result.metrics[c].rmsError = 0.01 * static_cast<double>(1 + idx[0] + 10 * idx[1] + 100 * idx[2]);
   }
   m.result.metrics[5].outcome.status = RunStatus::Diverged;  // L = 3, λa = 0.7, noise 0.02

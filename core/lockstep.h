@@ -1,0 +1,55 @@
+#pragma once
+// Sweeps in lockstep: kLanes runs of a sweep advanced together, their state laid out so
+// that one vector instruction advances all of them (core/lockstep_batch.h), each row equal
+// to the single run's bit for bit. The kernel covers the paper's combination: van der Pol
+// plant and model with the abstract rotation, without events or disturbances (any nominal,
+// kinematic block, integrator, noise); other runs of a sweep run singly. The runs of a
+// batch share the shape of their loops (L, substeps, the delay lines, the integrator, PID
+// or PD, adaptive or not); a run that stops leaves its lane to the next run of that shape.
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+#include "core/metrics.h"
+#include "core/scenario.h"
+
+namespace fpi::lockstep {
+
+enum class Path { Off, Sse2, Avx2 };
+
+// Whether the processor runs the AVX2 kernel.
+bool avx2Available();
+// The kernel sweeps use: FPI_LOCKSTEP=off, sse2 or avx2 when set (avx2 where the
+// processor has it, else sse2), otherwise AVX2 where the processor has it and SSE2
+// otherwise; off on processors other than x86-64.
+Path chosenPath();
+const char* name(Path p);
+
+// Whether `s` runs in lockstep (the kernel's combination of kinds, no events or disturbances).
+bool eligible(const Scenario& s);
+
+// One batch of kLanes lanes: runs enter while a lane is free and the shape matches.
+class Runner {
+ public:
+  explicit Runner(Path path);  // path must not be Off
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+
+  // Whether `s` (eligible) may enter now: a lane is free and its shape is the batch's (any
+  // shape when the batch is empty).
+  bool accepts(const Scenario& s) const;
+  bool full() const;
+  std::size_t running() const;
+  void add(std::size_t id, const Scenario& s);
+  // Advances the running lanes by up to `cycles` cycles, returning early when runs stop;
+  // hands each finished run to done(id, metrics).
+  void advance(int cycles, const std::function<void(std::size_t, Metrics)>& done);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fpi::lockstep

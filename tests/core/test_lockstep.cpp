@@ -1,0 +1,178 @@
+// Sweeps in lockstep (core/lockstep.h): every row equals the single run's, bit for bit, on
+// the SSE2 and the AVX2 kernel, whatever the lanes next to it do.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <set>
+#include <string>
+
+#include "core/lockstep.h"
+#include "core/run.h"
+#include "core/sweep.h"
+
+namespace fpi {
+namespace {
+
+bool sameBits(const std::optional<double>& a, const std::optional<double>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || std::memcmp(&*a, &*b, sizeof(double)) == 0;
+}
+
+// The whole row of sweep.csv: outcome and metrics, compared bit for bit.
+void expectSameRow(const Metrics& got, const Metrics& single, const std::string& where) {
+  EXPECT_EQ(got.outcome.status, single.outcome.status) << where;
+  EXPECT_EQ(got.outcome.steps, single.outcome.steps) << where;
+  EXPECT_EQ(got.outcome.reason, single.outcome.reason) << where;
+  EXPECT_TRUE(sameBits(got.outcome.divergedAt_s, single.outcome.divergedAt_s)) << where;
+  EXPECT_TRUE(sameBits(got.rmsError, single.rmsError)) << where;
+  EXPECT_TRUE(sameBits(got.maxAbsError, single.maxAbsError)) << where;
+  EXPECT_TRUE(sameBits(got.iae, single.iae)) << where;
+  EXPECT_TRUE(sameBits(got.ise, single.ise)) << where;
+  EXPECT_TRUE(sameBits(got.rmsU, single.rmsU)) << where;
+  EXPECT_TRUE(sameBits(got.maxAbsU, single.maxAbsU)) << where;
+  EXPECT_TRUE(sameBits(got.controlEffort, single.controlEffort)) << where;
+}
+
+// Forces a kernel for the scope of a test (FPI_LOCKSTEP, as a user would set it).
+struct ForcedPath {
+  explicit ForcedPath(const char* path) { setenv("FPI_LOCKSTEP", path, 1); }
+  ~ForcedPath() { unsetenv("FPI_LOCKSTEP"); }
+};
+
+Scenario shortScenario() {
+  Scenario s;
+  s.duration_s = 0.3;
+  return s;
+}
+
+// Runs the plan's combinations through one Runner (no single-run fallback) and compares
+// each with its single run.
+void expectLockstepEqualsSingle(lockstep::Path path, const SweepPlan& plan) {
+  lockstep::Runner runner(path);
+  std::vector<std::optional<Metrics>> got(plan.size());
+  std::size_t nextCell = 0, finished = 0;
+  while (finished < plan.size()) {
+    while (nextCell < plan.size() && runner.accepts(plan.scenario(nextCell))) {
+      ASSERT_TRUE(lockstep::eligible(plan.scenario(nextCell)));
+      runner.add(nextCell, plan.scenario(nextCell));
+      ++nextCell;
+    }
+    ASSERT_GT(runner.running(), 0u);
+    runner.advance(1000, [&](std::size_t id, Metrics m) {
+      got[id] = std::move(m);
+      ++finished;
+    });
+  }
+  for (std::size_t c = 0; c < plan.size(); ++c) {
+    ASSERT_TRUE(got[c].has_value()) << c;
+    const Metrics single = runScenario(plan.scenario(c), [](const Sample&) {});
+    expectSameRow(*got[c], single, std::string(lockstep::name(path)) + " combination " + std::to_string(c));
+  }
+}
+
+std::vector<lockstep::Path> paths() {
+  std::vector<lockstep::Path> p{lockstep::Path::Sse2};
+  if (lockstep::avx2Available()) p.push_back(lockstep::Path::Avx2);
+  return p;
+}
+
+// Several keys at once, noise included; R = 0.05 stops runs with "buffer norm ≥ R",
+// k = −10⁴ with |q| > 1e6 and k = −10³⁰⁰ (three substeps a cycle, no delay) with a non-finite value
+// within a cycle, at different cycles, so that lanes are refilled in the middle of their
+// neighbours' runs.
+std::vector<SweepAxis> manyKeys() {
+  return {parseSweepAxis("buffer_length=3,4,10"),     parseSweepAxis("controller.lambda_a=0.3,0.9"),
+          parseSweepAxis("controller.R=0.05,10000"),  parseSweepAxis("noise_amplitude=0,0.01"),
+          parseSweepAxis("cycle_time_s=0.001,0.0005"), parseSweepAxis("plant.k=150,-10000,-1e300"),
+          parseSweepAxis("seed=1,7")};
+}
+
+}  // namespace
+
+Scenario threeSubsteps() {
+  Scenario s = shortScenario();
+  s.plant.substeps = 3;
+  s.plant.tau_s = 0.0;  // the overflow of k = −10³⁰⁰ within a cycle
+  return s;
+}
+
+TEST(Lockstep, EveryRowEqualsTheSingleRunOnEachKernel) {
+  const SweepPlan plan = planSweep(threeSubsteps(), manyKeys());
+  ASSERT_EQ(plan.size(), 3u * 2 * 2 * 2 * 2 * 3 * 2);
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+}
+
+TEST(Lockstep, TheDivergingCellsStopAsTheirSingleRunsDo) {
+  const SweepPlan plan = planSweep(threeSubsteps(), manyKeys());
+  std::set<std::string> reasons;
+  for (std::size_t c = 0; c < plan.size(); ++c) reasons.insert(runScenario(plan.scenario(c), [](const Sample&) {}).outcome.reason);
+  // The sweep above meets every way a run can stop.
+  EXPECT_TRUE(reasons.count(""));
+  EXPECT_TRUE(reasons.count("buffer norm ≥ R"));
+  EXPECT_TRUE(reasons.count("|q| > 1e6"));
+  bool nonFinite = false;
+  for (const auto& r : reasons) nonFinite |= r.rfind("non-finite value of ", 0) == 0;
+  EXPECT_TRUE(nonFinite) << [&] { std::string all; for (const auto& r : reasons) all += r + "; "; return all; }();
+}
+
+// The shapes' other choices: PD, not adaptive, explicit Euler, substeps and delays, the
+// metrics from a later time, the other nominals.
+TEST(Lockstep, OtherShapesAndNominalsEqualTheSingleRun) {
+  Scenario base = shortScenario();
+  base.metricsFrom_s = 0.1;
+  base.noiseAmplitude = 0.02;
+  const std::vector<SweepAxis> axes{parseSweepAxis("buffer_length=5,6"), parseSweepAxis("plant.substeps=1,3"),
+                                    parseSweepAxis("plant.tau_s=0,0.004"), parseSweepAxis("model.tau_s=0,0.003"),
+                                    parseSweepAxis("controller.lambda_a=0.2,0.5")};
+  for (int variant = 0; variant < 4; ++variant) {
+    Scenario s = base;
+    if (variant == 1) s.controller.kinematic = Kinematic::PD;
+    if (variant == 2) s.controller.adaptive = false;
+    if (variant == 3) {
+      s.plant.integrator = Integrator::ExplicitEuler;
+      s.nominal.kind = NominalKind::SmoothStep;
+    }
+    const SweepPlan plan = planSweep(s, axes);
+    for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+  }
+}
+
+// runSweep takes the kernel FPI_LOCKSTEP names (and runs singly with off): the same CSV.
+TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
+  const SweepPlan plan = planSweep(threeSubsteps(), manyKeys());
+  std::string off;
+  {
+    ForcedPath p("off");
+    ASSERT_EQ(lockstep::chosenPath(), lockstep::Path::Off);
+    off = sweepCsv(plan, runSweep(plan, 2, {}));
+  }
+  for (const char* name : {"sse2", "avx2"}) {
+    ForcedPath p(name);
+    if (std::string(name) == "avx2" && !lockstep::avx2Available()) {
+      EXPECT_EQ(lockstep::chosenPath(), lockstep::Path::Sse2);
+      continue;
+    }
+    EXPECT_STREQ(lockstep::name(lockstep::chosenPath()), name);
+    EXPECT_EQ(sweepCsv(plan, runSweep(plan, 2, {})), off) << name;
+  }
+}
+
+// Runs the kernel does not cover (another kind, RFPT, events, disturbances) run singly
+// in the same sweep as the ones it does.
+TEST(Lockstep, RunsOutsideTheKernelRunSinglyInTheSameSweep) {
+  Scenario rfpt = shortScenario();
+  rfpt.controller.deformation = DeformationKind::Rfpt;
+  EXPECT_FALSE(lockstep::eligible(rfpt));
+  Scenario event = shortScenario();
+  event.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.5}}});
+  EXPECT_FALSE(lockstep::eligible(event));
+  EXPECT_TRUE(lockstep::eligible(shortScenario()));
+  const SweepPlan plan = planSweep(shortScenario(), {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
+  const SweepResult r = runSweep(plan, 2, {});
+  ASSERT_EQ(r.completed, plan.size());
+  for (std::size_t c = 0; c < plan.size(); ++c)
+    expectSameRow(r.metrics[c], runScenario(plan.scenario(c), [](const Sample&) {}), "combination " + std::to_string(c));
+}
+
+}  // namespace fpi
