@@ -3,8 +3,11 @@
 
 #include <array>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 
+#include "core/lockstep.h"
 #include "core/presets.h"
 #include "core/run.h"
 #include "core/simulation.h"
@@ -117,7 +120,7 @@ void BM_Sweep10x10(benchmark::State& state) {
     auto r = fpi::runSweep(plan, static_cast<unsigned>(state.range(0)), {});
     benchmark::DoNotOptimize(r);
   }
-  state.SetLabel(std::to_string(plan.scenarios.size()) + " runs");
+  state.SetLabel(std::to_string(plan.size()) + " runs");
 }
 BENCHMARK(BM_Sweep10x10)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -151,6 +154,68 @@ BENCHMARK(BM_Sweep10x10Speedup)
     ->Iterations(10)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// This thread's CPU time: a sweep on one job runs in the calling thread.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Sweeps in lockstep against single runs, side by side in each iteration: the same sweep of
+// 16 runs of 2 s (32 000 cycles) on one job, first with FPI_LOCKSTEP=off (each run alone,
+// as sweeps ran before), then in lockstep (AVX2 where the processor has it). Counters, in
+// CPU time of the one core: ns per cycle of each, the cycles per second of each, and
+// "ratio" = lockstep cycles per second / single-run cycles per second.
+void BM_LockstepSweepRate(benchmark::State& state) {
+  fpi::Scenario base;
+  base.bufferLength = static_cast<int>(state.range(0));
+  base.controller.lambda_a = 0.2;  // converges for the three L, as in BM_ControlCycle
+  base.noiseAmplitude = 1e-3;
+  base.duration_s = 2.0;
+  const auto plan = fpi::planSweep(base, {fpi::parseSweepAxis("seed=1:16:1")});
+  const double cycles = 16.0 * static_cast<double>(base.cycleCount());
+  double single = 0.0, lockstep = 0.0;
+  const fpi::lockstep::Path path = fpi::lockstep::chosenPath();
+  for (auto _ : state) {
+    setenv("FPI_LOCKSTEP", "off", 1);
+    const double t0 = threadCpuSeconds();
+    auto r1 = fpi::runSweep(plan, 1, {});
+    const double t1 = threadCpuSeconds();
+    unsetenv("FPI_LOCKSTEP");
+    auto r2 = fpi::runSweep(plan, 1, {});
+    const double t2 = threadCpuSeconds();
+    benchmark::DoNotOptimize(r1);
+    benchmark::DoNotOptimize(r2);
+    if (r1.metrics[0].outcome.status != fpi::RunStatus::Ok || r2.metrics[0].rmsError != r1.metrics[0].rmsError)
+      state.SkipWithError("the runs did not end as expected");
+    single += t1 - t0;
+    lockstep += t2 - t1;
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["single_ns_per_cycle"] = 1e9 * single / (n * cycles);
+  state.counters["lockstep_ns_per_cycle"] = 1e9 * lockstep / (n * cycles);
+  state.counters["single_cycles_per_s"] = n * cycles / single;
+  state.counters["lockstep_cycles_per_s"] = n * cycles / lockstep;
+  state.counters["ratio"] = single / lockstep;
+  state.SetLabel(std::string("per core, lockstep ") + fpi::lockstep::name(path));
+}
+BENCHMARK(BM_LockstepSweepRate)->ArgName("L")->Arg(5)->Arg(10)->Arg(25)->Iterations(5)->Unit(benchmark::kMillisecond);
+
+// The window's stability map at 50 × 50 cells of the default 10 s run (L = 3…52 × λa =
+// 0.02…1), on 2 jobs, wall clock: in lockstep (lockstep:1) and each run alone (lockstep:0).
+void BM_StabilityMap50x50(benchmark::State& state) {
+  const auto plan = fpi::planSweep(fpi::Scenario{}, {fpi::parseSweepAxis("buffer_length=3:52:1"),
+                                                    fpi::parseSweepAxis("controller.lambda_a=0.02:1:0.02")});
+  if (state.range(0) == 0) setenv("FPI_LOCKSTEP", "off", 1);
+  for (auto _ : state) {
+    auto r = fpi::runSweep(plan, 2, {});
+    benchmark::DoNotOptimize(r);
+  }
+  unsetenv("FPI_LOCKSTEP");
+  state.SetLabel(std::to_string(plan.size()) + " runs, " + fpi::lockstep::name(state.range(0) ? fpi::lockstep::chosenPath() : fpi::lockstep::Path::Off));
+}
+BENCHMARK(BM_StabilityMap50x50)->ArgName("lockstep")->Arg(1)->Arg(0)->Iterations(1)->Repetitions(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
