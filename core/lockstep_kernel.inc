@@ -17,23 +17,81 @@ using fpi::lockstep::Batch;
 using fpi::lockstep::kLanes;
 using fpi::lockstep::Lanes;
 
+#if defined(FPI_LOCKSTEP_PAIRS)
+// SSE2: the four lanes as two registers of two. (A 32-byte vector type on SSE2 would be
+// lowered by the compiler through memory at every operation.)
+typedef double D2 __attribute__((vector_size(16)));
+typedef long long M2 __attribute__((vector_size(16)));
+struct M {
+  M2 lo, hi;
+  long long operator[](int k) const { return k < 2 ? lo[k] : hi[k - 2]; }
+};
+inline M operator&(M a, M b) { return {a.lo & b.lo, a.hi & b.hi}; }
+inline M operator~(M a) { return {~a.lo, ~a.hi}; }
+inline M& operator&=(M& a, M b) { return a = a & b; }
+struct V {
+  D2 lo, hi;
+  double operator[](int k) const { return k < 2 ? lo[k] : hi[k - 2]; }
+};
+inline V vec(double x) { return {D2{x, x}, D2{x, x}}; }
+#define FPI_BINARY(op)                                                           \
+  inline V operator op(V a, V b) { return {a.lo op b.lo, a.hi op b.hi}; }        \
+  inline V operator op(V a, double x) { return a op vec(x); }                     \
+  inline V operator op(double x, V a) { return vec(x) op a; }                     \
+  inline V& operator op##=(V& a, V b) { return a = a op b; }
+FPI_BINARY(+)
+FPI_BINARY(-)
+FPI_BINARY(*)
+FPI_BINARY(/)
+#undef FPI_BINARY
+inline V operator-(V a) { return {-a.lo, -a.hi}; }
+#define FPI_COMPARE(op)                                                                   \
+  inline M operator op(V a, V b) { return {(M2)(a.lo op b.lo), (M2)(a.hi op b.hi)}; }     \
+  inline M operator op(V a, double x) { return a op vec(x); }
+FPI_COMPARE(<)
+FPI_COMPARE(>)
+FPI_COMPARE(==)
+FPI_COMPARE(!=)
+#undef FPI_COMPARE
+inline V load(const Lanes& l) {
+  V v;
+  __builtin_memcpy(&v.lo, l.lane, sizeof v.lo);
+  __builtin_memcpy(&v.hi, l.lane + 2, sizeof v.hi);
+  return v;
+}
+inline void store(Lanes& l, V v) {
+  __builtin_memcpy(l.lane, &v.lo, sizeof v.lo);
+  __builtin_memcpy(l.lane + 2, &v.hi, sizeof v.hi);
+}
+inline V fromArray(const double* a) { return {D2{a[0], a[1]}, D2{a[2], a[3]}}; }
+inline M maskFromArray(const long long* a) { return {M2{a[0], a[1]}, M2{a[2], a[3]}}; }
+inline V vabs(V x) { return {(D2)((M2)x.lo & 0x7fffffffffffffffLL), (D2)((M2)x.hi & 0x7fffffffffffffffLL)}; }
+inline bool any(M m) { return ((m.lo[0] | m.lo[1]) | (m.hi[0] | m.hi[1])) != 0; }
+inline V select(M m, V a, V b) { return {m.lo ? a.lo : b.lo, m.hi ? a.hi : b.hi}; }
+#else
 typedef double V __attribute__((vector_size(32)));
 typedef long long M __attribute__((vector_size(32)));
-
+inline V vec(double x) { return V{x, x, x, x}; }
 inline V load(const Lanes& l) {
   V v;
   __builtin_memcpy(&v, l.lane, sizeof v);
   return v;
 }
 inline void store(Lanes& l, V v) { __builtin_memcpy(l.lane, &v, sizeof v); }
-inline V splat(double x) { return V{x, x, x, x}; }
+inline V fromArray(const double* a) { return V{a[0], a[1], a[2], a[3]}; }
+inline M maskFromArray(const long long* a) { return M{a[0], a[1], a[2], a[3]}; }
 inline V vabs(V x) { return (V)((M)x & 0x7fffffffffffffffLL); }
 inline bool any(M m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
 inline V select(M m, V a, V b) { return m ? a : b; }
-inline V vsqrt(V x) {
-  V r;
-  for (int k = 0; k < kLanes; ++k) r[k] = __builtin_sqrt(x[k]);  // sqrtpd: exact, as sqrtsd
-  return r;
+#endif
+inline V splat(double x) { return vec(x); }
+inline void toArray(V v, double* a) {
+  for (int k = 0; k < kLanes; ++k) a[k] = v[k];
+}
+inline V vsqrt(V x) {  // sqrtpd: exact, as sqrtsd
+  double a[kLanes];
+  for (int k = 0; k < kLanes; ++k) a[k] = __builtin_sqrt(x[k]);
+  return fromArray(a);
 }
 
 // SplitMix64 (SPEC.md §4), as core/splitmix64.h.
@@ -75,8 +133,9 @@ int advance(Batch& b, int cycles) {
 
   int done = 0;
   while (done < cycles) {
-    M active{};
-    for (int k = 0; k < kLanes; ++k) active[k] = b.status[k] == fpi::lockstep::kRunning ? -1 : 0;
+    long long running[kLanes];
+    for (int k = 0; k < kLanes; ++k) running[k] = b.status[k] == fpi::lockstep::kRunning ? -1 : 0;
+    M active = maskFromArray(running);
     if (!any(active)) break;
     bool stopped = false;
 
@@ -92,19 +151,20 @@ int advance(Batch& b, int cycles) {
     }
 
     // 1. Measurement: one draw per cycle.
-    V r{}, qN{}, qNDot{}, qNDdot{};
+    double rA[kLanes] = {}, qNA[kLanes] = {}, qNDotA[kLanes] = {}, qNDdotA[kLanes] = {};
     for (int k = 0; k < kLanes; ++k) {
       if (!active[k]) continue;
-      r[k] = uniform(b.rng[k]);
+      rA[k] = uniform(b.rng[k]);
       if (b.nominalNext[k] == fpi::lockstep::kNominalBlock) {
         b.refillNominal(b.context, k, b.steps[k]);
         b.nominalNext[k] = 0;
       }
       const double* n = b.nominal[k] + 3 * b.nominalNext[k]++;
-      qN[k] = n[0];
-      qNDot[k] = n[1];
-      qNDdot[k] = n[2];
+      qNA[k] = n[0];
+      qNDotA[k] = n[1];
+      qNDdotA[k] = n[2];
     }
+    const V r = fromArray(rA), qN = fromArray(qNA), qNDot = fromArray(qNDotA), qNDdot = fromArray(qNDdotA);
     const V qMeasured = q + noise * 2.0 * (0.5 - r);
 
     // 2. Buffer W_i; before t = 0 it holds q̃_0.
@@ -228,19 +288,31 @@ int advance(Batch& b, int cycles) {
         const M series = (c > 0.0) & (s < 1e-3 * c);
         const V tt = s / c, t2 = tt * tt;
         V angle = tt * (1.0 - t2 * (1.0 / 3.0 - t2 * 0.2));
-        for (int k = 0; k < kLanes; ++k)
-          if (rotates[k] && active[k] && !series[k]) angle[k] = std::atan2(s[k], c[k]);
+        if (any(rotates & active & ~series)) {
+          double a[kLanes];
+          toArray(angle, a);
+          for (int k = 0; k < kLanes; ++k)
+            if (rotates[k] && active[k] && !series[k]) a[k] = std::atan2(s[k], c[k]);
+          angle = fromArray(a);
+        }
         // sin and cos of θ/2 = 0.5·λa·φ: the series below 1e-3, else the library's.
         const V half = 0.5 * lambdaA * angle;
         const V h2 = half * half;
         V sinHalf = half * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0)));
         V cosHalf = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0));
         const M small = vabs(half) < 1e-3;
-        for (int k = 0; k < kLanes; ++k)
-          if (rotates[k] && active[k] && !small[k]) {
-            sinHalf[k] = std::sin(half[k]);
-            cosHalf[k] = std::cos(half[k]);
-          }
+        if (any(rotates & active & ~small)) {
+          double sa[kLanes], ca[kLanes];
+          toArray(sinHalf, sa);
+          toArray(cosHalf, ca);
+          for (int k = 0; k < kLanes; ++k)
+            if (rotates[k] && active[k] && !small[k]) {
+              sa[k] = std::sin(half[k]);
+              ca[k] = std::cos(half[k]);
+            }
+          sinHalf = fromArray(sa);
+          cosHalf = fromArray(ca);
+        }
         const V cosMinusOne = -2.0 * sinHalf * sinHalf;
         const V sinTheta = 2.0 * sinHalf * cosHalf;
         const V invS = 1.0 / s;

@@ -4,6 +4,7 @@
 
 #include "core/lockstep_batch.h"
 
+#define FPI_LOCKSTEP_PAIRS 1  // two registers of two lanes
 namespace fpi::lockstep::sse2 {
 #include "core/lockstep_kernel.inc"
 }  // namespace fpi::lockstep::sse2

@@ -164,7 +164,8 @@ double threadCpuSeconds() {
 
 // Sweeps in lockstep against single runs, side by side in each iteration: the same sweep of
 // 16 runs of 2 s (32 000 cycles) on one job, first with FPI_LOCKSTEP=off (each run alone,
-// as sweeps ran before), then in lockstep (AVX2 where the processor has it). Counters, in
+// as sweeps ran before), then in lockstep (the kernel FPI_LOCKSTEP chooses: run the program
+// with FPI_LOCKSTEP=sse2 for the SSE2 kernel; AVX2 by default where the processor has it). Counters, in
 // CPU time of the one core: ns per cycle of each, the cycles per second of each, and
 // "ratio" = lockstep cycles per second / single-run cycles per second.
 void BM_LockstepSweepRate(benchmark::State& state) {
@@ -176,13 +177,16 @@ void BM_LockstepSweepRate(benchmark::State& state) {
   const auto plan = fpi::planSweep(base, {fpi::parseSweepAxis("seed=1:16:1")});
   const double cycles = 16.0 * static_cast<double>(base.cycleCount());
   double single = 0.0, lockstep = 0.0;
-  const fpi::lockstep::Path path = fpi::lockstep::chosenPath();
+  const fpi::lockstep::Path path = fpi::lockstep::chosenPath();  // as FPI_LOCKSTEP is set for the program
+  const char* given = std::getenv("FPI_LOCKSTEP");
+  const std::string choice = given ? given : "";
   for (auto _ : state) {
     setenv("FPI_LOCKSTEP", "off", 1);
     const double t0 = threadCpuSeconds();
     auto r1 = fpi::runSweep(plan, 1, {});
     const double t1 = threadCpuSeconds();
-    unsetenv("FPI_LOCKSTEP");
+    if (given) setenv("FPI_LOCKSTEP", choice.c_str(), 1);
+    else unsetenv("FPI_LOCKSTEP");
     auto r2 = fpi::runSweep(plan, 1, {});
     const double t2 = threadCpuSeconds();
     benchmark::DoNotOptimize(r1);
