@@ -2,6 +2,172 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hu_HU">
 <context>
+    <name>BufferFigure</name>
+    <message>
+        <source>O = F</source>
+        <translation>O = F</translation>
+    </message>
+    <message>
+        <source>D</source>
+        <translation>D</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>φ = 0: D lies along O, no rotation.</source>
+        <translation>φ = 0: D az O irányába esik, nincs forgatás.</translation>
+    </message>
+    <message>
+        <source>X is turned by λa·φ towards D. To scale (solid) D and X lie on O;
+dashed: the angles magnified M = %1 times.</source>
+        <translation>X-et λa·φ szöggel forgatjuk D felé. Méretarányosan (folytonos) D és X az O-n fekszik;
+szaggatott: a szögek M = %1-szeresre nagyítva.</translation>
+    </message>
+    <message>
+        <source>X is turned by λa·φ towards D (drawn to scale).</source>
+        <translation>X-et λa·φ szöggel forgatjuk D felé (méretarányos rajz).</translation>
+    </message>
+    <message>
+        <source>Buffers of the controller</source>
+        <translation>A szabályozó pufferei</translation>
+    </message>
+    <message>
+        <source>Buffers at cycle i = %1, t = %2 s</source>
+        <translation>Pufferek az i = %1. ciklusban, t = %2 s</translation>
+    </message>
+    <message>
+        <source>buffer index j (1 oldest … L newest)</source>
+        <translation>pufferindex j (1 a legrégebbi … L a legújabb)</translation>
+    </message>
+    <message>
+        <source>position (%1)</source>
+        <translation>pozíció (%1)</translation>
+    </message>
+    <message>
+        <source>W measured q̃</source>
+        <translation>W mért q̃</translation>
+    </message>
+    <message>
+        <source>F = O fitted</source>
+        <translation>F = O illesztett</translation>
+    </message>
+    <message>
+        <source>D desired</source>
+        <translation>D kívánt</translation>
+    </message>
+    <message>
+        <source>X deformed</source>
+        <translation>X deformált</translation>
+    </message>
+    <message>
+        <source>No cycle computed yet</source>
+        <translation>Még nincs kiszámított ciklus</translation>
+    </message>
+    <message>
+        <source>q̈ᴰᵉˢ = %1 %2  (kinematic block)</source>
+        <translation>q̈ᴰᵉˢ = %1 %2  (kinematikai blokk)</translation>
+    </message>
+    <message>
+        <source>q̈ᴰᵉᶠ = %1 %2  (RFPT, to the model)</source>
+        <translation>q̈ᴰᵉᶠ = %1 %2  (RFPT, a modellnek)</translation>
+    </message>
+    <message>
+        <source>q̈ᴰᵉᶠ = %1 %2  (to the model)</source>
+        <translation>q̈ᴰᵉᶠ = %1 %2  (a modellnek)</translation>
+    </message>
+    <message>
+        <source>q̈ᴼᵇˢ = %1 %2  (observed, from F)</source>
+        <translation>q̈ᴼᵇˢ = %1 %2  (megfigyelt, F-ből)</translation>
+    </message>
+    <message>
+        <source>Non-adaptive controller:
+no deformation, q̈ᴰᵉᶠ = q̈ᴰᵉˢ</source>
+        <translation>Nem adaptív szabályozó:
+nincs deformáció, q̈ᴰᵉᶠ = q̈ᴰᵉˢ</translation>
+    </message>
+    <message>
+        <source>RFPT: no rotation
+(it deforms q̈ itself, φ = 0)</source>
+        <translation>RFPT: nincs forgatás
+(magát q̈-t deformálja, φ = 0)</translation>
+    </message>
+    <message>
+        <source>φ = %1 rad   λa·φ = %2 rad</source>
+        <translation>φ = %1 rad   λa·φ = %2 rad</translation>
+    </message>
+    <message>
+        <source>R = %1   λa = %2</source>
+        <translation>R = %1   λa = %2</translation>
+    </message>
+    <message>
+        <source>The buffer does not hold L samples yet:
+X = D, no rotation</source>
+        <translation>A puffer még nem tartalmaz L mintát:
+X = D, nincs forgatás</translation>
+    </message>
+    <message>
+        <source>The rotation does not exist here</source>
+        <translation>Itt nincs forgatás</translation>
+    </message>
+    <message>
+        <source>The rotation in the plane (e1, e2) of SPEC §3</source>
+        <translation>A forgatás az (e1, e2) síkban (SPEC §3)</translation>
+    </message>
+</context>
+<context>
+    <name>BufferView</name>
+    <message>
+        <source>Which of the overlaid runs the buffer view shows</source>
+        <translation>Az egymásra rajzolt futások közül melyiket mutatja a puffernézet</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Buffer view&lt;/b&gt;&lt;br&gt;The controller&apos;s buffers at one cycle: the measured positions W, the fitted (observed) buffer F = O, the desired buffer D and the deformed buffer X, against the buffer index. Beside them the rotation that turns X, in the plane of O and D. While the run streams it shows the newest cycle; pause it (or let it end) to choose a cycle with the slider or by a click on a time plot.</source>
+        <translation>&lt;b&gt;Puffernézet&lt;/b&gt;&lt;br&gt;A szabályozó pufferei egy ciklusban: a mért pozíciók W, az illesztett (megfigyelt) puffer F = O, a kívánt puffer D és a deformált puffer X, a pufferindex függvényében. Mellettük a forgatás, amely X-et előállítja, az O és D síkjában. Futás közben a legújabb ciklust mutatja; állítsa meg a futást (vagy várja meg a végét), és a csúszkával vagy egy idődiagramra kattintva válasszon ciklust.</translation>
+    </message>
+    <message>
+        <source>Cycle</source>
+        <translation>Ciklus</translation>
+    </message>
+    <message>
+        <source>The cycle whose buffers are shown (when the run is paused or has ended)</source>
+        <translation>A ciklus, amelynek pufferei látszanak (ha a futás szünetel vagy véget ért)</translation>
+    </message>
+    <message>
+        <source>Following the run (pause it to choose a cycle)</source>
+        <translation>A futást követi (ciklus választásához állítsa meg)</translation>
+    </message>
+    <message>
+        <source>Chosen with the slider below or a click on a time plot</source>
+        <translation>Az alábbi csúszkával vagy egy idődiagramra kattintva választva</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>számítás…</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>Export this plot…</source>
+        <translation>A grafikon exportálása…</translation>
+    </message>
+    <message>
+        <source>Export the buffer view</source>
+        <translation>A puffernézet exportálása</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-kép (*.png);;SVG-kép (*.svg);;PDF-dokumentum (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Buffer view</source>
+        <translation>Puffernézet</translation>
+    </message>
+</context>
+<context>
     <name>EventsEditor</name>
     <message>
         <source>t [s]</source>
@@ -506,6 +672,10 @@
     <message>
         <source>&amp;Edit</source>
         <translation>S&amp;zerkesztés</translation>
+    </message>
+    <message>
+        <source>Buffer view</source>
+        <translation>Puffernézet</translation>
     </message>
 </context>
 <context>

@@ -15,10 +15,10 @@ namespace fpi::ui {
 
 namespace {
 
-class BufferFigureText {
+class BufferFigure {
   Q_DECLARE_TR_FUNCTIONS(BufferFigure)
 };
-using T = BufferFigureText;
+
 
 const char* const kPlaneName = "bufferPlane";
 const char* const kAspectProp = "fpiBufferPlaneAspect";
@@ -103,7 +103,7 @@ QString drawPlane(Plane& p, const RotationPlane& r, double lambdaA) {
   p.line({0, 0}, {1, 0}, kBlue, 2.0 * p.pen, Qt::SolidLine, true);
   p.line({0, 0}, p.at(1.0, r.phi), kBlack, 1.5 * p.pen, Qt::SolidLine, true);
   p.line({0, 0}, p.at(1.0, r.theta), kVermillion, 1.5 * p.pen, Qt::DashLine, false);
-  p.text({0.98, -0.04}, T::tr("O = F"), Qt::AlignRight | Qt::AlignTop, kBlue);
+  p.text({0.98, -0.04}, BufferFigure::tr("O = F"), Qt::AlignRight | Qt::AlignTop, kBlue);
 
   const bool visible = r.phi >= kVisibleAngle_rad;
   double shown = r.phi, magnification = 1.0;
@@ -122,20 +122,20 @@ QString drawPlane(Plane& p, const RotationPlane& r, double lambdaA) {
     p.arc(0.42, 0.0, shownTheta, kVermillion, style);
     p.text(p.at(0.66, 0.5 * shown), QStringLiteral("φ"), Qt::AlignLeft | Qt::AlignVCenter, kBlack);
     p.text(p.at(0.38, 0.5 * shownTheta), QStringLiteral("λa·φ"), Qt::AlignRight | Qt::AlignVCenter, kVermillion);
-    p.text(p.at(1.04, shown), T::tr("D"), Qt::AlignLeft | Qt::AlignBottom, kBlack);
-    p.text(p.at(1.04, shownTheta), T::tr("X"), Qt::AlignLeft | Qt::AlignVCenter, kVermillion);
+    p.text(p.at(1.04, shown), BufferFigure::tr("D"), Qt::AlignLeft | Qt::AlignBottom, kBlack);
+    p.text(p.at(1.04, shownTheta), BufferFigure::tr("X"), Qt::AlignLeft | Qt::AlignVCenter, kVermillion);
   }
-  if (r.phi <= 0.0) return T::tr("φ = 0: D lies along O, no rotation.");
+  if (r.phi <= 0.0) return BufferFigure::tr("φ = 0: D lies along O, no rotation.");
   if (!visible)
-    return T::tr("X is turned by λa·φ towards D. To scale (solid) D and X lie on O;\n"
+    return BufferFigure::tr("X is turned by λa·φ towards D. To scale (solid) D and X lie on O;\n"
                  "dashed: the angles magnified M = %1 times.")
         .arg(num(magnification, 2));
-  return T::tr("X is turned by λa·φ towards D (drawn to scale).");
+  return BufferFigure::tr("X is turned by λa·φ towards D (drawn to scale).");
 }
 
 }  // namespace
 
-QString bufferFigureTitle() { return T::tr("Buffers of the controller"); }
+QString bufferFigureTitle() { return BufferFigure::tr("Buffers of the controller"); }
 
 namespace {
 void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale);
@@ -201,7 +201,7 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   const QString posUnit = unit("m", kind), accUnit = unit("m/s²", kind);
   QString title = bufferFigureTitle();
   if (c) {
-    title = T::tr("Buffers at cycle i = %1, t = %2 s").arg(c->buffers.cycle).arg(num(c->row.t(), 6));
+    title = BufferFigure::tr("Buffers at cycle i = %1, t = %2 s").arg(c->buffers.cycle).arg(num(c->row.t(), 6));
   }
   // The run's name (overlaid runs) leads the note line: the title stays short.
   QString noteText = in.note;
@@ -243,8 +243,8 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   plot.yAxis2->setTickLabels(false);
   plot.xAxis2->grid()->setVisible(false);
   plot.yAxis2->grid()->setVisible(false);
-  plot.xAxis->setLabel(T::tr("buffer index j (1 oldest … L newest)"));
-  plot.yAxis->setLabel(T::tr("position (%1)").arg(posUnit));
+  plot.xAxis->setLabel(BufferFigure::tr("buffer index j (1 oldest … L newest)"));
+  plot.yAxis->setLabel(BufferFigure::tr("position (%1)").arg(posUnit));
 
   // Wide: the buffers | a column of the values and the plane. Tall: all in one column.
   const bool wide = plot.width() >= 1.3 * plot.height();
@@ -301,10 +301,10 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
     g->addToLegend(legend);
   };
   if (b) {
-    graph(b->measured, T::tr("W measured q̃"), kGrey, Qt::SolidLine, QCPScatterStyle::ssCircle, false);
-    graph(b->fitted, T::tr("F = O fitted"), kBlue, Qt::SolidLine, QCPScatterStyle::ssDisc, true);
-    graph(b->desired, T::tr("D desired"), kBlack, Qt::DashLine, QCPScatterStyle::ssSquare, true);
-    graph(b->deformed, T::tr("X deformed"), kVermillion, Qt::DotLine, QCPScatterStyle::ssTriangle, true);
+    graph(b->measured, BufferFigure::tr("W measured q̃"), kGrey, Qt::SolidLine, QCPScatterStyle::ssCircle, false);
+    graph(b->fitted, BufferFigure::tr("F = O fitted"), kBlue, Qt::SolidLine, QCPScatterStyle::ssDisc, true);
+    graph(b->desired, BufferFigure::tr("D desired"), kBlack, Qt::DashLine, QCPScatterStyle::ssSquare, true);
+    graph(b->deformed, BufferFigure::tr("X deformed"), kVermillion, Qt::DotLine, QCPScatterStyle::ssTriangle, true);
   }
   plot.xAxis->setRange(0.6, std::max(L, 1) + 0.4);
   auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
@@ -324,25 +324,25 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   QString planeTitle, planeNote;
   QCPAxisRect* planeRect_ = nullptr;
   if (!c) {
-    message = T::tr("No cycle computed yet");
+    message = BufferFigure::tr("No cycle computed yet");
   } else {
     const Sample& r = c->row;
     const bool rfpt = b->deformation == DeformationKind::Rfpt;
-    lines << T::tr("q̈ᴰᵉˢ = %1 %2  (kinematic block)").arg(num(r.qdd_des(), 5), accUnit);
-    lines << (rfpt && b->adaptive ? T::tr("q̈ᴰᵉᶠ = %1 %2  (RFPT, to the model)")
-                                  : T::tr("q̈ᴰᵉᶠ = %1 %2  (to the model)"))
+    lines << BufferFigure::tr("q̈ᴰᵉˢ = %1 %2  (kinematic block)").arg(num(r.qdd_des(), 5), accUnit);
+    lines << (rfpt && b->adaptive ? BufferFigure::tr("q̈ᴰᵉᶠ = %1 %2  (RFPT, to the model)")
+                                  : BufferFigure::tr("q̈ᴰᵉᶠ = %1 %2  (to the model)"))
                  .arg(num(r.qdd_def(), 5), accUnit);
-    lines << T::tr("q̈ᴼᵇˢ = %1 %2  (observed, from F)").arg(num(r.qdd_obs(), 5), accUnit);
+    lines << BufferFigure::tr("q̈ᴼᵇˢ = %1 %2  (observed, from F)").arg(num(r.qdd_obs(), 5), accUnit);
     if (!b->adaptive) {
-      message = T::tr("Non-adaptive controller:\nno deformation, q̈ᴰᵉᶠ = q̈ᴰᵉˢ");
+      message = BufferFigure::tr("Non-adaptive controller:\nno deformation, q̈ᴰᵉᶠ = q̈ᴰᵉˢ");
     } else if (rfpt) {
-      message = T::tr("RFPT: no rotation\n(it deforms q̈ itself, φ = 0)");
+      message = BufferFigure::tr("RFPT: no rotation\n(it deforms q̈ itself, φ = 0)");
     } else {
       const RotationPlane plane = rotationPlane(*b);
-      lines << T::tr("φ = %1 rad   λa·φ = %2 rad").arg(num(r.phi(), 4), num(b->lambdaA * r.phi(), 4));
-      lines << T::tr("R = %1   λa = %2").arg(num(b->R, 6), num(b->lambdaA, 4));
-      if (b->cycle < L - 1) message = T::tr("The buffer does not hold L samples yet:\nX = D, no rotation");
-      else if (!plane.exists) message = T::tr("The rotation does not exist here");
+      lines << BufferFigure::tr("φ = %1 rad   λa·φ = %2 rad").arg(num(r.phi(), 4), num(b->lambdaA * r.phi(), 4));
+      lines << BufferFigure::tr("R = %1   λa = %2").arg(num(b->R, 6), num(b->lambdaA, 4));
+      if (b->cycle < L - 1) message = BufferFigure::tr("The buffer does not hold L samples yet:\nX = D, no rotation");
+      else if (!plane.exists) message = BufferFigure::tr("The rotation does not exist here");
       else {
         auto* planeRect = new QCPAxisRect(&plot, false);
         planeRect->setObjectName(QLatin1String(kPlaneName));
@@ -356,7 +356,7 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
         planeRect->setMinimumSize(120, 100);
         Plane p{plot, planeRect, font(9), penWidth};
         planeNote = drawPlane(p, plane, b->lambdaA);
-        planeTitle = T::tr("The rotation in the plane (e1, e2) of SPEC §3");
+        planeTitle = BufferFigure::tr("The rotation in the plane (e1, e2) of SPEC §3");
         planeRect_ = planeRect;
       }
     }
