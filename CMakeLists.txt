@@ -19,6 +19,9 @@ endif()
 option(FPI_BUILD_GUI "Build the Qt window, the figures and the fpisim executable" ON)
 option(FPI_BUILD_TESTS "Build the test suite" ON)
 option(FPI_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+set(FPI_WITH_FFMPEG AUTO CACHE STRING
+    "MP4 animations through FFmpeg's libavformat, libavcodec, libswscale: AUTO (when found), ON (required), OFF")
+set_property(CACHE FPI_WITH_FFMPEG PROPERTY STRINGS AUTO ON OFF)
 option(FPI_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # The Python module fpilab, for Debian's python3 (the one that python3-numpy and

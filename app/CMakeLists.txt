@@ -1,4 +1,5 @@
 add_library(fpi_app STATIC
+  animate.cpp
   cli.cpp
   headless.cpp
   output_size.cpp
@@ -8,7 +9,7 @@ add_library(fpi_app STATIC
   progress.cpp
   stop_request.cpp
 )
-target_link_libraries(fpi_app PUBLIC fpi_core fpi_figures fpi_gui Qt6::Core Qt6::Widgets)
+target_link_libraries(fpi_app PUBLIC fpi_core fpi_figures fpi_animation fpi_gui Qt6::Core Qt6::Widgets)
 target_compile_options(fpi_app PRIVATE -Wall -Wextra)
 
 add_executable(fpisim main.cpp)

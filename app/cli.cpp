@@ -4,11 +4,13 @@
 #include <limits>
 
 #include <QCommandLineParser>
+#include <QDir>
 #include <QFileInfo>
 
 #include "app/sweep_shards.h"
 #include "core/keys.h"
 #include "core/presets.h"
+#include "ui/plot_choice.h"
 
 namespace fpi::app {
 namespace {
@@ -29,6 +31,59 @@ bool parseSize(const QString& text, int& w, int& h) {
   w = parts[0].toInt(&okW);
   h = parts[1].toInt(&okH);
   return okW && okH && w >= 200 && h >= 150 && w <= 10000 && h <= 10000;
+}
+
+// --animate FILE and the options that shape it; the message names the option at fault.
+std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Options& o) {
+  o.animatePath = parser.value("animate");
+  const QString& path = o.animatePath;
+  for (const char* other : {"sweep", "paper-report", "merge-sweep", "shard", "compare", "compare-list"})
+    if (parser.isSet(other))
+      return QString("--animate draws one run; it excludes --%1").arg(QString(other) == "compare-list" ? "compare" : other);
+  const auto format = ui::animationFormatOf(path);
+  if (!format) return "--animate: '" + path + "' is neither a .gif nor an .mp4 file";
+  const QFileInfo target(path);
+  if (target.isDir()) return "--animate: '" + path + "' is a directory";
+  if (!target.absoluteDir().exists())
+    return "--animate: the directory '" + QDir::toNativeSeparators(target.absolutePath()) + "' does not exist";
+  ui::AnimationSettings& a = o.animation;
+  if (parser.isSet("plots")) {
+    QString error;
+    const auto chosen = ui::parsePlotList(parser.value("plots"), &error);
+    if (!chosen) return "--plots: " + error;
+    a.plots = *chosen;
+  }
+  if (parser.isSet("fps")) {
+    bool ok = false;
+    a.fps = parser.value("fps").toInt(&ok);
+    if (!ok || a.fps < 1) return "--fps must be a whole number of frames per second, at least 1, got '" +
+                                 parser.value("fps") + "'";
+  }
+  if (parser.isSet("speed")) {
+    bool ok = false;
+    a.speed = parser.value("speed").toDouble(&ok);
+    if (!ok) return "--speed must be a number (simulated seconds per second), got '" + parser.value("speed") + "'";
+  }
+  if (parser.isSet("animate-size")) {
+    const auto parts = parser.value("animate-size").toLower().split('x');
+    bool okW = false, okH = false;
+    if (parts.size() == 2) a.maxWidth = parts[0].toInt(&okW), a.maxHeight = parts[1].toInt(&okH);
+    if (!okW || !okH) return "--animate-size must be WxH in pixels, got '" + parser.value("animate-size") + "'";
+  }
+  if (const auto problem = ui::animationSettingsProblem(a, *format, o.scenario.duration_s)) {
+    using F = ui::AnimationProblem::Field;
+    const char* option = "--animate";
+    switch (problem->field) {
+      case F::Format: option = "--animate"; break;
+      case F::Plots: option = "--plots"; break;
+      case F::Fps: option = "--fps"; break;
+      case F::Speed: option = "--speed"; break;
+      case F::Size: option = "--animate-size"; break;
+      case F::Frames: option = "--speed and --fps"; break;
+    }
+    return QString(option) + ": " + problem->message;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -83,8 +138,21 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                    "to trajectory.csv.", "START:STOP");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
+  const QCommandLineOption animate(
+      "animate", "With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with FFmpeg); "
+                 "--out is then optional.", "FILE");
+  const QCommandLineOption plots("plots", "With --animate: the figures to show, comma-separated (trajectory, phase, "
+                                          "accelerations, control, rotation, error, all; default trajectory,phase).",
+                                 "LIST");
+  const QCommandLineOption fps("fps", "With --animate: frames per second (default 15 for GIF, 25 for MP4; GIF at "
+                                      "most 50).", "N");
+  const QCommandLineOption speed("speed", "With --animate: simulated seconds per second of animation (default 1).",
+                                 "X");
+  const QCommandLineOption animateSize("animate-size", "With --animate: the frame size in pixels, at most "
+                                                       "3840x2160 (default 960x540).", "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, compareList, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin});
+                     compare, compareList, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin, animate, plots,
+                     fps, speed, animateSize});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -129,10 +197,16 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
+  for (const auto* opt : {&plots, &fps, &speed, &animateSize})
+    if (!parser.isSet(animate) && parser.isSet(*opt))
+      return usageError("--" + opt->names().constLast() + " needs --animate");
+  if (parser.isSet(animate) && !isHeadless)
+    return usageError("--animate needs --headless (in the window: File, Export animation)");
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
-  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow})
+  for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
+                          &animate, &plots, &fps, &speed, &animateSize})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
 
@@ -177,7 +251,15 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError("--screenshot needs a file name ending in .png, got '" + o.screenshotPath + "'");
   }
 
-  if (isHeadless) {
+  if (isHeadless && parser.isSet(animate)) {
+    if (const auto error = readAnimationOptions(parser, o)) return usageError(*error);
+    if (!parser.isSet(out)) {
+      for (const auto* opt : {&formats, &imageSize, &csvStride, &csvWindow})
+        if (parser.isSet(*opt)) return usageError("--" + opt->names().constLast() + " needs --out DIR");
+      o.formats = OutputFormats{false, false, false, false, false};
+    }
+  }
+  if (isHeadless && !(parser.isSet(animate) && !parser.isSet(out))) {
     if (!parser.isSet(out))
       return usageError(QString(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless") + " needs --out DIR");
     o.outDir = parser.value(out);

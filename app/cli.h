@@ -12,6 +12,7 @@
 #include "core/scenario.h"
 #include "core/sweep.h"
 #include "core/trajectory_csv.h"
+#include "ui/animation.h"
 
 namespace fpi::app {
 
@@ -45,6 +46,8 @@ struct Options {
   bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB
   CsvRowSelection csvRows;          // --csv-stride, --csv-window
   bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
+  QString animatePath;              // --animate FILE.gif|FILE.mp4 (with --headless; --out then optional)
+  ui::AnimationSettings animation;  // --plots, --fps, --speed, --animate-size
 };
 
 struct ParseOutcome {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/animate.h"
 #include "app/output_size.h"
 #include "app/paper_report.h"
 #include "app/progress.h"
@@ -301,7 +302,9 @@ int runHeadless(const Options& o) {
     }
   }
   // So is a trajectory CSV that would fill the disk, or is larger than anyone reads.
-  if (const auto refusal = csvSizeRefusal(csvEstimateOf(o), o.yes, freeBytesFor(dir), dir)) {
+  // (--animate without --out writes no CSV.)
+  if (const auto refusal = o.outDir.isEmpty() ? std::optional<std::string>{}
+                                              : csvSizeRefusal(csvEstimateOf(o), o.yes, freeBytesFor(dir), dir)) {
     std::fprintf(stderr, "fpisim: %s\n", refusal->c_str());
     return 2;
   }
@@ -312,6 +315,7 @@ int runHeadless(const Options& o) {
   try {
     if (o.paperReport) return runPaperReport(o, stop.flag());
     if (!o.mergeDirs.isEmpty()) return runMergeSweep(o);
+    if (!o.animatePath.isEmpty()) return runAnimate(o, stop.flag());
     makeDirectory(dir);
     if (plan) return runSweepExport(o, dir, *plan, stop.flag());
     const auto cycles = static_cast<std::uint64_t>(o.scenario.cycleCount());

@@ -6,9 +6,37 @@ target_link_libraries(fpi_figures
   PRIVATE Qt6::Svg Qt6::PrintSupport)
 target_compile_options(fpi_figures PRIVATE -Wall -Wextra)
 
+# Animations of a run (GIF through giflib; MP4 through FFmpeg's libraries when found) and
+# the choice of figures by name, for the window and the headless export.
+find_package(GIF 5 REQUIRED)
+add_library(fpi_animation STATIC
+  animation.cpp animation.h animation_encoder.h animation_gif.cpp animation_mp4.cpp
+  plot_choice.cpp plot_choice.h)
+target_link_libraries(fpi_animation
+  PUBLIC fpi_figures Qt6::Widgets
+  PRIVATE GIF::GIF QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_animation PRIVATE -Wall -Wextra)
+if(NOT FPI_WITH_FFMPEG STREQUAL "OFF")
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(FPI_FFMPEG QUIET IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+  endif()
+  if(FPI_FFMPEG_FOUND)
+    target_link_libraries(fpi_animation PRIVATE PkgConfig::FPI_FFMPEG)
+    target_compile_definitions(fpi_animation PUBLIC FPI_HAVE_FFMPEG=1)
+    message(STATUS "MP4 animations: FFmpeg's libavformat ${FPI_FFMPEG_libavformat_VERSION}")
+  elseif(FPI_WITH_FFMPEG STREQUAL "ON")
+    message(FATAL_ERROR "FPI_WITH_FFMPEG=ON needs libavformat, libavcodec, libswscale and libavutil "
+                        "(Debian: libavformat-dev libavcodec-dev libswscale-dev libavutil-dev)")
+  else()
+    message(STATUS "MP4 animations: off (FFmpeg's libraries not found); GIF only")
+  endif()
+endif()
+
 # The interactive window (main window, parameter panel, worker thread, help).
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
+  animation_dialog.cpp animation_dialog.h
   events_editor.cpp events_editor.h
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h
@@ -27,7 +55,7 @@ add_library(fpi_gui STATIC
 )
 set_target_properties(fpi_gui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_link_libraries(fpi_gui
-  PUBLIC fpi_core fpi_figures Qt6::Widgets
+  PUBLIC fpi_core fpi_figures fpi_animation Qt6::Widgets
   PRIVATE Qt6::Svg Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
 find_package(Threads REQUIRED)
 target_link_libraries(fpi_gui PRIVATE Threads::Threads)

@@ -42,6 +42,7 @@
 #include "core/presets.h"
 #include "core/simulation.h"
 #include "core/trajectory_csv.h"
+#include "ui/animation_dialog.h"
 #include "ui/help_panel.h"
 #include "ui/kick_control.h"
 #include "ui/map_view.h"
@@ -240,6 +241,8 @@ void MainWindow::buildActions() {
                         [this] { exportDataDialog(); });
   actExportFigures_ = make(tr("Export &figures…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
                            tr("Save one plot or all six as PNG, SVG or PDF"), [this] { exportFiguresDialog(); });
+  actExportAnimation_ = make(tr("Export &animation…"), {}, tr("Write the run as it unfolds as an animated GIF or a video"),
+                             [this] { exportAnimationDialog(); });
   actQuit_ = make(tr("&Quit"), QKeySequence::Quit, tr("Close the window"), [this] { close(); });
 
   actRun_ = make(tr("Run"), {}, tr("Start the run from t = 0, or resume a paused run"), [this] {
@@ -390,6 +393,7 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(actExportData_);
   file->addAction(actExportFigures_);
+  file->addAction(actExportAnimation_);
   file->addSeparator();
   file->addAction(actQuit_);
   QMenu* run = menuBar()->addMenu(tr("&Run"));
@@ -875,6 +879,43 @@ bool MainWindow::exportFigures(std::optional<Figure> figure, ImageFormat format,
   lastDir_ = dir.absolutePath();
   statusBar()->showMessage(tr("Six figures written to %1").arg(QDir::toNativeSeparators(dir.absolutePath())), 8000);
   return true;
+}
+
+bool MainWindow::exportAnimation(const AnimationSettings& settings, const QString& path, QString* error) {
+  if (live_.sideCount() == 0) {
+    if (error) *error = tr("there is no run to export yet");
+    return false;
+  }
+  if (isRunActive() && !isPaused()) {
+    if (error) *error = tr("the run is still going: wait until it ends, or pause or stop it");
+    return false;
+  }
+  // Copies: the window's records may grow while the progress dialog lets events through.
+  std::vector<RunRecord> records;
+  for (int i = 0; i < live_.sideCount(); ++i) records.push_back(live_.record(i));
+  std::vector<RunView> runs;
+  for (int i = 0; i < live_.sideCount(); ++i) runs.push_back({&records[static_cast<std::size_t>(i)], live_.label(i)});
+  const AnimationOutcome made = exportAnimationWithProgress(this, runs, settings, path);
+  if (!made.ok) {
+    if (error) *error = made.stopped ? tr("stopped before the first frame: no animation written") : made.error;
+    return false;
+  }
+  lastDir_ = QFileInfo(path).absolutePath();
+  statusBar()->showMessage(made.stopped ? tr("Stopped: the first %1 of %2 frames written to %3")
+                                              .arg(made.frames)
+                                              .arg(made.total)
+                                              .arg(QDir::toNativeSeparators(path))
+                                        : tr("Animation of %1 frames written to %2").arg(made.frames).arg(QDir::toNativeSeparators(path)),
+                           8000);
+  return true;
+}
+
+void MainWindow::exportAnimationDialog() {
+  const QString dir = lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
+  AnimationDialog dialog([this](const AnimationSettings& s, const QString& path,
+                                QString* error) { return exportAnimation(s, path, error); },
+                         QDir(dir).filePath(QStringLiteral("animation.gif")), this);
+  dialog.exec();
 }
 
 void MainWindow::openScenarioDialog() {

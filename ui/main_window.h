@@ -18,6 +18,7 @@
 
 #include "core/comparison.h"
 #include "core/scenario.h"
+#include "ui/animation.h"
 #include "ui/figures.h"
 #include "ui/live_changes.h"
 #include "ui/live_run.h"
@@ -68,6 +69,10 @@ class MainWindow : public QMainWindow {
   // "<figure>.<format>".
   bool exportFigures(std::optional<Figure> figure, ImageFormat format, const QString& path, int width, int height,
                      QString* error = nullptr);
+  // The run as it unfolds, as an animated GIF or MP4 (ui/animation.h), the overlaid
+  // controllers as the plots show them, behind a progress dialog; a stopped export keeps
+  // the frames so far.
+  bool exportAnimation(const AnimationSettings& settings, const QString& path, QString* error = nullptr);
 
   // Run control.
   void startRun();               // from t = 0 with the current scenario
@@ -148,6 +153,7 @@ class MainWindow : public QMainWindow {
   void saveScenarioDialog();
   void exportDataDialog();
   void exportFiguresDialog(std::optional<Figure> preselected = std::nullopt);
+  void exportAnimationDialog();
 
   Options options_;
   std::unique_ptr<RunWorker> worker_;
@@ -191,6 +197,7 @@ class MainWindow : public QMainWindow {
   QAction* actSave_ = nullptr;
   QAction* actExportData_ = nullptr;
   QAction* actExportFigures_ = nullptr;
+  QAction* actExportAnimation_ = nullptr;
   QAction* actQuit_ = nullptr;
   QAction* actRun_ = nullptr;
   QAction* actPause_ = nullptr;

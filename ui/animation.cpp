@@ -1,0 +1,262 @@
+#include "ui/animation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QPainter>
+#include <QPixmap>
+
+#include <qcustomplot.h>
+
+#include "core/output_file.h"
+#include "ui/animation_encoder.h"
+
+namespace fpi::ui {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("Animation", text); }
+
+}  // namespace
+
+std::optional<AnimationFormat> animationFormatOf(const QString& path) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == QLatin1String("gif")) return AnimationFormat::Gif;
+  if (suffix == QLatin1String("mp4")) return AnimationFormat::Mp4;
+  return std::nullopt;
+}
+
+bool mp4Available() { return haveMp4Encoder(); }
+QString mp4EncoderName() { return mp4Encoder(); }
+
+int effectiveFps(const AnimationSettings& s, AnimationFormat format) {
+  if (s.fps != 0) return s.fps;
+  return format == AnimationFormat::Gif ? kDefaultGifFps : kDefaultMp4Fps;
+}
+
+std::int64_t animationFrameCount(double duration_s, double speed, int fps) {
+  const double exact = duration_s * fps / speed;
+  // 1e-9 of slack: 2 s · 10 fps / 1 is 20 frames even when the product rounds up.
+  const double n = std::ceil(exact - 1e-9 * std::max(1.0, exact));
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(n, 9e18)));
+}
+
+double animationFrameTime(std::int64_t k, double duration_s, double speed, int fps) {
+  return std::min(duration_s, static_cast<double>(k + 1) * speed / fps);
+}
+
+QSize animationGrid(int plots) {
+  const int columns = plots <= 1 ? 1 : plots <= 4 ? 2 : 3;
+  return QSize(columns, (std::max(plots, 1) + columns - 1) / columns);
+}
+
+QSize animationFrameSize(const AnimationSettings& s) { return QSize(s.maxWidth / 2 * 2, s.maxHeight / 2 * 2); }
+
+std::optional<AnimationProblem> animationSettingsProblem(const AnimationSettings& s, AnimationFormat format,
+                                                         double duration_s) {
+  using F = AnimationProblem::Field;
+  if (format == AnimationFormat::Mp4 && !mp4Available())
+    return AnimationProblem{F::Format, tr("MP4 needs FFmpeg's libraries, which this build of FPI Lab was made "
+                                          "without; write a .gif")};
+  if (s.plots.empty()) return AnimationProblem{F::Plots, tr("no plot chosen")};
+  const int fps = effectiveFps(s, format);
+  const int maxFps = format == AnimationFormat::Gif ? kMaxGifFps : kMaxFps;
+  if (fps < 1 || fps > maxFps)
+    return AnimationProblem{F::Fps, tr("the frame rate must be from 1 to %1 frames a second%2, got %3")
+                                        .arg(maxFps)
+                                        .arg(format == AnimationFormat::Gif ? tr(" for a GIF") : QString())
+                                        .arg(fps)};
+  if (!std::isfinite(s.speed) || s.speed <= 0 || s.speed > kMaxSpeed)
+    return AnimationProblem{F::Speed, tr("the speed (simulated seconds per second) must be above 0 and at most "
+                                         "%1, got %2")
+                                          .arg(kMaxSpeed, 0, 'g')
+                                          .arg(s.speed, 0, 'g', 6)};
+  if (s.maxWidth < kMinAnimationWidth || s.maxHeight < kMinAnimationHeight || s.maxWidth > kMaxAnimationWidth ||
+      s.maxHeight > kMaxAnimationHeight)
+    return AnimationProblem{F::Size, tr("the size must be from %1×%2 to %3×%4 pixels, got %5×%6")
+                                         .arg(kMinAnimationWidth)
+                                         .arg(kMinAnimationHeight)
+                                         .arg(kMaxAnimationWidth)
+                                         .arg(kMaxAnimationHeight)
+                                         .arg(s.maxWidth)
+                                         .arg(s.maxHeight)};
+  const double frames = std::ceil(duration_s * fps / s.speed);
+  if (frames > static_cast<double>(kMaxAnimationFrames))
+    return AnimationProblem{F::Frames, tr("%1 s at speed %2 and %3 frames a second would be %4 frames, more than "
+                                          "%5: raise the speed or lower the frame rate")
+                                           .arg(duration_s, 0, 'g', 6)
+                                           .arg(s.speed, 0, 'g', 6)
+                                           .arg(fps)
+                                           .arg(frames, 0, 'f', 0)
+                                           .arg(kMaxAnimationFrames)};
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------
+
+struct AnimationRenderer::Panel {
+  QCustomPlot plot;
+  Figure figure;
+  QCPRange keys, values;  // of the whole run
+  QRect cell;             // where the figure goes in the frame
+  std::vector<std::size_t> shownRows;  // per run, the rows already in the plot
+};
+
+AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const AnimationSettings& s, int fps)
+    : runs_(runs), settings_(s), fps_(fps) {
+  for (const RunView& r : runs_) {
+    if (r.run) duration_ = std::max(duration_, r.run->scenario.duration_s);
+    auto partial = std::make_unique<RunRecord>();
+    if (r.run) partial->scenario = r.run->scenario;
+    partial_.push_back(std::move(partial));
+  }
+  frames_ = animationFrameCount(duration_, s.speed, fps);
+  size_ = animationFrameSize(s);
+  grid_ = animationGrid(static_cast<int>(s.plots.size()));
+  std::vector<QString> labels;
+  for (const RunView& r : runs_) labels.push_back(r.label);
+  for (std::size_t i = 0; i < s.plots.size(); ++i) {
+    auto panel = std::make_unique<Panel>();
+    panel->figure = s.plots[i];
+    const int col = static_cast<int>(i) % grid_.width(), row = static_cast<int>(i) / grid_.width();
+    const int x0 = col * size_.width() / grid_.width(), x1 = (col + 1) * size_.width() / grid_.width();
+    const int y0 = row * size_.height() / grid_.height(), y1 = (row + 1) * size_.height() / grid_.height();
+    panel->cell = QRect(x0, y0, x1 - x0, y1 - y0);
+    panel->plot.resize(panel->cell.size());
+    // The whole run first: its axis ranges are those of every frame.
+    setupFigure(panel->plot, panel->figure, labels, kLivePenWidth);
+    for (std::size_t r = 0; r < runs_.size(); ++r)
+      if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
+    panel->keys = panel->plot.xAxis->range();
+    panel->values = panel->plot.yAxis->range();
+    panels_.push_back(std::move(panel));
+  }
+  whole_ = compose();
+  for (auto& panel : panels_) {
+    setupFigure(panel->plot, panel->figure, labels, kLivePenWidth);
+    panel->shownRows.assign(runs_.size(), 0);
+  }
+}
+
+AnimationRenderer::~AnimationRenderer() = default;
+
+QCustomPlot& AnimationRenderer::plot(int i) { return panels_[static_cast<std::size_t>(i)]->plot; }
+
+QImage AnimationRenderer::wholeRun() { return whole_; }
+
+QImage AnimationRenderer::nextFrame() {
+  const double t = animationFrameTime(next_, duration_, settings_.speed, fps_);
+  const bool last = next_ + 1 >= frames_;
+  ++next_;
+  for (std::size_t r = 0; r < runs_.size(); ++r) {
+    if (!runs_[r].run) continue;
+    const RunRecord& full = *runs_[r].run;
+    RunRecord& shown = *partial_[r];
+    const auto& times = full.recording[Channel::t];
+    const double slack = 1e-9 * std::max(1.0, std::abs(t));
+    std::size_t n = shown.recording.size();
+    while (n < times.size() && (last || times[n] <= t + slack)) shown.recording.append(full.recording.row(n++));
+    if (n == times.size()) {
+      shown.outcome = full.outcome;  // "completed", "diverged at …", "stopped at …"
+    } else {
+      shown.outcome = RunOutcome{};
+      shown.outcome.status = RunStatus::Running;  // "running: t = … s of … s"
+      shown.outcome.steps = static_cast<std::int64_t>(n);
+    }
+  }
+  for (auto& panel : panels_) {
+    for (std::size_t r = 0; r < runs_.size(); ++r) {
+      if (!runs_[r].run) continue;
+      appendFigureData(panel->plot, panel->figure, static_cast<int>(r), *partial_[r], panel->shownRows[r]);
+      panel->shownRows[r] = partial_[r]->recording.size();
+    }
+    panel->plot.xAxis->setRange(panel->keys);
+    panel->plot.yAxis->setRange(panel->values);
+  }
+  return compose();
+}
+
+QImage AnimationRenderer::compose() {
+  QImage frame(size_, QImage::Format_RGB32);
+  frame.fill(Qt::white);
+  QPainter painter(&frame);
+  for (auto& panel : panels_)
+    painter.drawPixmap(panel->cell.topLeft(), panel->plot.toPixmap(panel->cell.width(), panel->cell.height(), 1.0));
+  painter.end();
+  return frame;
+}
+
+// ---------------------------------------------------------------------------------------
+
+AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const AnimationSettings& s, const QString& path,
+                                 const AnimationProgress& progress, const std::atomic<bool>* stop) {
+  AnimationOutcome out;
+  const QString shown = QDir::toNativeSeparators(path);
+  auto fail = [&](const QString& why) {
+    out.ok = false;
+    out.error = tr("cannot write '%1': %2").arg(shown, why);
+    return out;
+  };
+  const auto format = animationFormatOf(path);
+  if (!format) return fail(tr("an animation is a .gif or an .mp4 file"));
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance())) return fail(tr("drawing needs a QApplication"));
+  double duration = 0;
+  for (const RunView& r : runs)
+    if (r.run) duration = std::max(duration, r.run->scenario.duration_s);
+  if (duration <= 0) return fail(tr("there is no run to animate"));
+  if (const auto problem = animationSettingsProblem(s, *format, duration)) return fail(problem->message);
+  const QFileInfo target(path);
+  if (!target.absoluteDir().exists())
+    return fail(tr("the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath())));
+  if (target.isDir()) return fail(tr("it is a directory"));
+
+  const std::filesystem::path finalPath(QFile::encodeName(target.absoluteFilePath()).toStdString());
+  const std::filesystem::path partPath = temporaryNameFor(finalPath);
+  out.fps = effectiveFps(s, *format);
+  try {
+    AnimationRenderer renderer(runs, s, out.fps);
+    out.total = renderer.frameCount();
+    out.size = renderer.frameSize();
+    {
+      std::unique_ptr<FrameEncoder> encoder =
+          *format == AnimationFormat::Gif ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun())
+                                          : openMp4Encoder(partPath, out.size, out.fps);
+      for (std::int64_t k = 0; k < out.total; ++k) {
+        if (stop && stop->load()) {
+          out.stopped = true;
+          break;
+        }
+        encoder->add(renderer.nextFrame());
+        out.frames = k + 1;
+        out.shownUpTo_s = animationFrameTime(k, duration, s.speed, out.fps);
+        if (progress) progress(out.frames, out.total);
+      }
+      if (out.frames > 0) encoder->finish();
+    }
+    std::error_code ec;
+    if (out.frames == 0) {  // stopped before the first frame: no file
+      std::filesystem::remove(partPath, ec);
+      return out;
+    }
+    std::filesystem::rename(partPath, finalPath, ec);
+    if (ec) {
+      std::filesystem::remove(partPath, ec);
+      return fail(QString::fromStdString(ec.message()));
+    }
+  } catch (const OutputError& e) {
+    std::error_code ec;
+    std::filesystem::remove(partPath, ec);
+    out.ok = false;
+    out.error = QString::fromStdString(e.what());
+    return out;
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace fpi::ui
