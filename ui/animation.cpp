@@ -22,6 +22,10 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("Animation", text); }
 
+// The width that the longest title and legend (the accelerations') need at the figures'
+// font sizes.
+constexpr double kNarrowestLayout_px = 640.0;
+
 }  // namespace
 
 std::optional<AnimationFormat> animationFormatOf(const QString& path) {
@@ -185,8 +189,14 @@ QImage AnimationRenderer::compose() {
   QImage frame(size_, QImage::Format_RGB32);
   frame.fill(Qt::white);
   QPainter painter(&frame);
-  for (auto& panel : panels_)
-    painter.drawPixmap(panel->cell.topLeft(), panel->plot.toPixmap(panel->cell.width(), panel->cell.height(), 1.0));
+  for (auto& panel : panels_) {
+    // A figure narrower than its title and legend need is laid out wider and scaled down
+    // into its cell, so that nothing is cut off (the text gets smaller instead).
+    const double scale = std::min(1.0, panel->cell.width() / kNarrowestLayout_px);
+    const QPixmap drawn = panel->plot.toPixmap(qRound(panel->cell.width() / scale),
+                                               qRound(panel->cell.height() / scale), scale);
+    painter.drawPixmap(panel->cell.topLeft(), drawn, QRect(QPoint(0, 0), panel->cell.size()));
+  }
   painter.end();
   return frame;
 }

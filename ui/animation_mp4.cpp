@@ -9,6 +9,7 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -48,6 +49,7 @@ class Mp4Encoder final : public FrameEncoder {
   void open(int fps) {
     const std::filesystem::path& file = file_;
     const QSize size = size_;
+    av_log_set_level(AV_LOG_ERROR);  // the encoder's statistics are no business of stderr
     const AVCodec* codec = videoEncoder();
     if (!codec) fail("libavcodec has neither an H.264 nor an MPEG-4 encoder");
     check(avformat_alloc_output_context2(&format_, nullptr, "mp4", file.c_str()));
