@@ -47,6 +47,7 @@ add_subdirectory(core)
 if(FPI_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
   find_package(QCustomPlotQt6 REQUIRED)
+  find_package(GIF 5 REQUIRED)  # giflib: the animated GIFs of ui/animation.h
   add_subdirectory(ui)
   add_subdirectory(app)
 endif()

@@ -8,7 +8,6 @@ target_compile_options(fpi_figures PRIVATE -Wall -Wextra)
 
 # Animations of a run (GIF through giflib; MP4 through FFmpeg's libraries when found) and
 # the choice of figures by name, for the window and the headless export.
-find_package(GIF 5 REQUIRED)
 add_library(fpi_animation STATIC
   animation.cpp animation.h animation_encoder.h animation_gif.cpp animation_mp4.cpp
   plot_choice.cpp plot_choice.h)

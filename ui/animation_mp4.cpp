@@ -127,6 +127,9 @@ class Mp4Encoder final : public FrameEncoder {
       const int got = avcodec_receive_packet(context_, packet_);
       if (got == AVERROR(EAGAIN) || got == AVERROR_EOF) return;
       check(got);
+      // Each frame lasts one tick: without a duration the MP4 edit list ends where the last
+      // frame starts, and players (and libavformat) drop that frame.
+      if (packet_->duration <= 0) packet_->duration = 1;
       av_packet_rescale_ts(packet_, context_->time_base, stream_->time_base);
       packet_->stream_index = stream_->index;
       check(av_interleaved_write_frame(format_, packet_));

@@ -18,6 +18,19 @@ gtest_discover_tests(fpi_sweep_figure_tests
   TEST_PREFIX ui.figures.
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# The animations (ui/animation.h), read back with giflib and, with FFmpeg, libavformat.
+add_executable(fpi_animation_tests test_animation.cpp gtest_qt_main.cpp)
+target_link_libraries(fpi_animation_tests PRIVATE fpi_animation fpi_figures fpi_core Qt6::Widgets
+  QCustomPlotQt6::QCustomPlotQt6 GIF::GIF GTest::gtest)
+if(TARGET PkgConfig::FPI_FFMPEG)
+  target_link_libraries(fpi_animation_tests PRIVATE PkgConfig::FPI_FFMPEG)
+  target_compile_definitions(fpi_animation_tests PRIVATE FPI_TEST_FFMPEG=1)
+endif()
+target_compile_options(fpi_animation_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(fpi_animation_tests
+  TEST_PREFIX ui.animation.
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # ---- end of figures -----------------------------------------------------------------
 
 # ---- the interactive window (ui/main_window.h): Qt Test, one CTest test per function,
