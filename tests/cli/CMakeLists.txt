@@ -1,7 +1,8 @@
 # Command-line tests: run the real fpisim executable and check exit status, stdout,
 # stderr and the files it writes.
-add_executable(fpi_cli_tests test_cli.cpp test_sweep_shards.cpp ../core/test_support.cpp)
-target_link_libraries(fpi_cli_tests PRIVATE fpi_core Qt6::Core Qt6::Gui GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+add_executable(fpi_cli_tests test_cli.cpp test_sweep_shards.cpp test_animate_cli.cpp ../core/test_support.cpp)
+target_link_libraries(fpi_cli_tests PRIVATE fpi_core Qt6::Core Qt6::Gui GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  GIF::GIF)
 target_include_directories(fpi_cli_tests PRIVATE ../core)
 target_compile_definitions(fpi_cli_tests PRIVATE
   FPISIM_PATH="$<TARGET_FILE:fpisim>"
