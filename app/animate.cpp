@@ -73,10 +73,11 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
   {
     const auto format = ui::animationFormatOf(o.animatePath);
     const int fps = format ? ui::effectiveFps(o.animation, *format) : 1;
-    Progress progress(static_cast<std::uint64_t>(
-                          ui::animationFrameCount(o.scenario.duration_s, o.animation.speed, fps)),
-                      "frames", "animation");
-    made = ui::exportAnimation({ui::RunView{&run.record, label}}, o.animation, o.animatePath,
+    const std::vector<ui::RunView> views{ui::RunView{&run.record, label}};
+    Progress progress(
+        static_cast<std::uint64_t>(ui::animationFrameCount(ui::animationDuration(views), o.animation.speed, fps)),
+        "frames", "animation");
+    made = ui::exportAnimation(views, o.animation, o.animatePath,
                                [&](std::int64_t done, std::int64_t) { progress.update(static_cast<std::uint64_t>(done)); },
                                stop);
   }

@@ -43,6 +43,17 @@ int effectiveFps(const AnimationSettings& s, AnimationFormat format) {
   return format == AnimationFormat::Gif ? kDefaultGifFps : kDefaultMp4Fps;
 }
 
+double animationDuration(const std::vector<RunView>& runs) {
+  double longest = 0;
+  for (const RunView& r : runs) {
+    if (!r.run) continue;
+    const auto& t = r.run->recording[Channel::t];
+    const double covered = r.run->outcome.status == RunStatus::Ok ? r.run->scenario.duration_s : t.empty() ? 0.0 : t.back();
+    longest = std::max(longest, covered);
+  }
+  return longest;
+}
+
 std::int64_t animationFrameCount(double duration_s, double speed, int fps) {
   const double exact = duration_s * fps / speed;
   // 1e-9 of slack: 2 s · 10 fps / 1 is 20 frames even when the product rounds up.
@@ -108,13 +119,15 @@ struct AnimationRenderer::Panel {
   Figure figure;
   QCPRange keys, values;  // of the whole run
   QRect cell;             // where the figure goes in the frame
+  double scale = 1.0;     // of the figure's layout into the cell
+  double penWidth = kLivePenWidth;
   std::vector<std::size_t> shownRows;  // per run, the rows already in the plot
 };
 
 AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const AnimationSettings& s, int fps)
     : runs_(runs), settings_(s), fps_(fps) {
+  duration_ = animationDuration(runs_);
   for (const RunView& r : runs_) {
-    if (r.run) duration_ = std::max(duration_, r.run->scenario.duration_s);
     auto partial = std::make_unique<RunRecord>();
     if (r.run) partial->scenario = r.run->scenario;
     partial_.push_back(std::move(partial));
@@ -131,9 +144,12 @@ AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const Ani
     const int x0 = col * size_.width() / grid_.width(), x1 = (col + 1) * size_.width() / grid_.width();
     const int y0 = row * size_.height() / grid_.height(), y1 = (row + 1) * size_.height() / grid_.height();
     panel->cell = QRect(x0, y0, x1 - x0, y1 - y0);
-    panel->plot.resize(panel->cell.size());
+    panel->scale = std::min(1.0, panel->cell.width() / kNarrowestLayout_px);
+    panel->plot.resize(qRound(panel->cell.width() / panel->scale), qRound(panel->cell.height() / panel->scale));
+    // Pens as wide as the window's once the figure is scaled into its cell.
+    panel->penWidth = kLivePenWidth / panel->scale;
     // The whole run first: its axis ranges are those of every frame.
-    setupFigure(panel->plot, panel->figure, labels, kLivePenWidth);
+    setupFigure(panel->plot, panel->figure, labels, panel->penWidth);
     for (std::size_t r = 0; r < runs_.size(); ++r)
       if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
     panel->keys = panel->plot.xAxis->range();
@@ -142,7 +158,7 @@ AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const Ani
   }
   whole_ = compose();
   for (auto& panel : panels_) {
-    setupFigure(panel->plot, panel->figure, labels, kLivePenWidth);
+    setupFigure(panel->plot, panel->figure, labels, panel->penWidth);
     panel->shownRows.assign(runs_.size(), 0);
   }
 }
@@ -192,9 +208,7 @@ QImage AnimationRenderer::compose() {
   for (auto& panel : panels_) {
     // A figure narrower than its title and legend need is laid out wider and scaled down
     // into its cell, so that nothing is cut off (the text gets smaller instead).
-    const double scale = std::min(1.0, panel->cell.width() / kNarrowestLayout_px);
-    const QPixmap drawn = panel->plot.toPixmap(qRound(panel->cell.width() / scale),
-                                               qRound(panel->cell.height() / scale), scale);
+    const QPixmap drawn = panel->plot.toPixmap(panel->plot.width(), panel->plot.height(), panel->scale);
     painter.drawPixmap(panel->cell.topLeft(), drawn, QRect(QPoint(0, 0), panel->cell.size()));
   }
   painter.end();
@@ -215,9 +229,7 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
   const auto format = animationFormatOf(path);
   if (!format) return fail(tr("an animation is a .gif or an .mp4 file"));
   if (!qobject_cast<QApplication*>(QCoreApplication::instance())) return fail(tr("drawing needs a QApplication"));
-  double duration = 0;
-  for (const RunView& r : runs)
-    if (r.run) duration = std::max(duration, r.run->scenario.duration_s);
+  const double duration = animationDuration(runs);
   if (duration <= 0) return fail(tr("there is no run to animate"));
   if (const auto problem = animationSettingsProblem(s, *format, duration)) return fail(problem->message);
   const QFileInfo target(path);

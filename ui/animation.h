@@ -3,7 +3,7 @@
 // each frame's time, composed into one frame (a grid), written as an animated GIF
 // (giflib) or, when FPI Lab was built with FFmpeg's libraries, as an MP4 video.
 //
-// Frame k (0-based) of n = ceil(T · fps / speed) frames shows the run up to
+// Frame k (0-based) of n = ceil(T · fps / speed) frames (T: animationDuration) shows the run up to
 // t = min(T, (k + 1) · speed / fps): the animation lasts T / speed seconds, the last
 // frame shows the whole run. The axes keep the ranges of the whole run, so they do not
 // jump while the curves grow.
@@ -59,6 +59,10 @@ bool mp4Available();
 QString mp4EncoderName();
 
 int effectiveFps(const AnimationSettings& s, AnimationFormat format);
+// The simulated time an animation of `runs` covers, T: the scenario's duration for a run
+// that completed; the time of its last row for one that diverged or was stopped (the
+// frames after it would all be the same); the longest of the runs.
+double animationDuration(const std::vector<RunView>& runs);
 // ceil(duration · fps / speed), at least 1.
 std::int64_t animationFrameCount(double duration_s, double speed, int fps);
 // The time up to which frame `k` shows the run.

@@ -90,6 +90,14 @@ if(TARGET fpisim)
   set_tests_properties(ui.window.screenshotCommandLine PROPERTIES
     TIMEOUT 60 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 endif()
+# File → Export animation… (ui/animation_dialog.h), read back with giflib.
+add_executable(fpi_gui_animation_tests test_animation_window.cpp)
+set_target_properties(fpi_gui_animation_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_gui_animation_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test GIF::GIF)
+target_compile_options(fpi_gui_animation_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_gui_animation_tests ui.window.animation 60
+    exportAnimationWritesTheTwinRunAsItUnfolds
+    badValuesAreShownInTheDialog)
 # ---- end of the interactive window --------------------------------------------------
 
 # ---- the stability map in the window, the window against the core, and the stress ---

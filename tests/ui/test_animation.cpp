@@ -309,3 +309,29 @@ TEST(Animation, Mp4HoldsTheFramesOfItsSettings) {
 
 }  // namespace
 }  // namespace fpi::ui
+
+namespace fpi::ui {
+namespace {
+
+// A run that diverges ends its animation where its rows end: the frames after the
+// divergence would all be the same.
+TEST(Animation, ADivergedRunIsAnimatedUpToItsLastRow) {
+  RunRecord r;
+  r.scenario = scenarioFromJson(presetJson("beyond-rfpt-L5-noise"));
+  r.outcome = runScenario(r.scenario, [&](const Sample& row) { r.recording.append(row); }).outcome;
+  ASSERT_EQ(r.outcome.status, RunStatus::Diverged);
+  const double last = r.recording[Channel::t].back();
+  ASSERT_LT(last, r.scenario.duration_s / 2);
+  const std::vector<RunView> runs{RunView{&r, {}}};
+  EXPECT_EQ(animationDuration(runs), last);
+  QTemporaryDir dir;
+  const AnimationOutcome made = exportAnimation(runs, small({Figure::Trajectory}, 20, 0.5), dir.filePath("d.gif"));
+  ASSERT_TRUE(made.ok) << made.error.toStdString();
+  EXPECT_EQ(made.frames, static_cast<std::int64_t>(std::ceil(last * 20 / 0.5 - 1e-9)));
+  const auto gif = test::readGif(dir.filePath("d.gif").toStdString());
+  ASSERT_TRUE(gif.ok) << gif.error;
+  EXPECT_EQ(static_cast<std::int64_t>(gif.frames.size()), made.frames);
+}
+
+}  // namespace
+}  // namespace fpi::ui
