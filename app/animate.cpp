@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 
@@ -38,8 +39,11 @@ ExportedRun recordRun(const Scenario& s, const RunHooks& hooks) {
   return result;
 }
 
-std::string native(const QString& path) {
-  return QDir::toNativeSeparators(QFileInfo(path).absoluteFilePath()).toLocal8Bit().toStdString();
+QString tr(const char* text) { return QCoreApplication::translate("Animate", text); }
+
+void say(std::FILE* to, const QString& line) {
+  std::fprintf(to, "%s\n", line.toLocal8Bit().constData());
+  std::fflush(to);
 }
 
 }  // namespace
@@ -63,9 +67,12 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
     }
   }
   if (run.stopped) {
-    std::fprintf(stderr, "fpisim: interrupted after %lld cycles, before the animation: no animation written%s\n",
-                 static_cast<long long>(run.metrics.outcome.steps),
-                 o.outDir.isEmpty() ? "" : " (the cycles computed are in --out)");
+    say(stderr, o.outDir.isEmpty()
+                    ? tr("fpisim: interrupted after %1 cycles, before the animation: no animation written")
+                          .arg(run.metrics.outcome.steps)
+                    : tr("fpisim: interrupted after %1 cycles, before the animation: no animation written (the "
+                         "cycles computed are in --out)")
+                          .arg(run.metrics.outcome.steps));
     return 1;
   }
 
@@ -81,27 +88,35 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
                                [&](std::int64_t done, std::int64_t) { progress.update(static_cast<std::uint64_t>(done)); },
                                stop);
   }
+  const QString where = QDir::toNativeSeparators(QFileInfo(o.animatePath).absoluteFilePath());
   if (made.stopped) {
     if (made.frames == 0)
-      std::fprintf(stderr, "fpisim: interrupted before the first frame: no animation written\n");
+      say(stderr, tr("fpisim: interrupted before the first frame: no animation written"));
     else
-      std::fprintf(stderr, "fpisim: interrupted: the first %lld of %lld frames (t = 0 to %g s) are written to %s\n",
-                   static_cast<long long>(made.frames), static_cast<long long>(made.total), made.shownUpTo_s,
-                   native(o.animatePath).c_str());
+      say(stderr, tr("fpisim: interrupted: the first %1 of %2 frames (t = 0 to %3 s) are written to %4")
+                      .arg(made.frames)
+                      .arg(made.total)
+                      .arg(made.shownUpTo_s, 0, 'g', 6)
+                      .arg(where));
     return 1;
   }
   if (!made.ok) {
-    std::fprintf(stderr, "fpisim: %s\n", made.error.toLocal8Bit().constData());
+    say(stderr, QStringLiteral("fpisim: ") + made.error);
     return 1;
   }
   if (o.outDir.isEmpty())
-    std::printf("%s (%s): %s, %lld cycles\n", o.sourceDescription.toLocal8Bit().constData(),
-                label.toLocal8Bit().constData(),
-                run.metrics.outcome.status == RunStatus::Diverged ? "diverged" : "completed",
-                static_cast<long long>(run.metrics.outcome.steps));
-  std::printf("animation: %lld frames of %dx%d at %d frames/s, speed %g (%g s): written to %s\n",
-              static_cast<long long>(made.frames), made.size.width(), made.size.height(), made.fps,
-              o.animation.speed, static_cast<double>(made.frames) / made.fps, native(o.animatePath).c_str());
+    say(stdout, tr("%1 (%2): %3, %4 cycles")
+                    .arg(o.sourceDescription, label,
+                         run.metrics.outcome.status == RunStatus::Diverged ? tr("diverged") : tr("completed"))
+                    .arg(run.metrics.outcome.steps));
+  say(stdout, tr("animation: %1 frames of %2x%3 at %4 frames/s, speed %5 (%6 s): written to %7")
+                  .arg(made.frames)
+                  .arg(made.size.width())
+                  .arg(made.size.height())
+                  .arg(made.fps)
+                  .arg(o.animation.speed, 0, 'g', 6)
+                  .arg(static_cast<double>(made.frames) / made.fps, 0, 'g', 6)
+                  .arg(where));
   return 0;
 }
 
