@@ -22,9 +22,15 @@ namespace {
 
 QString tr(const char* text) { return QCoreApplication::translate("Animation", text); }
 
-// The width that the longest title and legend (the accelerations') need at the figures'
-// font sizes.
-constexpr double kNarrowestLayout_px = 640.0;
+// The width a figure needs so that no title, status line or legend row is cut off, and
+// at least 360 pixels for the axes.
+double layoutWidth(QCustomPlot& plot) {
+  int widest = 360;
+  for (QCPLayoutElement* e : plot.plotLayout()->elements(/*recursive=*/true))
+    if (qobject_cast<QCPTextElement*>(e) || qobject_cast<QCPLegend*>(e))
+      widest = std::max(widest, e->minimumOuterSizeHint().width() + 16);
+  return widest;
+}
 
 }  // namespace
 
@@ -144,14 +150,15 @@ AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const Ani
     const int x0 = col * size_.width() / grid_.width(), x1 = (col + 1) * size_.width() / grid_.width();
     const int y0 = row * size_.height() / grid_.height(), y1 = (row + 1) * size_.height() / grid_.height();
     panel->cell = QRect(x0, y0, x1 - x0, y1 - y0);
-    panel->scale = std::min(1.0, panel->cell.width() / kNarrowestLayout_px);
+    // The whole run first: its axis ranges are those of every frame, and its title and
+    // legend the widest the figure gets.
+    setupFigure(panel->plot, panel->figure, labels, kLivePenWidth);
+    for (std::size_t r = 0; r < runs_.size(); ++r)
+      if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
+    panel->scale = std::min(1.0, panel->cell.width() / layoutWidth(panel->plot));
     panel->plot.resize(qRound(panel->cell.width() / panel->scale), qRound(panel->cell.height() / panel->scale));
     // Pens as wide as the window's once the figure is scaled into its cell.
     panel->penWidth = kLivePenWidth / panel->scale;
-    // The whole run first: its axis ranges are those of every frame.
-    setupFigure(panel->plot, panel->figure, labels, panel->penWidth);
-    for (std::size_t r = 0; r < runs_.size(); ++r)
-      if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
     panel->keys = panel->plot.xAxis->range();
     panel->values = panel->plot.yAxis->range();
     panels_.push_back(std::move(panel));
