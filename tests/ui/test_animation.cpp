@@ -246,8 +246,61 @@ TEST(Animation, BadValuesAreRefusedNamingThemAndWriteNothing) {
 }
 
 #ifdef FPI_TEST_FFMPEG
-// The MP4 read back by libavformat and libavcodec: one video stream of the frame size,
-// as many decoded frames as the settings give, and frames that differ.
+struct DecodedVideo {
+  int width = 0, height = 0, pixelFormat = -1, packets = 0;
+  std::vector<std::vector<uint8_t>> luma;  // the Y plane of each decoded frame
+};
+
+// The video stream of `path` decoded by libavformat and libavcodec.
+DecodedVideo decodeVideo(const QString& path) {
+  DecodedVideo out;
+  AVFormatContext* format = nullptr;
+  if (avformat_open_input(&format, path.toLocal8Bit().constData(), nullptr, nullptr) != 0) return out;
+  const int video = avformat_find_stream_info(format, nullptr) >= 0
+                        ? av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0)
+                        : -1;
+  if (video < 0) {
+    avformat_close_input(&format);
+    return out;
+  }
+  const AVCodecParameters* par = format->streams[video]->codecpar;
+  out.width = par->width;
+  out.height = par->height;
+  out.pixelFormat = par->format;
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  AVCodecContext* decoder = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(decoder, par);
+  AVPacket* packet = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  auto receive = [&] {
+    while (avcodec_receive_frame(decoder, frame) == 0) {
+      std::vector<uint8_t> y;
+      for (int row = 0; row < frame->height; ++row)
+        y.insert(y.end(), frame->data[0] + row * frame->linesize[0], frame->data[0] + row * frame->linesize[0] + frame->width);
+      out.luma.push_back(std::move(y));
+    }
+  };
+  if (codec && avcodec_open2(decoder, codec, nullptr) == 0) {
+    while (av_read_frame(format, packet) >= 0) {
+      if (packet->stream_index == video) {
+        ++out.packets;
+        while (avcodec_send_packet(decoder, packet) == AVERROR(EAGAIN)) receive();  // make room
+        receive();
+      }
+      av_packet_unref(packet);
+    }
+    avcodec_send_packet(decoder, nullptr);
+    receive();
+  }
+  av_frame_free(&frame);
+  av_packet_free(&packet);
+  avcodec_free_context(&decoder);
+  avformat_close_input(&format);
+  return out;
+}
+
+// The MP4 read back: one video stream of the frame size, yuv420p, as many packets and
+// decoded frames as the settings give, and frames that differ.
 TEST(Animation, Mp4HoldsTheFramesOfItsSettings) {
   ASSERT_TRUE(mp4Available());
   QTemporaryDir dir;
@@ -257,53 +310,34 @@ TEST(Animation, Mp4HoldsTheFramesOfItsSettings) {
       exportAnimation({RunView{&run, {}}}, small({Figure::Trajectory, Figure::Control}, 10, 1.0), path);
   ASSERT_TRUE(made.ok) << made.error.toStdString();
   EXPECT_EQ(made.frames, 20);
+  EXPECT_EQ(made.fps, 10);
+  const DecodedVideo v = decodeVideo(path);
+  EXPECT_EQ(v.width, 480);
+  EXPECT_EQ(v.height, 270);
+  EXPECT_EQ(v.pixelFormat, AV_PIX_FMT_YUV420P);
+  EXPECT_EQ(v.packets, 20);
+  ASSERT_EQ(v.luma.size(), 20u);
+  EXPECT_NE(v.luma.front(), v.luma.back());
+  EXPECT_NE(v.luma[9], v.luma[10]);
+}
 
-  AVFormatContext* format = nullptr;
-  ASSERT_EQ(avformat_open_input(&format, path.toLocal8Bit().constData(), nullptr, nullptr), 0);
-  ASSERT_GE(avformat_find_stream_info(format, nullptr), 0);
-  const int video = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  ASSERT_GE(video, 0);
-  const AVCodecParameters* par = format->streams[video]->codecpar;
-  EXPECT_EQ(par->width, 480);
-  EXPECT_EQ(par->height, 270);
-  EXPECT_EQ(par->format, AV_PIX_FMT_YUV420P);
-  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
-  ASSERT_NE(codec, nullptr);
-  AVCodecContext* decoder = avcodec_alloc_context3(codec);
-  avcodec_parameters_to_context(decoder, par);
-  ASSERT_EQ(avcodec_open2(decoder, codec, nullptr), 0);
-  AVPacket* packet = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
-  std::vector<std::vector<uint8_t>> luma;
-  auto receive = [&] {
-    while (avcodec_receive_frame(decoder, frame) == 0) {
-      std::vector<uint8_t> y;
-      for (int row = 0; row < frame->height; ++row)
-        y.insert(y.end(), frame->data[0] + row * frame->linesize[0], frame->data[0] + row * frame->linesize[0] + frame->width);
-      luma.push_back(std::move(y));
-    }
-  };
-  int packets = 0;
-  while (av_read_frame(format, packet) >= 0) {
-    if (packet->stream_index == video) {
-      ++packets;
-      int sent;
-      while ((sent = avcodec_send_packet(decoder, packet)) == AVERROR(EAGAIN)) receive();  // make room
-      EXPECT_EQ(sent, 0);
-      receive();
-    }
-    av_packet_unref(packet);
-  }
-  EXPECT_EQ(packets, 20);
-  avcodec_send_packet(decoder, nullptr);
-  receive();
-  av_frame_free(&frame);
-  av_packet_free(&packet);
-  avcodec_free_context(&decoder);
-  avformat_close_input(&format);
-  ASSERT_EQ(luma.size(), 20u);
-  EXPECT_NE(luma.front(), luma.back());
-  EXPECT_NE(luma[9], luma[10]);
+// A stop after four frames: the encoder is flushed and the file closed, a playable
+// video of those four frames.
+TEST(Animation, AStoppedMp4IsAValidShorterVideo) {
+  QTemporaryDir dir;
+  const RunRecord run = paperRun(2.0);
+  const QString path = dir.filePath(QStringLiteral("stopped.mp4"));
+  std::atomic<bool> stop{false};
+  const AnimationOutcome made = exportAnimation(
+      {RunView{&run, {}}}, small({Figure::Phase}, 0, 1.0), path, [&](std::int64_t done, std::int64_t) { stop = done >= 4; },
+      &stop);
+  ASSERT_TRUE(made.ok) << made.error.toStdString();
+  EXPECT_TRUE(made.stopped);
+  EXPECT_EQ(made.fps, kDefaultMp4Fps);
+  EXPECT_EQ(made.total, 50);  // 2 s at 25 frames/s
+  EXPECT_EQ(made.frames, 4);
+  EXPECT_EQ(decodeVideo(path).luma.size(), 4u);
+  EXPECT_TRUE(leftovers(dir.path()).isEmpty());
 }
 #endif
 
