@@ -39,7 +39,10 @@ ExportedRun recordRun(const Scenario& s, const RunHooks& hooks) {
   return result;
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("Animate", text); }
+// The context of this file's translations.
+class Animate {
+  Q_DECLARE_TR_FUNCTIONS(Animate)
+};
 
 void say(std::FILE* to, const QString& line) {
   std::fprintf(to, "%s\n", line.toLocal8Bit().constData());
@@ -67,12 +70,13 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
     }
   }
   if (run.stopped) {
-    say(stderr, o.outDir.isEmpty()
-                    ? tr("fpisim: interrupted after %1 cycles, before the animation: no animation written")
-                          .arg(run.metrics.outcome.steps)
-                    : tr("fpisim: interrupted after %1 cycles, before the animation: no animation written (the "
-                         "cycles computed are in --out)")
-                          .arg(run.metrics.outcome.steps));
+    say(stderr,
+        o.outDir.isEmpty()
+            ? Animate::tr("fpisim: interrupted after %1 cycles, before the animation: no animation written")
+                  .arg(run.metrics.outcome.steps)
+            : Animate::tr("fpisim: interrupted after %1 cycles, before the animation: no animation written (the "
+                          "cycles computed are in --out)")
+                  .arg(run.metrics.outcome.steps));
     return 1;
   }
 
@@ -84,16 +88,16 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
     Progress progress(
         static_cast<std::uint64_t>(ui::animationFrameCount(ui::animationDuration(views), o.animation.speed, fps)),
         "frames", "animation");
-    made = ui::exportAnimation(views, o.animation, o.animatePath,
-                               [&](std::int64_t done, std::int64_t) { progress.update(static_cast<std::uint64_t>(done)); },
-                               stop);
+    made = ui::exportAnimation(
+        views, o.animation, o.animatePath,
+        [&](std::int64_t done, std::int64_t) { progress.update(static_cast<std::uint64_t>(done)); }, stop);
   }
   const QString where = QDir::toNativeSeparators(QFileInfo(o.animatePath).absoluteFilePath());
   if (made.stopped) {
     if (made.frames == 0)
-      say(stderr, tr("fpisim: interrupted before the first frame: no animation written"));
+      say(stderr, Animate::tr("fpisim: interrupted before the first frame: no animation written"));
     else
-      say(stderr, tr("fpisim: interrupted: the first %1 of %2 frames (t = 0 to %3 s) are written to %4")
+      say(stderr, Animate::tr("fpisim: interrupted: the first %1 of %2 frames (t = 0 to %3 s) are written to %4")
                       .arg(made.frames)
                       .arg(made.total)
                       .arg(made.shownUpTo_s, 0, 'g', 6)
@@ -105,11 +109,12 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
     return 1;
   }
   if (o.outDir.isEmpty())
-    say(stdout, tr("%1 (%2): %3, %4 cycles")
-                    .arg(o.sourceDescription, label,
-                         run.metrics.outcome.status == RunStatus::Diverged ? tr("diverged") : tr("completed"))
-                    .arg(run.metrics.outcome.steps));
-  say(stdout, tr("animation: %1 frames of %2x%3 at %4 frames/s, speed %5 (%6 s): written to %7")
+    say(stdout,
+        Animate::tr("%1 (%2): %3, %4 cycles")
+            .arg(o.sourceDescription, label,
+                 run.metrics.outcome.status == RunStatus::Diverged ? Animate::tr("diverged") : Animate::tr("completed"))
+            .arg(run.metrics.outcome.steps));
+  say(stdout, Animate::tr("animation: %1 frames of %2x%3 at %4 frames/s, speed %5 (%6 s): written to %7")
                   .arg(made.frames)
                   .arg(made.size.width())
                   .arg(made.size.height())

@@ -34,7 +34,10 @@ bool parseSize(const QString& text, int& w, int& h) {
   return okW && okH && w >= 200 && h >= 150 && w <= 10000 && h <= 10000;
 }
 
-QString trCli(const char* text) { return QCoreApplication::translate("Cli", text); }
+// The context of this file's translations.
+class Cli {
+  Q_DECLARE_TR_FUNCTIONS(Cli)
+};
 
 // --animate FILE and the options that shape it; the message names the option at fault.
 std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Options& o) {
@@ -42,13 +45,13 @@ std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Op
   const QString& path = o.animatePath;
   for (const char* other : {"sweep", "paper-report", "merge-sweep", "shard", "compare", "compare-list"})
     if (parser.isSet(other))
-      return trCli("--animate draws one run; it excludes --%1").arg(QString(other) == "compare-list" ? "compare" : other);
+      return Cli::tr("--animate draws one run; it excludes --%1").arg(QString(other) == "compare-list" ? "compare" : other);
   const auto format = ui::animationFormatOf(path);
-  if (!format) return trCli("--animate: '%1' is neither a .gif nor an .mp4 file").arg(path);
+  if (!format) return Cli::tr("--animate: '%1' is neither a .gif nor an .mp4 file").arg(path);
   const QFileInfo target(path);
-  if (target.isDir()) return trCli("--animate: '%1' is a directory").arg(path);
+  if (target.isDir()) return Cli::tr("--animate: '%1' is a directory").arg(path);
   if (!target.absoluteDir().exists())
-    return trCli("--animate: the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath()));
+    return Cli::tr("--animate: the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath()));
   ui::AnimationSettings& a = o.animation;
   if (parser.isSet("plots")) {
     QString error;
@@ -60,18 +63,18 @@ std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Op
     bool ok = false;
     a.fps = parser.value("fps").toInt(&ok);
     if (!ok || a.fps < 1)
-      return trCli("--fps must be a whole number of frames per second, at least 1, got '%1'").arg(parser.value("fps"));
+      return Cli::tr("--fps must be a whole number of frames per second, at least 1, got '%1'").arg(parser.value("fps"));
   }
   if (parser.isSet("speed")) {
     bool ok = false;
     a.speed = parser.value("speed").toDouble(&ok);
-    if (!ok) return trCli("--speed must be a number (simulated seconds per second), got '%1'").arg(parser.value("speed"));
+    if (!ok) return Cli::tr("--speed must be a number (simulated seconds per second), got '%1'").arg(parser.value("speed"));
   }
   if (parser.isSet("animate-size")) {
     const auto parts = parser.value("animate-size").toLower().split('x');
     bool okW = false, okH = false;
     if (parts.size() == 2) a.maxWidth = parts[0].toInt(&okW), a.maxHeight = parts[1].toInt(&okH);
-    if (!okW || !okH) return trCli("--animate-size must be WxH in pixels, got '%1'").arg(parser.value("animate-size"));
+    if (!okW || !okH) return Cli::tr("--animate-size must be WxH in pixels, got '%1'").arg(parser.value("animate-size"));
   }
   if (const auto problem = ui::animationSettingsProblem(a, *format, o.scenario.duration_s)) {
     using F = ui::AnimationProblem::Field;
@@ -82,7 +85,7 @@ std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Op
       case F::Fps: option = "--fps"; break;
       case F::Speed: option = "--speed"; break;
       case F::Size: option = "--animate-size"; break;
-      case F::Frames: return trCli("--speed and --fps: %1").arg(problem->message);
+      case F::Frames: return Cli::tr("--speed and --fps: %1").arg(problem->message);
     }
     return QString(option) + ": " + problem->message;
   }
@@ -142,16 +145,16 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
   const QCommandLineOption animate(
-      "animate", trCli("With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with "
+      "animate", Cli::tr("With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with "
                        "FFmpeg); --out is then optional."), "FILE");
-  const QCommandLineOption plots("plots", trCli("With --animate: the figures to show, comma-separated (trajectory, "
+  const QCommandLineOption plots("plots", Cli::tr("With --animate: the figures to show, comma-separated (trajectory, "
                                                 "phase, accelerations, control, rotation, error, all; default "
                                                 "trajectory,phase)."), "LIST");
-  const QCommandLineOption fps("fps", trCli("With --animate: frames per second (default 15 for GIF, 25 for MP4; "
+  const QCommandLineOption fps("fps", Cli::tr("With --animate: frames per second (default 15 for GIF, 25 for MP4; "
                                             "GIF at most 50)."), "N");
-  const QCommandLineOption speed("speed", trCli("With --animate: simulated seconds per second of animation "
+  const QCommandLineOption speed("speed", Cli::tr("With --animate: simulated seconds per second of animation "
                                                 "(default 1)."), "X");
-  const QCommandLineOption animateSize("animate-size", trCli("With --animate: the frame size in pixels, at most "
+  const QCommandLineOption animateSize("animate-size", Cli::tr("With --animate: the frame size in pixels, at most "
                                                              "3840x2160 (default 960x540)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      compare, compareList, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin, animate, plots,
@@ -202,9 +205,9 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   // Options that belong to --headless only.
   for (const auto* opt : {&plots, &fps, &speed, &animateSize})
     if (!parser.isSet(animate) && parser.isSet(*opt))
-      return usageError(trCli("--%1 needs --animate").arg(opt->names().constLast()));
+      return usageError(Cli::tr("--%1 needs --animate").arg(opt->names().constLast()));
   if (parser.isSet(animate) && !isHeadless)
-    return usageError(trCli("--animate needs --headless (in the window: File, Export animation)"));
+    return usageError(Cli::tr("--animate needs --headless (in the window: File, Export animation)"));
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
@@ -258,7 +261,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (const auto error = readAnimationOptions(parser, o)) return usageError(*error);
     if (!parser.isSet(out)) {
       for (const auto* opt : {&formats, &imageSize, &csvStride, &csvWindow})
-        if (parser.isSet(*opt)) return usageError(trCli("--%1 needs --out DIR").arg(opt->names().constLast()));
+        if (parser.isSet(*opt)) return usageError(Cli::tr("--%1 needs --out DIR").arg(opt->names().constLast()));
       o.formats = OutputFormats{false, false, false, false, false};
     }
   }

@@ -20,7 +20,10 @@
 namespace fpi::ui {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("Animation", text); }
+// The context of this file's translations.
+class Animation {
+  Q_DECLARE_TR_FUNCTIONS(Animation)
+};
 
 // The width a figure needs so that no title, status line or legend row is cut off, and
 // at least 360 pixels for the axes.
@@ -54,7 +57,9 @@ double animationDuration(const std::vector<RunView>& runs) {
   for (const RunView& r : runs) {
     if (!r.run) continue;
     const auto& t = r.run->recording[Channel::t];
-    const double covered = r.run->outcome.status == RunStatus::Ok ? r.run->scenario.duration_s : t.empty() ? 0.0 : t.back();
+    const double covered = r.run->outcome.status == RunStatus::Ok ? r.run->scenario.duration_s
+                           : t.empty()                            ? 0.0
+                                                                  : t.back();
     longest = std::max(longest, covered);
   }
   return longest;
@@ -82,24 +87,26 @@ std::optional<AnimationProblem> animationSettingsProblem(const AnimationSettings
                                                          double duration_s) {
   using F = AnimationProblem::Field;
   if (format == AnimationFormat::Mp4 && !mp4Available())
-    return AnimationProblem{F::Format, tr("MP4 needs FFmpeg's libraries, which this build of FPI Lab was made "
+    return AnimationProblem{F::Format,
+                            Animation::tr("MP4 needs FFmpeg's libraries, which this build of FPI Lab was made "
                                           "without; write a .gif")};
-  if (s.plots.empty()) return AnimationProblem{F::Plots, tr("no plot chosen")};
+  if (s.plots.empty()) return AnimationProblem{F::Plots, Animation::tr("no plot chosen")};
   const int fps = effectiveFps(s, format);
   const int maxFps = format == AnimationFormat::Gif ? kMaxGifFps : kMaxFps;
   if (fps < 1 || fps > maxFps)
-    return AnimationProblem{F::Fps, tr("the frame rate must be from 1 to %1 frames a second%2, got %3")
+    return AnimationProblem{F::Fps, Animation::tr("the frame rate must be from 1 to %1 frames a second%2, got %3")
                                         .arg(maxFps)
-                                        .arg(format == AnimationFormat::Gif ? tr(" for a GIF") : QString())
+                                        .arg(format == AnimationFormat::Gif ? Animation::tr(" for a GIF") : QString())
                                         .arg(fps)};
   if (!std::isfinite(s.speed) || s.speed <= 0 || s.speed > kMaxSpeed)
-    return AnimationProblem{F::Speed, tr("the speed (simulated seconds per second) must be above 0 and at most "
-                                         "%1, got %2")
-                                          .arg(kMaxSpeed, 0, 'g')
-                                          .arg(s.speed, 0, 'g', 6)};
+    return AnimationProblem{F::Speed,
+                            Animation::tr("the speed (simulated seconds per second) must be above 0 and at most "
+                                          "%1, got %2")
+                                .arg(kMaxSpeed, 0, 'g')
+                                .arg(s.speed, 0, 'g', 6)};
   if (s.maxWidth < kMinAnimationWidth || s.maxHeight < kMinAnimationHeight || s.maxWidth > kMaxAnimationWidth ||
       s.maxHeight > kMaxAnimationHeight)
-    return AnimationProblem{F::Size, tr("the size must be from %1×%2 to %3×%4 pixels, got %5×%6")
+    return AnimationProblem{F::Size, Animation::tr("the size must be from %1×%2 to %3×%4 pixels, got %5×%6")
                                          .arg(kMinAnimationWidth)
                                          .arg(kMinAnimationHeight)
                                          .arg(kMaxAnimationWidth)
@@ -108,13 +115,14 @@ std::optional<AnimationProblem> animationSettingsProblem(const AnimationSettings
                                          .arg(s.maxHeight)};
   const double frames = std::ceil(duration_s * fps / s.speed);
   if (frames > static_cast<double>(kMaxAnimationFrames))
-    return AnimationProblem{F::Frames, tr("%1 s at speed %2 and %3 frames a second would be %4 frames, more than "
+    return AnimationProblem{F::Frames,
+                            Animation::tr("%1 s at speed %2 and %3 frames a second would be %4 frames, more than "
                                           "%5: raise the speed or lower the frame rate")
-                                           .arg(duration_s, 0, 'g', 6)
-                                           .arg(s.speed, 0, 'g', 6)
-                                           .arg(fps)
-                                           .arg(frames, 0, 'f', 0)
-                                           .arg(kMaxAnimationFrames)};
+                                .arg(duration_s, 0, 'g', 6)
+                                .arg(s.speed, 0, 'g', 6)
+                                .arg(fps)
+                                .arg(frames, 0, 'f', 0)
+                                .arg(kMaxAnimationFrames)};
   return std::nullopt;
 }
 
@@ -157,8 +165,14 @@ AnimationRenderer::AnimationRenderer(const std::vector<RunView>& runs, const Ani
       if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
     panel->scale = std::min(1.0, panel->cell.width() / layoutWidth(panel->plot));
     panel->plot.resize(qRound(panel->cell.width() / panel->scale), qRound(panel->cell.height() / panel->scale));
-    // Pens as wide as the window's once the figure is scaled into its cell.
+    // Pens as wide as the window's once the figure is scaled into its cell (the whole
+    // run drawn again with them: it gives the GIF its palette).
     panel->penWidth = kLivePenWidth / panel->scale;
+    if (panel->scale < 1.0) {
+      setupFigure(panel->plot, panel->figure, labels, panel->penWidth);
+      for (std::size_t r = 0; r < runs_.size(); ++r)
+        if (runs_[r].run) setFigureData(panel->plot, panel->figure, static_cast<int>(r), *runs_[r].run);
+    }
     panel->keys = panel->plot.xAxis->range();
     panel->values = panel->plot.yAxis->range();
     panels_.push_back(std::move(panel));
@@ -230,19 +244,21 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
   const QString shown = QDir::toNativeSeparators(path);
   auto fail = [&](const QString& why) {
     out.ok = false;
-    out.error = tr("cannot write '%1': %2").arg(shown, why);
+    out.error = Animation::tr("cannot write '%1': %2").arg(shown, why);
     return out;
   };
   const auto format = animationFormatOf(path);
-  if (!format) return fail(tr("an animation is a .gif or an .mp4 file"));
-  if (!qobject_cast<QApplication*>(QCoreApplication::instance())) return fail(tr("drawing needs a QApplication"));
+  if (!format) return fail(Animation::tr("an animation is a .gif or an .mp4 file"));
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+    return fail(Animation::tr("drawing needs a QApplication"));
   const double duration = animationDuration(runs);
-  if (duration <= 0) return fail(tr("there is no run to animate"));
+  if (duration <= 0) return fail(Animation::tr("there is no run to animate"));
   if (const auto problem = animationSettingsProblem(s, *format, duration)) return fail(problem->message);
   const QFileInfo target(path);
   if (!target.absoluteDir().exists())
-    return fail(tr("the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath())));
-  if (target.isDir()) return fail(tr("it is a directory"));
+    return fail(
+        Animation::tr("the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath())));
+  if (target.isDir()) return fail(Animation::tr("it is a directory"));
 
   const std::filesystem::path finalPath(QFile::encodeName(target.absoluteFilePath()).toStdString());
   const std::filesystem::path partPath = temporaryNameFor(finalPath);
@@ -252,9 +268,9 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
     out.total = renderer.frameCount();
     out.size = renderer.frameSize();
     {
-      std::unique_ptr<FrameEncoder> encoder =
-          *format == AnimationFormat::Gif ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun())
-                                          : openMp4Encoder(partPath, out.size, out.fps);
+      std::unique_ptr<FrameEncoder> encoder = *format == AnimationFormat::Gif
+                                                  ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun())
+                                                  : openMp4Encoder(partPath, out.size, out.fps);
       for (std::int64_t k = 0; k < out.total; ++k) {
         if (stop && stop->load()) {
           out.stopped = true;

@@ -36,8 +36,8 @@ enum class AnimationFormat { Gif, Mp4 };
 // What an animation shows and how fast.
 struct AnimationSettings {
   std::vector<Figure> plots = {Figure::Trajectory, Figure::Phase};
-  int fps = 0;         // frames per second; 0: the format's default
-  double speed = 1.0;  // simulated seconds per second of the animation
+  int fps = 0;                          // frames per second; 0: the format's default
+  double speed = 1.0;                   // simulated seconds per second of the animation
   int maxWidth = 960, maxHeight = 540;  // the frame is at most this size (pixels)
 };
 
@@ -124,7 +124,7 @@ struct AnimationOutcome {
   double shownUpTo_s = 0;   // the time of the last frame written
   QSize size;
   int fps = 0;
-  QString error;            // why it failed (naming the path)
+  QString error;  // why it failed (naming the path)
 };
 
 // Called after each frame with the frames done and the total.

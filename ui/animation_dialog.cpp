@@ -68,7 +68,8 @@ AnimationDialog::AnimationDialog(Exporter exporter, const QString& suggestedPath
   setSettings(AnimationSettings{});
 
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString filter = mp4Available() ? tr("GIF animation (*.gif);;MP4 video (*.mp4)") : tr("GIF animation (*.gif)");
+    const QString filter =
+        mp4Available() ? tr("GIF animation (*.gif);;MP4 video (*.mp4)") : tr("GIF animation (*.gif)");
     const QString chosen = QFileDialog::getSaveFileName(this, tr("Export animation"), path_->text(), filter);
     if (!chosen.isEmpty()) path_->setText(chosen);
   });

@@ -83,9 +83,9 @@ class Mp4Encoder final : public FrameEncoder {
     frame_->height = size.height();
     check(av_frame_get_buffer(frame_, 0));
     // QImage::Format_RGB32 is 0xffRRGGBB in native byte order: B, G, R, A in memory here.
-    scale_ = sws_getContext(size.width(), size.height(),
-                            Q_BYTE_ORDER == Q_LITTLE_ENDIAN ? AV_PIX_FMT_BGRA : AV_PIX_FMT_ARGB, size.width(),
-                            size.height(), AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    scale_ =
+        sws_getContext(size.width(), size.height(), Q_BYTE_ORDER == Q_LITTLE_ENDIAN ? AV_PIX_FMT_BGRA : AV_PIX_FMT_ARGB,
+                       size.width(), size.height(), AV_PIX_FMT_YUV420P, SWS_BICUBIC, nullptr, nullptr, nullptr);
     if (!scale_) fail("no conversion to yuv420p");
   }
 
@@ -101,7 +101,6 @@ class Mp4Encoder final : public FrameEncoder {
   }
 
  public:
-
   void add(const QImage& image) override {
     const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
     if (rgb.size() != size_) fail("a frame of another size");
@@ -138,9 +137,7 @@ class Mp4Encoder final : public FrameEncoder {
   void check(int code) {
     if (code < 0) fail(avError(code));
   }
-  [[noreturn]] void fail(const std::string& why) {
-    throw OutputError("cannot write '" + file_.string() + "': " + why);
-  }
+  [[noreturn]] void fail(const std::string& why) { throw OutputError("cannot write '" + file_.string() + "': " + why); }
 
   std::filesystem::path file_;
   QSize size_;

@@ -241,7 +241,8 @@ void MainWindow::buildActions() {
                         [this] { exportDataDialog(); });
   actExportFigures_ = make(tr("Export &figures…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
                            tr("Save one plot or all six as PNG, SVG or PDF"), [this] { exportFiguresDialog(); });
-  actExportAnimation_ = make(tr("Export &animation…"), {}, tr("Write the run as it unfolds as an animated GIF or a video"),
+  actExportAnimation_ = make(tr("Export &animation…"), {},
+                             tr("Write the run as it unfolds as an animated GIF or a video"),
                              [this] { exportAnimationDialog(); });
   actQuit_ = make(tr("&Quit"), QKeySequence::Quit, tr("Close the window"), [this] { close(); });
 

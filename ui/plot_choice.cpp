@@ -8,7 +8,9 @@
 namespace fpi::ui {
 namespace {
 
-QString nameOf(Figure f) { return QString::fromLatin1(figureName(f).data(), static_cast<qsizetype>(figureName(f).size())); }
+QString nameOf(Figure f) {
+  return QString::fromLatin1(figureName(f).data(), static_cast<qsizetype>(figureName(f).size()));
+}
 
 }  // namespace
 
@@ -40,7 +42,8 @@ std::optional<std::vector<Figure>> parsePlotList(const QString& list, QString* e
     for (Figure f : kFigures)
       if (name == nameOf(f)) named.push_back(f);
     if (named.empty())
-      return fail(QCoreApplication::translate("PlotChoice", "unknown plot '%1' (valid: %2)").arg(raw.trimmed(), validPlotNames()));
+      return fail(QCoreApplication::translate("PlotChoice", "unknown plot '%1' (valid: %2)")
+                      .arg(raw.trimmed(), validPlotNames()));
     for (Figure f : named) {
       if (std::find(out.begin(), out.end(), f) != out.end())
         return fail(QCoreApplication::translate("PlotChoice", "plot '%1' named twice").arg(nameOf(f)));

@@ -138,7 +138,8 @@ TEST(CliAnimate, InterruptWhileDrawingKeepsTheFramesSoFarAsAValidGif) {
   EXPECT_EQ(run.finish(SIGINT), 1) << run.err.toStdString();
   const QStringList lines = run.err.split('\n', Qt::SkipEmptyParts);
   ASSERT_FALSE(lines.isEmpty());
-  const QRegularExpression said(R"(^fpisim: interrupted: the first (\d+) of 10000 frames \(t = 0 to [0-9.]+ s\) are written to )");
+  const QRegularExpression said(
+      R"(^fpisim: interrupted: the first (\d+) of 10000 frames \(t = 0 to [0-9.]+ s\) are written to )");
   const auto m = said.match(lines.last());
   ASSERT_TRUE(m.hasMatch()) << run.err.toStdString();
   const auto decoded = fpi::test::readGif(gif.toStdString());

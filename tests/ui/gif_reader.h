@@ -16,10 +16,10 @@ struct DecodedGif {
   bool ok = false;
   std::string error;
   int width = 0, height = 0;
-  bool loops = false;            // a NETSCAPE2.0 application extension with loop count 0
-  std::vector<QImage> frames;    // each frame composed onto the previous (disposal "do not")
-  std::vector<int> delaysCs;     // per frame, from its graphics control block
-  int paletteSize = 0;           // of the global colour map
+  bool loops = false;          // a NETSCAPE2.0 application extension with loop count 0
+  std::vector<QImage> frames;  // each frame composed onto the previous (disposal "do not")
+  std::vector<int> delaysCs;   // per frame, from its graphics control block
+  int paletteSize = 0;         // of the global colour map
 };
 
 inline DecodedGif readGif(const std::string& path) {

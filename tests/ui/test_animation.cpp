@@ -61,8 +61,8 @@ QStringList leftovers(const QString& dir) {
 }
 
 TEST(Animation, FrameCountIsTheDurationTimesTheFrameRateOverTheSpeedRoundedUp) {
-  EXPECT_EQ(animationFrameCount(2.0, 1.0, 10), 20);   // 2 s at 10 frames/s
-  EXPECT_EQ(animationFrameCount(2.0, 4.0, 10), 5);    // four times faster: 0.5 s
+  EXPECT_EQ(animationFrameCount(2.0, 1.0, 10), 20);  // 2 s at 10 frames/s
+  EXPECT_EQ(animationFrameCount(2.0, 4.0, 10), 5);   // four times faster: 0.5 s
   EXPECT_EQ(animationFrameCount(10.0, 1.0, 15), 150);
   EXPECT_EQ(animationFrameCount(1.0, 0.7, 15), 22);   // 21.43 frames: the last one partly shown
   EXPECT_EQ(animationFrameCount(0.3, 0.1, 10), 30);   // 0.3 · 10 / 0.1 = 30 (29.999… in doubles)
@@ -89,7 +89,8 @@ TEST(Animation, PlotListsNameFiguresOrAllAndRefuseWhatIsNoFigure) {
   EXPECT_EQ(plotListText(*all), QStringLiteral("trajectory,phase,accelerations,control,rotation,error"));
   QString error;
   EXPECT_FALSE(parsePlotList(QStringLiteral("trajectory,foo"), &error));
-  EXPECT_TRUE(error.contains(QStringLiteral("'foo'")) && error.contains(QStringLiteral("rotation"))) << error.toStdString();
+  EXPECT_TRUE(error.contains(QStringLiteral("'foo'")) && error.contains(QStringLiteral("rotation")))
+      << error.toStdString();
   EXPECT_FALSE(parsePlotList(QStringLiteral("phase,phase"), &error));
   EXPECT_FALSE(parsePlotList(QStringLiteral("all,error"), &error));
   EXPECT_FALSE(parsePlotList(QStringLiteral(""), &error));
@@ -276,7 +277,8 @@ DecodedVideo decodeVideo(const QString& path) {
     while (avcodec_receive_frame(decoder, frame) == 0) {
       std::vector<uint8_t> y;
       for (int row = 0; row < frame->height; ++row)
-        y.insert(y.end(), frame->data[0] + row * frame->linesize[0], frame->data[0] + row * frame->linesize[0] + frame->width);
+        y.insert(y.end(), frame->data[0] + row * frame->linesize[0],
+                 frame->data[0] + row * frame->linesize[0] + frame->width);
       out.luma.push_back(std::move(y));
     }
   };
@@ -329,8 +331,8 @@ TEST(Animation, AStoppedMp4IsAValidShorterVideo) {
   const QString path = dir.filePath(QStringLiteral("stopped.mp4"));
   std::atomic<bool> stop{false};
   const AnimationOutcome made = exportAnimation(
-      {RunView{&run, {}}}, small({Figure::Phase}, 0, 1.0), path, [&](std::int64_t done, std::int64_t) { stop = done >= 4; },
-      &stop);
+      {RunView{&run, {}}}, small({Figure::Phase}, 0, 1.0), path,
+      [&](std::int64_t done, std::int64_t) { stop = done >= 4; }, &stop);
   ASSERT_TRUE(made.ok) << made.error.toStdString();
   EXPECT_TRUE(made.stopped);
   EXPECT_EQ(made.fps, kDefaultMp4Fps);

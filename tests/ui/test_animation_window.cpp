@@ -89,7 +89,8 @@ void AnimationWindowTest::exportAnimationWritesTheTwinRunAsItUnfolds() {
   QCOMPARE(gif.width, 400);
   QCOMPARE(gif.height, 300);
   QCOMPARE(gif.frames.size(), std::size_t{20});
-  for (std::size_t k = 0; k + 1 < gif.frames.size(); ++k) QVERIFY2(gif.frames[k] != gif.frames[k + 1], qPrintable(QString::number(k)));
+  for (std::size_t k = 0; k + 1 < gif.frames.size(); ++k)
+    QVERIFY2(gif.frames[k] != gif.frames[k + 1], qPrintable(QString::number(k)));
   // Both runs are drawn: the non-adaptive twin in its warm family (vermillion, orange,
   // reddish purple: red well above blue), the adaptive one in blues and green (red below
   // blue); black, greys and white have red ≈ blue.
