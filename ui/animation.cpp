@@ -35,6 +35,14 @@ double layoutWidth(QCustomPlot& plot) {
   return widest;
 }
 
+// The colours a GIF keeps exact: the background, text and nominal, the grid and zero
+// lines of the figures, and each run's main colour.
+std::vector<QRgb> exactColours(std::size_t runs) {
+  std::vector<QRgb> exact = {qRgb(255, 255, 255), nominalColor().rgb(), qRgb(215, 215, 215), qRgb(150, 150, 150)};
+  for (std::size_t r = 0; r < std::min<std::size_t>(runs, 4); ++r) exact.push_back(runColor(static_cast<int>(r)).rgb());
+  return exact;
+}
+
 }  // namespace
 
 std::optional<AnimationFormat> animationFormatOf(const QString& path) {
@@ -269,7 +277,7 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
     out.size = renderer.frameSize();
     {
       std::unique_ptr<FrameEncoder> encoder = *format == AnimationFormat::Gif
-                                                  ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun())
+                                                  ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun(), exactColours(runs.size()))
                                                   : openMp4Encoder(partPath, out.size, out.fps);
       for (std::int64_t k = 0; k < out.total; ++k) {
         if (stop && stop->load()) {

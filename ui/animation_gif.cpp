@@ -22,9 +22,10 @@ namespace {
 
 class GifEncoder final : public FrameEncoder {
  public:
-  GifEncoder(const std::filesystem::path& file, QSize size, int fps, const QImage& paletteSource)
+  GifEncoder(const std::filesystem::path& file, QSize size, int fps, const QImage& paletteSource,
+             const std::vector<QRgb>& exact)
       : file_(file), size_(size), fps_(fps) {
-    buildPalette(paletteSource);
+    buildPalette(paletteSource, exact);
     int error = 0;
     // Opened here rather than by EGifOpenFileName, which makes the file 0600: the
     // animation gets the permissions of every other output (0666 less the umask).
@@ -88,9 +89,9 @@ class GifEncoder final : public FrameEncoder {
     throw OutputError("cannot write '" + file_.string() + "': " + (why ? why : "GIF error"));
   }
 
-  // giflib's median cut over the whole run; white (the background) and black (text and
-  // the nominal) replace the two nearest entries so that they stay exact.
-  void buildPalette(const QImage& source) {
+  // giflib's median cut over the whole run; the exact colours replace their nearest
+  // entries.
+  void buildPalette(const QImage& source, const std::vector<QRgb>& exact) {
     const QImage image = source.convertToFormat(QImage::Format_RGB32);
     const auto pixels = static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height());
     std::vector<GifByteType> r(pixels), g(pixels), b(pixels), out(pixels);
@@ -110,8 +111,8 @@ class GifEncoder final : public FrameEncoder {
       count = 0;
     for (int k = count; k < 256; ++k) map[static_cast<std::size_t>(k)] = GifColorType{128, 128, 128};
     colours_ = map;
-    pin(qRgb(255, 255, 255));
-    pin(qRgb(0, 0, 0));
+    for (QRgb c : exact)
+      if (pinned_.size() < colours_.size()) pin(c);
   }
 
   void pin(QRgb colour) {
@@ -170,8 +171,8 @@ class GifEncoder final : public FrameEncoder {
 }  // namespace
 
 std::unique_ptr<FrameEncoder> openGifEncoder(const std::filesystem::path& file, QSize size, int fps,
-                                             const QImage& paletteSource) {
-  return std::make_unique<GifEncoder>(file, size, fps, paletteSource);
+                                             const QImage& paletteSource, const std::vector<QRgb>& exact) {
+  return std::make_unique<GifEncoder>(file, size, fps, paletteSource, exact);
 }
 
 }  // namespace fpi::ui

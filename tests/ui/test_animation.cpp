@@ -128,6 +128,17 @@ TEST(Animation, GifHasTheFramesDelaysAndSizeOfItsSettings) {
   // The curves grow: the last frame has more ink than the first (the axes, grid and
   // labels are the same in both).
   EXPECT_GT(nonWhite(gif.frames.back()), nonWhite(gif.frames.front()) + 1000);
+  // The palette keeps the figures' own colours exact: the grid's grey (215, 215, 215) and
+  // the run's blue are there as drawn, not as a median cut's neighbour of them.
+  int grid = 0, blue = 0;
+  const QImage& last = gif.frames.back();
+  for (int y = 0; y < last.height(); ++y)
+    for (int x = 0; x < last.width(); ++x) {
+      grid += (last.pixel(x, y) & 0xFFFFFFu) == 0xD7D7D7u;
+      blue += (last.pixel(x, y) & 0xFFFFFFu) == (runColor(0).rgb() & 0xFFFFFFu);
+    }
+  EXPECT_GT(grid, 500);
+  EXPECT_GT(blue, 20);
   EXPECT_TRUE(leftovers(dir.path()).isEmpty());
 }
 
