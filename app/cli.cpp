@@ -12,6 +12,8 @@
 #include "core/keys.h"
 #include "core/presets.h"
 #include "ui/plot_choice.h"
+#include "ui/plot_list.h"
+#include "ui/presentation.h"
 
 namespace fpi::app {
 namespace {
@@ -36,7 +38,7 @@ bool parseSize(const QString& text, int& w, int& h) {
 
 // The context of this file's translations.
 class Cli {
-  Q_DECLARE_TR_FUNCTIONS(Cli)
+  Q_DECLARE_TR_FUNCTIONS(fpisim)
 };
 
 // --animate FILE and the options that shape it; the message names the option at fault.
@@ -55,7 +57,7 @@ std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Op
   ui::AnimationSettings& a = o.animation;
   if (parser.isSet("plots")) {
     QString error;
-    const auto chosen = ui::parsePlotList(parser.value("plots"), &error);
+    const auto chosen = ui::parseFigureList(parser.value("plots"), &error);
     if (!chosen) return "--plots: " + error;
     a.plots = *chosen;
   }
@@ -142,23 +144,38 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                    "always the last row); the metrics use every cycle.", "N");
   const QCommandLineOption csvWindow("csv-window", "With --headless: write only the rows with START <= t <= STOP (s) "
                                                    "to trajectory.csv.", "START:STOP");
+  const QCommandLineOption lang("lang", "The language of the window, the figures and the report: hu or en "
+                                        "(default: the system's, or the one the window's menu chose).", "LANG");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
+  auto tr = [](const char* text) { return QCoreApplication::translate("fpisim", text); };
+  const QCommandLineOption presentation(
+      "presentation", tr("The window or --screenshot: start in presentation mode (full screen; F11 in the window) with "
+                         "every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2)."),
+      "SCALE");
+  const QCommandLineOption layout("layout", tr("With --presentation: N plots to a screen, 1, 2, 4 or 6 (default 4); "
+                                               "more plots than fit go on pages (Page Down, Page Up)."), "N");
+  const QCommandLineOption plots(
+      "plots", tr("With --presentation: the plots shown, comma-separated, of %1 (default all). With --animate: the "
+                  "figures animated, of the same names or all (default trajectory,phase).")
+                   .arg(fpi::ui::plotNames().join(", ")),
+      "LIST");
+  const QCommandLineOption page("page", tr("With --presentation: start on page N of the plots (from 1)."), "N");
+  const QCommandLineOption screenshotSize("screenshot-size",
+                                          tr("With --screenshot: the window's size in pixels (default 1600x1000)."), "WxH");
   const QCommandLineOption animate(
       "animate", Cli::tr("With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with "
-                       "FFmpeg); --out is then optional."), "FILE");
-  const QCommandLineOption plots("plots", Cli::tr("With --animate: the figures to show, comma-separated (trajectory, "
-                                                "phase, accelerations, control, rotation, error, all; default "
-                                                "trajectory,phase)."), "LIST");
-  const QCommandLineOption fps("fps", Cli::tr("With --animate: frames per second (default 15 for GIF, 25 for MP4; "
-                                            "GIF at most 50)."), "N");
-  const QCommandLineOption speed("speed", Cli::tr("With --animate: simulated seconds per second of animation "
-                                                "(default 1)."), "X");
-  const QCommandLineOption animateSize("animate-size", Cli::tr("With --animate: the frame size in pixels, at most "
-                                                             "3840x2160 (default 960x540)."), "WxH");
+                         "FFmpeg); --out is then optional."),
+      "FILE");
+  const QCommandLineOption fps(
+      "fps", Cli::tr("With --animate: frames per second (default 15 for GIF, 25 for MP4; GIF at most 50)."), "N");
+  const QCommandLineOption speed(
+      "speed", Cli::tr("With --animate: simulated seconds per second of animation (default 1)."), "X");
+  const QCommandLineOption animateSize(
+      "animate-size", Cli::tr("With --animate: the frame size in pixels, at most 3840x2160 (default 960x540)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
-                     compare, compareList, sweep, jobs, yes, csvStride, csvWindow, paperReport, twin, animate, plots,
-                     fps, speed, animateSize});
+                     screenshotSize, presentation, layout, plots, page, compare, compareList, sweep, jobs, yes, csvStride,
+                     csvWindow, paperReport, twin, lang, animate, fps, speed, animateSize});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -181,7 +198,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     r.output = text +
                "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
                "(nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes "
-               "what it computed).\n"
+               "what it computed).\n" +
+               tr("\nIn the window: Ctrl+Z and Ctrl+Shift+Z undo and redo every parameter change (a slider drag, a "
+                  "loaded preset or file is one step; Edit menu); F11 switches presentation mode (View menu: scale, "
+                  "plots per screen, plots shown; Page Down and Page Up flip pages).\n") +
                "\nScenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist for "
                "that plant or model kind only):\n" +
                QString::fromStdString(keyListing());
@@ -203,7 +223,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
-  for (const auto* opt : {&plots, &fps, &speed, &animateSize})
+  for (const auto* opt : {&fps, &speed, &animateSize})
     if (!parser.isSet(animate) && parser.isSet(*opt))
       return usageError(Cli::tr("--%1 needs --animate").arg(opt->names().constLast()));
   if (parser.isSet(animate) && !isHeadless)
@@ -211,10 +231,27 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
+  for (const auto* opt : {&presentation, &layout, &page, &screenshotSize})
+    if (isHeadless && parser.isSet(*opt))
+      return usageError(tr("--%1 is for the window and --screenshot, not --headless").arg(opt->names().constLast()));
+  if (isHeadless && parser.isSet(plots) && !parser.isSet(animate))
+    return usageError(Cli::tr("--plots needs --animate with --headless (or --presentation in the window)"));
+  for (const auto* opt : {&layout, &page})
+    if (!parser.isSet(presentation) && parser.isSet(*opt))
+      return usageError(tr("--%1 needs --presentation").arg(opt->names().constLast()));
+  if (!isHeadless && parser.isSet(plots) && !parser.isSet(presentation))
+    return usageError(tr("--%1 needs --presentation").arg(plots.names().constLast()));
+  if (parser.isSet(screenshotSize) && !isScreenshot) return usageError(tr("--screenshot-size needs --screenshot"));
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
-                          &animate, &plots, &fps, &speed, &animateSize})
+                          &presentation, &layout, &plots, &page, &screenshotSize, &lang, &animate, &fps, &speed,
+                          &animateSize})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
+  if (parser.isSet(lang)) {
+    o.language = parser.value(lang);
+    if (o.language != "hu" && o.language != "en")
+      return usageError("--lang must be hu or en, got '" + o.language + "'");
+  }
 
   try {
     std::vector<Override> overrides;
@@ -251,6 +288,45 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   } catch (const ScenarioError& e) {
     return usageError(QString::fromUtf8(e.what()));
   }
+  if (parser.isSet(presentation)) {
+    bool ok = false;
+    const double scale = parser.value(presentation).toDouble(&ok);
+    if (!ok || !(scale >= fpi::ui::kMinPresentationScale && scale <= fpi::ui::kMaxPresentationScale))
+      return usageError(tr("--presentation must be a scale from %1 to %2, got '%3'")
+                            .arg(fpi::ui::kMinPresentationScale)
+                            .arg(fpi::ui::kMaxPresentationScale)
+                            .arg(parser.value(presentation)));
+    o.presentationScale = scale;
+  }
+  if (parser.isSet(layout)) {
+    bool ok = false;
+    o.plotsPerScreen = parser.value(layout).toInt(&ok);
+    if (!ok || !fpi::ui::isPlotsPerScreen(o.plotsPerScreen))
+      return usageError(tr("--layout must be 1, 2, 4 or 6 plots to a screen, got '%1'").arg(parser.value(layout)));
+  }
+  if (parser.isSet(plots) && parser.isSet(presentation)) {  // --animate reads its own (readAnimationOptions)
+    QString why;
+    const auto list = fpi::ui::parsePlotList(parser.value(plots), &why);
+    if (!list) return usageError(tr("--plots: %1").arg(why));
+    o.plots = *list;
+  }
+  if (parser.isSet(page)) {
+    bool ok = false;
+    const int n = parser.value(page).toInt(&ok);
+    const int chosen = static_cast<int>(o.plots.isEmpty() ? fpi::ui::plotNames().size() : o.plots.size());
+    const int pages = (chosen + o.plotsPerScreen - 1) / o.plotsPerScreen;
+    if (!ok || n < 1 || n > pages)
+      return usageError(tr("--page must be a page from 1 to %1 (%2 plots, %3 to a screen), got '%4'")
+                            .arg(pages)
+                            .arg(chosen)
+                            .arg(o.plotsPerScreen)
+                            .arg(parser.value(page)));
+    o.page = n - 1;
+  }
+  if (parser.isSet(screenshotSize) &&
+      !parseSize(parser.value(screenshotSize), o.screenshotWidth, o.screenshotHeight))
+    return usageError(tr("--screenshot-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '%1'")
+                          .arg(parser.value(screenshotSize)));
   if (isScreenshot) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))

@@ -45,9 +45,16 @@ struct Options {
   QStringList mergeDirs;            // --merge-sweep: the directories of the parts to join
   bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB
   CsvRowSelection csvRows;          // --csv-stride, --csv-window
+  QString language;                 // --lang: "hu", "en"; empty: the system's (or the window's saved choice)
   bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
   QString animatePath;              // --animate FILE.gif|FILE.mp4 (with --headless; --out then optional)
   ui::AnimationSettings animation;  // --plots, --fps, --speed, --animate-size
+  // --presentation SCALE (the window and --screenshot), with --layout, --plots, --page.
+  std::optional<double> presentationScale;
+  int plotsPerScreen = 4;
+  QStringList plots;                // empty: all
+  int page = 0;                     // from 0 (--page counts from 1)
+  int screenshotWidth = 0, screenshotHeight = 0;  // --screenshot-size; 0: the default
 };
 
 struct ParseOutcome {

@@ -1,6 +1,7 @@
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
-add_library(fpi_figures STATIC event_markers.cpp event_markers.h figures.cpp figures.h sweep_figure.cpp sweep_figure.h)
+add_library(fpi_figures STATIC event_markers.cpp event_markers.h figures.cpp figures.h sweep_figure.cpp sweep_figure.h
+  plot_list.cpp plot_list.h)
 target_link_libraries(fpi_figures
   PUBLIC fpi_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE Qt6::Svg Qt6::PrintSupport)
@@ -40,6 +41,8 @@ add_library(fpi_gui STATIC
   field_table.cpp field_table.h
   help_panel.cpp help_panel.h
   kick_control.cpp kick_control.h
+  language.cpp language.h
+  language_menu.cpp language_menu.h
   live_changes.cpp live_changes.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
@@ -48,8 +51,10 @@ add_library(fpi_gui STATIC
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h
   plot_panel.cpp plot_panel.h
+  presentation.cpp presentation.h
   run_worker.cpp run_worker.h
   screenshot.h
+  undo.cpp undo.h
   "${PROJECT_SOURCE_DIR}/resources/fpisim.qrc"
 )
 set_target_properties(fpi_gui PROPERTIES AUTOMOC ON AUTORCC ON)
@@ -59,3 +64,14 @@ target_link_libraries(fpi_gui
 find_package(Threads REQUIRED)
 target_link_libraries(fpi_gui PRIVATE Threads::Threads)
 target_compile_options(fpi_gui PRIVATE -Wall -Wextra)
+
+# The translations (translations/*.ts, kept up to date by tools/update-translations.sh),
+# compiled by lrelease at build time and embedded under :/fpisim/i18n, so that the
+# installed program needs no files of its own for them.
+set(FPI_TS_FILES "${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts")
+qt_add_lrelease(fpi_gui TS_FILES ${FPI_TS_FILES} QM_FILES_OUTPUT_VARIABLE fpi_qm_files OPTIONS -silent)
+qt_add_resources(fpi_gui fpi_translations PREFIX /fpisim/i18n BASE "${CMAKE_CURRENT_BINARY_DIR}" FILES ${fpi_qm_files})
+
+# Writes translations/core_strings.cpp, the texts of core for lupdate (tools/core_strings.cpp).
+add_executable(fpi_core_strings "${PROJECT_SOURCE_DIR}/tools/core_strings.cpp")
+target_link_libraries(fpi_core_strings PRIVATE fpi_core)

@@ -45,12 +45,16 @@
 #include "ui/animation_dialog.h"
 #include "ui/help_panel.h"
 #include "ui/kick_control.h"
+#include "ui/language.h"
+#include "ui/language_menu.h"
 #include "ui/map_view.h"
 #include "ui/metrics_panel.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
 #include "ui/plot_panel.h"
+#include "ui/presentation.h"
 #include "ui/run_worker.h"
+#include "ui/undo.h"
 
 // Resources of a static library must be registered by hand (outside any namespace).
 static void initFpisimResources() { Q_INIT_RESOURCE(fpisim); }
@@ -83,9 +87,16 @@ struct SpeedChoice {
   const char* text;
   double speed;
 };
-constexpr SpeedChoice kSpeeds[] = {{"0.1× real time", 0.1}, {"0.2× real time", 0.2}, {"0.5× real time", 0.5},
-                                   {"1× real time", 1.0},   {"2× real time", 2.0},   {"5× real time", 5.0},
-                                   {"10× real time", 10.0}, {"As fast as possible", 0.0}};
+constexpr SpeedChoice kSpeeds[] = {
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.1× real time"), 0.1},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.2× real time"), 0.2},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.5× real time"), 0.5},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "1× real time"), 1.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "2× real time"), 2.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "5× real time"), 5.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "10× real time"), 10.0},
+    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "As fast as possible"), 0.0},
+};
 
 // A side of a run whose rows the window decimated: its first `cycles` cycles, computed
 // again from its scenario (runs are deterministic, so these are the rows it had).
@@ -145,7 +156,7 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
 
 QString controllersName(const std::vector<ControllerChoice>& controllers) {
   QStringList names;
-  for (ControllerChoice c : controllers) names << utf8(std::string(choiceLabel(c)));
+  for (ControllerChoice c : controllers) names << coreText(choiceLabel(c));
   return names.join(QStringLiteral(", "));
 }
 
@@ -176,6 +187,15 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   buildActions();
   buildToolBar();
   buildDocks();
+  presentation_ = new Presentation(this, plots_);
+  history_ = new ParameterHistory(params_, {[this](const Scenario& s) {
+                                              params_->setScenario(s);
+                                              applyParameters();
+                                            },
+                                            [this](const Scenario& s, const QString& source) { setScenario(s, source); }},
+                                  this);
+  addAction(history_->undoAction());  // shortcuts work while the menu bar is hidden too
+  addAction(history_->redoAction());
   buildMenus();
 
   // Status bar: cursor readout, state, progress of simulated time.
@@ -192,8 +212,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   progress_->setTextVisible(true);
   progress_->setToolTip(tr("Simulated time of the run so far, of its duration T"));
   statusBar()->addWidget(readoutLabel_, 1);
+  statusBar()->addPermanentWidget(presentation_->pageSelector());
   statusBar()->addPermanentWidget(stateLabel_);
   statusBar()->addPermanentWidget(progress_);
+  presentation_->addFixedWidth(progress_);
 
   frameTimer_.setInterval(kFrameInterval_ms);
   connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::onFrame);
@@ -209,6 +231,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   resize(1280, 800);
   if (options_.useSettings) restoreSettings();
   params_->setScenario(current_);
+  history_->sync(current_);
   updatePresetSelection();
   updateTitle();
   updateStatus();
@@ -397,6 +420,9 @@ void MainWindow::buildMenus() {
   file->addAction(actExportAnimation_);
   file->addSeparator();
   file->addAction(actQuit_);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(history_->undoAction());
+  edit->addAction(history_->redoAction());
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(actRunPause_);
   run->addAction(actRun_);
@@ -410,6 +436,11 @@ void MainWindow::buildMenus() {
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
   view->addAction(map);
+  view->addSeparator();
+  view->addAction(presentation_->toggleAction());
+  view->addMenu(presentation_->menu());
+  view->addSeparator();
+  addLanguageMenu(view, this);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
@@ -428,6 +459,7 @@ void MainWindow::restoreSettings() {
   }
   modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
   lastDir_ = settings.value(QStringLiteral("files/lastDirectory")).toString();
+  presentation_->restoreSettings(settings);
 }
 
 std::optional<Scenario> MainWindow::savedSessionScenario() const {
@@ -450,6 +482,7 @@ void MainWindow::saveSettings() {
   settings.setValue(QStringLiteral("window/state"), saveState());
   settings.setValue(QStringLiteral("run/controllers"), utf8(choiceNames(controllers_)));
   settings.setValue(QStringLiteral("files/lastDirectory"), lastDir_);
+  presentation_->saveSettings(settings);
   if (haveRun_) settings.setValue(QStringLiteral("session/scenario"), utf8(scenarioToJson(current_)));
 }
 
@@ -515,6 +548,7 @@ bool MainWindow::kick(double amplitude, double width_s) {
 void MainWindow::takeAppliedChanges() {
   if (!changes_.record(live_.takeApplied(), current_)) return;
   params_->setScenario(changes_.inForce());
+  history_->sync(changes_.inForce());
   updatePresetSelection();
   updateTitle();
 }
@@ -532,6 +566,8 @@ bool MainWindow::setScenario(const Scenario& s, const QString& sourceDescription
   debounce_.stop();
   params_->setScenario(s);
   params_->setError({});
+  if (haveRun_) history_->recordLoad(s, sourceDescription);  // the first scenario is where the history starts
+  else history_->sync(s, sourceDescription);
   current_ = withMode(s);
   source_ = sourceDescription;
   sourceScenario_ = s;
@@ -594,6 +630,7 @@ void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const Q
     }
   }
   params_->setScenario(s);
+  history_->recordEdit();
   applyParameters();
 }
 
@@ -611,7 +648,7 @@ void MainWindow::startRun() {
   std::vector<QString> labels;
   for (const Variant& v : comparison_.variants) {
     sides.push_back(v.scenario);
-    labels.push_back(utf8(v.label));
+    labels.push_back(coreText(v.label));
   }
   changes_.reset(current_);
   const std::uint64_t generation = worker_->start(sides, speed_);

@@ -35,8 +35,10 @@ class HelpPanel;
 class KickControl;
 class MapView;
 class MetricsPanel;
+class ParameterHistory;
 class ParameterPanel;
 class PlotPanel;
+class Presentation;
 class RunWorker;
 
 class MainWindow : public QMainWindow {
@@ -92,6 +94,8 @@ class MainWindow : public QMainWindow {
 
   // What tests (and screenshots) look at.
   const Scenario& scenario() const { return current_; }  // the scenario of the current run
+  const Options& options() const { return options_; }
+  const QString& sourceDescription() const { return source_; }
   const LiveRun& liveRun() const { return live_; }
   bool isRunActive() const { return live_.active(); }     // streaming (also while paused)
   // The run has ended and every plot shows all of it (runFinished has been emitted).
@@ -107,6 +111,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock() const { return helpDock_; }
   MapView* mapView() const { return map_; }
   QDockWidget* mapDock() const { return mapDock_; }
+  Presentation* presentation() const { return presentation_; }  // ui/presentation.h
+  ParameterHistory* history() const { return history_; }        // undo and redo, ui/undo.h
 
  signals:
   void runStarted(quint64 generation);
@@ -185,6 +191,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* helpDock_ = nullptr;
   MapView* map_ = nullptr;
   QDockWidget* mapDock_ = nullptr;
+  Presentation* presentation_ = nullptr;
+  ParameterHistory* history_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QLabel* readoutLabel_ = nullptr;

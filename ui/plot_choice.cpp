@@ -1,9 +1,9 @@
 #include "ui/plot_choice.h"
 
-#include <algorithm>
-
 #include <QCoreApplication>
 #include <QStringList>
+
+#include "ui/plot_list.h"
 
 namespace fpi::ui {
 namespace {
@@ -14,40 +14,25 @@ QString nameOf(Figure f) {
 
 }  // namespace
 
-QString validPlotNames() {
-  QStringList names;
-  for (Figure f : kFigures) names << nameOf(f);
-  names << QStringLiteral("all");
-  return names.join(QStringLiteral(", "));
-}
-
-QString plotListText(const std::vector<Figure>& figures) {
+QString figureListText(const std::vector<Figure>& figures) {
   QStringList names;
   for (Figure f : figures) names << nameOf(f);
   return names.join(QLatin1Char(','));
 }
 
-std::optional<std::vector<Figure>> parsePlotList(const QString& list, QString* error) {
-  auto fail = [&](const QString& why) -> std::optional<std::vector<Figure>> {
-    if (error) *error = why;
-    return std::nullopt;
-  };
+std::optional<std::vector<Figure>> parseFigureList(const QString& list, QString* error) {
+  if (list.trimmed().compare(QLatin1String("all"), Qt::CaseInsensitive) == 0)
+    return std::vector<Figure>(kFigures.begin(), kFigures.end());
+  const auto names = parsePlotList(list, error);
+  if (!names) return std::nullopt;
   std::vector<Figure> out;
-  if (list.trimmed().isEmpty())
-    return fail(QCoreApplication::translate("PlotChoice", "no plot named (valid: %1)").arg(validPlotNames()));
-  for (const QString& raw : list.split(QLatin1Char(','))) {
-    const QString name = raw.trimmed().toLower();
-    std::vector<Figure> named;
-    if (name == QLatin1String("all")) named.assign(kFigures.begin(), kFigures.end());
+  for (const QString& name : *names) {
+    bool found = false;
     for (Figure f : kFigures)
-      if (name == nameOf(f)) named.push_back(f);
-    if (named.empty())
-      return fail(QCoreApplication::translate("PlotChoice", "unknown plot '%1' (valid: %2)")
-                      .arg(raw.trimmed(), validPlotNames()));
-    for (Figure f : named) {
-      if (std::find(out.begin(), out.end(), f) != out.end())
-        return fail(QCoreApplication::translate("PlotChoice", "plot '%1' named twice").arg(nameOf(f)));
-      out.push_back(f);
+      if (name == nameOf(f)) out.push_back(f), found = true;
+    if (!found) {
+      if (error) *error = QCoreApplication::translate("fpisim", "the plot '%1' is not one an animation can draw").arg(name);
+      return std::nullopt;
     }
   }
   return out;

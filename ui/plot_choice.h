@@ -1,6 +1,7 @@
 #pragma once
-// A choice of figures by name, as the command line gives it: "trajectory,phase", "all".
-// The names are those of figureName() (the file stems of the exported figures).
+// The figures an animation draws, chosen by name as --plots gives them
+// ("trajectory,phase", "all"): the names and parser of ui/plot_list.h, mapped to the
+// figures of ui/figures.h.
 
 #include <optional>
 #include <vector>
@@ -11,16 +12,12 @@
 
 namespace fpi::ui {
 
-// The figures of a comma-separated list, in the order given; "all" stands for the six.
-// Names are case-insensitive and may have spaces around them. Returns nothing and sets
-// *error (naming the bad entry and the valid names) for an empty list, an unknown name
-// or a name given twice.
-std::optional<std::vector<Figure>> parsePlotList(const QString& list, QString* error = nullptr);
+// The figures of a comma-separated list of plotNames(), in the order given; "all"
+// stands for the six. nullopt with *error (naming the bad entry) for what parsePlotList
+// refuses and for a plot that is not one of the six figures.
+std::optional<std::vector<Figure>> parseFigureList(const QString& list, QString* error = nullptr);
 
-// "trajectory,phase": the list that parsePlotList reads back.
-QString plotListText(const std::vector<Figure>& figures);
-
-// "trajectory, phase, accelerations, control, rotation, error, all"
-QString validPlotNames();
+// "trajectory,phase": the list that parseFigureList reads back.
+QString figureListText(const std::vector<Figure>& figures);
 
 }  // namespace fpi::ui

@@ -81,6 +81,32 @@ add_test(NAME ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow
 set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES
   TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 
+# The Hungarian translation: the Language menu, and the translations of core's texts.
+add_executable(fpi_language_tests test_language.cpp)
+set_target_properties(fpi_language_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_language_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_language_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_language_tests ui.language 60
+    everyTextOfCoreHasAHungarianTranslation
+    unknownLanguageIsRefused
+    menuSwitchesTheWindowToHungarianAndBack
+    languageSetBeforeTheWindowOpens
+    helpPagesHaveTheSameSectionsInBothLanguages
+    reviewScreenshotsInHungarian)
+# The committed translations/fpilab_hu.ts: complete, and up to date with the sources
+# (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what
+# tools/core_strings.cpp writes).
+add_test(NAME translations.complete
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_check.py
+          ${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts)
+add_test(NAME translations.upToDate
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/translations_check.py
+          ${PROJECT_SOURCE_DIR}/translations/fpilab_hu.ts --lupdate $<TARGET_FILE:Qt6::lupdate>
+          --source-dir ${PROJECT_SOURCE_DIR} --core-strings $<TARGET_FILE:fpi_core_strings>
+          --work ${CMAKE_CURRENT_BINARY_DIR}/translations-check)
+set_tests_properties(translations.complete translations.upToDate PROPERTIES TIMEOUT 60 LABELS ui)
+
 # The real executable's --screenshot (SPEC.md §7), offscreen.
 if(TARGET fpisim)
   add_test(NAME ui.window.screenshotCommandLine
@@ -102,7 +128,7 @@ fpi_add_qt_test_cases(fpi_gui_animation_tests ui.window.animation 60
 
 # ---- the stability map in the window, the window against the core, and the stress ---
 # One executable each; each Qt Test function is a CTest test of its own.
-foreach(exe IN ITEMS map_view determinism stress beyond_window)
+foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo)
   add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
   set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -126,6 +152,17 @@ fpi_add_qt_test_cases(fpi_gui_beyond_window_tests ui.window.beyond 60
     liveChangeBecomesAnEventAndTheSavedScenarioReproducesTheRun
     aChangeOfAnUnpacedOrFinishedRunRestartsIt
     threeControllersShareNoiseAndDivideByTheNonAdaptive)
+fpi_add_qt_test_cases(fpi_gui_presentation_tests ui.window.presentation 60
+    fontsAndLinesOfPlotsAndPanelsAreScaled
+    onlyTheChosenPlotsAreShownInTheirLayoutAndPages
+    aPlotAddedLaterCanBeChosenAndScaled
+    choicesAreRememberedBetweenSessions
+    f11GoesFullScreenAndBack)
+fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
+    aSliderDragIsOneStepThatNamesTheChange
+    aPresetLoadIsOneStepBackToTheWholeScenario
+    kindsEventsAndMapCellsAreNamedSteps
+    undoDuringAPacedRunIsALiveChange)
 add_dependencies(fpi_threads_tests fpi_gui_stress_tests)
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES

@@ -77,24 +77,23 @@ TEST(Animation, FrameCountIsTheDurationTimesTheFrameRateOverTheSpeedRoundedUp) {
 }
 
 TEST(Animation, PlotListsNameFiguresOrAllAndRefuseWhatIsNoFigure) {
-  const auto two = parsePlotList(QStringLiteral("trajectory,phase"));
+  const auto two = parseFigureList(QStringLiteral("trajectory,phase"));
   ASSERT_TRUE(two);
   EXPECT_EQ(*two, (std::vector<Figure>{Figure::Trajectory, Figure::Phase}));
-  const auto spaced = parsePlotList(QStringLiteral(" Error , control"));
+  const auto spaced = parseFigureList(QStringLiteral(" Error , control"));
   ASSERT_TRUE(spaced);
   EXPECT_EQ(*spaced, (std::vector<Figure>{Figure::Error, Figure::Control}));
-  const auto all = parsePlotList(QStringLiteral("all"));
+  const auto all = parseFigureList(QStringLiteral("all"));
   ASSERT_TRUE(all);
   EXPECT_EQ(all->size(), 6u);
-  EXPECT_EQ(plotListText(*all), QStringLiteral("trajectory,phase,accelerations,control,rotation,error"));
+  EXPECT_EQ(figureListText(*all), QStringLiteral("trajectory,phase,accelerations,control,rotation,error"));
   QString error;
-  EXPECT_FALSE(parsePlotList(QStringLiteral("trajectory,foo"), &error));
-  EXPECT_TRUE(error.contains(QStringLiteral("'foo'")) && error.contains(QStringLiteral("rotation")))
-      << error.toStdString();
-  EXPECT_FALSE(parsePlotList(QStringLiteral("phase,phase"), &error));
-  EXPECT_FALSE(parsePlotList(QStringLiteral("all,error"), &error));
-  EXPECT_FALSE(parsePlotList(QStringLiteral(""), &error));
-  EXPECT_FALSE(parsePlotList(QStringLiteral("trajectory,"), &error));
+  EXPECT_FALSE(parseFigureList(QStringLiteral("trajectory,foo"), &error));
+  EXPECT_TRUE(error.contains(QStringLiteral("'foo'")) && error.contains(QStringLiteral("rotation"))) << error.toStdString();
+  EXPECT_FALSE(parseFigureList(QStringLiteral("phase,phase"), &error));
+  EXPECT_FALSE(parseFigureList(QStringLiteral("all,error"), &error));
+  EXPECT_FALSE(parseFigureList(QStringLiteral(""), &error));
+  EXPECT_FALSE(parseFigureList(QStringLiteral("trajectory,"), &error));
 }
 
 // 2 s at 10 frames/s and speed 1: 20 frames of 10 cs, looping, 480 × 270; each frame
