@@ -1242,7 +1242,7 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
     </message>
     <message>
         <source>With --presentation: the plots shown, comma-separated, of %1 (default all). With --animate: the figures animated, of the same names or all (default trajectory,phase).</source>
-        <translation>A --presentation mellett: a megjelenített ábrák vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind). A --animate mellett: az animált grafikonok, ugyanezekkel a nevekkel vagy all (alapértelmezés: trajectory,phase).</translation>
+        <translation>A --presentation mellett: a megjelenített grafikonok vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind). A --animate mellett: az animált grafikonok, ugyanezekkel a nevekkel vagy all (alapértelmezés: trajectory,phase).</translation>
     </message>
 </context>
 <context>
