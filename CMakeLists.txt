@@ -19,6 +19,9 @@ endif()
 option(FPI_BUILD_GUI "Build the Qt window, the figures and the fpisim executable" ON)
 option(FPI_BUILD_TESTS "Build the test suite" ON)
 option(FPI_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+set(FPI_WITH_FFMPEG AUTO CACHE STRING
+    "MP4 animations through FFmpeg's libavformat, libavcodec, libswscale: AUTO (when found), ON (required), OFF")
+set_property(CACHE FPI_WITH_FFMPEG PROPERTY STRINGS AUTO ON OFF)
 option(FPI_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # The Python module fpilab, for Debian's python3 (the one that python3-numpy and
@@ -44,6 +47,7 @@ add_subdirectory(core)
 if(FPI_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test LinguistTools)
   find_package(QCustomPlotQt6 REQUIRED)
+  find_package(GIF 5 REQUIRED)  # giflib: the animated GIFs of ui/animation.h
   add_subdirectory(ui)
   add_subdirectory(app)
 endif()

@@ -5,11 +5,13 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDir>
 #include <QFileInfo>
 
 #include "app/sweep_shards.h"
 #include "core/keys.h"
 #include "core/presets.h"
+#include "ui/plot_choice.h"
 #include "ui/plot_list.h"
 #include "ui/presentation.h"
 
@@ -32,6 +34,64 @@ bool parseSize(const QString& text, int& w, int& h) {
   w = parts[0].toInt(&okW);
   h = parts[1].toInt(&okH);
   return okW && okH && w >= 200 && h >= 150 && w <= 10000 && h <= 10000;
+}
+
+// The context of this file's translations.
+class Cli {
+  Q_DECLARE_TR_FUNCTIONS(fpisim)
+};
+
+// --animate FILE and the options that shape it; the message names the option at fault.
+std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Options& o) {
+  o.animatePath = parser.value("animate");
+  const QString& path = o.animatePath;
+  for (const char* other : {"sweep", "paper-report", "merge-sweep", "shard", "compare", "compare-list"})
+    if (parser.isSet(other))
+      return Cli::tr("--animate draws one run; it excludes --%1").arg(QString(other) == "compare-list" ? "compare" : other);
+  const auto format = ui::animationFormatOf(path);
+  if (!format) return Cli::tr("--animate: '%1' is neither a .gif nor an .mp4 file").arg(path);
+  const QFileInfo target(path);
+  if (target.isDir()) return Cli::tr("--animate: '%1' is a directory").arg(path);
+  if (!target.absoluteDir().exists())
+    return Cli::tr("--animate: the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath()));
+  ui::AnimationSettings& a = o.animation;
+  if (parser.isSet("plots")) {
+    QString error;
+    const auto chosen = ui::parseFigureList(parser.value("plots"), &error);
+    if (!chosen) return "--plots: " + error;
+    a.plots = *chosen;
+  }
+  if (parser.isSet("fps")) {
+    bool ok = false;
+    a.fps = parser.value("fps").toInt(&ok);
+    if (!ok || a.fps < 1)
+      return Cli::tr("--fps must be a whole number of frames per second, at least 1, got '%1'").arg(parser.value("fps"));
+  }
+  if (parser.isSet("speed")) {
+    bool ok = false;
+    a.speed = parser.value("speed").toDouble(&ok);
+    if (!ok) return Cli::tr("--speed must be a number (simulated seconds per second), got '%1'").arg(parser.value("speed"));
+  }
+  if (parser.isSet("animate-size")) {
+    const auto parts = parser.value("animate-size").toLower().split('x');
+    bool okW = false, okH = false;
+    if (parts.size() == 2) a.maxWidth = parts[0].toInt(&okW), a.maxHeight = parts[1].toInt(&okH);
+    if (!okW || !okH) return Cli::tr("--animate-size must be WxH in pixels, got '%1'").arg(parser.value("animate-size"));
+  }
+  if (const auto problem = ui::animationSettingsProblem(a, *format, o.scenario.duration_s)) {
+    using F = ui::AnimationProblem::Field;
+    const char* option = "--animate";
+    switch (problem->field) {
+      case F::Format: option = "--animate"; break;
+      case F::Plots: option = "--plots"; break;
+      case F::Fps: option = "--fps"; break;
+      case F::Speed: option = "--speed"; break;
+      case F::Size: option = "--animate-size"; break;
+      case F::Frames: return Cli::tr("--speed and --fps: %1").arg(problem->message);
+    }
+    return QString(option) + ": " + problem->message;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -89,7 +149,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                         "(default: the system's, or the one the window's menu chose).", "LANG");
   const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
                                                        "write a reproduction report DIR/index.html.");
-  auto tr = [](const char* text) { return QCoreApplication::translate("fpisim", text); };
+  // lupdate files the tr() of this namespace under "fpi::app": the same context here.
+  auto tr = [](const char* text) { return QCoreApplication::translate("fpi::app", text); };
   const QCommandLineOption presentation(
       "presentation", tr("The window or --screenshot: start in presentation mode (full screen; F11 in the window) with "
                          "every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2)."),
@@ -97,15 +158,26 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   const QCommandLineOption layout("layout", tr("With --presentation: N plots to a screen, 1, 2, 4 or 6 (default 4); "
                                                "more plots than fit go on pages (Page Down, Page Up)."), "N");
   const QCommandLineOption plots(
-      "plots", tr("With --presentation: the plots shown, comma-separated, of %1 (default all).")
+      "plots", tr("With --presentation: the plots shown, comma-separated, of %1 (default all). With --animate: the "
+                  "figures animated, of the same names or all (default trajectory,phase).")
                    .arg(fpi::ui::plotNames().join(", ")),
       "LIST");
   const QCommandLineOption page("page", tr("With --presentation: start on page N of the plots (from 1)."), "N");
   const QCommandLineOption screenshotSize("screenshot-size",
                                           tr("With --screenshot: the window's size in pixels (default 1600x1000)."), "WxH");
+  const QCommandLineOption animate(
+      "animate", Cli::tr("With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with "
+                         "FFmpeg); --out is then optional."),
+      "FILE");
+  const QCommandLineOption fps(
+      "fps", Cli::tr("With --animate: frames per second (default 15 for GIF, 25 for MP4; GIF at most 50)."), "N");
+  const QCommandLineOption speed(
+      "speed", Cli::tr("With --animate: simulated seconds per second of animation (default 1)."), "X");
+  const QCommandLineOption animateSize(
+      "animate-size", Cli::tr("With --animate: the frame size in pixels, at most 3840x2160 (default 960x540)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      screenshotSize, presentation, layout, plots, page, compare, compareList, sweep, jobs, yes, csvStride,
-                     csvWindow, paperReport, twin, lang});
+                     csvWindow, paperReport, twin, lang, animate, fps, speed, animateSize});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -153,18 +225,28 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
+  for (const auto* opt : {&fps, &speed, &animateSize})
+    if (!parser.isSet(animate) && parser.isSet(*opt))
+      return usageError(Cli::tr("--%1 needs --animate").arg(opt->names().constLast()));
+  if (parser.isSet(animate) && !isHeadless)
+    return usageError(Cli::tr("--animate needs --headless (in the window: File, Export animation)"));
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
       return usageError("--" + opt->names().constLast() + " needs --headless");
-  for (const auto* opt : {&presentation, &layout, &plots, &page, &screenshotSize})
+  for (const auto* opt : {&presentation, &layout, &page, &screenshotSize})
     if (isHeadless && parser.isSet(*opt))
       return usageError(tr("--%1 is for the window and --screenshot, not --headless").arg(opt->names().constLast()));
-  for (const auto* opt : {&layout, &plots, &page})
+  if (isHeadless && parser.isSet(plots) && !parser.isSet(animate))
+    return usageError(Cli::tr("--plots needs --animate with --headless (or --presentation in the window)"));
+  for (const auto* opt : {&layout, &page})
     if (!parser.isSet(presentation) && parser.isSet(*opt))
       return usageError(tr("--%1 needs --presentation").arg(opt->names().constLast()));
+  if (!isHeadless && parser.isSet(plots) && !parser.isSet(presentation))
+    return usageError(tr("--%1 needs --presentation").arg(plots.names().constLast()));
   if (parser.isSet(screenshotSize) && !isScreenshot) return usageError(tr("--screenshot-size needs --screenshot"));
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
-                          &presentation, &layout, &plots, &page, &screenshotSize, &lang})
+                          &presentation, &layout, &plots, &page, &screenshotSize, &lang, &animate, &fps, &speed,
+                          &animateSize})
     if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
   if (parser.isSet(lang)) {
@@ -224,7 +306,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (!ok || !fpi::ui::isPlotsPerScreen(o.plotsPerScreen))
       return usageError(tr("--layout must be 1, 2, 4 or 6 plots to a screen, got '%1'").arg(parser.value(layout)));
   }
-  if (parser.isSet(plots)) {
+  if (parser.isSet(plots) && parser.isSet(presentation)) {  // --animate reads its own (readAnimationOptions)
     QString why;
     const auto list = fpi::ui::parsePlotList(parser.value(plots), &why);
     if (!list) return usageError(tr("--plots: %1").arg(why));
@@ -253,7 +335,15 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError("--screenshot needs a file name ending in .png, got '" + o.screenshotPath + "'");
   }
 
-  if (isHeadless) {
+  if (isHeadless && parser.isSet(animate)) {
+    if (const auto error = readAnimationOptions(parser, o)) return usageError(*error);
+    if (!parser.isSet(out)) {
+      for (const auto* opt : {&formats, &imageSize, &csvStride, &csvWindow})
+        if (parser.isSet(*opt)) return usageError(Cli::tr("--%1 needs --out DIR").arg(opt->names().constLast()));
+      o.formats = OutputFormats{false, false, false, false, false};
+    }
+  }
+  if (isHeadless && !(parser.isSet(animate) && !parser.isSet(out))) {
     if (!parser.isSet(out))
       return usageError(QString(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless") + " needs --out DIR");
     o.outDir = parser.value(out);

@@ -12,6 +12,7 @@
 #include "core/scenario.h"
 #include "core/sweep.h"
 #include "core/trajectory_csv.h"
+#include "ui/animation.h"
 
 namespace fpi::app {
 
@@ -46,6 +47,8 @@ struct Options {
   CsvRowSelection csvRows;          // --csv-stride, --csv-window
   QString language;                 // --lang: "hu", "en"; empty: the system's (or the window's saved choice)
   bool keepRows = false;            // exportRun keeps the rows for figures its caller draws (the report)
+  QString animatePath;              // --animate FILE.gif|FILE.mp4 (with --headless; --out then optional)
+  ui::AnimationSettings animation;  // --plots, --fps, --speed, --animate-size
   // --presentation SCALE (the window and --screenshot), with --layout, --plots, --page.
   std::optional<double> presentationScale;
   int plotsPerScreen = 4;

@@ -2,6 +2,159 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="hu_HU">
 <context>
+    <name>Animate</name>
+    <message>
+        <source>fpisim: interrupted after %1 cycles, before the animation: no animation written</source>
+        <translation>fpisim: megszakítva %1 ciklus után, az animáció előtt: animáció nem készült</translation>
+    </message>
+    <message>
+        <source>fpisim: interrupted after %1 cycles, before the animation: no animation written (the cycles computed are in --out)</source>
+        <translation>fpisim: megszakítva %1 ciklus után, az animáció előtt: animáció nem készült (a kiszámolt ciklusok a --out könyvtárban vannak)</translation>
+    </message>
+    <message>
+        <source>fpisim: interrupted before the first frame: no animation written</source>
+        <translation>fpisim: megszakítva az első képkocka előtt: animáció nem készült</translation>
+    </message>
+    <message>
+        <source>fpisim: interrupted: the first %1 of %2 frames (t = 0 to %3 s) are written to %4</source>
+        <translation>fpisim: megszakítva: a(z) %2 képkockából az első %1 (t = 0 … %3 s) ide került: %4</translation>
+    </message>
+    <message>
+        <source>%1 (%2): %3, %4 cycles</source>
+        <translation>%1 (%2): %3, %4 ciklus</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergált</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>lefutott</translation>
+    </message>
+    <message>
+        <source>animation: %1 frames of %2x%3 at %4 frames/s, speed %5 (%6 s): written to %7</source>
+        <translation>animáció: %1 képkocka, %2x%3, %4 képkocka/s, sebesség %5 (%6 s): ide került: %7</translation>
+    </message>
+</context>
+<context>
+    <name>Animation</name>
+    <message>
+        <source>MP4 needs FFmpeg&apos;s libraries, which this build of FPI Lab was made without; write a .gif</source>
+        <translation>az MP4-hez az FFmpeg könyvtárai kellenek, amelyek nélkül ez az FPI Lab készült; írjon .gif fájlt</translation>
+    </message>
+    <message>
+        <source>no plot chosen</source>
+        <translation>nincs kiválasztott grafikon</translation>
+    </message>
+    <message>
+        <source>the frame rate must be from 1 to %1 frames a second%2, got %3</source>
+        <translation>a képkockasebesség 1 és %1 képkocka/s között lehet%2, a megadott érték %3</translation>
+    </message>
+    <message>
+        <source> for a GIF</source>
+        <translation> GIF esetén</translation>
+    </message>
+    <message>
+        <source>the speed (simulated seconds per second) must be above 0 and at most %1, got %2</source>
+        <translation>a sebesség (szimulált másodperc másodpercenként) 0-nál nagyobb és legfeljebb %1 lehet, a megadott érték %2</translation>
+    </message>
+    <message>
+        <source>the size must be from %1×%2 to %3×%4 pixels, got %5×%6</source>
+        <translation>a méret %1×%2 és %3×%4 képpont között lehet, a megadott érték %5×%6</translation>
+    </message>
+    <message>
+        <source>%1 s at speed %2 and %3 frames a second would be %4 frames, more than %5: raise the speed or lower the frame rate</source>
+        <translation>%1 s %2 sebességgel és %3 képkocka/s mellett %4 képkocka lenne, több mint %5: növelje a sebességet vagy csökkentse a képkockasebességet</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nem írható: &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <source>an animation is a .gif or an .mp4 file</source>
+        <translation>az animáció .gif vagy .mp4 fájl lehet</translation>
+    </message>
+    <message>
+        <source>drawing needs a QApplication</source>
+        <translation>a rajzoláshoz QApplication kell</translation>
+    </message>
+    <message>
+        <source>there is no run to animate</source>
+        <translation>nincs animálható futás</translation>
+    </message>
+    <message>
+        <source>the directory &apos;%1&apos; does not exist</source>
+        <translation>a(z) &apos;%1&apos; mappa nem létezik</translation>
+    </message>
+    <message>
+        <source>it is a directory</source>
+        <translation>ez egy mappa</translation>
+    </message>
+</context>
+<context>
+    <name>AnimationDialog</name>
+    <message>
+        <source>Export animation</source>
+        <translation>Animáció exportálása</translation>
+    </message>
+    <message>
+        <source>default (GIF %1, MP4 %2)</source>
+        <translation>alapértelmezett (GIF %1, MP4 %2)</translation>
+    </message>
+    <message>
+        <source> frames/s</source>
+        <translation> képkocka/s</translation>
+    </message>
+    <message>
+        <source> simulated s per s</source>
+        <translation> szimulált s másodpercenként</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Tallózás…</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Grafikonok</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>Képkockasebesség</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Sebesség</translation>
+    </message>
+    <message>
+        <source>Size at most (px)</source>
+        <translation>Legnagyobb méret (képpont)</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Mentés ide</translation>
+    </message>
+    <message>
+        <source>GIF animation (*.gif);;MP4 video (*.mp4)</source>
+        <translation>GIF-animáció (*.gif);;MP4-videó (*.mp4)</translation>
+    </message>
+    <message>
+        <source>GIF animation (*.gif)</source>
+        <translation>GIF-animáció (*.gif)</translation>
+    </message>
+    <message>
+        <source>the animation was not written</source>
+        <translation>az animáció nem készült el</translation>
+    </message>
+    <message>
+        <source>Drawing the animation…</source>
+        <translation>Az animáció rajzolása…</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Leállítás</translation>
+    </message>
+</context>
+<context>
     <name>BufferFigure</name>
     <message>
         <source>O = F</source>
@@ -677,6 +830,30 @@ X = D, nincs forgatás</translation>
         <source>Buffer view</source>
         <translation>Puffernézet</translation>
     </message>
+    <message>
+        <source>Export &amp;animation…</source>
+        <translation>&amp;Animáció exportálása…</translation>
+    </message>
+    <message>
+        <source>Write the run as it unfolds as an animated GIF or a video</source>
+        <translation>A futás kibontakozása animált GIF-ként vagy videóként</translation>
+    </message>
+    <message>
+        <source>the run is still going: wait until it ends, or pause or stop it</source>
+        <translation>a futás még tart: várja meg a végét, vagy szüneteltesse, illetve állítsa le</translation>
+    </message>
+    <message>
+        <source>stopped before the first frame: no animation written</source>
+        <translation>leállítva az első képkocka előtt: animáció nem készült</translation>
+    </message>
+    <message>
+        <source>Stopped: the first %1 of %2 frames written to %3</source>
+        <translation>Leállítva: a(z) %2 képkockából az első %1 ide került: %3</translation>
+    </message>
+    <message>
+        <source>Animation of %1 frames written to %2</source>
+        <translation>%1 képkockás animáció ide került: %2</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -1186,10 +1363,6 @@ X = D, nincs forgatás</translation>
         <translation>A --presentation mellett: N grafikon képernyőnként, 1, 2, 4 vagy 6 (alapértelmezés 4); ami nem fér el, további oldalakra kerül (Page Down, Page Up).</translation>
     </message>
     <message>
-        <source>With --presentation: the plots shown, comma-separated, of %1 (default all).</source>
-        <translation>A --presentation mellett: a megjelenített grafikonok vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind).</translation>
-    </message>
-    <message>
         <source>With --presentation: start on page N of the plots (from 1).</source>
         <translation>A --presentation mellett: indulás a grafikonok N. oldalán (1-től).</translation>
     </message>
@@ -1236,6 +1409,10 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
     <message>
         <source>--screenshot-size must be WxH with 200 &lt;= W, 150 &lt;= H, both &lt;= 10000, got &apos;%1&apos;</source>
         <translation>a --screenshot-size WxH alakú legyen, 200 &lt;= W, 150 &lt;= H, mindkettő &lt;= 10000, kapott érték: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>With --presentation: the plots shown, comma-separated, of %1 (default all). With --animate: the figures animated, of the same names or all (default trajectory,phase).</source>
+        <translation>A --presentation mellett: a megjelenített grafikonok vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind). A --animate mellett: az animált grafikonok, ugyanezekkel a nevekkel vagy all (alapértelmezés: trajectory,phase).</translation>
     </message>
 </context>
 <context>
@@ -2591,6 +2768,74 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
     <message>
         <source>plot &apos;%1&apos; named twice</source>
         <translation>a(z) &apos;%1&apos; grafikon kétszer szerepel</translation>
+    </message>
+    <message>
+        <source>the plot &apos;%1&apos; is not one an animation can draw</source>
+        <translation>a(z) &apos;%1&apos; grafikont animáció nem rajzolhatja</translation>
+    </message>
+    <message>
+        <source>--animate draws one run; it excludes --%1</source>
+        <translation>a --animate egy futást rajzol; nem adható meg mellé: --%1</translation>
+    </message>
+    <message>
+        <source>--animate: &apos;%1&apos; is neither a .gif nor an .mp4 file</source>
+        <translation>--animate: &apos;%1&apos; se nem .gif, se nem .mp4 fájl</translation>
+    </message>
+    <message>
+        <source>--animate: &apos;%1&apos; is a directory</source>
+        <translation>--animate: &apos;%1&apos; egy könyvtár</translation>
+    </message>
+    <message>
+        <source>--animate: the directory &apos;%1&apos; does not exist</source>
+        <translation>--animate: a(z) &apos;%1&apos; könyvtár nem létezik</translation>
+    </message>
+    <message>
+        <source>--fps must be a whole number of frames per second, at least 1, got &apos;%1&apos;</source>
+        <translation>a --fps legalább 1 egész képkocka/s lehet, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--speed must be a number (simulated seconds per second), got &apos;%1&apos;</source>
+        <translation>a --speed szám kell legyen (szimulált másodperc másodpercenként), a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--animate-size must be WxH in pixels, got &apos;%1&apos;</source>
+        <translation>a --animate-size SZxM alakú képpontméret, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--speed and --fps: %1</source>
+        <translation>--speed és --fps: %1</translation>
+    </message>
+    <message>
+        <source>With --headless: write the run as it unfolds to FILE.gif (or FILE.mp4 when built with FFmpeg); --out is then optional.</source>
+        <translation>A --headless mellett: a futás kibontakozása a FILE.gif (vagy FFmpeg-gel készült változatban a FILE.mp4) fájlba; a --out ekkor elhagyható.</translation>
+    </message>
+    <message>
+        <source>With --animate: frames per second (default 15 for GIF, 25 for MP4; GIF at most 50).</source>
+        <translation>A --animate mellett: képkocka másodpercenként (alapértelmezés GIF-nél 15, MP4-nél 25; GIF-nél legfeljebb 50).</translation>
+    </message>
+    <message>
+        <source>With --animate: simulated seconds per second of animation (default 1).</source>
+        <translation>A --animate mellett: szimulált másodperc az animáció egy másodpercére (alapértelmezés 1).</translation>
+    </message>
+    <message>
+        <source>With --animate: the frame size in pixels, at most 3840x2160 (default 960x540).</source>
+        <translation>A --animate mellett: a képkocka mérete képpontban, legfeljebb 3840x2160 (alapértelmezés 960x540).</translation>
+    </message>
+    <message>
+        <source>--%1 needs --animate</source>
+        <translation>a --%1 csak a --animate mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--animate needs --headless (in the window: File, Export animation)</source>
+        <translation>a --animate csak a --headless mellett adható meg (az ablakban: Fájl, Animáció exportálása)</translation>
+    </message>
+    <message>
+        <source>--plots needs --animate with --headless (or --presentation in the window)</source>
+        <translation>a --plots a --headless mellett csak a --animate-tel adható meg (az ablakban a --presentation-nel)</translation>
+    </message>
+    <message>
+        <source>--%1 needs --out DIR</source>
+        <translation>a --%1 csak a --out KÖNYVTÁR mellett adható meg</translation>
     </message>
 </context>
 </TS>
