@@ -21,6 +21,12 @@ namespace fpi::test {
 
 // Points QStandardPaths and QSettings at `dir`, so that no test reads or writes the
 // user's settings. Returns false when the directory could not be made.
+// With FPI_SCREENSHOT_DIR set, saves `w` there as NAME.png (for looking at, not checked).
+inline void saveIfAsked(QWidget& w, const QString& name) {
+  const QString dir = qEnvironmentVariable("FPI_SCREENSHOT_DIR");
+  if (!dir.isEmpty()) w.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
 inline bool isolateSettings(const QTemporaryDir& dir) {
   QStandardPaths::setTestModeEnabled(true);
   if (!dir.isValid()) return false;

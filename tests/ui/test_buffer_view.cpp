@@ -139,6 +139,7 @@ void BufferViewTest::followsTheRunAndPauseChoosesWithTheSlider() {
     QVERIFY(holds(view->plot(), shown.buffers.measured));
     QVERIFY(holds(view->plot(), shown.buffers.deformed));
   }
+  test::saveIfAsked(*w, QStringLiteral("buffer-following"));
 
   w->setPaused(true);
   QTRY_VERIFY_WITH_TIMEOUT(!view->following(), 2000);
@@ -158,6 +159,7 @@ void BufferViewTest::followsTheRunAndPauseChoosesWithTheSlider() {
   QVERIFY(holds(view->plot(), view->shown()->buffers.fitted));
   QVERIFY(anyContains(texts(view->plot()), QStringLiteral("cycle i = %1,").arg(k)));
   QCOMPARE(markedTime(w->plotPanel()->plot(Figure::Error)).value_or(-1.0), view->shown()->row.t());
+  test::saveIfAsked(*w, QStringLiteral("buffer-chosen"));
   view->slider()->setValue(view->slider()->maximum());
   QTRY_VERIFY_WITH_TIMEOUT(view->shownCycle() >= pausedAt, 5000);
 
