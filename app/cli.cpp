@@ -18,7 +18,20 @@
 namespace fpi::app {
 namespace {
 
-const char* const kUsageHint = " (see 'fpisim --help')";
+// Appended to a message of the parser (translated where it is used).
+const char* const kUsageHint = QT_TRANSLATE_NOOP("fpi::app", " (see 'fpisim --help')");
+
+// The texts of QCommandLineParser itself (its usage line and its errors), so that they
+// follow the language even where Qt's own translations (qtbase_hu.qm) are not installed.
+[[maybe_unused]] const char* const kParserTexts[] = {
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Usage: %1"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "[options]"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Options:"),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unknown option '%1'."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unknown options: %1."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Missing value after '%1'."),
+    QT_TRANSLATE_NOOP("QCommandLineParser", "Unexpected value after '%1'."),
+};
 
 ParseOutcome usageError(const QString& message) {
   ParseOutcome r;
@@ -107,50 +120,50 @@ QString presetListing() {
 }
 
 ParseOutcome parseCommandLine(const QStringList& args) {
-  QCommandLineParser parser;
-  parser.setApplicationDescription(
-      "FPI Lab: the fixed point iteration-based adaptive controller (abstract rotation of a buffer of "
-      "filtered positions) controlling a time-delayed van der Pol oscillator through an imprecise model.");
-  parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-  const QCommandLineOption help({"h", "help"}, "Show this help and exit.");
-  const QCommandLineOption version("version", "Show the version and exit.");
-  const QCommandLineOption preset("preset", "Start from the preset NAME (see --list-presets).", "NAME");
-  const QCommandLineOption scenario("scenario", "Start from the scenario file FILE (JSON).", "FILE");
-  const QCommandLineOption set("set", "Override one scenario key, e.g. controller.lambda_a=0.5 (repeatable).",
-                               "KEY=VALUE");
-  const QCommandLineOption headless("headless", "Run without a window and export into --out.");
-  const QCommandLineOption out("out", "Output directory of --headless (created if missing).", "DIR");
-  const QCommandLineOption formats("formats", "Comma-separated outputs of --headless: csv,json,png,svg,pdf "
-                                              "(default csv,json,png). Each image format writes the six plots and "
-                                              "buffer.<format>, the controller's buffers at the last cycle.", "LIST");
-  const QCommandLineOption imageSize("image-size", "Size of exported figures in pixels (default 1200x800).", "WxH");
-  const QCommandLineOption listPresets("list-presets", "List the presets with a line of description each.");
-  const QCommandLineOption screenshot("screenshot", "Open the window, let the run finish, save the window to FILE.png, "
-                                                    "exit.", "FILE.png");
-  const QCommandLineOption twin("twin", "The window: start with the adaptive controller and its non-adaptive twin "
-                                        "overlaid (same noise).");
-  const QCommandLineOption compare(
-      "compare", "Run several controllers on the same noise and events: adaptive and non-adaptive, or the list given "
-                 "after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, adaptive, "
-                 "abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; in the "
-                 "window, the controllers overlaid.");
-  QCommandLineOption compareList("compare-list", "", "LIST");
-  compareList.setFlags(QCommandLineOption::HiddenFromHelp);
-  const QCommandLineOption sweep("sweep", "With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
-                                          "(repeatable: every combination).", "SPEC");
-  const QCommandLineOption jobs("jobs", "Threads of --sweep (default: the number of cores).", "N");
-  const QCommandLineOption yes("yes", "Allow a sweep of more than 10000 combinations, and a trajectory.csv of more "
-                                      "than 2 GB.");
-  const QCommandLineOption csvStride("csv-stride", "With --headless: write every N-th cycle to trajectory.csv (and "
-                                                   "always the last row); the metrics use every cycle.", "N");
-  const QCommandLineOption csvWindow("csv-window", "With --headless: write only the rows with START <= t <= STOP (s) "
-                                                   "to trajectory.csv.", "START:STOP");
-  const QCommandLineOption lang("lang", "The language of the window, the figures and the report: hu or en "
-                                        "(default: the system's, or the one the window's menu chose).", "LANG");
-  const QCommandLineOption paperReport("paper-report", "With --headless: run the twelve presets of the seed paper and "
-                                                       "write a reproduction report DIR/index.html.");
   // lupdate files the tr() of this namespace under "fpi::app": the same context here.
   auto tr = [](const char* text) { return QCoreApplication::translate("fpi::app", text); };
+  QCommandLineParser parser;
+  parser.setApplicationDescription(tr(
+      "FPI Lab: the fixed point iteration-based adaptive controller (abstract rotation of a buffer of "
+      "filtered positions) controlling a time-delayed van der Pol oscillator through an imprecise model."));
+  parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+  const QCommandLineOption help({"h", "help"}, tr("Show this help and exit."));
+  const QCommandLineOption version("version", tr("Show the version and exit."));
+  const QCommandLineOption preset("preset", tr("Start from the preset NAME (see --list-presets)."), "NAME");
+  const QCommandLineOption scenario("scenario", tr("Start from the scenario file FILE (JSON)."), "FILE");
+  const QCommandLineOption set("set", tr("Override one scenario key, e.g. controller.lambda_a=0.5 (repeatable)."),
+                               "KEY=VALUE");
+  const QCommandLineOption headless("headless", tr("Run without a window and export into --out."));
+  const QCommandLineOption out("out", tr("Output directory of --headless (created if missing)."), "DIR");
+  const QCommandLineOption formats("formats", tr("Comma-separated outputs of --headless: csv,json,png,svg,pdf "
+                                              "(default csv,json,png). Each image format writes the six plots and "
+                                              "buffer.<format>, the controller's buffers at the last cycle."), "LIST");
+  const QCommandLineOption imageSize("image-size", tr("Size of exported figures in pixels (default 1200x800)."), "WxH");
+  const QCommandLineOption listPresets("list-presets", tr("List the presets with a line of description each."));
+  const QCommandLineOption screenshot("screenshot", tr("Open the window, let the run finish, save the window to FILE.png, "
+                                                    "exit."), "FILE.png");
+  const QCommandLineOption twin("twin", tr("The window: start with the adaptive controller and its non-adaptive twin "
+                                        "overlaid (same noise)."));
+  const QCommandLineOption compare(
+      "compare", tr("Run several controllers on the same noise and events: adaptive and non-adaptive, or the list "
+                    "given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, "
+                    "adaptive, abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; "
+                    "in the window, the controllers overlaid."));
+  QCommandLineOption compareList("compare-list", "", "LIST");
+  compareList.setFlags(QCommandLineOption::HiddenFromHelp);
+  const QCommandLineOption sweep("sweep", tr("With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
+                                          "(repeatable: every combination)."), "SPEC");
+  const QCommandLineOption jobs("jobs", tr("Threads of --sweep (default: the number of cores)."), "N");
+  const QCommandLineOption yes("yes", tr("Allow a sweep of more than 10000 combinations, and a trajectory.csv of more "
+                                      "than 2 GB."));
+  const QCommandLineOption csvStride("csv-stride", tr("With --headless: write every N-th cycle to trajectory.csv (and "
+                                                   "always the last row); the metrics use every cycle."), "N");
+  const QCommandLineOption csvWindow("csv-window", tr("With --headless: write only the rows with START <= t <= STOP (s) "
+                                                   "to trajectory.csv."), "START:STOP");
+  const QCommandLineOption lang("lang", tr("The language of the window, the figures and the report: hu or en "
+                                        "(default: the system's, or the one the window's menu chose)."), "LANG");
+  const QCommandLineOption paperReport("paper-report", tr("With --headless: run the twelve presets of the seed paper and "
+                                                       "write a reproduction report DIR/index.html."));
   const QCommandLineOption presentation(
       "presentation", tr("The window or --screenshot: start in presentation mode (full screen; F11 in the window) with "
                          "every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2)."),
@@ -187,25 +200,29 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     else if (argv[i].startsWith("--compare=")) argv[i] = "--compare-list=" + argv[i].mid(10);
   }
 
-  if (!parser.parse(QStringList{"fpisim"} + argv)) return usageError(parser.errorText() + kUsageHint);
+  if (!parser.parse(QStringList{"fpisim"} + argv)) return usageError(parser.errorText() + tr(kUsageHint));
   if (!parser.positionalArguments().isEmpty() && !parser.isSet("merge-sweep"))  // --merge-sweep DIR DIR...
-    return usageError("unexpected argument '" + parser.positionalArguments().first() + "'" + kUsageHint);
+    return usageError(tr("unexpected argument '%1'").arg(parser.positionalArguments().first()) + tr(kUsageHint));
 
   ParseOutcome r;
   if (parser.isSet(help)) {
     // QCommandLineParser takes the program's name from QCoreApplication, which does not
     // exist yet here, and so writes "<executable_name>".
+    // QCommandLineParser names the program by the path it was started with (or, without a
+    // QCoreApplication, "<executable_name>"): the usage line names it "fpisim".
     QString text = parser.helpText();
-    if (text.startsWith("Usage: ")) text.replace(7, text.indexOf(' ', 7) - 7, "fpisim");
+    text.replace(0, text.indexOf('\n'),
+                 QCoreApplication::translate("QCommandLineParser", "Usage: %1")
+                     .arg("fpisim " + QCoreApplication::translate("QCommandLineParser", "[options]")));
     r.output = text +
-               "\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
-               "(nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes "
-               "what it computed).\n" +
+               tr("\nExit status: 0 when the run was made (also when it diverged), 2 for bad input "
+                  "(nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes "
+                  "what it computed).\n") +
                tr("\nIn the window: Ctrl+Z and Ctrl+Shift+Z undo and redo every parameter change (a slider drag, a "
                   "loaded preset or file is one step; Edit menu); F11 switches presentation mode (View menu: scale, "
                   "plots per screen, plots shown; Page Down and Page Up flip pages).\n") +
-               "\nScenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist for "
-               "that plant or model kind only):\n" +
+               tr("\nScenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist "
+                  "for that plant or model kind only):\n") +
                QString::fromStdString(keyListing());
     return r;
   }
@@ -221,7 +238,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   Options o;
   const bool isHeadless = parser.isSet(headless) || parser.isSet("merge-sweep");  // a merge draws without a window
   const bool isScreenshot = parser.isSet(screenshot);
-  if (isHeadless && isScreenshot) return usageError("--headless and --screenshot exclude each other");
+  if (isHeadless && isScreenshot) return usageError(tr("--headless and --screenshot exclude each other"));
   o.mode = isHeadless ? Mode::Headless : isScreenshot ? Mode::Screenshot : Mode::Gui;
 
   // Options that belong to --headless only.
@@ -232,7 +249,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     return usageError(Cli::tr("--animate needs --headless (in the window: File, Export animation)"));
   for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
     if (!isHeadless && parser.isSet(*opt))
-      return usageError("--" + opt->names().constLast() + " needs --headless");
+      return usageError(tr("--%1 needs --headless").arg(opt->names().constLast()));
   for (const auto* opt : {&presentation, &layout, &page, &screenshotSize})
     if (isHeadless && parser.isSet(*opt))
       return usageError(tr("--%1 is for the window and --screenshot, not --headless").arg(opt->names().constLast()));
@@ -247,12 +264,12 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
                           &presentation, &layout, &plots, &page, &screenshotSize, &lang, &animate, &fps, &speed,
                           &animateSize})
-    if (parser.values(*opt).size() > 1) return usageError("--" + opt->names().constLast() + " given more than once");
-  if (parser.isSet(preset) && parser.isSet(scenario)) return usageError("give --preset or --scenario, not both");
+    if (parser.values(*opt).size() > 1) return usageError(tr("--%1 given more than once").arg(opt->names().constLast()));
+  if (parser.isSet(preset) && parser.isSet(scenario)) return usageError(tr("give --preset or --scenario, not both"));
   if (parser.isSet(lang)) {
     o.language = parser.value(lang);
     if (o.language != "hu" && o.language != "en")
-      return usageError("--lang must be hu or en, got '" + o.language + "'");
+      return usageError(tr("--lang must be hu or en, got '%1'").arg(o.language));
   }
 
   try {
@@ -278,12 +295,12 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     return usageError(QString::fromUtf8(e.what()));
   }
 
-  if (parser.isSet(twin) && isHeadless) return usageError("--twin is for the window; use --compare with --headless");
+  if (parser.isSet(twin) && isHeadless) return usageError(tr("--twin is for the window; use --compare with --headless"));
   if (parser.isSet(twin) && (parser.isSet(compare) || parser.isSet(compareList)))
-    return usageError("give --twin or --compare, not both");
+    return usageError(tr("give --twin or --compare, not both"));
   o.compare = parser.isSet(compare) || parser.isSet(compareList);
   o.compareList = parser.isSet(compareList);
-  if (parser.values(compareList).size() > 1) return usageError("--compare given more than once");
+  if (parser.values(compareList).size() > 1) return usageError(tr("--%1 given more than once").arg("compare"));
   try {
     if (o.compareList) o.controllers = parseControllerList(parser.value(compareList).toStdString());
     else if (o.compare || parser.isSet(twin)) o.controllers = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
@@ -332,7 +349,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   if (isScreenshot) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))
-      return usageError("--screenshot needs a file name ending in .png, got '" + o.screenshotPath + "'");
+      return usageError(tr("--screenshot needs a file name ending in .png, got '%1'").arg(o.screenshotPath));
   }
 
   if (isHeadless && parser.isSet(animate)) {
@@ -345,11 +362,11 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   }
   if (isHeadless && !(parser.isSet(animate) && !parser.isSet(out))) {
     if (!parser.isSet(out))
-      return usageError(QString(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless") + " needs --out DIR");
+      return usageError(tr("%1 needs --out DIR").arg(parser.isSet("merge-sweep") ? "--merge-sweep" : "--headless"));
     o.outDir = parser.value(out);
-    if (o.outDir.isEmpty()) return usageError("--out needs a directory name");
+    if (o.outDir.isEmpty()) return usageError(tr("--out needs a directory name"));
     const QFileInfo outInfo(o.outDir);
-    if (outInfo.exists() && !outInfo.isDir()) return usageError("--out '" + o.outDir + "' exists and is not a directory");
+    if (outInfo.exists() && !outInfo.isDir()) return usageError(tr("--out '%1' exists and is not a directory").arg(o.outDir));
     if (parser.isSet(formats)) {
       o.formats = OutputFormats{false, false, false, false, false};
       const auto list = parser.value(formats).split(',');
@@ -360,32 +377,32 @@ ParseOutcome parseCommandLine(const QStringList& args) {
         else if (f == "png") o.formats.png = true;
         else if (f == "svg") o.formats.svg = true;
         else if (f == "pdf") o.formats.pdf = true;
-        else return usageError("--formats: unknown format '" + raw + "' (valid: csv, json, png, svg, pdf)");
+        else return usageError(tr("--formats: unknown format '%1' (valid: csv, json, png, svg, pdf)").arg(raw));
       }
     }
     if (parser.isSet(imageSize) && !parseSize(parser.value(imageSize), o.imageWidth, o.imageHeight))
-      return usageError("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '" +
-                        parser.value(imageSize) + "'");
+      return usageError(tr("--image-size must be WxH with 200 <= W, 150 <= H, both <= 10000, got '%1'")
+                            .arg(parser.value(imageSize)));
     o.imageSizeGiven = parser.isSet(imageSize);
     o.paperReport = parser.isSet(paperReport);
     if (o.paperReport && (o.compare || !o.sweeps.empty() || o.scenarioGiven || parser.isSet(csvStride) ||
                           parser.isSet(csvWindow)))
-      return usageError("--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, "
-                        "--compare, --sweep, --csv-stride or --csv-window");
+      return usageError(tr("--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, "
+                           "--compare, --sweep, --csv-stride or --csv-window"));
     o.yes = parser.isSet(yes);
-    if (o.compare && !o.sweeps.empty()) return usageError("--compare and --sweep exclude each other");
+    if (o.compare && !o.sweeps.empty()) return usageError(tr("--compare and --sweep exclude each other"));
     for (const auto* opt : {&csvStride, &csvWindow}) {
       if (!parser.isSet(*opt)) continue;
       const QString name = "--" + opt->names().constLast();
-      if (!o.sweeps.empty()) return usageError(name + " selects rows of trajectory.csv, which --sweep does not write");
-      if (!o.formats.csv) return usageError(name + " selects rows of trajectory.csv: it needs csv in --formats");
+      if (!o.sweeps.empty()) return usageError(tr("%1 selects rows of trajectory.csv, which --sweep does not write").arg(name));
+      if (!o.formats.csv) return usageError(tr("%1 selects rows of trajectory.csv: it needs csv in --formats").arg(name));
     }
     if (parser.isSet(csvStride)) {
       bool ok = false;
       const qlonglong stride = parser.value(csvStride).toLongLong(&ok);
       if (!ok || stride < 1 || stride > kMaxCycles)
-        return usageError("--csv-stride must be an integer from 1 to " + QString::number(kMaxCycles) + ", got '" +
-                          parser.value(csvStride) + "'");
+        return usageError(tr("--csv-stride must be an integer from 1 to %1, got '%2'")
+                              .arg(QString::number(kMaxCycles), parser.value(csvStride)));
       o.csvRows.stride = stride;
     }
     if (parser.isSet(csvWindow)) {
@@ -395,21 +412,22 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       const double start = parts.size() == 2 ? parts[0].toDouble(&okStart) : 0.0;
       const double stop = parts.size() == 2 ? parts[1].toDouble(&okStop) : 0.0;
       if (!okStart || !okStop || !std::isfinite(start) || !std::isfinite(stop))
-        return usageError("--csv-window must be START:STOP, two finite times in seconds, got '" + text + "'");
-      if (start > stop) return usageError("--csv-window " + text + ": START must not be after STOP");
+        return usageError(tr("--csv-window must be START:STOP, two finite times in seconds, got '%1'").arg(text));
+      if (start > stop) return usageError(tr("--csv-window %1: START must not be after STOP").arg(text));
       o.csvRows.windowStart_s = start;
       o.csvRows.windowStop_s = stop;
       const std::int64_t cycles = o.scenario.cycleCount();
       if (csvRowCount(CsvRowSelection{1, start, stop}, cycles, o.scenario.cycleTime_s) == 0)
-        return usageError("--csv-window " + text + " holds no cycle of the run (t = 0 to " +
-                          QString::number(static_cast<double>(cycles - 1) * o.scenario.cycleTime_s, 'g', 10) + " s)");
+        return usageError(tr("--csv-window %1 holds no cycle of the run (t = 0 to %2 s)")
+                              .arg(text, QString::number(static_cast<double>(cycles - 1) * o.scenario.cycleTime_s,
+                                                         'g', 10)));
     }
     if (parser.isSet(jobs)) {
-      if (o.sweeps.empty()) return usageError("--jobs needs --sweep");
+      if (o.sweeps.empty()) return usageError(tr("--jobs needs --sweep"));
       bool ok = false;
       o.jobs = parser.value(jobs).toInt(&ok);
-      if (!ok || o.jobs < 1 || o.jobs > 256) return usageError("--jobs must be an integer from 1 to 256, got '" +
-                                                               parser.value(jobs) + "'");
+      if (!ok || o.jobs < 1 || o.jobs > 256) return usageError(
+                                                 tr("--jobs must be an integer from 1 to 256, got '%1'").arg(parser.value(jobs)));
     }
   }
   if (const auto error = readShardOptions(parser, o)) return usageError(*error);

@@ -38,6 +38,27 @@ void filterMessages(QtMsgType type, const QMessageLogContext& context, const QSt
   if (defaultHandler) defaultHandler(type, context, message);
 }
 
+// The language of the help and the messages of the command line: --lang (also "--lang=hu",
+// "-lang hu"), else the system's. Never the one the window's menu saved, so that the same
+// command line says the same on every account. An unknown --lang gives the system's here
+// and is refused by the parser.
+QString commandLineLanguage(const QStringList& args) {
+  for (int i = 0; i < args.size(); ++i) {
+    const QString& a = args[i];
+    if (a == QLatin1String("--")) break;
+    QString value;
+    if (a == QLatin1String("--lang") || a == QLatin1String("-lang")) {
+      if (i + 1 < args.size()) value = args[i + 1];
+    } else if (a.startsWith(QLatin1String("--lang=")) || a.startsWith(QLatin1String("-lang="))) {
+      value = a.mid(a.indexOf('=') + 1);
+    } else {
+      continue;
+    }
+    return fpi::ui::isLanguage(value) ? value : fpi::ui::systemLanguage();
+  }
+  return fpi::ui::systemLanguage();
+}
+
 bool hasDisplay() { return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY"); }
 
 }  // namespace
@@ -49,7 +70,15 @@ int main(int argc, char** argv) {
   QCoreApplication::setApplicationName("fpisim");
   QCoreApplication::setApplicationVersion(FPI_VERSION);
 
-  const fpi::app::ParseOutcome parsed = fpi::app::parseCommandLine(args);
+  // The translator needs an application to be installed in: a QCoreApplication for the
+  // parsing only, gone before the QApplication (which may need the platform chosen below).
+  fpi::app::ParseOutcome parsed;
+  {
+    int coreArgc = 1;
+    QCoreApplication parsing(coreArgc, argv);
+    fpi::ui::setLanguage(commandLineLanguage(args));
+    parsed = fpi::app::parseCommandLine(args);
+  }
   if (!parsed.options) {
     if (!parsed.output.isEmpty()) std::fputs(parsed.output.toLocal8Bit().constData(), stdout);
     if (!parsed.error.isEmpty()) std::fprintf(stderr, "%s\n", parsed.error.toLocal8Bit().constData());

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <QCoreApplication>
 #include <QRegularExpression>
 
 #include "app/headless.h"
@@ -15,15 +16,20 @@ namespace fpi::app {
 
 namespace fs = std::filesystem;
 
+// lupdate files the tr() of this namespace under "fpi::app", as in cli.cpp.
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("fpi::app", text); }
+}  // namespace
+
 QList<QCommandLineOption> shardOptions() {
   return {QCommandLineOption("shard",
-                             "With --sweep: run only the K-th of N interleaved slices of the combinations (K from 0 "
-                             "to N-1) and write DIR/sweep.part-K-of-N.csv; --merge-sweep joins the parts.",
+                             tr("With --sweep: run only the K-th of N interleaved slices of the combinations (K from 0 "
+                             "to N-1) and write DIR/sweep.part-K-of-N.csv; --merge-sweep joins the parts."),
                              "K/N"),
           QCommandLineOption("merge-sweep",
-                             "Join the parts sweep.part-K-of-N.csv found in DIR (and in any further directories "
+                             tr("Join the parts sweep.part-K-of-N.csv found in DIR (and in any further directories "
                              "given as arguments) into --out DIR: sweep.csv, as the unsharded sweep writes it, and "
-                             "its figures.",
+                             "its figures."),
                              "DIR")};
 }
 
@@ -32,18 +38,18 @@ std::optional<QString> readShardOptions(const QCommandLineParser& parser, Option
     for (const char* other : {"preset", "scenario", "set", "sweep", "compare", "paper-report", "shard", "jobs", "yes",
                               "screenshot", "twin"})
       if (parser.isSet(other))
-        return "--merge-sweep joins the parts' own sweep: give it no --" + QString::fromLatin1(other);
+        return tr("--merge-sweep joins the parts' own sweep: give it no --%1").arg(QString::fromLatin1(other));
     o.mergeDirs = parser.values("merge-sweep") + parser.positionalArguments();
   }
   if (parser.isSet("shard")) {
-    if (o.sweeps.empty()) return QString("--shard needs --sweep");
+    if (o.sweeps.empty()) return tr("--shard needs --sweep");
     const QString text = parser.value("shard");
     static const QRegularExpression form(QStringLiteral("^([0-9]{1,18})/([0-9]{1,18})$"));
     const auto match = form.match(text);
     const std::uint64_t k = match.hasMatch() ? match.captured(1).toULongLong() : 0;
     const std::uint64_t n = match.hasMatch() ? match.captured(2).toULongLong() : 0;
     if (!match.hasMatch() || n < 1 || k >= n)
-      return "--shard must be K/N with N >= 1 and 0 <= K < N (K counts from 0), got '" + text + "'";
+      return tr("--shard must be K/N with N >= 1 and 0 <= K < N (K counts from 0), got '%1'").arg(text);
     o.shard = SweepShard{k, n};
   }
   return std::nullopt;

@@ -1330,6 +1330,37 @@ X = D, nincs forgatás</translation>
     </message>
 </context>
 <context>
+    <name>QCommandLineParser</name>
+    <message>
+        <source>Usage: %1</source>
+        <translation>Használat: %1</translation>
+    </message>
+    <message>
+        <source>[options]</source>
+        <translation>[kapcsolók]</translation>
+    </message>
+    <message>
+        <source>Options:</source>
+        <translation>Kapcsolók:</translation>
+    </message>
+    <message>
+        <source>Unknown option &apos;%1&apos;.</source>
+        <translation>Ismeretlen kapcsoló: &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>Unknown options: %1.</source>
+        <translation>Ismeretlen kapcsolók: %1.</translation>
+    </message>
+    <message>
+        <source>Missing value after &apos;%1&apos;.</source>
+        <translation>Hiányzik az érték ez után: &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>Unexpected value after &apos;%1&apos;.</source>
+        <translation>Váratlan érték ez után: &apos;%1&apos;.</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>last session</source>
@@ -1413,6 +1444,226 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
     <message>
         <source>With --presentation: the plots shown, comma-separated, of %1 (default all). With --animate: the figures animated, of the same names or all (default trajectory,phase).</source>
         <translation>A --presentation mellett: a megjelenített grafikonok vesszővel elválasztva, ezek közül: %1 (alapértelmezés: mind). A --animate mellett: az animált grafikonok, ugyanezekkel a nevekkel vagy all (alapértelmezés: trajectory,phase).</translation>
+    </message>
+    <message>
+        <source> (see &apos;fpisim --help&apos;)</source>
+        <translation> (lásd: &apos;fpisim --help&apos;)</translation>
+    </message>
+    <message>
+        <source>FPI Lab: the fixed point iteration-based adaptive controller (abstract rotation of a buffer of filtered positions) controlling a time-delayed van der Pol oscillator through an imprecise model.</source>
+        <translation>FPI Lab: a fixpont-iteráción alapuló adaptív szabályozó (szűrt pozíciók pufferének absztrakt forgatása) egy késleltetett van der Pol-oszcillátort szabályoz pontatlan modell segítségével.</translation>
+    </message>
+    <message>
+        <source>Show this help and exit.</source>
+        <translation>Ennek a súgónak a kiírása, majd kilépés.</translation>
+    </message>
+    <message>
+        <source>Show the version and exit.</source>
+        <translation>A verzió kiírása, majd kilépés.</translation>
+    </message>
+    <message>
+        <source>Start from the preset NAME (see --list-presets).</source>
+        <translation>Indulás a NAME nevű előbeállításból (lásd --list-presets).</translation>
+    </message>
+    <message>
+        <source>Start from the scenario file FILE (JSON).</source>
+        <translation>Indulás a FILE forgatókönyvfájlból (JSON).</translation>
+    </message>
+    <message>
+        <source>Override one scenario key, e.g. controller.lambda_a=0.5 (repeatable).</source>
+        <translation>Egy forgatókönyvkulcs felülírása, pl. controller.lambda_a=0.5 (többször is megadható).</translation>
+    </message>
+    <message>
+        <source>Run without a window and export into --out.</source>
+        <translation>Futás ablak nélkül, exportálás a --out könyvtárba.</translation>
+    </message>
+    <message>
+        <source>Output directory of --headless (created if missing).</source>
+        <translation>A --headless kimeneti könyvtára (ha nincs, létrejön).</translation>
+    </message>
+    <message>
+        <source>Comma-separated outputs of --headless: csv,json,png,svg,pdf (default csv,json,png). Each image format writes the six plots and buffer.&lt;format&gt;, the controller&apos;s buffers at the last cycle.</source>
+        <translation>A --headless kimenetei vesszővel elválasztva: csv,json,png,svg,pdf (alapértelmezés csv,json,png). Minden képformátum kiírja a hat grafikont és a buffer.&lt;format&gt; fájlt, a szabályozó puffereit az utolsó ciklusban.</translation>
+    </message>
+    <message>
+        <source>Size of exported figures in pixels (default 1200x800).</source>
+        <translation>Az exportált ábrák mérete képpontban (alapértelmezés 1200x800).</translation>
+    </message>
+    <message>
+        <source>List the presets with a line of description each.</source>
+        <translation>Az előbeállítások listája, mindegyik egysoros leírással.</translation>
+    </message>
+    <message>
+        <source>Open the window, let the run finish, save the window to FILE.png, exit.</source>
+        <translation>Az ablak megnyitása, a futás végigvitele, az ablak mentése a FILE.png fájlba, majd kilépés.</translation>
+    </message>
+    <message>
+        <source>The window: start with the adaptive controller and its non-adaptive twin overlaid (same noise).</source>
+        <translation>Az ablak: indulás az adaptív szabályozóval és nem adaptív ikerpárjával egymásra rajzolva (azonos zaj).</translation>
+    </message>
+    <message>
+        <source>Run several controllers on the same noise and events: adaptive and non-adaptive, or the list given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, adaptive, abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; in the window, the controllers overlaid.</source>
+        <translation>Több szabályozó futtatása azonos zajjal és eseményekkel: adaptív és nem adaptív, vagy az utána megadott lista, pl. --compare nonadaptive,abstract-rotation,rfpt (választható: nonadaptive, adaptive, abstract-rotation, rfpt). A --headless mellett mindegyiknek saját alkönyvtár, egymásra rajzolt ábrák és arányok; az ablakban a szabályozók egymásra rajzolva.</translation>
+    </message>
+    <message>
+        <source>With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... (repeatable: every combination).</source>
+        <translation>A --headless mellett: paraméterpásztázás KEY=START:STOP:STEP vagy KEY=V1,V2,... alakban (többször is megadható: minden kombináció lefut).</translation>
+    </message>
+    <message>
+        <source>Threads of --sweep (default: the number of cores).</source>
+        <translation>A --sweep szálainak száma (alapértelmezés: a processzormagok száma).</translation>
+    </message>
+    <message>
+        <source>Allow a sweep of more than 10000 combinations, and a trajectory.csv of more than 2 GB.</source>
+        <translation>10000-nél több kombinációs pásztázás és 2 GB-nál nagyobb trajectory.csv engedélyezése.</translation>
+    </message>
+    <message>
+        <source>With --headless: write every N-th cycle to trajectory.csv (and always the last row); the metrics use every cycle.</source>
+        <translation>A --headless mellett: csak minden N-edik ciklus kiírása a trajectory.csv fájlba (és mindig az utolsó sor); a mérőszámok minden ciklust felhasználnak.</translation>
+    </message>
+    <message>
+        <source>With --headless: write only the rows with START &lt;= t &lt;= STOP (s) to trajectory.csv.</source>
+        <translation>A --headless mellett: csak a START &lt;= t &lt;= STOP (s) sorok kiírása a trajectory.csv fájlba.</translation>
+    </message>
+    <message>
+        <source>The language of the window, the figures and the report: hu or en (default: the system&apos;s, or the one the window&apos;s menu chose).</source>
+        <translation>Az ablak, az ábrák és a jelentés nyelve: hu vagy en (alapértelmezés: a rendszeré, illetve az ablak menüjében legutóbb választott).</translation>
+    </message>
+    <message>
+        <source>With --headless: run the twelve presets of the seed paper and write a reproduction report DIR/index.html.</source>
+        <translation>A --headless mellett: a kiinduló cikk tizenkét előbeállításának futtatása és egy reprodukciós jelentés írása a DIR/index.html fájlba.</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>váratlan argumentum: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>
+Exit status: 0 when the run was made (also when it diverged), 2 for bad input (nothing is written), 1 for anything else (also a run stopped by Ctrl+C or SIGTERM, which writes what it computed).
+</source>
+        <translation>
+Kilépési kód: 0, ha a futás lezajlott (akkor is, ha divergált), 2 hibás bemenetnél (semmi sem íródik ki), 1 minden más esetben (a Ctrl+C-vel vagy SIGTERM-mel leállított futásnál is, amely kiírja, amit addig kiszámított).
+</translation>
+    </message>
+    <message>
+        <source>
+Scenario keys (for --set KEY=VALUE, --sweep and scenario files; keys marked with a kind exist for that plant or model kind only):
+</source>
+        <translation>
+Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok számára; a fajtával jelölt kulcsok csak az adott szakasz- vagy modellfajtánál léteznek):
+</translation>
+    </message>
+    <message>
+        <source>--headless and --screenshot exclude each other</source>
+        <translation>a --headless és a --screenshot kizárja egymást</translation>
+    </message>
+    <message>
+        <source>--%1 needs --headless</source>
+        <translation>a --%1 csak a --headless mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--%1 given more than once</source>
+        <translation>a --%1 többször szerepel</translation>
+    </message>
+    <message>
+        <source>give --preset or --scenario, not both</source>
+        <translation>a --preset vagy a --scenario közül csak az egyiket adja meg</translation>
+    </message>
+    <message>
+        <source>--lang must be hu or en, got &apos;%1&apos;</source>
+        <translation>a --lang értéke hu vagy en lehet, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--twin is for the window; use --compare with --headless</source>
+        <translation>a --twin az ablakhoz való; a --headless mellett a --compare használható</translation>
+    </message>
+    <message>
+        <source>give --twin or --compare, not both</source>
+        <translation>a --twin vagy a --compare közül csak az egyiket adja meg</translation>
+    </message>
+    <message>
+        <source>--screenshot needs a file name ending in .png, got &apos;%1&apos;</source>
+        <translation>a --screenshot .png végű fájlnevet vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>%1 needs --out DIR</source>
+        <translation>a %1 csak a --out DIR mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--out needs a directory name</source>
+        <translation>a --out könyvtárnevet vár</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos; exists and is not a directory</source>
+        <translation>--out: &apos;%1&apos; létezik, és nem könyvtár</translation>
+    </message>
+    <message>
+        <source>--formats: unknown format &apos;%1&apos; (valid: csv, json, png, svg, pdf)</source>
+        <translation>--formats: ismeretlen formátum: &apos;%1&apos; (érvényesek: csv, json, png, svg, pdf)</translation>
+    </message>
+    <message>
+        <source>--image-size must be WxH with 200 &lt;= W, 150 &lt;= H, both &lt;= 10000, got &apos;%1&apos;</source>
+        <translation>az --image-size WxH alakú legyen, 200 &lt;= W, 150 &lt;= H, mindkettő &lt;= 10000, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--paper-report runs the presets of the paper: give it no --preset, --scenario, --set, --compare, --sweep, --csv-stride or --csv-window</source>
+        <translation>a --paper-report a cikk előbeállításait futtatja: mellé nem adható meg --preset, --scenario, --set, --compare, --sweep, --csv-stride és --csv-window</translation>
+    </message>
+    <message>
+        <source>--compare and --sweep exclude each other</source>
+        <translation>a --compare és a --sweep kizárja egymást</translation>
+    </message>
+    <message>
+        <source>%1 selects rows of trajectory.csv, which --sweep does not write</source>
+        <translation>a %1 a trajectory.csv sorait választja ki, ezt a --sweep nem írja ki</translation>
+    </message>
+    <message>
+        <source>%1 selects rows of trajectory.csv: it needs csv in --formats</source>
+        <translation>a %1 a trajectory.csv sorait választja ki: a --formats listájában szerepelnie kell a csv-nek</translation>
+    </message>
+    <message>
+        <source>--csv-stride must be an integer from 1 to %1, got &apos;%2&apos;</source>
+        <translation>a --csv-stride 1 és %1 közötti egész szám legyen, a megadott érték &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>--csv-window must be START:STOP, two finite times in seconds, got &apos;%1&apos;</source>
+        <translation>a --csv-window START:STOP alakú legyen, két véges időpont másodpercben, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--csv-window %1: START must not be after STOP</source>
+        <translation>--csv-window %1: a START nem lehet a STOP után</translation>
+    </message>
+    <message>
+        <source>--csv-window %1 holds no cycle of the run (t = 0 to %2 s)</source>
+        <translation>a --csv-window %1 a futás egyetlen ciklusát sem tartalmazza (t = 0 és %2 s között)</translation>
+    </message>
+    <message>
+        <source>--jobs needs --sweep</source>
+        <translation>a --jobs csak a --sweep mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--jobs must be an integer from 1 to 256, got &apos;%1&apos;</source>
+        <translation>a --jobs 1 és 256 közötti egész szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>With --sweep: run only the K-th of N interleaved slices of the combinations (K from 0 to N-1) and write DIR/sweep.part-K-of-N.csv; --merge-sweep joins the parts.</source>
+        <translation>A --sweep mellett: a kombinációk N fésűsen elosztott szeletéből csak a K-adik futtatása (K 0-tól N-1-ig), kiírás a DIR/sweep.part-K-of-N.csv fájlba; a --merge-sweep egyesíti a részeket.</translation>
+    </message>
+    <message>
+        <source>Join the parts sweep.part-K-of-N.csv found in DIR (and in any further directories given as arguments) into --out DIR: sweep.csv, as the unsharded sweep writes it, and its figures.</source>
+        <translation>A DIR könyvtárban (és az argumentumként megadott további könyvtárakban) talált sweep.part-K-of-N.csv részek egyesítése a --out DIR könyvtárba: sweep.csv, ahogy a fel nem osztott pásztázás írná, és az ábrái.</translation>
+    </message>
+    <message>
+        <source>--merge-sweep joins the parts&apos; own sweep: give it no --%1</source>
+        <translation>a --merge-sweep a részek saját pásztázását egyesíti: mellé nem adható meg --%1</translation>
+    </message>
+    <message>
+        <source>--shard needs --sweep</source>
+        <translation>a --shard csak a --sweep mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--shard must be K/N with N &gt;= 1 and 0 &lt;= K &lt; N (K counts from 0), got &apos;%1&apos;</source>
+        <translation>a --shard K/N alakú legyen, N &gt;= 1 és 0 &lt;= K &lt; N (K 0-tól számol), a megadott érték &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
