@@ -49,14 +49,16 @@ if(NOT fpi_metainfo MATCHES "<release version=\"([^\"]*)\"" OR NOT CMAKE_MATCH_1
                       "'${CMAKE_MATCH_1}', but the project's version is ${PROJECT_VERSION}: add a release on top")
 endif()
 
-# The manual page is dated by the newest changelog entry, not by the day of the build.
+# The manual page is dated by the newest changelog entry, not by the day of the build. It is
+# English: fpisim --help follows the locale (and LANGUAGE, which outranks LC_ALL=C.UTF-8 in
+# Qt's choice), so help2man runs it in the C locale without LANGUAGE.
 find_program(FPI_DPKG_PARSECHANGELOG dpkg-parsechangelog)
-set(fpi_help2man_env "")
+set(fpi_help2man_env "${CMAKE_COMMAND}" -E env --unset=LANGUAGE "LC_ALL=C.UTF-8")
 if(FPI_DPKG_PARSECHANGELOG)
   execute_process(COMMAND "${FPI_DPKG_PARSECHANGELOG}" -l "${fpi_pkg_src}/changelog" -S Timestamp
                   OUTPUT_VARIABLE fpi_release_epoch OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   if(fpi_release_epoch MATCHES "^[0-9]+$")
-    set(fpi_help2man_env "${CMAKE_COMMAND}" -E env "SOURCE_DATE_EPOCH=${fpi_release_epoch}")
+    list(APPEND fpi_help2man_env "SOURCE_DATE_EPOCH=${fpi_release_epoch}")
   endif()
 endif()
 

@@ -14,11 +14,13 @@ struct Result {
 };
 
 // The environment of every run: no display, no platform plugin chosen, so the headless
-// paths must manage on their own; an English locale, so that the program's language (which
-// follows the system's) is English on any machine unless a test asks for --lang.
+// paths must manage on their own; an English locale (and no LANGUAGE), so that the
+// program's language (which follows the system's) is English on any machine unless a test
+// asks for --lang.
 inline QProcessEnvironment cleanEnvironment() {
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert("LC_ALL", "C.UTF-8");
+  env.remove("LANGUAGE");  // in Qt's choice of the language, LANGUAGE outranks LC_ALL=C.UTF-8
   env.remove("DISPLAY");
   env.remove("WAYLAND_DISPLAY");
   env.remove("QT_QPA_PLATFORM");

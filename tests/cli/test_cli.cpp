@@ -284,6 +284,64 @@ TEST(Cli, LanguageChangesTheFiguresButNotTheFiles) {
   EXPECT_TRUE(readText(overridden + "/phase.svg").contains("Phase portrait"));
 }
 
+// --help and the command line's own messages follow the language as the figures do: --lang,
+// else the system locale. The expected texts are the Hungarian entries of
+// translations/fpilab_hu.ts for these options and messages.
+TEST(Cli, HelpAndUsageErrorsFollowTheLanguage) {
+  const Result hu = fpisim({"--help", "--lang", "hu"});
+  ASSERT_EQ(hu.exitCode, 0) << hu.err.toStdString();
+  EXPECT_TRUE(hu.out.startsWith(QString::fromUtf8("Használat: fpisim [kapcsolók]\n"))) << hu.out.left(200).toStdString();
+  EXPECT_TRUE(hu.out.contains(QString::fromUtf8("Ennek a súgónak a kiírása, majd kilépés."))) << hu.out.toStdString();
+  EXPECT_TRUE(hu.out.contains(QString::fromUtf8("Indulás a FILE forgatókönyvfájlból (JSON)."))) << hu.out.toStdString();
+  EXPECT_TRUE(hu.out.contains(QString::fromUtf8("A --sweep szálainak száma"))) << hu.out.toStdString();
+  EXPECT_TRUE(hu.out.contains("--scenario <FILE>")) << "option and value names stay as they are";
+  EXPECT_FALSE(hu.out.contains("Show this help and exit."));
+  EXPECT_FALSE(hu.out.contains("Start from the scenario file"));
+
+  const Result en = fpisim({"--help", "--lang=en"});
+  ASSERT_EQ(en.exitCode, 0) << en.err.toStdString();
+  EXPECT_TRUE(en.out.startsWith("Usage: fpisim [options]\n"));
+  EXPECT_TRUE(en.out.contains("Show this help and exit."));
+  EXPECT_TRUE(en.out.contains("Start from the scenario file FILE (JSON)."));
+  EXPECT_FALSE(en.out.contains(QString::fromUtf8("forgatókönyvfájlból")));
+
+  // A usage error: exit status 2, nothing on stdout, the message in the chosen language.
+  const QStringList badJobs = {"--headless", "--out", "unused", "--sweep", "controller.lambda_a=0.1,0.2", "--jobs", "0"};
+  const Result jobsHu = fpisim(badJobs + QStringList{"--lang", "hu"});
+  EXPECT_EQ(jobsHu.exitCode, 2);
+  EXPECT_TRUE(jobsHu.out.isEmpty());
+  EXPECT_TRUE(jobsHu.err.contains(QString::fromUtf8("a --jobs 1 és 256 közötti egész szám legyen, a megadott érték '0'")))
+      << jobsHu.err.toStdString();
+  const Result jobsEn = fpisim(badJobs + QStringList{"--lang", "en"});
+  EXPECT_EQ(jobsEn.exitCode, 2);
+  EXPECT_TRUE(jobsEn.err.contains("--jobs must be an integer from 1 to 256, got '0'")) << jobsEn.err.toStdString();
+  // QCommandLineParser's own message, with the hint after it.
+  const Result unknown = fpisim({"--no-such-option", "--lang", "hu"});
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_TRUE(unknown.err.contains(QString::fromUtf8("Ismeretlen kapcsoló: 'no-such-option'. (lásd: 'fpisim --help')")))
+      << unknown.err.toStdString();
+
+  // An unknown --lang is still refused (in the system's language, here English).
+  const Result badLang = fpisim({"--headless", "--out", "unused", "--lang", "de"});
+  EXPECT_EQ(badLang.exitCode, 2);
+  EXPECT_TRUE(badLang.err.contains("--lang must be hu or en, got 'de'")) << badLang.err.toStdString();
+  EXPECT_TRUE(badLang.out.isEmpty());
+
+  // Without --lang: the system locale (QLocale reads LC_ALL even where the locale is not
+  // installed); --lang overrides it; LANGUAGE outranks LC_ALL=C.UTF-8 in Qt's choice.
+  QProcessEnvironment hungarianSystem = cleanEnvironment();
+  hungarianSystem.insert("LC_ALL", "hu_HU.UTF-8");
+  const Result system = fpisim({"--help"}, {}, 120000, hungarianSystem);
+  EXPECT_EQ(system.exitCode, 0);
+  EXPECT_TRUE(system.out.contains(QString::fromUtf8("Ennek a súgónak a kiírása"))) << system.out.left(300).toStdString();
+  const Result overridden = fpisim({"--help", "--lang", "en"}, {}, 120000, hungarianSystem);
+  EXPECT_TRUE(overridden.out.contains("Show this help and exit."));
+  QProcessEnvironment hungarianLanguage = cleanEnvironment();
+  hungarianLanguage.insert("LANGUAGE", "hu");
+  EXPECT_TRUE(fpisim({"--help"}, {}, 120000, hungarianLanguage).out.contains(QString::fromUtf8("Használat: fpisim")));
+  EXPECT_TRUE(fpisim({"--help"}).out.startsWith("Usage: fpisim [options]\n")) << "the tests' own environment is English";
+}
+
 TEST(Cli, MalformedScenarioFileNamesLineAndColumn) {
   QTemporaryDir tmp;
   QFile f(tmp.filePath("bad.json"));
