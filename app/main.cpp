@@ -40,23 +40,19 @@ void filterMessages(QtMsgType type, const QMessageLogContext& context, const QSt
 
 // The language of the help and the messages of the command line: --lang (also "--lang=hu",
 // "-lang hu"), else the system's. Never the one the window's menu saved, so that the same
-// command line says the same on every account. An unknown --lang gives the system's here
-// and is refused by the parser.
+// command line says the same on every account. An unknown --lang, or more than one, gives
+// the system's here and is refused by the parser.
 QString commandLineLanguage(const QStringList& args) {
+  QStringList given;
   for (int i = 0; i < args.size(); ++i) {
     const QString& a = args[i];
     if (a == QLatin1String("--")) break;
-    QString value;
-    if (a == QLatin1String("--lang") || a == QLatin1String("-lang")) {
-      if (i + 1 < args.size()) value = args[i + 1];
-    } else if (a.startsWith(QLatin1String("--lang=")) || a.startsWith(QLatin1String("-lang="))) {
-      value = a.mid(a.indexOf('=') + 1);
-    } else {
-      continue;
-    }
-    return fpi::ui::isLanguage(value) ? value : fpi::ui::systemLanguage();
+    if (a == QLatin1String("--lang") || a == QLatin1String("-lang"))
+      given << (i + 1 < args.size() ? args[++i] : QString());
+    else if (a.startsWith(QLatin1String("--lang=")) || a.startsWith(QLatin1String("-lang=")))
+      given << a.mid(a.indexOf('=') + 1);
   }
-  return fpi::ui::systemLanguage();
+  return given.size() == 1 && fpi::ui::isLanguage(given.front()) ? given.front() : fpi::ui::systemLanguage();
 }
 
 bool hasDisplay() { return qEnvironmentVariableIsSet("DISPLAY") || qEnvironmentVariableIsSet("WAYLAND_DISPLAY"); }
