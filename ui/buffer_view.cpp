@@ -309,7 +309,8 @@ void BufferView::show(std::optional<CycleBuffers> cycle) {
   emit cycleShown(shownCycle());
 }
 
-void BufferView::redraw() {
+// What the figure draws of the cycle shown: its buffers, the run's cycle time, kind and name.
+BufferFigureInput BufferView::figureInput() const {
   BufferFigureInput in;
   in.cycle = shown_ ? &*shown_ : nullptr;
   if (run_ && side_ < run_->sideCount()) {
@@ -317,10 +318,15 @@ void BufferView::redraw() {
     in.cycleTime_s = s.cycleTime_s;
     in.plantKind = s.plant.kind;
     if (run_->sideCount() > 1) in.runLabel = run_->label(side_);
-    if (shown_)
-      in.note = following_ ? tr("Following the run (pause it to choose a cycle)")
-                           : tr("Chosen with the slider below or a click on a time plot");
   }
+  return in;
+}
+
+void BufferView::redraw() {
+  BufferFigureInput in = figureInput();
+  if (run_ && side_ < run_->sideCount() && shown_)
+    in.note = following_ ? tr("Following the run (pause it to choose a cycle)")
+                         : tr("Chosen with the slider below or a click on a time plot");
   drawBufferFigure(*plot_, in, kLivePenWidth, scale_);
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -374,15 +380,7 @@ void BufferView::resizeEvent(QResizeEvent* event) {
 }
 
 bool BufferView::exportTo(ImageFormat format, const QString& path, int width, int height, QString* error) const {
-  BufferFigureInput in;
-  in.cycle = shown_ ? &*shown_ : nullptr;
-  if (run_ && side_ < run_->sideCount()) {
-    const Scenario& s = run_->record(side_).scenario;
-    in.cycleTime_s = s.cycleTime_s;
-    in.plantKind = s.plant.kind;
-    if (run_->sideCount() > 1) in.runLabel = run_->label(side_);
-  }
-  return saveBufferFigure(in, format, path, width, height, error);
+  return saveBufferFigure(figureInput(), format, path, width, height, error);
 }
 
 void BufferView::showContextMenu(const QPoint& pos) {

@@ -25,6 +25,7 @@
 
 #include "core/buffer_replay.h"
 #include "ui/figures.h"
+#include "ui/buffer_figure.h"
 
 class QComboBox;
 class QCPItemStraightLine;
@@ -93,6 +94,7 @@ class BufferView : public QWidget {
   void beginRun();
   void replayed(std::uint64_t request, std::optional<CycleBuffers> cycle);
   void show(std::optional<CycleBuffers> cycle);
+  BufferFigureInput figureInput() const;
   void redraw();
   std::int64_t lastCycle() const;  // the newest cycle of the side that can be shown; −1: none
   void updateSlider();

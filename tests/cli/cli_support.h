@@ -1,6 +1,9 @@
 #pragma once
 // Running the real fpisim executable from a command-line test.
 
+#include <csignal>
+
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QString>
@@ -55,3 +58,52 @@ inline QString readText(const QString& path) {
 
 inline nlohmann::json readJson(const QString& path) { return nlohmann::json::parse(readText(path).toStdString()); }
 
+// fpisim in the background, for the tests that signal a run: its stderr is read as it
+// arrives; finish() sends a signal and returns the exit status (-1: no end, -2: crashed).
+struct Background {
+  QProcess process;
+  QString err;
+  explicit Background(const QStringList& args) {
+    process.setProcessEnvironment(cleanEnvironment());
+    process.start(FPISIM_PATH, args);
+  }
+  ~Background() {
+    if (process.state() != QProcess::NotRunning) {
+      process.kill();
+      process.waitForFinished();
+    }
+  }
+  QStringList lines() const { return err.split('\n', Qt::SkipEmptyParts); }
+  // Reads stderr until `done` holds (true) or the run ends or the time is up (false).
+  template <class Done>
+  bool readUntil(Done done, int timeoutMs) {
+    QElapsedTimer timer;
+    timer.start();
+    while (!done() && timer.elapsed() < timeoutMs && process.state() != QProcess::NotRunning) {
+      process.waitForReadyRead(100);
+      err += QString::fromUtf8(process.readAllStandardError());
+    }
+    return done();
+  }
+  // Once stderr holds `count` whole lines.
+  bool waitForLines(int count, int timeoutMs = 60000) {
+    return readUntil([&] { return err.count('\n') >= count; }, timeoutMs);
+  }
+  // Once a whole line of stderr starts with `prefix`.
+  bool waitFor(const QString& prefix, int timeoutMs = 60000) {
+    return readUntil(
+        [&] {
+          if (!err.endsWith('\n')) return false;
+          for (const QString& line : lines())
+            if (line.startsWith(prefix)) return true;
+          return false;
+        },
+        timeoutMs);
+  }
+  int finish(int signal) {
+    ::kill(static_cast<pid_t>(process.processId()), signal);
+    if (!process.waitForFinished(60000)) return -1;
+    err += QString::fromUtf8(process.readAllStandardError());
+    return process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
+  }
+};

@@ -93,38 +93,6 @@ TEST(CliAnimate, BadValuesAreRefusedWithStatusTwoNamingTheOption) {
   EXPECT_TRUE(filesIn(tmp.path()).isEmpty()) << filesIn(tmp.path()).join(' ').toStdString();
 }
 
-// fpisim in the background; waitFor returns once a line of stderr starts with `prefix`.
-struct Background {
-  QProcess process;
-  QString err;
-  explicit Background(const QStringList& args) {
-    process.setProcessEnvironment(cleanEnvironment());
-    process.start(FPISIM_PATH, args);
-  }
-  ~Background() {
-    if (process.state() != QProcess::NotRunning) {
-      process.kill();
-      process.waitForFinished();
-    }
-  }
-  bool waitFor(const QString& prefix, int timeoutMs = 60000) {
-    QElapsedTimer timer;
-    timer.start();
-    while (timer.elapsed() < timeoutMs && process.state() != QProcess::NotRunning) {
-      process.waitForReadyRead(100);
-      err += QString::fromUtf8(process.readAllStandardError());
-      for (const QString& line : err.split('\n', Qt::SkipEmptyParts))
-        if (line.startsWith(prefix) && err.endsWith('\n')) return true;
-    }
-    return false;
-  }
-  int finish(int signal) {
-    ::kill(static_cast<pid_t>(process.processId()), signal);
-    if (!process.waitForFinished(60000)) return -1;
-    err += QString::fromUtf8(process.readAllStandardError());
-    return process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-  }
-};
 
 // Ctrl+C after the first progress line of the frames: the frames drawn so far are a
 // valid, shorter GIF in place, and no temporary file is left.

@@ -431,37 +431,6 @@ TEST(Cli, KilledExportLeavesEarlierOutputsIntact) {
               static_cast<long long>(leftover.size()), part.toUtf8().constData(), static_cast<long long>(before.size()));
 }
 
-// Runs fpisim in the background; waitForLines returns once stderr holds `count` lines.
-struct Background {
-  QProcess process;
-  QString err;
-  explicit Background(const QStringList& args) {
-    process.setProcessEnvironment(cleanEnvironment());
-    process.start(FPISIM_PATH, args);
-  }
-  ~Background() {
-    if (process.state() != QProcess::NotRunning) {
-      process.kill();
-      process.waitForFinished();
-    }
-  }
-  QStringList lines() const { return err.split('\n', Qt::SkipEmptyParts); }
-  bool waitForLines(int count, int timeoutMs = 60000) {
-    QElapsedTimer timer;
-    timer.start();
-    while (err.count('\n') < count && timer.elapsed() < timeoutMs && process.state() != QProcess::NotRunning) {
-      process.waitForReadyRead(100);
-      err += QString::fromUtf8(process.readAllStandardError());
-    }
-    return err.count('\n') >= count;
-  }
-  int finish(int signal) {
-    ::kill(static_cast<pid_t>(process.processId()), signal);
-    if (!process.waitForFinished(60000)) return -1;
-    err += QString::fromUtf8(process.readAllStandardError());
-    return process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-  }
-};
 
 // "12% (120000000 of 1000000000 cycles), 5.1 M cycles/s, 2 min 52 s left"
 bool isProgressLine(const QString& line) {

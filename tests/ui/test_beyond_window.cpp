@@ -52,14 +52,13 @@ bool waitForRows(MainWindow& w, std::size_t rows, int timeout_ms = 20000) {
   return false;
 }
 
-// With FPI_SCREENSHOT_DIR set, saves the window there as NAME.png (for looking at, not checked).
+// With FPI_SCREENSHOT_DIR set, saves the window there as NAME.png, its events list in view.
 void grabIfAsked(MainWindow& w, const QString& name) {
-  const QString dir = qEnvironmentVariable("FPI_SCREENSHOT_DIR");
-  if (dir.isEmpty()) return;
+  if (qEnvironmentVariable("FPI_SCREENSHOT_DIR").isEmpty()) return;
   if (auto* scroll = w.parameterPanel()->findChild<QScrollArea*>(QStringLiteral("parameterScroll")))
     if (auto* events = w.parameterPanel()->eventsEditor()) scroll->ensureWidgetVisible(events);
   w.plotPanel()->replot(true);
-  w.grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+  test::saveIfAsked(w, name);
 }
 
 }  // namespace
