@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Makes the pictures the README shows, with the program itself: the window with both
-# controllers overlaid (resources/screenshot-twin.png) and the two comparison figures
+# Makes the pictures the README shows, with the program itself: the window with three
+# controllers overlaid at a projector's 1280 × 800 (resources/screenshot-window.png) and the
+# two comparison figures
 # (resources/figure-compare-trajectory.png, resources/figure-compare-accelerations.png), and
 # the buffer view of the adaptive run's last cycle (resources/figure-buffer.png).
 # Needs the default build (cmake --preset default && cmake --build --preset default);
@@ -13,7 +14,8 @@ if [ ! -x "$fpisim" ]; then
   exit 1
 fi
 
-QT_QPA_PLATFORM=offscreen "$fpisim" --screenshot resources/screenshot-twin.png --preset paper-L5-adaptive --twin
+QT_QPA_PLATFORM=offscreen "$fpisim" --screenshot resources/screenshot-window.png --screenshot-size 1280x800 \
+  --preset beyond-kick --compare nonadaptive,abstract-rotation,rfpt
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -21,5 +23,5 @@ trap 'rm -rf "$out"' EXIT
 cp "$out/compare-trajectory.png" resources/figure-compare-trajectory.png
 cp "$out/compare-accelerations.png" resources/figure-compare-accelerations.png
 cp "$out/adaptive/buffer.png" resources/figure-buffer.png
-echo "make-readme-images: wrote resources/screenshot-twin.png, resources/figure-compare-trajectory.png," \
+echo "make-readme-images: wrote resources/screenshot-window.png, resources/figure-compare-trajectory.png," \
      "resources/figure-compare-accelerations.png and resources/figure-buffer.png"

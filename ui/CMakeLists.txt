@@ -53,6 +53,7 @@ add_library(fpi_gui STATIC
   parameter_widgets.cpp parameter_widgets.h
   plot_panel.cpp plot_panel.h
   presentation.cpp presentation.h
+  run_strip.cpp run_strip.h
   run_worker.cpp run_worker.h
   screenshot.h
   undo.cpp undo.h

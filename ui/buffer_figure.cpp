@@ -206,6 +206,10 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   // The run's name (overlaid runs) leads the note line: the title stays short.
   QString noteText = in.note;
   if (!in.runLabel.isEmpty()) noteText = noteText.isEmpty() ? in.runLabel : in.runLabel + QStringLiteral(" — ") + noteText;
+  // Never cut: a title or note wider than the figure breaks at words (a narrowed dock).
+  const double room = std::max(60, plot.viewport().width() - 16);
+  title = wrapAtWords(title, font(12, true), room);
+  noteText = wrapAtWords(noteText, font(10), room);
   auto* titleElement = new QCPTextElement(&plot, title, font(12, true));
   titleElement->setMargins(QMargins(8, 6, 8, 0));
   int row = 0;

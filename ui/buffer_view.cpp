@@ -120,7 +120,7 @@ BufferView::BufferView(QWidget* parent) : QWidget(parent), replayer_(std::make_u
 
   plot_ = new QCustomPlot(this);
   plot_->setObjectName(QStringLiteral("bufferPlot"));
-  plot_->setMinimumSize(340, 420);
+  plot_->setMinimumSize(240, 300);  // its text shrinks to fit a narrowed dock
   plot_->setContextMenuPolicy(Qt::CustomContextMenu);
   plot_->setToolTip(tr("<b>Buffer view</b><br>The controller's buffers at one cycle: the measured positions W, "
                        "the fitted (observed) buffer F = O, the desired buffer D and the deformed buffer X, against "

@@ -43,6 +43,9 @@ struct SeriesSpec {
   Qt::PenStyle style = Qt::SolidLine;
   const char* role = "";  // word after the symbol in the legend ("nominal", "desired")
   double widthFactor = 1.0;
+  // With several runs colour tells the runs apart, so a run's channels differ by line
+  // style and width instead (NoPen: the same style as alone).
+  Qt::PenStyle overlayStyle = Qt::NoPen;
 };
 
 struct FigureSpec {
@@ -72,7 +75,8 @@ constexpr SeriesSpec kPhase[] = {
 // desired acceleration, both stay visible. q̈ᴰᵉˢ is solid, not dashed: with measurement
 // noise it is a dense zigzag, and dashing that is slow to draw and unreadable.
 constexpr SeriesSpec kAccelerations[] = {
-    {C::t, C::qdd_def, Value::Channel, false, 2, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "deformed")},
+    {C::t, C::qdd_def, Value::Channel, false, 2, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "deformed"), 1.0,
+     Qt::DashLine},
     {C::t, C::qdd, Value::Channel, false, 0, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "realised"), 2.0},
     {C::t, C::qdd_des, Value::Channel, false, 1, Qt::SolidLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "desired")},
     {C::t, C::qN_ddot, Value::Channel, true, 0, Qt::DotLine, QT_TRANSLATE_NOOP("fpi::ui::Figures", "nominal")},
@@ -114,11 +118,18 @@ QString symbol(const SeriesSpec& s) {
   return s.kind == Value::TrackingError ? QStringLiteral("e") : text(info(s.value).label);
 }
 
-QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, int run) {
+// The channel as a legend names it: "q̈ᴰᵉᶠ deformed", "(q, q̇) realised".
+QString channelName(const SeriesSpec& s) {
   QString name = symbol(s);
   if (s.key != C::t)  // phase portrait: the pair of coordinates
     name = QStringLiteral("(%1, %2)").arg(text(info(s.key).label), name);
   if (*s.role) name += QLatin1Char(' ') + translated(s.role);
+  return name;
+}
+
+// The plottable's name (the cursor readout's): the channel, and the run when there are several.
+QString legendName(const SeriesSpec& s, const std::vector<QString>& runLabels, int run) {
+  QString name = channelName(s);
   if (!s.nominal && runLabels.size() > 1 && !runLabels[run].isEmpty())
     name += QStringLiteral(" (%1)").arg(runLabels[run]);
   return name;
@@ -142,18 +153,16 @@ const QColor kBlue(0x00, 0x72, 0xB2);
 const QColor kVermillion(0xD5, 0x5E, 0x00);
 const QColor kReddishPurple(0xCC, 0x79, 0xA7);
 
-// One or two runs: a family of three Okabe–Ito colours each. Three or four runs (a
-// comparison of controllers): one main colour each, the blue and vermillion of the two
-// families, then bluish green and reddish purple, with a lighter and a darker shade of it
-// for a run's second and third quantity, so that every run stays one hue.
+// One run: a family of three Okabe–Ito colours for its quantities. Several runs (twins,
+// a comparison of controllers): colour says which run — one main colour each (blue,
+// vermillion, bluish green, reddish purple), with a lighter and a darker shade of it for a
+// run's second and third quantity — and line style and width say which quantity, so the
+// legend lists the runs once and the quantities once.
 const QColor kMainColours[] = {kBlue, kVermillion, kBluishGreen, kReddishPurple};
 
 QColor familyColor(int run, int shade, int runs) {
-  static const std::array<std::array<QColor, 3>, 2> families = {{
-      {kBlue, kBluishGreen, kSkyBlue},
-      {kVermillion, kReddishPurple, kOrange},
-  }};
-  if (runs <= 2) return families[static_cast<std::size_t>(run % 2)][static_cast<std::size_t>(shade % 3)];
+  static const std::array<QColor, 3> single = {kBlue, kBluishGreen, kSkyBlue};
+  if (runs <= 1) return single[static_cast<std::size_t>(shade % 3)];
   const QColor main = kMainColours[static_cast<std::size_t>(run % 4)];
   switch (shade % 3) {
     case 1: return main.lighter(150);
@@ -162,10 +171,22 @@ QColor familyColor(int run, int shade, int runs) {
   }
 }
 
+Qt::PenStyle seriesStyle(const SeriesSpec& s, int runs) {
+  return runs > 1 && s.overlayStyle != Qt::NoPen ? s.overlayStyle : s.style;
+}
+
 QPen seriesPen(const SeriesSpec& s, int run, int runs, double width) {
   width *= s.widthFactor;
   if (s.nominal) return QPen(kBlack, width, s.style);
-  return QPen(familyColor(run, s.shade, runs), width, s.style);
+  return QPen(familyColor(run, s.shade, runs), width, seriesStyle(s, runs));
+}
+
+// The pen of a channel in a legend that stands for every run: the channel's style and
+// width in a neutral grey (the nominal keeps its black).
+QPen channelPen(const SeriesSpec& s, int runs, double width) {
+  if (s.nominal) return QPen(kBlack, width * s.widthFactor, s.style);
+  const QColor grey = s.shade == 1 ? QColor(150, 150, 150) : QColor(70, 70, 70);
+  return QPen(grey, width * s.widthFactor, seriesStyle(s, runs));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -173,31 +194,72 @@ QPen seriesPen(const SeriesSpec& s, int run, int runs, double width) {
 // their width while a live plot grows), and very large or small values share one power
 // of ten ("1.5·10⁻⁵"), which QCustomPlot typesets from the "e" notation.
 
+// The labels never run into each other: on a short axis the step grows (1, 2, 2.5, 5 × 10ⁿ)
+// until neighbouring labels are apart by their size and a gap (a label's height on a
+// value axis, its width on a time axis), at the axis's last laid-out length.
 class ReadableTicker : public QCPAxisTicker {
+ public:
+  explicit ReadableTicker(const QCPAxis* axis = nullptr) : axis_(axis) {}
+
  protected:
   double getTickStep(const QCPRange& range) override {
     step_ = QCPAxisTicker::getTickStep(range);
-    const double largest = std::max(std::abs(range.lower), std::abs(range.upper));
-    exponent_ = largest >= 1e5 || (largest < 1e-2 && largest > 0) ? static_cast<int>(std::floor(std::log10(largest))) : 0;
-    const double scaledStep = step_ / std::pow(10.0, exponent_);
-    decimals_ = 0;
-    while (decimals_ < 6) {
-      const double shifted = scaledStep * std::pow(10.0, decimals_);
-      if (std::abs(shifted - std::round(shifted)) < 1e-6 * std::max(1.0, shifted)) break;
-      ++decimals_;
-    }
+    for (int grow = 0; grow < 12 && crowded(range); ++grow) step_ = nextNiceStep(step_);
+    setDecimals(range, step_, exponent_, decimals_);
     return step_;
   }
 
   QString getTickLabel(double tick, const QLocale& locale, QChar, int) override {
-    if (std::abs(tick) < step_ * 1e-9) tick = 0.0;  // "-0.0" and "1e-17" of rounding
-    if (exponent_ == 0) return locale.toString(tick, 'f', decimals_);
-    if (tick == 0.0) return QStringLiteral("0");
-    const double mantissa = tick / std::pow(10.0, exponent_);
-    return locale.toString(mantissa, 'f', decimals_) + QStringLiteral("e%1").arg(exponent_);
+    return label(tick, locale, step_, exponent_, decimals_);
   }
 
  private:
+  static void setDecimals(const QCPRange& range, double step, int& exponent, int& decimals) {
+    const double largest = std::max(std::abs(range.lower), std::abs(range.upper));
+    exponent = largest >= 1e5 || (largest < 1e-2 && largest > 0) ? static_cast<int>(std::floor(std::log10(largest))) : 0;
+    const double scaledStep = step / std::pow(10.0, exponent);
+    decimals = 0;
+    while (decimals < 6) {
+      const double shifted = scaledStep * std::pow(10.0, decimals);
+      if (std::abs(shifted - std::round(shifted)) < 1e-6 * std::max(1.0, shifted)) break;
+      ++decimals;
+    }
+  }
+
+  static QString label(double tick, const QLocale& locale, double step, int exponent, int decimals) {
+    if (std::abs(tick) < step * 1e-9) tick = 0.0;  // "-0.0" and "1e-17" of rounding
+    if (exponent == 0) return locale.toString(tick, 'f', decimals);
+    if (tick == 0.0) return QStringLiteral("0");
+    const double mantissa = tick / std::pow(10.0, exponent);
+    return locale.toString(mantissa, 'f', decimals) + QStringLiteral("e%1").arg(exponent);
+  }
+
+  static double nextNiceStep(double step) {
+    const double magnitude = std::pow(10.0, std::floor(std::log10(step)));
+    const double mantissa = step / magnitude;
+    for (double m : {2.0, 2.5, 5.0, 10.0})
+      if (m > mantissa * (1 + 1e-9)) return m * magnitude;
+    return 20.0 * magnitude;
+  }
+
+  // Whether labels `step_` apart would touch on the axis as it was last laid out.
+  bool crowded(const QCPRange& range) const {
+    if (!axis_ || !axis_->axisRect() || !(step_ > 0) || !(range.size() > 0)) return false;
+    const bool horizontal = axis_->orientation() == Qt::Horizontal;
+    const int length = horizontal ? axis_->axisRect()->width() : axis_->axisRect()->height();
+    if (length <= 1) return false;
+    const double pixelsPerTick = length * step_ / range.size();
+    const QFontMetricsF metrics(axis_->tickLabelFont());
+    if (!horizontal) return pixelsPerTick < 1.6 * metrics.height();
+    int exponent = 0, decimals = 0;
+    setDecimals(range, step_, exponent, decimals);
+    const QLocale c = QLocale::c();
+    const double wide = std::max(metrics.horizontalAdvance(label(range.lower, c, step_, exponent, decimals)),
+                                 metrics.horizontalAdvance(label(range.upper, c, step_, exponent, decimals)));
+    return pixelsPerTick < wide + 3 * metrics.averageCharWidth();
+  }
+
+  const QCPAxis* axis_ = nullptr;
   double step_ = 1.0;
   int exponent_ = 0;
   int decimals_ = 0;
@@ -321,6 +383,189 @@ class ThinnedCurve : public QCPCurve {
 };
 
 // ---------------------------------------------------------------------------------------
+// Text that never loses both ends: a line too long for its room is cut after its last word
+// that fits, with an ellipsis.
+
+QString elideAtWord(const QString& text, const QFontMetricsF& metrics, double width) {
+  if (metrics.horizontalAdvance(text) <= width) return text;
+  const QString ellipsis = QStringLiteral("…");
+  for (qsizetype at = text.lastIndexOf(QLatin1Char(' ')); at > 0; at = text.lastIndexOf(QLatin1Char(' '), at - 1)) {
+    const QString head = text.left(at).trimmed() + ellipsis;
+    if (metrics.horizontalAdvance(head) <= width) return head;
+  }
+  return metrics.elidedText(text, Qt::ElideRight, static_cast<int>(width));
+}
+
+// ---------------------------------------------------------------------------------------
+// The legend of a plot with several runs lists its channels once: an entry stands for the
+// channel in every run (it is the legend item of run 0's plottable), drawn in a neutral
+// grey with the channel's line style and width; the runs are named once, in the status
+// line (exports) or the window's strip of controllers. Text too wide for the plot is elided.
+
+class ChannelLegendItem : public QCPPlottableLegendItem {
+ public:
+  // `text` empty: the plottable's own name; `icon` Qt::NoPen: the plottable's own icon;
+  // `symbol`: the short form a crowded legend shows (setLegendCompact).
+  ChannelLegendItem(QCPLegend* legend, QCPAbstractPlottable* plottable, QString text, QPen icon, QString symbol)
+      : QCPPlottableLegendItem(legend, plottable), text_(std::move(text)), icon_(std::move(icon)),
+        symbol_(std::move(symbol)) {}
+
+  QString entryText() const {
+    if (mParentLegend->property(kCompactLegendProp).toBool() && !symbol_.isEmpty()) return symbol_;
+    return text_.isEmpty() ? mPlottable->name() : text_;
+  }
+  static constexpr const char* kCompactLegendProp = "fpiCompactLegend";
+
+  QSize minimumOuterSizeHint() const override {
+    const QSize natural = naturalSize();
+    return {std::min(natural.width(), roomWidth()), natural.height()};
+  }
+
+ protected:
+  void draw(QCPPainter* painter) override {
+    painter->setFont(getFont());
+    painter->setPen(QPen(getTextColor()));
+    const QSize icon = mParentLegend->iconSize();
+    const double padding = mParentLegend->iconTextPadding();
+    const QFontMetricsF metrics(getFont());
+    const double textWidth = std::max(10.0, mRect.width() - icon.width() - padding);
+    const QRectF textRect(mRect.x() + icon.width() + padding, mRect.y(), textWidth, mRect.height());
+    painter->drawText(textRect, Qt::AlignLeft | Qt::AlignVCenter, elideAtWord(entryText(), metrics, textWidth));
+    const QRectF iconRect(mRect.x(), mRect.y() + (mRect.height() - icon.height()) / 2.0, icon.width(), icon.height());
+    painter->save();
+    painter->setClipRect(iconRect);
+    QPen pen = mPlottable->pen();  // alone: the curve's own pen, as QCPGraph draws its icon
+    if (icon_.style() != Qt::NoPen) {
+      pen = icon_;  // scaled with the legend (presentation mode enlarges its icons)
+      pen.setWidthF(icon_.widthF() * std::max(0.8, icon.height() / 14.0));
+    }
+    painter->setPen(pen);
+    painter->drawLine(QLineF(iconRect.left(), iconRect.center().y(), iconRect.right(), iconRect.center().y()));
+    painter->restore();
+  }
+
+ private:
+  QSize naturalSize() const {
+    const QFontMetrics metrics(getFont());
+    const QSize icon = mParentLegend->iconSize();
+    const QRect text = metrics.boundingRect(0, 0, 0, icon.height(), Qt::TextDontClip, entryText());
+    return {icon.width() + mParentLegend->iconTextPadding() + text.width() + mMargins.left() + mMargins.right(),
+            std::max(text.height(), icon.height()) + mMargins.top() + mMargins.bottom()};
+  }
+  // The widest an entry may be: the plot's width less the legend's margins.
+  int roomWidth() const {
+    const int width = mParentPlot ? mParentPlot->viewport().width() : 10000;
+    return std::max(40, width - mParentLegend->margins().left() - mParentLegend->margins().right() - 16);
+  }
+
+  QString text_;
+  QPen icon_;
+  QString symbol_;
+};
+
+// ---------------------------------------------------------------------------------------
+// The status line of an exported figure: one entry per run, "label — status", each after
+// a swatch of the run's colour when there are several runs, so the runs are named once for
+// the whole figure. Entries flow onto further lines rather than run off the image, and an
+// entry wider than the image is cut after a word. Its text() holds the plain line.
+
+class RunsLine : public QCPTextElement {
+ public:
+  struct Entry {
+    QString text;
+    QPen swatch;  // Qt::NoPen: none
+    QColor colour;
+  };
+
+  RunsLine(QCustomPlot* plot, const QFont& font) : QCPTextElement(plot, QStringLiteral(" "), font) {}
+
+  void setEntries(std::vector<Entry> entries, const QString& plain, const QColor& colour) {
+    entries_ = std::move(entries);
+    setText(plain);
+    setTextColor(colour);
+  }
+
+  QSize minimumOuterSizeHint() const override {
+    if (!active()) return QCPTextElement::minimumOuterSizeHint();
+    const QFontMetricsF metrics(mFont);
+    const int lines = static_cast<int>(placeAll(innerWidth()).size());
+    return {mMargins.left() + mMargins.right(),
+            static_cast<int>(std::ceil(lines * metrics.lineSpacing())) + mMargins.top() + mMargins.bottom()};
+  }
+  QSize maximumOuterSizeHint() const override {
+    if (!active()) return QCPTextElement::maximumOuterSizeHint();
+    return {QWIDGETSIZE_MAX, minimumOuterSizeHint().height()};
+  }
+
+ protected:
+  void draw(QCPPainter* painter) override {
+    if (!active()) {
+      QCPTextElement::draw(painter);
+      return;
+    }
+    const QFontMetricsF metrics(mFont);
+    painter->setFont(mFont);
+    const auto lines = placeAll(mRect.width());
+    double y = mRect.top();
+    for (const auto& line : lines) {
+      double lineWidth = 0;
+      for (const Placed& p : line) lineWidth = std::max(lineWidth, p.x + p.width);
+      const double x0 = mRect.left() + std::max(0.0, (mRect.width() - lineWidth) / 2.0);
+      for (const Placed& p : line) {
+        const Entry& e = entries_[p.entry];
+        double x = x0 + p.x;
+        if (e.swatch.style() != Qt::NoPen) {
+          painter->setPen(e.swatch);
+          const double mid = y + metrics.lineSpacing() / 2.0;
+          painter->drawLine(QLineF(x, mid, x + kSwatch, mid));
+          x += kSwatch + kSwatchGap;
+        }
+        painter->setPen(e.colour);
+        painter->drawText(QRectF(x, y, p.textWidth + 2, metrics.lineSpacing()), Qt::AlignLeft | Qt::AlignVCenter,
+                          p.text);
+      }
+      y += metrics.lineSpacing();
+    }
+  }
+
+ private:
+  static constexpr double kSwatch = 22, kSwatchGap = 6, kEntryGap = 28;
+  struct Placed {
+    std::size_t entry;
+    double x, width, textWidth;
+    QString text;
+  };
+
+  bool active() const { return !entries_.empty() && !text().trimmed().isEmpty(); }
+  double innerWidth() const {
+    const int width = mParentPlot ? mParentPlot->viewport().width() : 800;
+    return std::max(40, width - mMargins.left() - mMargins.right());
+  }
+  std::vector<std::vector<Placed>> placeAll(double width) const {
+    const QFontMetricsF metrics(mFont);
+    std::vector<std::vector<Placed>> lines(1);
+    double x = 0;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      const Entry& e = entries_[i];
+      const double swatch = e.swatch.style() != Qt::NoPen ? kSwatch + kSwatchGap : 0;
+      const QString shown = elideAtWord(e.text, metrics, std::max(10.0, width - swatch));
+      const double textWidth = metrics.horizontalAdvance(shown);
+      const double entryWidth = swatch + textWidth;
+      if (!lines.back().empty() && x + kEntryGap + entryWidth > width) {
+        lines.emplace_back();
+        x = 0;
+      }
+      if (!lines.back().empty()) x += kEntryGap;
+      lines.back().push_back({i, x, entryWidth, textWidth, shown});
+      x += entryWidth;
+    }
+    return lines;
+  }
+
+  std::vector<Entry> entries_;
+};
+
+// ---------------------------------------------------------------------------------------
 // Bookkeeping on the plot: which plottable draws which series of which run.
 
 constexpr const char* kTitleName = "fpi-figure-title";
@@ -339,6 +584,7 @@ constexpr const char* kAxesBoxProp = "fpiAxesBox";
 constexpr const char* kBaseNameProp = "fpiBaseName";
 constexpr const char* kNominalProp = "fpiNominal";
 constexpr const char* kDivergedProp = "fpiRunDiverged";
+constexpr const char* kPenWidthProp = "fpiPenWidth";  // the pen width setupFigure was given
 // The key and value ranges of a plottable's data (QCPRange), extended as fill() adds points.
 constexpr const char* kKeyRangeProp = "fpiKeyRange";
 constexpr const char* kValueRangeProp = "fpiValueRange";
@@ -349,23 +595,33 @@ int runOf(const QObject* o) {
   return v.isValid() ? v.toInt() : -1;
 }
 
-// The status line under the title: one "label — status" per run; vermillion when a run
-// diverged, so a stopped run cannot pass for a finished one.
+// The status line under the title: one "label — status" per run (after a swatch of the
+// run's colour when there are several); vermillion when a run diverged, so a stopped run
+// cannot pass for a finished one.
 void updateStatusLine(QCustomPlot& plot) {
-  auto* line = plot.findChild<QCPTextElement*>(QLatin1String(kStatusName));
+  auto* line = dynamic_cast<RunsLine*>(plot.findChild<QCPTextElement*>(QLatin1String(kStatusName)));
   if (!line) return;
   const QStringList labels = plot.property(kLabelsProp).toStringList();
   const QStringList status = plot.property(kStatusProp).toStringList();
+  const QVariantList divergedRuns = plot.property(kDivergedProp).toList();
+  const int runs = static_cast<int>(labels.size());
   QStringList parts;
-  bool diverged = false;
-  for (int i = 0; i < status.size(); ++i) {
-    if (status[i].isEmpty()) continue;
-    diverged = diverged || status[i].startsWith(QLatin1String("diverged")) ||
-               status[i].startsWith(QCoreApplication::translate("fpi::ui::Figures", "diverged"));
-    parts << (labels.value(i).isEmpty() ? status[i] : labels[i] + QStringLiteral(" — ") + status[i]);
+  std::vector<RunsLine::Entry> entries;
+  bool anyDiverged = false;
+  const QColor normal(60, 60, 60), alarm = kVermillion.darker(115);
+  const double width = std::max(2.0, 2.0 * plot.property(kPenWidthProp).toDouble());
+  for (int i = 0; i < runs; ++i) {
+    const bool diverged = divergedRuns.value(i).toBool();
+    QString text = status.value(i);
+    if (text.isEmpty() && runs < 2) continue;
+    if (!labels.value(i).isEmpty()) text = text.isEmpty() ? labels[i] : labels[i] + QStringLiteral(" — ") + text;
+    if (text.isEmpty()) continue;
+    anyDiverged = anyDiverged || diverged;
+    parts << text;
+    entries.push_back({text, runs > 1 ? QPen(familyColor(i, 0, runs), width) : QPen(Qt::NoPen), diverged ? alarm : normal});
   }
-  line->setText(parts.isEmpty() ? QStringLiteral(" ") : parts.join(QStringLiteral("     ·     ")));
-  line->setTextColor(diverged ? kVermillion.darker(115) : QColor(60, 60, 60));
+  line->setEntries(std::move(entries), parts.isEmpty() ? QStringLiteral(" ") : parts.join(QStringLiteral("     ·     ")),
+                   anyDiverged ? alarm : normal);
 }
 
 QCPRange padded(QCPRange r) {
@@ -648,7 +904,7 @@ void fill(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::siz
 }
 
 void styleAxis(QCPAxis* axis, const QFont& tickFont, const QFont& labelFont) {
-  axis->setTicker(QSharedPointer<ReadableTicker>::create());
+  axis->setTicker(QSharedPointer<ReadableTicker>::create(axis));
   axis->setNumberFormat(QStringLiteral("gbd"));
   axis->setTickLabelFont(tickFont);
   axis->setLabelFont(labelFont);
@@ -694,6 +950,56 @@ bool writeSvg(QCustomPlot& plot, const QString& file, int width, int height, con
 // ---------------------------------------------------------------------------------------
 
 std::string_view figureName(Figure f) { return spec(f).name; }
+
+int plottableRun(const QCPAbstractPlottable* p) { return p ? runOf(p) : -1; }
+int plottableChannel(const QCPAbstractPlottable* p) {
+  const QVariant v = p ? p->property(kSeriesProp) : QVariant();
+  return v.isValid() ? static_cast<int>(v.toUInt()) : -1;
+}
+bool plottableIsNominal(const QCPAbstractPlottable* p) { return p && p->property(kNominalProp).toBool(); }
+int itemRun(const QCPAbstractItem* item) { return item ? runOf(item) : -1; }
+
+QString legendEntryText(const QCPAbstractLegendItem* item) {
+  if (auto* channel = dynamic_cast<const ChannelLegendItem*>(item)) return channel->entryText();
+  if (auto* plottable = qobject_cast<const QCPPlottableLegendItem*>(item))
+    return const_cast<QCPPlottableLegendItem*>(plottable)->plottable()->name();
+  return {};
+}
+
+QString elideAtWord(const QString& text, const QFont& font, double width) {
+  return elideAtWord(text, QFontMetricsF(font), width);
+}
+
+void setLegendCompact(QCustomPlot& plot, bool compact) {
+  if (plot.legend) plot.legend->setProperty(ChannelLegendItem::kCompactLegendProp, compact);
+}
+bool isLegendCompact(const QCustomPlot& plot) {
+  return plot.legend && plot.legend->property(ChannelLegendItem::kCompactLegendProp).toBool();
+}
+
+QString wrapAtWords(const QString& text, const QFont& font, double width, int maxLines) {
+  const QFontMetricsF metrics(font);
+  if (metrics.horizontalAdvance(text) <= width || maxLines <= 1) return elideAtWord(text, metrics, width);
+  const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+  QStringList lines;
+  QString line;
+  for (qsizetype i = 0; i < words.size(); ++i) {
+    const QString candidate = line.isEmpty() ? words[i] : line + QLatin1Char(' ') + words[i];
+    if (line.isEmpty() || metrics.horizontalAdvance(candidate) <= width) {
+      line = candidate;
+      continue;
+    }
+    lines << line;
+    if (lines.size() == maxLines - 1) {  // the last line takes the rest, cut after a word
+      QStringList rest = words.mid(i);
+      lines << elideAtWord(rest.join(QLatin1Char(' ')), metrics, width);
+      return lines.join(QLatin1Char('\n'));
+    }
+    line = words[i];
+  }
+  lines << elideAtWord(line, metrics, width);
+  return lines.join(QLatin1Char('\n'));
+}
 
 QString figureTitle(Figure f) { return translated(spec(f).title); }
 
@@ -782,7 +1088,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
   auto* title = new QCPTextElement(&plot, figureTitle(f), titleFont);
   title->setObjectName(QLatin1String(kTitleName));
   title->setMargins(QMargins(8, 8, 8, 0));
-  auto* statusLine = new QCPTextElement(&plot, QStringLiteral(" "), statusFont);
+  auto* statusLine = new RunsLine(&plot, statusFont);
   statusLine->setObjectName(QLatin1String(kStatusName));
   statusLine->setMargins(QMargins(8, 2, 8, 2));
   // The legend is centred between two empty spacers that take the rest of the row.
@@ -797,7 +1103,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
   legendRow->setColumnStretchFactors({1.0, 0.001, 1.0});
   layout->setRowSpacing(0);
   layout->setRowStretchFactors({0.001, 0.001, 0.001, 1.0});
-  rect->setMinimumMargins(QMargins(16, 8, 24, 8));
+  rect->setMinimumMargins(QMargins(12, 8, 16, 8));  // right: room for the last tick label
 
   QFont tickFont = base, labelFont = base, legendFont = base;
   tickFont.setPointSizeF(10);
@@ -826,18 +1132,19 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
   legend->setMargins(QMargins(8, 2, 8, 2));
   legend->setColumnSpacing(24);
   legend->setRowSpacing(0);
+  legend->setProperty(ChannelLegendItem::kCompactLegendProp, false);
 
-  // Drawing order follows the spec, run after run; the legend lists the nominal first and
-  // then each run's quantities in the order a reader compares them.
+  // Drawing order follows the spec, run after run. Alone, a run's legend lists each curve
+  // (the nominal first, then desired → deformed → realised). With several runs it lists
+  // each channel once, in a neutral grey with the channel's line style: colour names the
+  // run, in the status line or the window's strip; a figure of one channel then needs no
+  // legend (its axis names the channel).
   std::vector<QCPAbstractPlottable*> legendOrder;
   std::vector<QCPAbstractPlottable*> nominalEntries;
   for (int run = 0; run < runs; ++run) {
     for (std::size_t si = 0; si < fs.series.size(); ++si) {
       const SeriesSpec& s = fs.series[si];
       if (s.nominal && run > 0) continue;
-      // Three or more controllers: each one's realised and deformed acceleration (what
-      // tells them apart); their desired ones, close to each other, would only crowd it.
-      if (runs > 2 && std::string_view(s.role) == "desired") continue;
       QCPAbstractPlottable* p = nullptr;
       if (fs.parametric) {
         auto* curve = new ThinnedCurve(plot.xAxis, plot.yAxis);
@@ -856,10 +1163,9 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
       p->setProperty(kRunProp, run);
       p->setProperty(kSeriesProp, static_cast<uint>(si));
       p->setProperty(kNominalProp, s.nominal);
-      (s.nominal ? nominalEntries : legendOrder).push_back(p);
+      if (runs == 1 || run == 0) (s.nominal ? nominalEntries : legendOrder).push_back(p);
     }
   }
-  // Within a run the legend reads nominal → desired → deformed → realised where present.
   auto rank = [&](QCPAbstractPlottable* p) {
     const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];
     const QString role = QString::fromUtf8(s.role);
@@ -867,19 +1173,21 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
     if (role == QLatin1String("deformed")) return 1;
     return 2;
   };
-  std::stable_sort(legendOrder.begin(), legendOrder.end(), [&](auto* a, auto* b) {
-    const int ra = a->property(kRunProp).toInt(), rb = b->property(kRunProp).toInt();
-    return ra != rb ? ra < rb : rank(a) < rank(b);
-  });
-  // One legend row when it fits; otherwise the nominal and run 0 on the first row and
-  // each further run on a row of its own.
+  std::stable_sort(legendOrder.begin(), legendOrder.end(), [&](auto* a, auto* b) { return rank(a) < rank(b); });
+  const bool oneChannel = nominalEntries.empty() && legendOrder.size() == 1;
+  if (runs > 1 && oneChannel) legendOrder.clear();
   const int total = static_cast<int>(nominalEntries.size() + legendOrder.size());
-  const int perRun = static_cast<int>(legendOrder.size()) / runs;
-  const int columns = total <= 4 ? total : std::min(4, static_cast<int>(nominalEntries.size()) + perRun);
-  legend->setWrap(std::max(columns, 1));
+  legend->setWrap(std::max(std::min(total, 4), 1));
   legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
-  for (QCPAbstractPlottable* p : nominalEntries) p->addToLegend(legend);
-  for (QCPAbstractPlottable* p : legendOrder) p->addToLegend(legend);
+  auto addEntry = [&](QCPAbstractPlottable* p) {
+    const SeriesSpec& s = fs.series[p->property(kSeriesProp).toUInt()];
+    const QString sym = s.key != C::t ? QStringLiteral("(%1, %2)").arg(text(info(s.key).label), symbol(s)) : symbol(s);
+    legend->addItem(new ChannelLegendItem(legend, p, runs > 1 ? channelName(s) : QString(),
+                                          runs > 1 ? channelPen(s, runs, penWidth) : QPen(Qt::NoPen), sym));
+  };
+  for (QCPAbstractPlottable* p : nominalEntries) addEntry(p);
+  for (QCPAbstractPlottable* p : legendOrder) addEntry(p);
+  plot.setProperty(kPenWidthProp, penWidth);
 
   plot.setProperty(kFigureProp, static_cast<int>(f) + 1);
   QStringList labelList, status;

@@ -17,7 +17,10 @@
 #include "core/recording.h"
 
 class QCustomPlot;
+class QCPAbstractItem;
+class QCPAbstractLegendItem;
 class QCPAbstractPlottable;
+class QFont;
 
 namespace fpi::ui {
 
@@ -45,9 +48,10 @@ inline constexpr double kLivePenWidth = 1.0;
 inline constexpr double kExportPenWidth = 1.5;
 
 // Colours (Okabe–Ito, colour-blind safe). Quantities of the nominal trajectory are black
-// and dashed; run 0 draws in blues and green, run 1 in vermillion, purple and orange, so
-// each run is one colour family. runColor is the family's main colour (the realised q,
-// u, φ, e of that run): for labels next to the plots.
+// and dashed. Alone, a run draws its quantities in blue, green and sky blue; overlaid, each
+// run has one hue (blue, vermillion, bluish green, reddish purple, in shades) and its
+// quantities differ by line style and width. runColor is run i's main colour among
+// several (its realised q, u, φ, e): for the strip of controllers and labels.
 QColor runColor(int runIndex);
 QColor nominalColor();
 
@@ -73,6 +77,29 @@ void setFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run)
 // already holds (rows before fromRow must have been given before), then updates the
 // status line and the ranges like setFigureData. Does not replot.
 void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& run, std::size_t fromRow);
+
+// What a plottable of setupFigure draws: the index of its run (-1 for anything else), the
+// index of its channel within the figure (-1 likewise), and whether it is the nominal
+// (drawn once for all runs). The window's legend clicks and its strip of controllers hide
+// curves by channel and by run with these.
+int plottableRun(const QCPAbstractPlottable* p);
+int plottableChannel(const QCPAbstractPlottable* p);
+bool plottableIsNominal(const QCPAbstractPlottable* p);
+// The text of a legend entry as drawn (a channel's name; with one run, the curve's name).
+QString legendEntryText(const QCPAbstractLegendItem* item);
+// A crowded legend names each channel by its symbol alone ("q̈ᴰᵉᶠ" for "q̈ᴰᵉᶠ deformed"):
+// the window's plots choose it when the full names would take more rows.
+void setLegendCompact(QCustomPlot& plot, bool compact);
+bool isLegendCompact(const QCustomPlot& plot);
+// The run an item of the figure belongs to (a divergence mark), or -1.
+int itemRun(const QCPAbstractItem* item);
+
+// `text` cut after its last word that fits in `width` pixels, with an ellipsis ("…"); the
+// text itself when it fits. Never cuts at the start.
+QString elideAtWord(const QString& text, const QFont& font, double width);
+// `text` broken at spaces into at most `maxLines` lines of at most `width` pixels ('\n'
+// between them), the last line cut after a word when the rest does not fit.
+QString wrapAtWords(const QString& text, const QFont& font, double width, int maxLines = 2);
 
 // Whether the axes of a figure fit this curve: all curves do, except those of a run that
 // diverged when another run in the same plot did not (its blow-up would flatten its twin

@@ -363,7 +363,8 @@ void MainWindow::buildToolBar() {
 void MainWindow::buildDocks() {
   paramDock_ = new QDockWidget(tr("Parameters"), this);
   paramDock_->setObjectName(QStringLiteral("parameterDock"));
-  paramDock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  paramDock_->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                          QDockWidget::DockWidgetFloatable);
   auto* side = new QWidget(paramDock_);
   auto* layout = new QVBoxLayout(side);
   layout->setContentsMargins(2, 0, 2, 2);
@@ -377,7 +378,7 @@ void MainWindow::buildDocks() {
   metrics_ = new MetricsPanel(metricsBox);
   metricsLayout->addWidget(metrics_);
   layout->addWidget(metricsBox, 0);
-  side->setMinimumWidth(300);
+  side->setMinimumWidth(250);
   paramDock_->setWidget(side);
   addDockWidget(Qt::LeftDockWidgetArea, paramDock_);
 
@@ -449,6 +450,7 @@ void MainWindow::buildMenus() {
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
   view->addAction(map);
   view->addSeparator();
+  view->addMenu(presentation_->windowMenu());
   view->addAction(presentation_->toggleAction());
   view->addMenu(presentation_->menu());
   view->addSeparator();
@@ -463,7 +465,7 @@ void MainWindow::buildMenus() {
 void MainWindow::restoreSettings() {
   QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
   if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  stateRestored_ = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
   try {
     const QString mode = settings.value(QStringLiteral("run/controllers")).toString();
     if (!mode.isEmpty()) controllers_ = parseControllerList(mode.toStdString());
@@ -1068,6 +1070,15 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 
 void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
+  // The first time, unless the docks' sizes were restored: the docks narrow enough for two
+  // columns of readable plots between them (PlotPanel's Auto), on a projector's 1280 px too.
+  if (!dockWidthsChosen_) {
+    dockWidthsChosen_ = true;
+    if (!stateRestored_) {
+      const int side = std::clamp(width() * 22 / 100, 270, 420);
+      resizeDocks({paramDock_, bufferDock_}, {side, side}, Qt::Horizontal);
+    }
+  }
   // Moving to a screen of another pixel density: redraw the plots at its resolution.
   if (QWindow* handle = windowHandle(); handle && !property("fpiScreenHooked").toBool()) {
     setProperty("fpiScreenHooked", true);

@@ -170,6 +170,8 @@ class MainWindow : public QMainWindow {
   Scenario current_;     // the scenario of the run: as at t = 0, with the live changes as events
   LiveChanges changes_;  // … and the values in force now (the panel's)
   bool haveRun_ = false;
+  bool stateRestored_ = false;     // the docks' layout came from the settings
+  bool dockWidthsChosen_ = false;  // the first show chose the docks' widths
   std::vector<ControllerChoice> controllers_ = {ControllerChoice::Adaptive};
   Comparison comparison_;  // of the run shown
   bool exporting_ = false;  // an export's progress dialog is up: no frames, no restarts

@@ -274,6 +274,7 @@ void ParameterPanel::rebuild() {
     box->setToolTip(groupToolTip(g));
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrowed panel puts labels above their editors
     form->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     form->setContentsMargins(6, 4, 6, 4);
     form->setVerticalSpacing(3);

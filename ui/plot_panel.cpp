@@ -8,8 +8,11 @@
 #include <QGridLayout>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QVBoxLayout>
 
 #include <qcustomplot.h>
+
+#include "ui/run_strip.h"
 
 namespace fpi::ui {
 
@@ -45,9 +48,9 @@ QCPTextElement* titleOf(QCustomPlot& plot) {
   return nullptr;
 }
 
-// Lays the plot out as replot() would, so the axis rect's size is known.
-void layOut(QCustomPlot& plot) {
-  plot.plotLayout()->setOuterRect(plot.viewport());
+// Lays the plot out as replot() would at `area`, so the axis rect's size is known.
+void layOut(QCustomPlot& plot, const QRect& area) {
+  plot.plotLayout()->setOuterRect(area);
   plot.plotLayout()->update(QCPLayoutElement::upPreparation);
   plot.plotLayout()->update(QCPLayoutElement::upMargins);
   plot.plotLayout()->update(QCPLayoutElement::upLayout);
@@ -71,10 +74,24 @@ int legendEntries(QCPLegend& legend) {
 
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   clock_.start();
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(2);
+  strip_ = new RunStrip(this);
+  column->addWidget(strip_);
+  grid_ = new QWidget(this);
+  grid_->setObjectName(QStringLiteral("plotGrid"));
+  grid_->installEventFilter(this);  // its resizes decide Auto's layout again
+  column->addWidget(grid_, 1);
+  connect(strip_, &RunStrip::runShownChanged, this, [this](int run, bool shown) {
+    if (shown) hiddenRuns_.remove(run);
+    else hiddenRuns_.insert(run);
+    applyRunVisibility();
+  });
   for (std::size_t i = 0; i < kFigures.size(); ++i) {
     PlotState& s = plots_[i];
     s.figure = kFigures[i];
-    s.plot = new QCustomPlot(this);
+    s.plot = new QCustomPlot(grid_);
     s.plot->setObjectName(QStringLiteral("plot/") + QString::fromUtf8(figureName(s.figure).data()));
     s.plot->setMinimumSize(220, 160);
     s.plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
@@ -107,6 +124,10 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
 
 // Zooming over an axis zooms that axis alone; elsewhere both.
 bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == grid_) {
+    if (event->type() == QEvent::Resize && perScreen_ == kAutoPerScreen) decideAuto();
+    return QWidget::eventFilter(watched, event);
+  }
   if (event->type() == QEvent::Leave) emit readout(QString());
   if (event->type() == QEvent::Resize)
     for (PlotState& s : plots_)
@@ -130,6 +151,12 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
 
 void PlotPanel::beginRun(const std::vector<QString>& labels) {
   final_ = false;
+  if (strip_->runCount() != static_cast<int>(labels.size())) hiddenRuns_.clear();
+  else
+    for (int i = 0; i < strip_->runCount(); ++i)
+      if (strip_->button(i)->text() != labels[static_cast<std::size_t>(i)]) hiddenRuns_.clear();
+  strip_->setRuns(labels);
+  for (int i = 0; i < strip_->runCount(); ++i) strip_->setRunShown(i, !hiddenRuns_.contains(i));
   for (PlotState& s : plots_) {
     const QCPRange x = s.plot->xAxis->range(), y = s.plot->yAxis->range();
     setupFigure(*s.plot, s.figure, labels);
@@ -153,6 +180,7 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
       s.plot->yAxis->setRange(y);
     }
   }
+  if (perScreen_ == kAutoPerScreen) decideAuto();  // the legends have other entries now
 }
 
 bool PlotPanel::behind(const PlotState& s, const std::vector<const RunRecord*>& runs,
@@ -217,6 +245,7 @@ void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, 
     s.shown[r] = rows;
   }
   scaleItems(s);  // the event and divergence marks are drawn anew with the data
+  applyHidden(s);
   fitText(s);
   const QCPRange figureX = s.plot->xAxis->range();
   s.figureX[0] = figureX.lower;
@@ -321,9 +350,11 @@ void PlotPanel::hideStatusLine(QCustomPlot& plot) {
 // (the banner, the metrics and the progress bar show it), and title, legend and value
 // label shrink (to no less than 8 pt) and the legend wraps into more rows rather than
 // being clipped.
-void PlotPanel::fitText(PlotState& s) {
+void PlotPanel::fitText(PlotState& s, QSize size) {
   QCustomPlot& plot = *s.plot;
-  const int width = plot.width();
+  if (size.isEmpty()) size = plot.size();
+  const QRect area(QPoint(0, 0), size);
+  const int width = size.width();
   const double k = scale_;  // presentation: every size scaled, …
   const double f = std::sqrt(k);  // … and the floors less, so a crowded legend still fits
   hideStatusLine(plot);
@@ -346,12 +377,24 @@ void PlotPanel::fitText(PlotState& s) {
       return widest <= width - 16 * k;
     };
     QString text = line;
-    double pt = s.titlePt * k;
+    // Scaled up, titles grow less than the rest (at most ×1.5): the data keep the height.
+    const double titleFull = s.titlePt * std::min(k, 1.5);
+    double pt = titleFull;
     while (pt > 9 * f && !fits(text, pt)) pt -= 0.5;
-    if ((!fits(text, pt) || k != 1.0) && twoLines != line) {  // scaled up: two lines if much larger
-      double pt2 = s.titlePt * k;
+    // Scaled up: two lines if much larger — unless height is what the plot lacks (a wide
+    // cell), where one line stays while it keeps 60 % of its size.
+    const bool heightScarce = size.height() < size.width();
+    if ((!fits(text, pt) || k != 1.0) && twoLines != line) {
+      double pt2 = titleFull;
       while (pt2 > 8 * f && !fits(twoLines, pt2)) pt2 -= 0.5;
-      if (!fits(text, pt) || pt2 > 1.25 * pt) text = twoLines, pt = pt2;
+      const bool oneLineSmall = heightScarce ? pt < 0.6 * titleFull : pt2 > 1.25 * pt;
+      if (!fits(text, pt) || oneLineSmall) text = twoLines, pt = pt2;
+    }
+    if (!fits(text, pt)) {  // too long even on two lines at the smallest size: cut after a word
+      QStringList lines = text.split(QLatin1Char('\n'));
+      font.setPointSizeF(pt);
+      for (QString& l : lines) l = elideAtWord(l, font, width - 16 * k);
+      text = lines.join(QLatin1Char('\n'));
     }
     font.setPointSizeF(pt);
     title->setFont(font);
@@ -383,6 +426,12 @@ void PlotPanel::fitText(PlotState& s) {
     const QSize compactIcon = QSize(24, 12) * k, icon = s.legendIcon * k;
     const int compactSpacing = static_cast<int>(std::lround(10 * k)), spacing = static_cast<int>(std::lround(s.legendSpacing * k));
     QFont font = legend.font();
+    // Full names first; the symbols alone only when they need fewer rows.
+    bool symbols = false;
+    for (bool shortNames : {false, true}) {
+    if (shortNames && best.rows <= 1) break;
+    setLegendCompact(plot, shortNames);
+    const Choice full = best;
     for (bool compact : {false, true}) {
       legend.setIconSize(compact ? compactIcon : icon);
       legend.setColumnSpacing(compact ? compactSpacing : spacing);
@@ -396,10 +445,12 @@ void PlotPanel::fitText(PlotState& s) {
         int rowHeight = 0;
         for (int i = 0; i < legend.itemCount() && rowHeight == 0; ++i)
           if (QCPLayoutElement* item = legend.item(i)) rowHeight = item->minimumOuterSizeHint().height();
-        const Choice c{rows, columns, compact, pt, columns == 1 && widest > available, rows * rowHeight > plot.height() / 3};
-        if (better(c)) best = c;
+        const Choice c{rows, columns, compact, pt, columns == 1 && widest > available, rows * rowHeight > size.height() / 3};
+        if (better(c) && (!shortNames || c.rows < full.rows)) best = c, symbols = shortNames;
       }
     }
+    }
+    setLegendCompact(plot, symbols);
     font.setPointSizeF(best.pt);
     legend.setFont(font);
     legend.setIconSize(best.compact ? compactIcon : icon);
@@ -414,7 +465,7 @@ void PlotPanel::fitText(PlotState& s) {
   QFont label = plot.yAxis->labelFont();
   label.setPointSizeF(s.labelPt * k);
   plot.yAxis->setLabelFont(label);
-  layOut(plot);
+  layOut(plot, area);
   const int height = plot.axisRect()->height();
   double pt = s.labelPt * k;
   for (; pt > 8 * f; pt -= 0.5) {
@@ -424,7 +475,8 @@ void PlotPanel::fitText(PlotState& s) {
   label.setPointSizeF(pt);
   plot.yAxis->setLabelFont(label);
 
-  // Larger tick labels: fewer ticks, so they do not run into each other.
+  // Larger tick labels: fewer ticks, so they do not run into each other (the figures'
+  // ticker also spaces its labels by their size, at the laid-out length).
   const QList<QCPAxis*> axes = plot.axisRect()->axes();
   for (qsizetype i = 0; i < axes.size() && i < static_cast<qsizetype>(s.axes.size()); ++i) {
     QCPAxis* a = axes[i];
@@ -500,8 +552,9 @@ void PlotPanel::applyScale(PlotState& s) {
     a->grid()->setZeroLinePen(scaledPen(look.zeroPen, k));
     a->setTickLength(scaled(look.tickIn, k), scaled(look.tickOut, k));
     a->setSubTickLength(scaled(look.subTickIn, k), scaled(look.subTickOut, k));
-    a->setLabelPadding(scaled(look.labelPadding, k));
-    a->setTickLabelPadding(scaled(look.tickLabelPadding, k));
+    // Gaps grow less than the text: the data keep the room (√k).
+    a->setLabelPadding(scaled(look.labelPadding, std::sqrt(k)));
+    a->setTickLabelPadding(scaled(look.tickLabelPadding, std::sqrt(k)));
   }
   for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
@@ -536,6 +589,7 @@ void PlotPanel::setScale(double scale) {
   }
   for (const Cell& c : cells_)
     if (c.setScale) c.setScale(scale_);
+  if (perScreen_ == kAutoPerScreen) decideAuto();
 }
 
 QStringList PlotPanel::cellNames() const {
@@ -558,17 +612,98 @@ QWidget* PlotPanel::cell(const QString& name) const {
 
 void PlotPanel::addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale,
                         bool presentationOnly) {
-  widget->setParent(this);
+  widget->setParent(grid_);
   if (setScale) setScale(scale_);
   cells_.push_back({name, title, widget, std::move(setScale), presentationOnly});
   relayout();
 }
 
-void PlotPanel::arrange(const QStringList& names, int perScreen, int page) {
+void PlotPanel::arrange(const QStringList& names, int perScreen, int page, bool presentation) {
   chosen_ = names;
   perScreen_ = perScreen;
   page_ = page;
+  presentation_ = presentation;
+  if (perScreen_ == kAutoPerScreen) decideAuto();
+  else shownPerScreen_ = perScreen_;
   relayout();
+}
+
+namespace {
+
+// The grids Auto tries for a page of n cells, as columns × rows: every row used.
+std::vector<QSize> gridsFor(int n) {
+  std::vector<QSize> grids;
+  for (int rows = 1; rows <= std::min(n, 3); ++rows) {
+    const int columns = (n + rows - 1) / rows;
+    if (columns <= 3 && (rows - 1) * columns < n) grids.emplace_back(columns, rows);
+  }
+  return grids;
+}
+
+}  // namespace
+
+// The smallest data area of the figures chosen, each laid out at the size of a cell of
+// that grid on the panel's current size (the layout of a plot is computed, not drawn).
+QSize PlotPanel::smallestDataArea(int rows, int columns) {
+  const int spacing = 4;
+  const QSize room = grid_->size();
+  const QSize cell((room.width() - (columns - 1) * spacing) / std::max(1, columns),
+                   (room.height() - (rows - 1) * spacing) / std::max(1, rows));
+  QSize smallest(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+  for (PlotState& s : plots_) {
+    const QString name = QString::fromUtf8(figureName(s.figure).data());
+    if (!chosen_.isEmpty() && !chosen_.contains(name)) continue;
+    fitText(s, cell);
+    const QSize area = s.plot->axisRect()->rect().size();
+    smallest = smallest.boundedTo(area);
+  }
+  for (PlotState& s : plots_) fitText(s);  // back to the plot's own size
+  return smallest.width() == QWIDGETSIZE_MAX ? cell : smallest;
+}
+
+// The largest count to a page (6, 4, 2, 1) that some grid gives every figure a data area
+// of at least the minimum; `grid` gets the grid with the most room to spare.
+int PlotPanel::autoChoice(QSize* grid) {
+  int chosen = 0;
+  for (const Cell& c : cells_)
+    if ((presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name))) ++chosen;
+  chosen = std::max(chosen, 1);
+  const QSize need = kAutoMinDataSize * scale_;
+  if (grid_->width() < 10 || grid_->height() < 10) {  // not laid out yet: as many as chosen, two to a row
+    *grid = QSize(std::min(chosen, 2), (std::min(chosen, 6) + 1) / 2);
+    return std::min(chosen, 6);
+  }
+  int tried = 0;
+  for (int n : {6, 4, 2, 1}) {
+    const int onPage = std::min(n, chosen);
+    if (onPage == tried) continue;  // the same page as the larger count
+    tried = onPage;
+    double bestSpare = -1;
+    for (const QSize& g : gridsFor(onPage)) {
+      const QSize area = smallestDataArea(g.height(), g.width());
+      const double spare = std::min(area.width() / double(need.width()), area.height() / double(need.height()));
+      if (spare >= 1.0 && spare > bestSpare) bestSpare = spare, *grid = g;
+    }
+    if (bestSpare >= 1.0) return onPage;
+    if (n == 1) {
+      *grid = QSize(1, 1);
+      return 1;
+    }
+  }
+  *grid = QSize(1, 1);
+  return 1;
+}
+
+void PlotPanel::decideAuto() {
+  QSize grid;
+  const int n = autoChoice(&grid);
+  if (n == shownPerScreen_ && grid == autoGrid_) return;
+  // The first plot of the page shown stays on screen.
+  page_ = shownPerScreen_ > 0 ? page_ * shownPerScreen_ / std::max(1, n) : 0;
+  shownPerScreen_ = n;
+  autoGrid_ = grid;
+  relayout();
+  emit arrangementChanged();
 }
 
 // The cells arrange() chose, in the panel's order.
@@ -580,32 +715,31 @@ QStringList PlotPanel::shownCells() const {
 }
 
 int PlotPanel::pageCount() const {
-  if (perScreen_ <= 0) return 1;
   int chosen = 0;
-  for (const Cell& c : cells_) chosen += chosen_.isEmpty() || chosen_.contains(c.name) ? 1 : 0;
-  return std::max(1, (chosen + perScreen_ - 1) / perScreen_);
+  for (const Cell& c : cells_)
+    chosen += (presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name)) ? 1 : 0;
+  return std::max(1, (chosen + shownPerScreen_ - 1) / std::max(1, shownPerScreen_));
 }
 
 void PlotPanel::relayout() {
   std::vector<const Cell*> chosen;
   for (const Cell& c : cells_)
-    if (perScreen_ <= 0 ? !c.presentationOnly : chosen_.isEmpty() || chosen_.contains(c.name)) chosen.push_back(&c);
-  int columns = 2, rows = static_cast<int>((chosen.size() + 1) / 2);
-  std::vector<const Cell*> shown = chosen;
-  if (perScreen_ > 0) {
-    page_ = std::clamp(page_, 0, pageCount() - 1);
-    const QSize shape = pageGrid(perScreen_);
-    columns = shape.width(), rows = shape.height();
-    const std::size_t first = static_cast<std::size_t>(page_ * perScreen_);
-    shown.assign(chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first, chosen.size())),
-                 chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first + static_cast<std::size_t>(perScreen_), chosen.size())));
-  }
+    if ((presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name))) chosen.push_back(&c);
+  const int perPage = std::max(1, shownPerScreen_);
+  page_ = std::clamp(page_, 0, pageCount() - 1);
+  const QSize shape = perScreen_ == kAutoPerScreen ? autoGrid_ : pageGrid(perPage);
+  const int columns = shape.width(), rows = shape.height();
+  const std::size_t first = static_cast<std::size_t>(page_ * perPage);
+  std::vector<const Cell*> shown(
+      chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first, chosen.size())),
+      chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first + static_cast<std::size_t>(perPage), chosen.size())));
+  const bool paged = chosen.size() > static_cast<std::size_t>(perPage);
   for (const Cell& c : cells_)
     if (std::find(shown.begin(), shown.end(), &c) == shown.end()) c.widget->hide();
-  delete layout();  // the widgets stay, children of the panel
+  delete grid_->layout();  // the widgets stay, children of the grid
   for (QWidget* f : fillers_) delete f;
   fillers_.clear();
-  auto* grid = new QGridLayout(this);
+  auto* grid = new QGridLayout(grid_);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(4);
   for (int i = 0; i < rows * columns; ++i) {
@@ -613,8 +747,8 @@ void PlotPanel::relayout() {
     if (i < static_cast<int>(shown.size())) {
       grid->addWidget(shown[static_cast<std::size_t>(i)]->widget, r, c);
       shown[static_cast<std::size_t>(i)]->widget->show();
-    } else if (perScreen_ > 0) {  // the last page keeps the size of the plots
-      auto* filler = new QWidget(this);
+    } else if (paged) {  // the last page keeps the size of the plots
+      auto* filler = new QWidget(grid_);
       fillers_.push_back(filler);
       grid->addWidget(filler, r, c);
     }
@@ -623,22 +757,37 @@ void PlotPanel::relayout() {
   for (int c = 0; c < columns; ++c) grid->setColumnStretch(c, 1);
 }
 
+// A curve shows when neither its channel (the legend) nor its run (the strip) is hidden;
+// the nominal belongs to no run. A run's divergence mark goes with its curves.
 void PlotPanel::applyHidden(PlotState& s) {
   for (int i = 0; i < s.plot->plottableCount(); ++i) {
     QCPAbstractPlottable* p = s.plot->plottable(i);
-    const bool visible = !s.hidden.contains(p->name());
-    p->setVisible(visible);
+    const bool channelShown = !s.hidden.contains(plottableChannel(p));
+    p->setVisible(channelShown && (plottableIsNominal(p) || !hiddenRuns_.contains(plottableRun(p))));
     if (QCPPlottableLegendItem* item = s.plot->legend->itemWithPlottable(p))
-      item->setTextColor(visible ? s.plot->legend->textColor() : kHiddenText);
+      item->setTextColor(channelShown ? s.plot->legend->textColor() : kHiddenText);
+  }
+  for (int i = 0; i < s.plot->itemCount(); ++i)
+    if (const int run = itemRun(s.plot->item(i)); run >= 0) s.plot->item(i)->setVisible(!hiddenRuns_.contains(run));
+}
+
+void PlotPanel::applyRunVisibility() {
+  for (PlotState& s : plots_) {
+    applyHidden(s);
+    if (!s.userView) {
+      s.haveAuto = false;  // fit the curves that remain
+      applyRanges(s, final_);
+    }
+    s.plot->replot(QCustomPlot::rpQueuedReplot);
   }
 }
 
 void PlotPanel::onLegendClick(PlotState& s, QCPAbstractLegendItem* item) {
   auto* entry = qobject_cast<QCPPlottableLegendItem*>(item);
   if (!entry) return;
-  QCPAbstractPlottable* p = entry->plottable();
-  if (s.hidden.contains(p->name())) s.hidden.remove(p->name());
-  else s.hidden.insert(p->name());
+  const int channel = plottableChannel(entry->plottable());
+  if (s.hidden.contains(channel)) s.hidden.remove(channel);
+  else s.hidden.insert(channel);
   applyHidden(s);
   if (!s.userView) {
     s.haveAuto = false;  // fit the curves that remain

@@ -1,10 +1,13 @@
 #pragma once
-// The six live plots of SPEC.md §7 in a 3 × 2 grid, paired as in the seed paper's figures
-// (trajectory | phase portrait, accelerations | control force, rotation angle | error).
-// The figures are drawn by ui/figures.h, so the window looks like the exports; this panel
-// adds what only a live window needs: streaming, steady axes while a run grows, zoom and
-// pan with the mouse, reset view, legend clicks that hide a curve, and a readout of the
-// values under the cursor.
+// The six live plots in a grid, paired as in the seed paper's figures (trajectory | phase
+// portrait, accelerations | control force, rotation angle | error), under a strip that
+// names the overlaid controllers once (ui/run_strip.h). The figures are drawn by
+// ui/figures.h, so the window looks like the exports; this panel adds what only a live
+// window needs: streaming, steady axes while a run grows, zoom and pan with the mouse,
+// reset view, legend clicks that hide a channel, the strip's clicks that hide a
+// controller, a readout of the values under the cursor, and a layout that fits the
+// space: as many plots to a page as keep every data area readable (Auto), or a count
+// chosen, with pages.
 
 #include <array>
 #include <cstddef>
@@ -27,6 +30,8 @@ class QCPAbstractLegendItem;
 class QMouseEvent;
 
 namespace fpi::ui {
+
+class RunStrip;
 
 class PlotPanel : public QWidget {
   Q_OBJECT
@@ -74,12 +79,25 @@ class PlotPanel : public QWidget {
 
   // Shows only the cells `names` (in the panel's order; empty: all), `perScreen` to a
   // screen (1, 2, 4 or 6: one, side by side, 2 × 2, 3 × 2), page `page` of them
-  // (clamped). perScreen = 0: every cell in the panel's own grid, two to a row.
-  void arrange(const QStringList& names, int perScreen, int page);
-  int perScreen() const { return perScreen_; }
+  // (clamped). perScreen = kAutoPerScreen: the most plots to a page for which every plot's
+  // data area (its axis rect) stays at least kAutoMinDataSize × the scale, decided again
+  // whenever the panel's size, the runs or the scale change. `presentation`: the cells
+  // that exist only there (the buffer view) may be chosen too.
+  static constexpr int kAutoPerScreen = 0;
+  static constexpr QSize kAutoMinDataSize{250, 150};
+  void arrange(const QStringList& names, int perScreen, int page, bool presentation = false);
+  int perScreen() const { return perScreen_; }           // as chosen (kAutoPerScreen: Auto)
+  int shownPerScreen() const { return shownPerScreen_; }  // Auto's choice, or the one chosen
   int page() const { return page_; }
   int pageCount() const;
   QStringList shownCells() const;  // the cells on screen now
+  // The plot cells' data areas a page of `perScreen` plots in a grid of `rows` × `columns`
+  // would give, at the panel's current size and content (for Auto, and for tests).
+  QSize smallestDataArea(int rows, int columns);
+
+  // The strip of controllers; a controller hidden there is hidden in every plot.
+  RunStrip* runStrip() const { return strip_; }
+  bool isRunHidden(int run) const { return hiddenRuns_.contains(run); }
 
   // Every font and line of the plots scaled by `scale` (1: the figures' own sizes): titles,
   // axis and tick labels, legends, curves, axes, grids, ticks and marks.
@@ -89,6 +107,7 @@ class PlotPanel : public QWidget {
  signals:
   void readout(const QString& text);       // values under the cursor; empty when it left
   void exportRequested(Figure f);          // "Export this plot…" of the context menu
+  void arrangementChanged();               // another count to a page, or pages (Auto)
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -103,7 +122,7 @@ class PlotPanel : public QWidget {
     double figureX[2] = {0, 1};   // the key range the figure code chose (time: 0 … T)
     std::vector<std::size_t> shown;  // rows given to the plot, per run
     std::vector<std::uint64_t> shownRows;  // the rows generation they belong to, per run
-    QSet<QString> hidden;         // names of the curves hidden from the legend
+    QSet<int> hidden;             // the channels hidden from the legend (plottableChannel)
     struct Extent {
       int seen = 0;               // data points already looked at
       bool found = false;
@@ -140,11 +159,15 @@ class PlotPanel : public QWidget {
                      const std::vector<std::uint64_t>& rowsGenerations);
   static bool visibleRanges(PlotState& s, QCPRange& keys, QCPRange& values);
   void applyHidden(PlotState& s);
-  void fitText(PlotState& s);
+  // Fits the text to the plot at `size` (its own size when empty), and lays it out there.
+  void fitText(PlotState& s, QSize size = {});
+  void decideAuto();
+  int autoChoice(QSize* grid);
   void captureLook(PlotState& s);
   void applyScale(PlotState& s);
   void scaleItems(PlotState& s);
   void relayout();
+  void applyRunVisibility();
   static void hideStatusLine(QCustomPlot& plot);
   void onLegendClick(PlotState& s, QCPAbstractLegendItem* item);
   void onMouseMove(PlotState& s, QMouseEvent* event);
@@ -156,7 +179,13 @@ class PlotPanel : public QWidget {
   std::size_t nextPlot_ = 0;  // where the next showRuns starts, so every plot gets its turn
   std::vector<Cell> cells_;   // the figures first, in kFigures order
   QStringList chosen_;        // arrange(): the cells to show; empty: all
-  int perScreen_ = 0, page_ = 0;
+  int perScreen_ = kAutoPerScreen, page_ = 0;
+  bool presentation_ = false;
+  int shownPerScreen_ = 6;    // Auto's choice, or perScreen_
+  QSize autoGrid_{2, 3};      // Auto's grid: columns × rows
+  RunStrip* strip_ = nullptr;
+  QWidget* grid_ = nullptr;   // the cells' parent
+  QSet<int> hiddenRuns_;
   double scale_ = 1.0;
   std::vector<QWidget*> fillers_;  // empty places of a page's grid
 };

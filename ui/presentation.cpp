@@ -14,6 +14,8 @@
 #include <QLocale>
 #include <QMainWindow>
 #include <QMenu>
+#include <QMenuBar>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStyle>
 #include <QTimer>
@@ -87,11 +89,55 @@ Presentation::Presentation(QMainWindow* window, PlotPanel* plots) : QObject(wind
   }
   menu_->addSeparator();
   plotsMenu_ = menu_->addMenu(tr("Plots &shown"));
-  connect(plotsMenu_, &QMenu::aboutToShow, this, &Presentation::fillPlotsMenu);
-  fillPlotsMenu();
+  connect(plotsMenu_, &QMenu::aboutToShow, this, [this] { fillPlotsMenu(plotsMenu_, true); });
+  fillPlotsMenu(plotsMenu_, true);
   menu_->addSeparator();
   menu_->addAction(next_);
   menu_->addAction(previous_);
+
+  windowMenu_ = new QMenu(tr("&Plots"), window_);
+  windowMenu_->setObjectName(QStringLiteral("plotsMenu"));
+  windowMenu_->addSection(tr("Plots to a page"));
+  windowLayoutGroup_ = new QActionGroup(this);
+  {
+    QAction* a = windowMenu_->addAction(tr("&Auto: as many as stay readable"));
+    a->setObjectName(QStringLiteral("plotsAuto"));
+    a->setStatusTip(tr("As many plots to a page as keep every plot's data area at least %1 × %2 px at the window's size")
+                        .arg(PlotPanel::kAutoMinDataSize.width())
+                        .arg(PlotPanel::kAutoMinDataSize.height()));
+    a->setCheckable(true);
+    a->setData(PlotPanel::kAutoPerScreen);
+    windowLayoutGroup_->addAction(a);
+    connect(a, &QAction::triggered, this, [this] {
+      PlotLayout l = windowLayout_;
+      l.perScreen = PlotPanel::kAutoPerScreen;
+      setWindowLayout(l);
+    });
+  }
+  for (int n : kPlotsPerScreen) {
+    QAction* a = windowMenu_->addAction(tr("%n plot(s)", nullptr, n));
+    a->setCheckable(true);
+    a->setData(n);
+    windowLayoutGroup_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, n] {
+      PlotLayout l = windowLayout_;
+      l.page = plots_->page() * plots_->shownPerScreen() / n;  // the first plot shown stays on screen
+      l.perScreen = n;
+      setWindowLayout(l);
+    });
+  }
+  windowMenu_->addSeparator();
+  windowPlotsMenu_ = windowMenu_->addMenu(tr("Plots &shown"));
+  connect(windowPlotsMenu_, &QMenu::aboutToShow, this, [this] { fillPlotsMenu(windowPlotsMenu_, false); });
+  fillPlotsMenu(windowPlotsMenu_, false);
+  windowMenu_->addSeparator();
+  windowMenu_->addAction(next_);
+  windowMenu_->addAction(previous_);
+  connect(plots_, &PlotPanel::arrangementChanged, this, [this] {
+    if (applying_) return;  // apply() takes the page itself
+    (on_ ? settings_.page : windowLayout_.page) = plots_->page();
+    updateControls();
+  });
 
   pageBar_ = new QWidget(window_);
   pageBar_->setObjectName(QStringLiteral("pageSelector"));
@@ -110,22 +156,35 @@ Presentation::Presentation(QMainWindow* window, PlotPanel* plots) : QObject(wind
   updateControls();
 }
 
-// The menu of the cells the panel has now (a plot may be added after the window is built).
-void Presentation::fillPlotsMenu() {
-  plotsMenu_->clear();
-  QAction* all = plotsMenu_->addAction(tr("All plots"));
-  connect(all, &QAction::triggered, this, [this] { setPlots({}); });
-  plotsMenu_->addSeparator();
-  for (const QString& name : plots_->cellNames()) {
-    QAction* a = plotsMenu_->addAction(plots_->cellTitle(name));
+// The menu of the cells the panel has now (a plot may be added after the window is built):
+// the window's choice, or presentation mode's (which may also show the buffer view).
+void Presentation::fillPlotsMenu(QMenu* menu, bool presentation) {
+  menu->clear();
+  const QStringList& shown = presentation ? settings_.plots : windowLayout_.plots;
+  auto choose = [this, presentation](const QStringList& names) {
+    if (presentation) {
+      PresentationSettings s = settings_;
+      s.plots = names;
+      setSettings(s);
+    } else {
+      setWindowPlots(names);
+    }
+  };
+  QAction* all = menu->addAction(tr("All plots"));
+  connect(all, &QAction::triggered, this, [choose] { choose({}); });
+  menu->addSeparator();
+  const QStringList names = presentation ? plots_->cellNames() : plots_->cellNames().filter(QRegularExpression(QStringLiteral("^(?!buffer$)")));
+  for (const QString& name : names) {
+    QAction* a = menu->addAction(plots_->cellTitle(name));
     a->setCheckable(true);
-    a->setChecked(settings_.plots.isEmpty() || settings_.plots.contains(name));
-    connect(a, &QAction::triggered, this, [this, name](bool on) {
-      QStringList chosen = settings_.plots.isEmpty() ? plots_->cellNames() : settings_.plots;
+    a->setChecked(shown.isEmpty() || shown.contains(name));
+    connect(a, &QAction::triggered, this, [this, name, names, presentation, choose](bool on) {
+      const QStringList& now = presentation ? settings_.plots : windowLayout_.plots;
+      QStringList chosen = now.isEmpty() ? names : now;
       if (on && !chosen.contains(name)) chosen << name;
       if (!on) chosen.removeAll(name);
       if (chosen.isEmpty()) chosen << name;  // one plot at least
-      setPlots(chosen);
+      choose(chosen);
     });
   }
 }
@@ -158,7 +217,33 @@ void Presentation::setScale(double scale) {
   setSettings(s);
 }
 
+void Presentation::setWindowLayout(const PlotLayout& l) {
+  windowLayout_.perScreen = l.perScreen == PlotPanel::kAutoPerScreen || isPlotsPerScreen(l.perScreen)
+                                 ? l.perScreen
+                                 : PlotLayout{}.perScreen;
+  windowLayout_.plots.clear();
+  for (const QString& name : l.plots)
+    if (plots_->cellNames().contains(name) && name != QLatin1String("buffer") && !windowLayout_.plots.contains(name))
+      windowLayout_.plots << name;
+  windowLayout_.page = std::max(0, l.page);
+  if (!on_) apply();
+  else updateControls();
+}
+
+void Presentation::setWindowPlots(const QStringList& names) {
+  PlotLayout l = windowLayout_;
+  l.plots = names;
+  setWindowLayout(l);
+}
+
 void Presentation::setPlotsPerScreen(int n) {
+  if (!on_) {
+    PlotLayout l = windowLayout_;
+    if (n != PlotPanel::kAutoPerScreen) l.page = plots_->page() * plots_->shownPerScreen() / std::max(1, n);
+    l.perScreen = n;
+    setWindowLayout(l);
+    return;
+  }
   PresentationSettings s = settings_;
   // The first plot of the page shown stays on screen.
   s.page = settings_.page * settings_.perScreen / std::max(1, n);
@@ -167,33 +252,43 @@ void Presentation::setPlotsPerScreen(int n) {
 }
 
 void Presentation::setPlots(const QStringList& names) {
+  if (!on_) {
+    setWindowPlots(names);
+    return;
+  }
   PresentationSettings s = settings_;
   s.plots = names;
   setSettings(s);
 }
 
 void Presentation::setPage(int page) {
+  if (!on_) {
+    PlotLayout l = windowLayout_;
+    l.page = std::clamp(page, 0, pageCount() - 1);
+    setWindowLayout(l);
+    return;
+  }
   PresentationSettings s = settings_;
   s.page = std::clamp(page, 0, pageCount() - 1);
   setSettings(s);
 }
 
-int Presentation::pageCount() const {
-  int chosen = 0;
-  for (const QString& name : plots_->cellNames()) chosen += settings_.plots.isEmpty() || settings_.plots.contains(name);
-  return std::max(1, (chosen + settings_.perScreen - 1) / settings_.perScreen);
-}
+// Of the mode in force: the panel arranges the plots of that mode (apply()).
+int Presentation::pageCount() const { return plots_->pageCount(); }
 
-// The plots: the cells chosen, paged, scaled; or the panel's own grid.
+// The plots: the cells chosen, paged, scaled, in the window or in presentation mode.
 void Presentation::apply() {
-  settings_.page = std::clamp(settings_.page, 0, pageCount() - 1);
+  applying_ = true;
   if (on_) {
-    plots_->arrange(settings_.plots, settings_.perScreen, settings_.page);
     plots_->setScale(settings_.scale);
+    plots_->arrange(settings_.plots, settings_.perScreen, settings_.page, /*presentation=*/true);
+    settings_.page = plots_->page();
   } else {
-    plots_->arrange({}, 0, 0);
     plots_->setScale(1.0);
+    plots_->arrange(windowLayout_.plots, windowLayout_.perScreen, windowLayout_.page);
+    windowLayout_.page = plots_->page();
   }
+  applying_ = false;
   updateControls();
   emit changed();
 }
@@ -217,6 +312,9 @@ void Presentation::applyWindow(bool wasOn) {
       if (widget) widget->setFixedWidth(static_cast<int>(std::lround(width * scale)));
     appliedScale_ = scale;
   }
+  // The plots take the height the menu bar had (its actions' shortcuts still work; Esc
+  // or F11 leaves, Page Up/Down and the status bar's arrows flip the pages).
+  window_->menuBar()->setVisible(!on_);
   if (window_->isVisible()) scaleDocks(scale);
   else pendingDocks_ = true;  // once the window is shown and laid out
   if (on_ && !wasOn && fullScreen_) window_->setWindowState(window_->windowState() | Qt::WindowFullScreen);
@@ -257,12 +355,14 @@ void Presentation::updateControls() {
   toggle_->setChecked(on_);
   leave_->setEnabled(on_);
   const int pages = pageCount();
-  next_->setEnabled(on_ && settings_.page + 1 < pages);
-  previous_->setEnabled(on_ && settings_.page > 0);
+  const int page = plots_->page();
+  next_->setEnabled(page + 1 < pages);
+  previous_->setEnabled(page > 0);
   for (QAction* a : scaleGroup_->actions()) a->setChecked(a->data().toDouble() == settings_.scale);
   for (QAction* a : layoutGroup_->actions()) a->setChecked(a->data().toInt() == settings_.perScreen);
-  pageLabel_->setText(tr("Page %1 of %2").arg(settings_.page + 1).arg(pages));
-  pageBar_->setVisible(on_ && pages > 1);
+  for (QAction* a : windowLayoutGroup_->actions()) a->setChecked(a->data().toInt() == windowLayout_.perScreen);
+  pageLabel_->setText(tr("Page %1 of %2").arg(page + 1).arg(pages));
+  pageBar_->setVisible(pages > 1);
 }
 
 void Presentation::restoreSettings(QSettings& settings) {
@@ -276,6 +376,13 @@ void Presentation::restoreSettings(QSettings& settings) {
   if (!plots.isEmpty()) s.plots = plots.split(QLatin1Char(','));
   s.page = std::max(0, settings.value(QStringLiteral("presentation/page")).toInt());
   setSettings(s);
+  PlotLayout l;
+  const int windowPerScreen = settings.value(QStringLiteral("layout/perScreen"), l.perScreen).toInt(&ok);
+  if (ok) l.perScreen = windowPerScreen;
+  const QString windowPlots = settings.value(QStringLiteral("layout/plots")).toString();
+  if (!windowPlots.isEmpty()) l.plots = windowPlots.split(QLatin1Char(','));
+  l.page = std::max(0, settings.value(QStringLiteral("layout/page")).toInt());
+  setWindowLayout(l);
   if (settings.value(QStringLiteral("presentation/on")).toBool()) setOn(true);
 }
 
@@ -285,6 +392,9 @@ void Presentation::saveSettings(QSettings& settings) const {
   settings.setValue(QStringLiteral("presentation/perScreen"), settings_.perScreen);
   settings.setValue(QStringLiteral("presentation/plots"), settings_.plots.join(QLatin1Char(',')));
   settings.setValue(QStringLiteral("presentation/page"), settings_.page);
+  settings.setValue(QStringLiteral("layout/perScreen"), windowLayout_.perScreen);
+  settings.setValue(QStringLiteral("layout/plots"), windowLayout_.plots.join(QLatin1Char(',')));
+  settings.setValue(QStringLiteral("layout/page"), windowLayout_.page);
 }
 
 }  // namespace fpi::ui

@@ -128,7 +128,7 @@ fpi_add_qt_test_cases(fpi_gui_animation_tests ui.window.animation 60
 
 # ---- the stability map in the window, the window against the core, and the stress ---
 # One executable each; each Qt Test function is a CTest test of its own.
-foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view)
+foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view lectern)
   add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
   set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -159,6 +159,12 @@ fpi_add_qt_test_cases(fpi_gui_presentation_tests ui.window.presentation 60
     theBufferViewMovesFromItsDockIntoACellAndBack
     choicesAreRememberedBetweenSessions
     f11GoesFullScreenAndBack)
+fpi_add_qt_test_cases(fpi_gui_lectern_tests ui.window.lectern 120
+    theWindowAt1280x800KeepsEveryDataAreaReadable
+    legendsListChannelsAndTheStripNamesControllersOnce
+    autoFitsTheWindowAgainOnResizeWithPages
+    presentationAtTwiceTheScaleGivesEveryPlot300px
+    anExportOfThreeControllersKeepsItsTextInside)
 fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
     aSliderDragIsOneStepThatNamesTheChange
     aPresetLoadIsOneStepBackToTheWholeScenario

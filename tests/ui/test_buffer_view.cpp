@@ -268,7 +268,10 @@ void BufferViewTest::readableAtTheDefaultSizeAndExportable() {
   QTest::qWait(50);
   QCustomPlot* plot = view->plot();
   plot->replot(QCustomPlot::rpImmediateRefresh);
-  QVERIFY(plot->width() >= 300 && plot->height() >= 320);
+  // Its dock leaves the plots two columns at this size (MainWindow::showEvent): narrower
+  // than it was, with its text fitted to it.
+  QVERIFY2(plot->width() >= 240 && plot->height() >= 320,
+           qPrintable(QStringLiteral("%1 × %2").arg(plot->width()).arg(plot->height())));
   // Every text has the room it needs inside the plot (nothing is clipped), and the
   // buffers and the plane have room to draw.
   const QRect all = plot->rect();

@@ -119,7 +119,8 @@ void PresentationTest::onlyTheChosenPlotsAreShownInTheirLayoutAndPages() {
   // The six figures, then the buffer view: a dock outside presentation mode, not a cell shown.
   QCOMPARE(panel->cellNames(),
            (QStringList{"trajectory", "phase", "accelerations", "control", "rotation", "error", "buffer"}));
-  QCOMPARE(panel->shownCells().size(), 6);
+  // The window's Auto: all six fit at this size, once the docks have their widths.
+  QTRY_COMPARE_WITH_TIMEOUT(panel->shownCells().size(), 6, 2000);
 
   Presentation* p = w->presentation();
   p->setSettings(settings(1.5, 2, {"error", "phase", "control"}));
@@ -175,9 +176,9 @@ void PresentationTest::onlyTheChosenPlotsAreShownInTheirLayoutAndPages() {
   QCOMPARE(panel->shownCells().size(), 6);
 
   p->setPlots({"rotation"});
-  p->setOn(false);  // every plot again, in the window's own grid
+  p->setOn(false);  // every plot again, in the window's own choice (Auto: all six fit here)
   QTest::qWait(50);
-  QCOMPARE(panel->shownCells().size(), 6);
+  QTRY_COMPARE_WITH_TIMEOUT(panel->shownCells().size(), 6, 2000);
   QCOMPARE(panel->plot(Figure::Trajectory)->y(), panel->plot(Figure::Phase)->y());
   QVERIFY(panel->plot(Figure::Accelerations)->y() > panel->plot(Figure::Trajectory)->y());
 }
@@ -191,8 +192,11 @@ void PresentationTest::aPlotAddedLaterCanBeChosenAndScaled() {
   QCOMPARE(scaleSeen, 1.0);
   QCOMPARE(w->plotPanel()->cellNames().size(), 8);  // the six figures, the buffer view, this one
   QCOMPARE(w->plotPanel()->cellTitle(QStringLiteral("extra")), QStringLiteral("Extra plot"));
-  QTest::qWait(20);
-  QVERIFY(extra->isVisible());
+  // The window's own choice of plots may take it (seven plots are more than Auto puts on
+  // one page at this size).
+  w->presentation()->setPlots({QStringLiteral("trajectory"), QStringLiteral("extra")});
+  QTRY_VERIFY_WITH_TIMEOUT(extra->isVisible(), 2000);
+  QCOMPARE(w->presentation()->windowLayout().plots, (QStringList{"trajectory", "extra"}));
   w->presentation()->setSettings(settings(2.0, 2, {"extra", "trajectory"}));
   w->presentation()->setOn(true, false);
   QCOMPARE(w->plotPanel()->shownCells(), (QStringList{"trajectory", "extra"}));
