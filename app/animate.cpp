@@ -32,7 +32,7 @@ ExportedRun recordRun(const Scenario& s, const RunHooks& hooks) {
       hooks.stop);
   result.stopped = result.metrics.outcome.status == RunStatus::Running;
   if (hooks.progress) hooks.progress->update(result.stopped ? cycles : static_cast<std::uint64_t>(s.cycleCount()));
-  if (result.stopped) result.metrics.outcome.reason = kInterruptedReason;
+  if (result.stopped) setStopCause(result.metrics.outcome, StopCause::Interrupted);
   plotted.flush();
   result.record.recording = plotted.rows();
   result.record.outcome = result.metrics.outcome;

@@ -261,7 +261,7 @@ ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, 
   if (hooks.progress)
     hooks.progress->update(hooks.cyclesBefore + (result.stopped ? cycles : static_cast<std::uint64_t>(s.cycleCount())));
   // The figures then say "stopped at t = … of … (interrupted)".
-  if (result.stopped) result.metrics.outcome.reason = kInterruptedReason;
+  if (result.stopped) setStopCause(result.metrics.outcome, StopCause::Interrupted);
   plotted.flush();
   result.record.recording = plotted.rows();
   result.record.outcome = result.metrics.outcome;

@@ -24,6 +24,7 @@ add_library(fpi_core STATIC
   rules.cpp
   scenario.cpp
   simulation.cpp
+  stop_cause.cpp
   sweep.cpp
   sweep_parts.cpp
   trajectory_csv.cpp

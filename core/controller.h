@@ -74,10 +74,10 @@ class FpiController {
     const double qddDesired = kinematic_.desiredAcceleration(nominal.q, nominal.qDot, nominal.qDdot, qFilt, qFiltDot);
 
     // 5.–7. The deformation of the demand (the non-adaptive controller passes it on).
-    Deformed deformed{qddDesired, 0.0, nullptr};
+    Deformed deformed{qddDesired, 0.0, StopCause::None};
     if (adaptive_) {
       deformed = deformation_.adapt(i, fitted_, qddDesired, qddObserved);
-      if (deformed.failure) return deformed;
+      if (deformed.failure != StopCause::None) return deformed;
     } else {
       deformation_.follow(i, fitted_, qddDesired);
     }

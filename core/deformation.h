@@ -11,12 +11,14 @@
 //                                           an adaptive cycle continues from (SPEC.md §9.3)
 //   void setParameters(const ControllerParams&)   an event changed R, λa, K, B or A
 
+#include "core/stop_cause.h"
+
 namespace fpi {
 
 struct Deformed {
   double qddDeformed;   // q̈ᴰᵉᶠ_i
   double phi;           // the diagnostic recorded as φ_i: the rotation's angle (0 for RFPT)
-  const char* failure;  // why the cycle cannot be computed; nullptr when it can
+  StopCause failure;    // why the cycle cannot be computed; None when it can
 };
 
 }  // namespace fpi

@@ -214,12 +214,12 @@ void Runner::advance(int cycles, const std::function<void(std::size_t, Metrics)>
     } else {
       outcome.status = RunStatus::Diverged;
       outcome.divergedAt_s = static_cast<double>(outcome.steps) * m.cycleTime[lane];
-      if (b.reason[k] == kBigQ) outcome.reason = "|q| > 1e6";
-      else if (b.reason[k] == kNorm) outcome.reason = "buffer norm ≥ R";
+      if (b.reason[k] == kBigQ) setStopCause(outcome, StopCause::QLimit);
+      else if (b.reason[k] == kNorm) setStopCause(outcome, StopCause::BufferNorm);
       else
         for (std::size_t c = 0; c < kChannelCount; ++c)
           if (!std::isfinite(b.row[k][c])) {
-            outcome.reason = "non-finite value of " + std::string(kChannels[c].csvName);
+            setStopCause(outcome, StopCause::NonFinite, static_cast<int>(c));
             break;
           }
     }

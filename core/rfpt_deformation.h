@@ -38,7 +38,7 @@ class RfptDeformation {
       deformed = (K_ + previous_) * (1.0 + B_ * sigma) - K_;
     }
     previous_ = deformed;
-    return {deformed, 0.0, nullptr};
+    return {deformed, 0.0, StopCause::None};
   }
 
   // A non-adaptive cycle leaves q̈ᴰᵉᶠ_i = q̈ᴰᵉˢ_i to continue from.

@@ -44,11 +44,11 @@ class RotationDeformation {
       deformed_ = desired_;  // the buffer does not hold L real samples yet
     } else {
       const auto r = rotation_.apply(fitted, desired_, deformed_, R_, lambdaA_);
-      if (!r.exists) return {0.0, 0.0, "buffer norm ≥ R"};
+      if (!r.exists) return {0.0, 0.0, StopCause::BufferNorm};
       phi = r.phi;
     }
     // q̈ᴰᵉᶠ from the last three entries of X (seed eq. 5).
-    return {(deformed_[L - 1] - 2.0 * deformed_[L - 2] + deformed_[L - 3]) * invDt2_, phi, nullptr};
+    return {(deformed_[L - 1] - 2.0 * deformed_[L - 2] + deformed_[L - 3]) * invDt2_, phi, StopCause::None};
   }
 
   void follow(std::int64_t /*i*/, const Eigen::VectorXd& fitted, double qddDesired) {

@@ -82,9 +82,9 @@ class Engine {
   virtual void applyParameters() = 0;
   virtual void disturbanceChanged() = 0;
 
-  void stop(RunStatus status, std::string reason) {
+  void stop(RunStatus status, StopCause cause = StopCause::None, int channel = -1) {
     outcome_.status = status;
-    outcome_.reason = std::move(reason);
+    setStopCause(outcome_, cause, channel);
     if (status == RunStatus::Diverged) outcome_.divergedAt_s = static_cast<double>(outcome_.steps) * cycleTime_s_;
   }
 
@@ -194,13 +194,13 @@ class EngineFor final : public Engine {
     if (outcome_.status != RunStatus::Running) return false;
     const std::int64_t i = outcome_.steps;
     if (i >= totalCycles_) {
-      stop(RunStatus::Ok, {});
+      stop(RunStatus::Ok);
       return false;
     }
     const double t = static_cast<double>(i) * cycleTime_s_;
     const double q = plant_.q(), qDot = plant_.qDot();
     if (std::abs(q) > kDivergenceLimit) {
-      stop(RunStatus::Diverged, "|q| > 1e6");
+      stop(RunStatus::Diverged, StopCause::QLimit);
       return false;
     }
     if (i == nextEventCycle_) applyDueEvents(i);  // before the cycle's measurement
@@ -216,7 +216,7 @@ class EngineFor final : public Engine {
     row.qN_ddot() = nominal.qDdot;
     row.q() = q;
     row.q_dot() = qDot;
-    if (const Deformed d = controller_.cycle(i, qMeasured, nominal, row); d.failure) {
+    if (const Deformed d = controller_.cycle(i, qMeasured, nominal, row); d.failure != StopCause::None) {
       stop(RunStatus::Diverged, d.failure);
       return false;
     }
@@ -231,12 +231,12 @@ class EngineFor final : public Engine {
     if ((Eigen::Map<const Row>(row.data()) * 0.0).sum() != 0.0) {
       for (std::size_t c = 0; c < kChannelCount; ++c)
         if (!std::isfinite(row.data()[c])) {
-          stop(RunStatus::Diverged, "non-finite value of " + std::string(kChannels[c].csvName));
+          stop(RunStatus::Diverged, StopCause::NonFinite, static_cast<int>(c));
           return false;
         }
     }
     ++outcome_.steps;
-    if (outcome_.steps == totalCycles_) stop(RunStatus::Ok, {});
+    if (outcome_.steps == totalCycles_) stop(RunStatus::Ok);
     return true;
   }
 

@@ -18,6 +18,7 @@
 
 #include "core/channels.h"
 #include "core/scenario.h"
+#include "core/stop_cause.h"
 
 namespace fpi {
 
@@ -27,8 +28,17 @@ struct RunOutcome {
   RunStatus status = RunStatus::Running;
   std::int64_t steps = 0;                  // cycles computed (rows exported)
   std::optional<double> divergedAt_s;      // t_i of the cycle that stopped the run
-  std::string reason;                      // which rule of SPEC.md §5 stopped it
+  StopCause cause = StopCause::None;       // which stop rule ended it, or who stopped it
+  int channel = -1;                        // a NonFinite cause's channel (index in kChannels)
+  std::string reason;                      // the cause in English, as the files write it
 };
+
+// Sets the outcome's cause, channel and English reason together.
+inline void setStopCause(RunOutcome& o, StopCause cause, int channel = -1) {
+  o.cause = cause;
+  o.channel = cause == StopCause::NonFinite ? channel : -1;
+  o.reason = stopCauseText(cause, o.channel);
+}
 
 inline constexpr double kDivergenceLimit = 1e6;  // |q| above this stops the run
 

@@ -199,6 +199,7 @@ MergedSweep mergeSweepParts(const std::vector<SweepPart>& parts) {
                                        &metrics.rmsU,     &metrics.maxAbsU,     &metrics.controlEffort};
     for (std::size_t k = 0; k < 7; ++k) *values[k] = optionalNumber(cells[axisCount + 3 + k], where);
     metrics.outcome.reason = cells[axisCount + 10];
+    metrics.outcome.cause = stopCauseOf(metrics.outcome.reason, &metrics.outcome.channel);
     m.csv += line + "\n";
   }
   // The rows must be this program's sweep rows of their combinations (their swept values

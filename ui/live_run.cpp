@@ -114,7 +114,8 @@ bool LiveRun::append(RunBatch& batch, std::chrono::steady_clock::duration budget
     } else if (side.record.outcome.status == RunStatus::Running) {
       if (done && backlog_.finished) {  // stopped: what was computed stays, and says so
         side.rows.flush();
-        if (backlog_.stopped) side.record.outcome.reason = kStoppedReason;
+        // Its status stays Running: the run did not end by a rule of its own.
+        if (backlog_.stopped) setStopCause(side.record.outcome, StopCause::StoppedByUser);
       }
       side.record.outcome.steps = side.rows.cyclesSeen();
     }

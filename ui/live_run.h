@@ -23,10 +23,6 @@
 
 namespace fpi::ui {
 
-// The outcome's reason of a side that the user stopped before its last cycle (its status
-// stays Running: the run did not end by a rule of its own).
-inline constexpr const char* kStoppedReason = "stopped by the user";
-
 class LiveRun {
  public:
   // Rows kept per side: every row of runs up to 32 768 cycles (32 s at δt = 1 ms), still
