@@ -13,10 +13,12 @@
 #include "app/progress.h"
 #include "app/report_beyond.h"
 #include "core/output_file.h"
+#include "core/plant_kinds.h"
 #include "core/presets.h"
 #include "core/sweep.h"
 #include "ui/figures.h"
 #include "ui/language.h"
+#include "ui/run_text.h"
 #include "ui/sweep_figure.h"
 
 namespace fpi::app {
@@ -106,11 +108,14 @@ void accelerationGaps(PresetRun& p) {
   }
 }
 
+QString text(const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); }
+
 QString statusCell(const Metrics& m) {
-  if (m.outcome.status != RunStatus::Diverged) return "ok";
-  return QString("<span class=bad>diverged at t = %1 s</span><br><small>%2</small>")
-      .arg(m.outcome.divergedAt_s.value_or(0), 0, 'f', 3)
-      .arg(html(m.outcome.reason));
+  if (m.outcome.status != RunStatus::Diverged) return text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "ok"));
+  return "<span class=bad>" +
+         text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "diverged at t = %1 s"))
+             .arg(QString::number(m.outcome.divergedAt_s.value_or(0), 'f', 3)) +
+         "</span><br><small>" + ui::reasonText(m.outcome).toHtmlEscaped() + "</small>";
 }
 
 enum Verdict { No, Partly, Yes };
@@ -201,24 +206,36 @@ int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
     auto diverged = [&](const char* name) { return m(name).outcome.status == RunStatus::Diverged; };
     auto f = [](double v) { return QString::number(v, 'g', 3); };
 
+    // The units of a run's plant kind ("m", "N"; "rad", "N·m" for a pendulum), with the
+    // space the sentences put before them.
+    auto unit = [&](const char* name, std::string_view u) {
+      return " " + QString::fromStdString(channelUnit(u, runs.at(name).run.record.scenario.plant.kind));
+    };
+    auto U = [&](const char* name) { return unit(name, "m"); };
+    auto F = [&](const char* name) { return unit(name, "N"); };
     std::vector<Claim> claims;
     claims.push_back({"With the imprecise model, the non-adaptive controller tracks poorly (figs. 2, 3).",
-                      "paper-L5-nonadaptive: rms error " + f(rms("paper-L5-nonadaptive")) + " m on a nominal of amplitude 1 m, "
-                      "against " + f(rms("paper-L5-adaptive")) + " m for its adaptive twin (" +
+                      "paper-L5-nonadaptive: rms error " + f(rms("paper-L5-nonadaptive")) + U("paper-L5-nonadaptive") +
+                          " on a nominal of amplitude 1" + U("paper-L5-nonadaptive") + ", against " +
+                          f(rms("paper-L5-adaptive")) + U("paper-L5-adaptive") + " for its adaptive twin (" +
                       f(rms("paper-L5-nonadaptive") / rms("paper-L5-adaptive")) + " times larger).",
                       verdictOf(rms("paper-L5-nonadaptive") > 3 * rms("paper-L5-adaptive"))});
     const PresetRun& l5 = runs.at("paper-L5-adaptive");
     claims.push_back({"The adaptive controller tracks well and realises the desired acceleration, although the deformed "
                       "acceleration differs strongly from the desired one (figs. 4–6).",
                       "paper-L5-adaptive, t ≥ 1 s: the realised acceleration stays within " + f(l5.accelGapRealised) +
-                      " m/s² (rms) of the desired one, while the deformed acceleration that achieves this departs from "
-                      "it by " + f(l5.accelGapDeformed) + " m/s² (rms); the rms tracking error is " + f(rms("paper-L5-adaptive")) + " m.",
+                          unit("paper-L5-adaptive", "m/s²") +
+                          " (rms) of the desired one, while the deformed acceleration that achieves this departs from "
+                          "it by " + f(l5.accelGapDeformed) + unit("paper-L5-adaptive", "m/s²") +
+                          " (rms); the rms tracking error is " + f(rms("paper-L5-adaptive")) + U("paper-L5-adaptive") +
+                          ".",
                       verdictOf(l5.accelGapRealised < 0.1 * l5.accelGapDeformed)});
     claims.push_back({"L = 25 is too long for both controllers (figs. 7, 8).",
                       QString("paper-L25-adaptive ") + (diverged("paper-L25-adaptive") ? "diverges" : "converges") +
-                      " (" + html(m("paper-L25-adaptive").outcome.reason) + "); paper-L25-nonadaptive has rms error " +
-                      f(rms("paper-L25-nonadaptive")) + " m, against " + f(rms("paper-L5-nonadaptive")) +
-                      " m with L = 5: without noise the quadratic fit follows this smooth motion closely for any L up to 25, "
+                      " (" + ui::reasonText(m("paper-L25-adaptive").outcome).toHtmlEscaped() +
+                      "); paper-L25-nonadaptive has rms error " + f(rms("paper-L25-nonadaptive")) +
+                      U("paper-L25-nonadaptive") + ", against " + f(rms("paper-L5-nonadaptive")) + U("paper-L5-nonadaptive") +
+                      " with L = 5: without noise the quadratic fit follows this smooth motion closely for any L up to 25, "
                       "so the non-adaptive controller is hardly affected by the buffer length.",
                       !diverged("paper-L25-adaptive") ? No
                       : std::abs(rms("paper-L25-nonadaptive") - rms("paper-L5-nonadaptive")) > 0.1 * rms("paper-L5-nonadaptive")
@@ -228,36 +245,43 @@ int runPaperReport(const Options& o, const std::atomic<bool>* stop) {
                       "inappropriate (figs. 9, 10).",
                       QString("paper-L10-adaptive ") + (diverged("paper-L10-adaptive")
                                                             ? "diverges at t = " + f(*m("paper-L10-adaptive").outcome.divergedAt_s) +
-                                                                  " s (" + html(m("paper-L10-adaptive").outcome.reason) + ")"
+                                                                  " s (" +
+                                                                  ui::reasonText(m("paper-L10-adaptive").outcome).toHtmlEscaped() +
+                                                                  ")"
                                                             : "converges") +
                       " under the rules of the spec: with λa = 0.9 the largest buffer that converges is L = " +
                       QString::number(stableAt(0.9)) + " (see the stability map); with λa = 0.7 L = 10 converges.",
                       verdictOf(!diverged("paper-L10-adaptive"))});
     claims.push_back({"With noise 0.02 and L = 5 the non-adaptive controller is inappropriate while the adaptive one "
                       "behaves well (figs. 11, 12).",
-                      "rms error " + f(rms("paper-L5-noise-nonadaptive")) + " m (non-adaptive) against " +
-                      f(rms("paper-L5-noise-adaptive")) + " m (adaptive).",
+                      "rms error " + f(rms("paper-L5-noise-nonadaptive")) + U("paper-L5-noise-nonadaptive") +
+                          " (non-adaptive) against " +
+                      f(rms("paper-L5-noise-adaptive")) + U("paper-L5-noise-adaptive") + " (adaptive).",
                       verdictOf(rms("paper-L5-noise-nonadaptive") > 3 * rms("paper-L5-noise-adaptive"))});
     claims.push_back({"With noise and L = 10 the adaptive controller is more precise than the non-adaptive one (figs. 13–17).",
                       QString("paper-L10-noise-adaptive ") +
                           (diverged("paper-L10-noise-adaptive")
                                ? "diverges at t = " + f(*m("paper-L10-noise-adaptive").outcome.divergedAt_s) + " s, as the "
                                  "noise-free L = 10 run does"
-                               : "has rms error " + f(rms("paper-L10-noise-adaptive")) + " m") +
-                          "; the non-adaptive twin has rms error " + f(rms("paper-L10-noise-nonadaptive")) + " m.",
+                               : "has rms error " + f(rms("paper-L10-noise-adaptive")) + U("paper-L10-noise-adaptive")) +
+                          "; the non-adaptive twin has rms error " + f(rms("paper-L10-noise-nonadaptive")) +
+                          U("paper-L10-noise-nonadaptive") + ".",
                       verdictOf(!diverged("paper-L10-noise-adaptive") &&
                                 rms("paper-L10-noise-adaptive") < rms("paper-L10-noise-nonadaptive"))});
     claims.push_back({"Measurement noise makes the control force of the adaptive controller fluctuate strongly at "
                       "δt = 1 ms (the division by δt² in the estimated accelerations).",
                       "rms control force of paper-L5-noise-adaptive " + f(rmsU("paper-L5-noise-adaptive")) +
-                      " N, against " + f(rmsU("paper-L5-adaptive")) + " N without noise and " +
-                      f(rmsU("paper-L5-noise-nonadaptive")) + " N for the non-adaptive twin with the same noise.",
+                          F("paper-L5-noise-adaptive") + ", against " + f(rmsU("paper-L5-adaptive")) + F("paper-L5-adaptive") +
+                          " without noise and " + f(rmsU("paper-L5-noise-nonadaptive")) + F("paper-L5-noise-nonadaptive") +
+                          " for the non-adaptive twin with the same noise.",
                       verdictOf(rmsU("paper-L5-noise-adaptive") > 10 * rmsU("paper-L5-adaptive"))});
     claims.push_back({"A coarser cycle time δt = 10 ms keeps the control force far lower, and the adaptive controller stays "
                       "more precise than the non-adaptive one (figs. 18–22).",
-                      "rms control force " + f(rmsU("paper-dt10ms-noise-adaptive")) + " N at δt = 10 ms against " +
-                      f(rmsU("paper-L5-noise-adaptive")) + " N at 1 ms; rms error " + f(rms("paper-dt10ms-noise-adaptive")) +
-                      " m (adaptive) against " + f(rms("paper-dt10ms-noise-nonadaptive")) + " m (non-adaptive).",
+                      "rms control force " + f(rmsU("paper-dt10ms-noise-adaptive")) + F("paper-dt10ms-noise-adaptive") +
+                          " at δt = 10 ms against " + f(rmsU("paper-L5-noise-adaptive")) + F("paper-L5-noise-adaptive") +
+                          " at 1 ms; rms error " + f(rms("paper-dt10ms-noise-adaptive")) + U("paper-dt10ms-noise-adaptive") +
+                          " (adaptive) against " + f(rms("paper-dt10ms-noise-nonadaptive")) +
+                          U("paper-dt10ms-noise-nonadaptive") + " (non-adaptive).",
                       verdictOf(rmsU("paper-dt10ms-noise-adaptive") < 0.1 * rmsU("paper-L5-noise-adaptive") &&
                                 rms("paper-dt10ms-noise-adaptive") < rms("paper-dt10ms-noise-nonadaptive"))});
 
@@ -283,8 +307,7 @@ rebuilds the paper's figures 2–22 from them, and checks each qualitative claim
 then it goes <a href="#beyond">beyond the paper</a> with twelve more presets.
 Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folder of the same name.</p>
 )";
-    // The report's fixed texts in the language of --lang (its headings and table heads).
-    auto text = [](const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); };
+    // The report's fixed texts are in the language of --lang (its headings and table heads).
     const QString title = text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "FPI Lab — reproduction of the seed paper"));
     const QString heading =
         text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Reproduction of the seed paper's simulations"));
@@ -356,9 +379,11 @@ Each preset's data (trajectory.csv, metrics.json, scenario.json) is in the folde
       const auto [left, right] = plotsOf(pf.pair);
       const PresetRun& pr = runs.at(pf.preset);
       QString status = pr.run.metrics.outcome.status == RunStatus::Diverged
-                           ? QString(" <span class=bad>This run diverged at t = %1 s (%2).</span>")
-                                 .arg(pr.run.metrics.outcome.divergedAt_s.value_or(0), 0, 'f', 3)
-                                 .arg(html(pr.run.metrics.outcome.reason))
+                           ? " <span class=bad>" +
+                                 text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "This run diverged at t = %1 s (%2)."))
+                                     .arg(QString::number(pr.run.metrics.outcome.divergedAt_s.value_or(0), 'f', 3),
+                                          ui::reasonText(pr.run.metrics.outcome).toHtmlEscaped()) +
+                                 "</span>"
                            : QString();
       page += QString(
                   "<figure id=\"fig%1\"><img src=\"%2/%3.png\" alt=\"%3\"><img src=\"%2/%4.png\" alt=\"%4\">"

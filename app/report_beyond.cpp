@@ -9,9 +9,11 @@
 #include "app/progress.h"
 #include "core/comparison.h"
 #include "core/output_file.h"
+#include "core/plant_kinds.h"
 #include "core/presets.h"
 #include "ui/figures.h"
 #include "ui/language.h"
+#include "ui/run_text.h"
 
 namespace fpi::app {
 namespace {
@@ -38,10 +40,29 @@ double rmsErrorFrom(const RunRecord& r, double from_s) {
 
 bool diverged(const ExportedRun& r) { return r.metrics.outcome.status == RunStatus::Diverged; }
 
+// The unit of a run's position (and so of its tracking error): "m", "rad" for a pendulum;
+// " rad" with the space before it, as the sentences put it after a number.
+QString unitOf(const ExportedRun& r, std::string_view unit = "m") {
+  return " " + QString::fromStdString(channelUnit(unit, r.record.scenario.plant.kind));
+}
+
+QString text(const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); }
+
+// How the run ended, for a cell of the table: in the language of --lang.
+QString outcomeCell(const ExportedRun& r) {
+  if (!diverged(r))
+    return text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "rms error %1")).arg(f(r.metrics.rmsError.value_or(NAN)) + unitOf(r));
+  return "<span class=bad>" +
+         text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "diverged at t = %1 s (%2)"))
+             .arg(QString::number(r.metrics.outcome.divergedAt_s.value_or(0), 'f', 3), ui::reasonText(r.metrics.outcome).toHtmlEscaped()) +
+         "</span>";
+}
+
+// The same inside a finding's sentence (the sentences stay English; the reason follows --lang).
 QString outcome(const ExportedRun& r) {
-  if (!diverged(r)) return "rms error " + f(r.metrics.rmsError.value_or(NAN)) + " m";
+  if (!diverged(r)) return "rms error " + f(r.metrics.rmsError.value_or(NAN)) + unitOf(r);
   return "<span class=bad>diverged at t = " + QString::number(r.metrics.outcome.divergedAt_s.value_or(0), 'f', 3) +
-         " s (" + html(r.metrics.outcome.reason) + ")</span>";
+         " s (" + ui::reasonText(r.metrics.outcome).toHtmlEscaped() + ")</span>";
 }
 
 // The first time something changes in the run (an event or a disturbance), or 0.
@@ -65,28 +86,29 @@ Finding findingOf(const std::string& name, const ExportedRun& adaptive, const Ex
   const double after = change > 0 ? change + 1.0 : 1.0;  // once the transient of the change is over
   const double a = rmsErrorFrom(adaptive.record, after), b = rmsErrorFrom(twin.record, after);
   const QString window = QString("for t ≥ %1 s").arg(f(after));
+  const QString m = unitOf(adaptive), acc = unitOf(adaptive, "m/s²");  // the plant kind's units
   if (name == "beyond-rfpt-L5") {
     const double r = rmsErrorFrom(rotation.record, 0.0), q = rmsErrorFrom(adaptive.record, 0.0);
     return {"Without noise RFPT (A·K·|B| = 1 per cycle) tracks as the abstract rotation (λa = 0.9) does: rms error " +
-                f(q) + " m against " + f(r) + " m for paper-L5-adaptive, and " + f(rmsErrorFrom(twin.record, 0.0)) +
-                " m without adaptation.",
+                f(q) + m + " against " + f(r) + unitOf(rotation) + " for paper-L5-adaptive, and " +
+                f(rmsErrorFrom(twin.record, 0.0)) + m + " without adaptation.",
             std::abs(q / r - 1.0) < 0.05};
   }
   if (name == "beyond-rfpt-L5-noise")
-    return {"With noise 0.02 the estimated accelerations (divided by δt²) reach thousands of m/s², no longer far below "
-            "K = 1e5: the transformation stops contracting and RFPT " +
-                outcome(adaptive) + "; the non-adaptive twin has rms error " + f(b) + " m.",
+    return {"With noise 0.02 the estimated accelerations (divided by δt²) reach thousands of" + acc +
+                ", no longer far below K = 1e5: the transformation stops contracting and RFPT " + outcome(adaptive) +
+                "; the non-adaptive twin has rms error " + f(b) + m + ".",
             diverged(adaptive)};
   if (name == "beyond-rfpt-L5-noise-K1e7")
     return {"With K = 1e7 (and A = 1e-7, so that A·K·|B| stays 1) K is again far above |q̈ᴰᵉᶠ| and RFPT tracks under the "
             "same noise: " +
-                outcome(adaptive) + " " + window + " " + f(a) + " m, against " + f(b) + " m for the non-adaptive twin.",
+                outcome(adaptive) + " " + window + " " + f(a) + m + ", against " + f(b) + m + " for the non-adaptive twin.",
             !diverged(adaptive) && a < b / 3};
   if (name == "beyond-mass-drop")
     return {"m falls to 0.5, below the model's m̂ = 1, at 5 s: the fixed point iteration is no longer a contraction and the "
             "adaptive run " +
                 outcome(adaptive) + " — a limit of the method, not a fault; the non-adaptive twin goes on with rms error " +
-                f(rmsErrorFrom(twin.record, 0.0)) + " m.",
+                f(rmsErrorFrom(twin.record, 0.0)) + m + ".",
             diverged(adaptive) && adaptive.metrics.outcome.divergedAt_s.value_or(0) > change};
   QString what;
   if (name == "beyond-mass-jump") what = "The load quadruples at 5 s (m = 1.5 → 6)";
@@ -99,7 +121,7 @@ Finding findingOf(const std::string& name, const ExportedRun& adaptive, const Ex
   else what = "A two-tone nominal";
   const bool absorbs = !diverged(adaptive) && a < b / 3;
   return {what + ": the adaptive controller " + (absorbs ? "absorbs it" : "does not absorb it") + " (rms error " + window +
-              " " + f(a) + " m) where the non-adaptive one does not (" + f(b) + " m, " + f(b / a) + " times larger).",
+              " " + f(a) + m + ") where the non-adaptive one does not (" + f(b) + m + ", " + f(b / a) + " times larger).",
           absorbs};
 }
 
@@ -158,7 +180,7 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
                 std::string(toString(b.metrics.outcome.status)).c_str());
     const double ratio = a.metrics.rmsError && b.metrics.rmsError ? *a.metrics.rmsError / *b.metrics.rmsError : NAN;
     rows += QString("<tr><td><a href=\"#%1\">%1</a></td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>\n")
-                .arg(html(p.name), ui::coreText(p.description).toHtmlEscaped(), outcome(a), outcome(b),
+                .arg(html(p.name), ui::coreText(p.description).toHtmlEscaped(), outcomeCell(a), outcomeCell(b),
                      diverged(a) ? "—" : f(ratio),
                      "<span class=" + QString(finding.agrees ? "ok>" : "bad>") +
                          (finding.agrees ? QCoreApplication::translate("fpi::app::PaperReport", "yes")
@@ -170,8 +192,7 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
                        "</figcaption></figure>\n")
                    .arg(html(p.name), finding.sentence);
   }
-  // The headings and table heads in the language of --lang; the explanations stay English.
-  auto text = [](const char* english) { return QCoreApplication::translate("fpi::app::PaperReport", english); };
+  // The headings, table heads and cells in the language of --lang; the explanations stay English.
   QString heads;
   for (const char* head : {QT_TRANSLATE_NOOP("fpi::app::PaperReport", "preset"),
                            QT_TRANSLATE_NOOP("fpi::app::PaperReport", "what it shows"),

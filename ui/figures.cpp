@@ -25,6 +25,7 @@
 #include "core/output_file.h"
 #include "core/plant_kinds.h"
 #include "ui/event_markers.h"
+#include "ui/run_text.h"
 
 namespace fpi::ui {
 namespace {
@@ -716,9 +717,8 @@ QString statusText(const RunRecord& run) {
     case RunStatus::Running: {  // still computing, or stopped early (the reason says by whom)
       const auto& t = run.recording[C::t];
       const QString at = num(t.empty() ? 0.0 : t.back()), of = num(run.scenario.duration_s);
-      if (!o.reason.empty())
-        return QCoreApplication::translate("fpi::ui::Figures", "stopped at t = %1 s of %2 s (%3)")
-            .arg(at, of, QString::fromStdString(o.reason));
+      if (const QString why = reasonText(o); !why.isEmpty())
+        return QCoreApplication::translate("fpi::ui::Figures", "stopped at t = %1 s of %2 s (%3)").arg(at, of, why);
       return QCoreApplication::translate("fpi::ui::Figures", "running: t = %1 s of %2 s").arg(at, of);
     }
     case RunStatus::Ok:
@@ -728,7 +728,7 @@ QString statusText(const RunRecord& run) {
     case RunStatus::Diverged: {
       QString s = QCoreApplication::translate("fpi::ui::Figures", "diverged at t = %1 s")
                       .arg(num(o.divergedAt_s.value_or(0.0)));
-      if (!o.reason.empty()) s += QStringLiteral(": ") + QString::fromStdString(o.reason);
+      if (const QString why = reasonText(o); !why.isEmpty()) s += QStringLiteral(": ") + why;
       return s;
     }
   }

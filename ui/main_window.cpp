@@ -54,6 +54,7 @@
 #include "ui/parameter_widgets.h"
 #include "ui/plot_panel.h"
 #include "ui/presentation.h"
+#include "ui/run_text.h"
 #include "ui/run_worker.h"
 #include "ui/undo.h"
 
@@ -802,7 +803,7 @@ void MainWindow::updateBanner() {
     if (r.outcome.status != RunStatus::Diverged) continue;
     lines << tr("%1 run diverged at t = %2 s: %3 — the plots show the %4 computed cycles.")
                  .arg(capitalised(live_.label(i)), seconds(r.outcome.divergedAt_s.value_or(0.0)),
-                      utf8(r.outcome.reason))
+                      reasonText(r.outcome))
                  .arg(r.outcome.steps);
   }
   banner_->setText(lines.join(QLatin1Char('\n')));

@@ -11,6 +11,7 @@
 #include "core/channels.h"
 #include "core/plant_kinds.h"
 #include "ui/figures.h"
+#include "ui/run_text.h"
 
 namespace fpi::ui {
 
@@ -160,7 +161,7 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
       item->setToolTip(m.outcome.status == RunStatus::Diverged
                            ? tr("diverged at t = %1 s: %2")
                                  .arg(QString::number(m.outcome.divergedAt_s.value_or(0.0), 'g', 6),
-                                      QString::fromStdString(m.outcome.reason))
+                                      reasonText(m.outcome))
                            : QString());
   }
   updateRatios();
