@@ -45,6 +45,7 @@
 #include "ui/animation_dialog.h"
 #include "ui/buffer_view.h"
 #include "ui/help_panel.h"
+#include "ui/icons.h"
 #include "ui/kick_control.h"
 #include "ui/language.h"
 #include "ui/language_menu.h"
@@ -271,26 +272,33 @@ void MainWindow::buildActions() {
                              tr("Write the run as it unfolds as an animated GIF or a video"),
                              [this] { exportAnimationDialog(); });
   actQuit_ = make(tr("&Quit"), QKeySequence::Quit, tr("Close the window"), [this] { close(); });
+  actOpen_->setIcon(programIcon("open"));
+  actSave_->setIcon(programIcon("save"));
+  actExportData_->setIcon(programIcon("export-data"));
+  actExportFigures_->setIcon(programIcon("export-figures"));
+  actExportAnimation_->setIcon(programIcon("export-animation"));
+  actQuit_->setIcon(programIcon("quit"));
 
   actRun_ = make(tr("Run"), {}, tr("Start the run from t = 0, or resume a paused run"), [this] {
     if (isPaused()) setPaused(false);
     else if (!isRunActive()) startRun();
   });
-  actRun_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  actRun_->setIcon(programIcon("run"));
   actPause_ = make(tr("Pause"), {}, tr("Pause or resume the run"), [this](bool on) { setPaused(on); });
   actPause_->setCheckable(true);
-  actPause_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+  actPause_->setIcon(programIcon("pause"));
   actRunPause_ = make(tr("Run / pause"), QKeySequence(Qt::Key_Space), tr("Pause a running run, otherwise run"), [this] {
     if (isRunActive()) setPaused(!isPaused());
     else startRun();
   });
   actStop_ = make(tr("Stop"), {}, tr("End the run here; the plots keep what was computed"), [this] { stopRun(); });
-  actStop_->setIcon(style()->standardIcon(QStyle::SP_MediaStop));
+  actStop_->setIcon(programIcon("stop"));
   actReset_ = make(tr("Reset"), QKeySequence(Qt::CTRL | Qt::Key_R),
                    tr("Restart the run from t = 0 and reset the plot views"), [this] { resetRun(); });
-  actReset_->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+  actReset_->setIcon(programIcon("reset"));
   actResetViews_ = make(tr("Reset plot &views"), QKeySequence(Qt::CTRL | Qt::Key_0),
                         tr("Undo zoom and pan in every plot"), [this] { plots_->resetViews(); });
+  actResetViews_->setIcon(programIcon("reset-views"));
   actAbout_ = make(tr("&About FPI Lab"), {}, tr("Version and reference"), [this] {
     QMessageBox::about(this, tr("About FPI Lab"),
                        tr("<b>FPI Lab %1</b><p>Simulator of the fixed point iteration-based adaptive controller in its "
@@ -300,6 +308,7 @@ void MainWindow::buildActions() {
                           "school, Óbuda University.</p>")
                            .arg(QCoreApplication::applicationVersion()));
   });
+  actAbout_->setIcon(programIcon("about"));
 }
 
 void MainWindow::buildToolBar() {
@@ -414,7 +423,7 @@ void MainWindow::buildDocks() {
   actHelp_->setText(tr("&Help"));
   actHelp_->setShortcut(QKeySequence::HelpContents);
   actHelp_->setToolTip(tr("Show the explanation of the method, the plots and the symbols (F1)"));
-  actHelp_->setIcon(style()->standardIcon(QStyle::SP_DialogHelpButton));
+  actHelp_->setIcon(programIcon("help"));
   addAction(actHelp_);
   if (QToolBar* bar = findChild<QToolBar*>(QStringLiteral("runToolBar"))) {
     bar->addSeparator();
@@ -445,7 +454,10 @@ void MainWindow::buildMenus() {
   view->addAction(actResetViews_);
   view->addAction(paramDock_->toggleViewAction());
   view->addAction(bufferDock_->toggleViewAction());
+  paramDock_->toggleViewAction()->setIcon(programIcon("parameters"));
+  bufferDock_->toggleViewAction()->setIcon(programIcon("buffer-view"));
   QAction* map = mapDock_->toggleViewAction();
+  map->setIcon(programIcon("stability-map"));
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
   view->addAction(map);

@@ -20,6 +20,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "ui/icons.h"
 #include "ui/plot_panel.h"
 
 namespace fpi::ui {
@@ -44,24 +45,26 @@ Presentation::Presentation(QMainWindow* window, PlotPanel* plots) : QObject(wind
   toggle_->setObjectName(QStringLiteral("presentationAction"));
   toggle_->setCheckable(true);
   toggle_->setShortcut(QKeySequence(Qt::Key_F11));
+  toggle_->setIcon(programIcon("presentation"));
   toggle_->setStatusTip(tr("Full screen with larger text and lines, and only the plots chosen (F11)"));
   connect(toggle_, &QAction::triggered, this, [this](bool on) { setOn(on); });
   window_->addAction(toggle_);  // the shortcut works while the menu bar is hidden too
 
   leave_ = new QAction(tr("Leave presentation mode"), this);
   leave_->setShortcut(QKeySequence(Qt::Key_Escape));
+  leave_->setIcon(programIcon("leave-presentation"));
   leave_->setEnabled(false);
   connect(leave_, &QAction::triggered, this, [this] { setOn(false); });
   window_->addAction(leave_);
 
   next_ = new QAction(tr("&Next page of plots"), this);
   next_->setShortcut(QKeySequence(Qt::Key_PageDown));
-  next_->setIcon(window_->style()->standardIcon(QStyle::SP_ArrowRight));
+  next_->setIcon(programIcon("next"));
   connect(next_, &QAction::triggered, this, &Presentation::nextPage);
   window_->addAction(next_);
   previous_ = new QAction(tr("P&revious page of plots"), this);
   previous_->setShortcut(QKeySequence(Qt::Key_PageUp));
-  previous_->setIcon(window_->style()->standardIcon(QStyle::SP_ArrowLeft));
+  previous_->setIcon(programIcon("previous"));
   connect(previous_, &QAction::triggered, this, &Presentation::previousPage);
   window_->addAction(previous_);
 

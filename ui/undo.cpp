@@ -7,6 +7,7 @@
 
 #include "core/keys.h"
 #include "core/plant_kinds.h"
+#include "ui/icons.h"
 #include "ui/parameter_panel.h"
 
 namespace fpi::ui {
@@ -170,8 +171,10 @@ ParameterHistory::ParameterHistory(ParameterPanel* panel, Hooks hooks, QObject* 
   undo_ = stack_->createUndoAction(this, tr("Undo"));
   undo_->setObjectName(QStringLiteral("undoAction"));
   undo_->setShortcut(QKeySequence::Undo);
+  undo_->setIcon(programIcon("undo"));
   redo_ = stack_->createRedoAction(this, tr("Redo"));
   redo_->setObjectName(QStringLiteral("redoAction"));
+  redo_->setIcon(programIcon("redo"));
   redo_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   connect(panel_, &ParameterPanel::edited, this, &ParameterHistory::recordEdit);
   connect(panel_, &ParameterPanel::dragStarted, this, [this] { ++drag_; });
