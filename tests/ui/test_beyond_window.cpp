@@ -17,6 +17,7 @@
 #include "core/keys.h"
 #include "core/presets.h"
 #include "gui_test_support.h"
+#include "ui/event_markers.h"
 #include "ui/events_editor.h"
 #include "ui/field_table.h"
 #include "ui/kick_control.h"
@@ -169,8 +170,8 @@ class BeyondWindowTest : public QObject {
     int marks = 0;
     QCustomPlot* plot = w->plotPanel()->plot(Figure::Trajectory);
     for (int i = 0; i < plot->itemCount(); ++i)
-      if (auto* text = qobject_cast<QCPItemText*>(plot->item(i)); text && plot->item(i)->property("fpiEventMark").toBool())
-        marks += text->text().contains(QStringLiteral("lambda_a = 0.5")) + text->text().contains(QStringLiteral("pulse 300 N"));
+      if (const QString text = plot->item(i)->property(kEventLabelProp).toString(); !text.isEmpty())
+        marks += text.contains(QStringLiteral("λₐ = 0.5")) + text.contains(QStringLiteral("kick 300 N"));
     QCOMPARE(marks, 2);
     grabIfAsked(*w, QStringLiteral("live-change-and-kick-finished"));
 

@@ -27,6 +27,7 @@
 #include "core/simulation.h"
 #include "core/buffer_replay.h"
 #include "ui/buffer_figure.h"
+#include "ui/event_markers.h"
 #include "ui/figures.h"
 
 namespace fpi::ui {
@@ -530,6 +531,93 @@ TEST(SaveFigure, InvalidSizeFails) {
   EXPECT_FALSE(saveFigure(Figure::Control, {{&adaptiveRun(), "adaptive"}}, ImageFormat::Png, path, 0, 300, &error));
   EXPECT_TRUE(error.contains(path));
   EXPECT_FALSE(QFileInfo::exists(path));
+}
+
+// ---- event labels ----------------------------------------------------------------------
+
+// The rect on screen of a label as QCustomPlot draws it (its corners, rotated).
+QRectF boxOf(QCPItemText* t) {
+  QPolygonF corners;
+  for (QCPItemAnchor* a : {t->topLeft, t->topRight, t->bottomRight, t->bottomLeft}) corners << a->pixelPosition();
+  return corners.boundingRect();
+}
+
+std::vector<QCPItemText*> shownEventLabels(QCustomPlot& plot) {
+  std::vector<QCPItemText*> labels;
+  for (int i = 0; i < plot.itemCount(); ++i)
+    if (auto* t = qobject_cast<QCPItemText*>(plot.item(i)); t && t->property(kEventLabelProp).isValid() && eventLabelShown(t))
+      labels.push_back(t);
+  return labels;
+}
+
+// Events a teacher adds in a lecture: a kick and a damping change 10 ms apart (their lines
+// a pixel or two apart), three keys at once, and a load from t = 0 (its line on the axis).
+const RunRecord& eventfulRun() {
+  static const RunRecord run = presetRun(
+      "paper-L5-adaptive",
+      {{"duration_s", "2"},
+       {"events", R"([{"t_s": 1.0, "set": {"plant.b2": 20}},
+                     {"t_s": 1.5, "set": {"plant.m": 3, "controller.lambda_a": 0.5, "model.k": 120}}])"},
+       {"disturbance", R"([{"kind": "pulse", "t_s": 1.01, "width_s": 0.05, "amplitude": 400},
+                          {"kind": "step", "t_s": 0, "amplitude": 5}])"}});
+  return run;
+}
+
+TEST(EventLabels, NameTheKeysBySymbolAndUnitAndTheKickByItsForceAndWidth) {
+  const auto marks = eventMarks(eventfulRun().scenario);
+  ASSERT_EQ(marks.size(), 4u);
+  EXPECT_EQ(marks[0].second, QStringList{"load 5 N"});
+  EXPECT_EQ(marks[1].second, QStringList{"b₂ = 20 N·s/m"});  // van der Pol's damping, as the help writes it
+  EXPECT_EQ(marks[2].second, QStringList{"kick 400 N · 50 ms"});
+  ASSERT_EQ(marks[3].second.size(), 3);
+  for (const QString& key : {QStringLiteral("m = 3 kg"), QStringLiteral("λₐ = 0.5"), QString::fromUtf8("k\u0302 = 120 N/m")})
+    EXPECT_TRUE(marks[3].second.contains(key)) << key.toStdString() << " not in " << marks[3].second.join("; ").toStdString();
+  // A pendulum's kick is a torque.
+  const Scenario pendulum = applyOverrides(presetScenario("beyond-pendulum-step"),
+                                           {{"disturbance", R"([{"kind": "pulse", "t_s": 1, "width_s": 0.02, "amplitude": 3}])"}});
+  EXPECT_EQ(eventMarks(pendulum).back().second, QStringList{"kick 3 N·m · 20 ms"});
+}
+
+// At any size every label lies inside the plot's axis rect, two labels never overlap, and a
+// label too long for the rect is shortened at a word boundary, keeping its beginning.
+TEST(EventLabels, StayInsideTheAxisRectDoNotOverlapAndShortenAtWords) {
+  for (const QSize size : {QSize(320, 190), QSize(480, 260), QSize(1600, 1000)}) {
+    SCOPED_TRACE(QStringLiteral("%1 × %2").arg(size.width()).arg(size.height()).toStdString());
+    QCustomPlot plot;
+    plot.resize(size);
+    setupFigure(plot, Figure::Trajectory, {"adaptive"});
+    setFigureData(plot, Figure::Trajectory, 0, eventfulRun());
+    plot.replot();
+    const QRectF rect = plot.axisRect()->rect();
+    const auto labels = shownEventLabels(plot);
+    EXPECT_EQ(labels.size(), 4u);
+    bool shortened = false;
+    for (QCPItemText* t : labels) {
+      const QRectF box = boxOf(t);
+      const QString full = t->property(kEventLabelProp).toString();
+      EXPECT_TRUE(rect.adjusted(-0.5, -0.5, 0.5, 0.5).contains(box))
+          << t->text().toStdString() << " at " << box.x() << "," << box.y() << " " << box.width() << "×" << box.height()
+          << " outside " << rect.x() << "," << rect.y() << " " << rect.width() << "×" << rect.height();
+      if (t->text() != full) {
+        shortened = true;
+        ASSERT_TRUE(t->text().endsWith(QChar(0x2026))) << t->text().toStdString();
+        const QString kept = t->text().chopped(1);
+        EXPECT_TRUE(full.startsWith(kept)) << t->text().toStdString();
+        EXPECT_TRUE(full.at(kept.size()) == QLatin1Char(' ') || full.at(kept.size()) == QLatin1Char(';'))
+            << "cut inside a word: " << t->text().toStdString();
+      }
+    }
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      for (std::size_t j = i + 1; j < labels.size(); ++j) {
+        const QRectF overlap = boxOf(labels[i]).intersected(boxOf(labels[j]));
+        EXPECT_TRUE(overlap.width() < 0.5 || overlap.height() < 0.5)
+            << labels[i]->text().toStdString() << " overlaps " << labels[j]->text().toStdString();
+      }
+    // The three keys of t = 1.5 s ("λₐ = 0.5; k̂ = 120 N/m; m = 3 kg", about 200 px) fit a
+    // 1000 px plot whole and a 190 px one only shortened.
+    if (size.height() >= 1000) EXPECT_FALSE(shortened);
+    if (size.height() < 200) EXPECT_TRUE(shortened);
+  }
 }
 
 }  // namespace
