@@ -48,7 +48,32 @@ std::array<std::optional<double>, kRatioRows> ratioOperands(const Metrics& m) {
           std::nullopt};
 }
 
+// Whether row `row` of rows() has a ratio (the metrics; not status, cycles, diverged at).
+bool hasRatio(int row) {
+  Metrics all;
+  all.rmsError = all.maxAbsError = all.iae = all.ise = all.rmsU = all.maxAbsU = all.controlEffort = 1.0;
+  return row >= 0 && row < static_cast<int>(kRatioRows) && ratioOperands(all)[static_cast<std::size_t>(row)].has_value();
+}
+
 QString value(const std::optional<double>& v) { return v ? QString::number(*v, 'g', 4) : QStringLiteral("—"); }
+// A ratio under its value: "×0.123" (three digits say enough of a ratio).
+QString ratioLine(const std::optional<double>& r) {
+  return r ? QStringLiteral("×") + QString::number(*r, 'g', 3) : QStringLiteral("×—");
+}
+
+// `text` broken at spaces into lines no wider than `width` where it is wider (a word
+// longer than the width keeps its line: the column widens for it).
+QString wrapped(const QString& text, const QFontMetrics& fm, int width) {
+  if (fm.horizontalAdvance(text) <= width) return text;
+  QStringList lines;
+  for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+    if (!lines.isEmpty() && fm.horizontalAdvance(lines.last() + QLatin1Char(' ') + word) <= width)
+      lines.last() += QLatin1Char(' ') + word;
+    else
+      lines << word;
+  }
+  return lines.join(QLatin1Char('\n'));
+}
 
 }  // namespace
 
@@ -89,16 +114,26 @@ void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {
   sides_ = static_cast<int>(labels.size());
   baseline_ = baseline >= 0 && baseline < sides_ && sides_ > 1 ? baseline : -1;
   shown_.assign(labels.size(), Metrics{});
+  labels_ = labels;
   ratioOf_.clear();
   if (baseline_ >= 0)
     for (int v = 0; v < sides_; ++v)
       if (v != baseline_) ratioOf_.push_back(v);
-  table_->setColumnCount(sides_ + static_cast<int>(ratioOf_.size()));
+  // Two or more ratios would need two more columns than a side dock has room for: each
+  // then stands under its value, in its variant's column ("×0.12").
+  ratiosUnder_ = ratioOf_.size() > 1;
+  table_->setColumnCount(sides_ + (ratiosUnder_ ? 0 : static_cast<int>(ratioOf_.size())));
   for (int c = 0; c < table_->columnCount(); ++c) {
     QTableWidgetItem* header = nullptr;
     if (c < sides_) {
-      header = new QTableWidgetItem(labels[static_cast<std::size_t>(c)]);
+      const QString& name = labels[static_cast<std::size_t>(c)];
+      header = new QTableWidgetItem(name);
       header->setForeground(runColor(c));
+      if (ratiosUnder_ && c != baseline_)
+        header->setToolTip(tr("%1; under each value its ratio %1 ÷ %2 (below 1 where the %1 run has the smaller value)")
+                               .arg(name, labels[static_cast<std::size_t>(baseline_)]));
+      else
+        header->setToolTip(name);
     } else {
       const int v = ratioOf_[static_cast<std::size_t>(c - sides_)];
       const QString& a = labels[static_cast<std::size_t>(v)];
@@ -116,6 +151,7 @@ void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {
       table_->setItem(r, c, item);
     }
   }
+  updateRatios();
   fitToFont();
 }
 
@@ -125,21 +161,35 @@ void MetricsPanel::changeEvent(QEvent* event) {
 }
 
 void MetricsPanel::fitToFont() {
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 4);
   table_->ensurePolished();
+  const QFontMetrics fm = table_->fontMetrics();
+  const int line = fm.height() + 4;
+  table_->verticalHeader()->setDefaultSectionSize(line);
+  // A row with ratios under its values is two lines tall.
+  for (int r = 0; r < table_->rowCount(); ++r)
+    table_->verticalHeader()->resizeSection(r, ratiosUnder_ && hasRatio(r) ? 2 * fm.height() + 6 : line);
+  // A column is as wide as the longest number ("-9.999e+99"); a head wider than that is
+  // broken at its spaces ("abstract" over "rotation"), never cut: the columns stretch to
+  // the dock's width, and with three of them a narrow dock would elide a long name.
+  const int number = fm.horizontalAdvance(QStringLiteral("-9.999e+99"));
+  const QFontMetrics headFm(table_->horizontalHeader()->font());
+  int width = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth() + 4;
+  for (int c = 0; c < table_->columnCount(); ++c) {
+    QTableWidgetItem* head = table_->horizontalHeaderItem(c);
+    const QString full = c < sides_ ? labels_[static_cast<std::size_t>(c)] : head->text().replace(QLatin1Char('\n'), QLatin1Char(' '));
+    const QString text = wrapped(full, headFm, number);
+    head->setText(text);
+    int widest = number;
+    for (const QString& l : text.split(QLatin1Char('\n'))) widest = std::max(widest, headFm.horizontalAdvance(l));
+    width += widest + 14;
+  }
+  table_->setMinimumWidth(width);
+  table_->horizontalHeader()->setMinimumHeight(0);
   const int height = table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
                      2 * table_->frameWidth() + 2;
   table_->setFixedHeight(height);
-  // Wide enough for the longest number ("9.565e+04") and each header: the columns stretch
-  // and would elide them otherwise (three columns in a narrow dock).
-  const QFontMetrics fm = table_->fontMetrics();
-  int width = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth() + 4;
-  for (int c = 0; c < table_->columnCount(); ++c)
-    width += std::max(fm.horizontalAdvance(QStringLiteral("-9.999e+99")),
-                      fm.horizontalAdvance(table_->horizontalHeaderItem(c)->text())) +
-             14;
-  table_->setMinimumWidth(width);
 }
+
 
 void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool stopped) {
   if (side < 0 || side >= sides_) return;
@@ -168,12 +218,21 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
 }
 
 void MetricsPanel::updateRatios() {
-  for (std::size_t k = 0; k < ratioOf_.size(); ++k)
-    for (int r = 0; r < table_->rowCount(); ++r)
-      table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, ratioOf_[k])));
+  for (std::size_t k = 0; k < ratioOf_.size(); ++k) {
+    const int v = ratioOf_[k];
+    for (int r = 0; r < table_->rowCount(); ++r) {
+      if (!ratiosUnder_) {
+        table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, v)));
+      } else if (hasRatio(r)) {
+        const std::optional<double> own = ratioOperands(shown_[static_cast<std::size_t>(v)])[static_cast<std::size_t>(r)];
+        table_->item(r, v)->setText(value(own) + QLatin1Char('\n') + ratioLine(ratio(r, v)));
+      }
+    }
+  }
 }
 
 int MetricsPanel::ratioColumnOf(int variant) const {
+  if (ratiosUnder_) return -1;  // under the values, in no column of their own
   for (std::size_t k = 0; k < ratioOf_.size(); ++k)
     if (ratioOf_[k] == variant) return sides_ + static_cast<int>(k);
   return -1;
@@ -193,7 +252,7 @@ std::optional<double> MetricsPanel::ratio(int row, int variant) const {
 
 QString MetricsPanel::text(int row, int side) const {
   const QTableWidgetItem* item = table_->item(row, side);
-  return item ? item->text() : QString();
+  return item ? item->text().section(QLatin1Char('\n'), 0, 0) : QString();
 }
 
 }  // namespace fpi::ui

@@ -1,7 +1,8 @@
 #pragma once
 // The live metrics of SPEC.md §7, one column per variant of a comparison (a run, the
-// adaptive and non-adaptive twins, three controllers), then one column per variant other
-// than the baseline with its ratio: variant ÷ baseline.
+// adaptive and non-adaptive twins, three controllers), and the ratio variant ÷ baseline of
+// every variant other than the baseline: for twins in a column of its own, for three or
+// more variants under each value ("×0.12"), so that every column fits a side dock.
 
 #include <optional>
 #include <vector>
@@ -28,10 +29,10 @@ class MetricsPanel : public QWidget {
   QTableWidget* table() const { return table_; }
   // The units of the row headers: the plant kind's (rad and N·m for the pendulum).
   void setPlantKind(int kind);
-  QString text(int row, int column) const;  // what a cell shows (columns after the variants: the ratios)
+  QString text(int row, int column) const;  // what a cell shows (columns after the variants: the ratios); its first line
   // The ratio of `variant` (default: the first that is not the baseline) to the baseline.
   std::optional<double> ratio(int row, int variant = -1) const;
-  int ratioColumnOf(int variant) const;  // -1 for the baseline
+  int ratioColumnOf(int variant) const;  // -1 for the baseline, and when the ratios stand under the values
 
  protected:
   void changeEvent(QEvent* event) override;  // a larger font (presentation mode): larger rows
@@ -43,7 +44,9 @@ class MetricsPanel : public QWidget {
   QTableWidget* table_ = nullptr;
   int sides_ = 0;
   int baseline_ = -1;
-  std::vector<int> ratioOf_;  // per ratio column: its variant
+  std::vector<int> ratioOf_;  // per ratio: its variant
+  bool ratiosUnder_ = false;  // the ratios stand under the values (three or more variants), else in columns of their own
+  std::vector<QString> labels_;
   std::vector<Metrics> shown_;
 };
 

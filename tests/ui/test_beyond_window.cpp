@@ -231,9 +231,10 @@ class BeyondWindowTest : public QObject {
         QVERIFY(std::abs((r.recording[Channel::q_meas][i] - r.recording[Channel::q][i]) - n0) < 1e-15);
       }
     }
-    // One column each, then the ratios of rotation and RFPT to the non-adaptive controller.
+    // One column each; the ratios of rotation and RFPT to the non-adaptive controller stand
+    // under their values.
     MetricsPanel* m = w->metricsPanel();
-    QCOMPARE(m->table()->columnCount(), 5);
+    QCOMPARE(m->table()->columnCount(), 3);
     const int rmsRow = 2;
     for (int v : {1, 2}) {
       const double want = *w->liveRun().metrics(v).rmsError / *w->liveRun().metrics(0).rmsError;
