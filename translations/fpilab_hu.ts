@@ -1064,6 +1064,10 @@ X = D, nincs forgatás</translation>
         <source>diverged at t = %1 s: %2</source>
         <translation>divergált: t = %1 s, %2</translation>
     </message>
+    <message>
+        <source>%1; under each value its ratio %1 ÷ %2 (below 1 where the %1 run has the smaller value)</source>
+        <translation>%1; minden érték alatt a %1 ÷ %2 arány (1 alatti, ahol a(z) %1 futás értéke a kisebb)</translation>
+    </message>
 </context>
 <context>
     <name>ParameterHistory</name>
@@ -1772,6 +1776,26 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>as expected?</source>
         <translation>a várt módon?</translation>
     </message>
+    <message>
+        <source>ok</source>
+        <translation>rendben</translation>
+    </message>
+    <message>
+        <source>diverged at t = %1 s</source>
+        <translation>divergált: t = %1 s</translation>
+    </message>
+    <message>
+        <source>This run diverged at t = %1 s (%2).</source>
+        <translation>Ez a futás divergált: t = %1 s (%2).</translation>
+    </message>
+    <message>
+        <source>rms error %1</source>
+        <translation>rms hiba: %1</translation>
+    </message>
+    <message>
+        <source>diverged at t = %1 s (%2)</source>
+        <translation>divergált: t = %1 s (%2)</translation>
+    </message>
 </context>
 <context>
     <name>fpi::keys</name>
@@ -1903,7 +1927,7 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>The buffers are lifted onto a sphere of radius R in one more dimension, where the abstract rotation works. Larger R makes each rotation smaller and the adaptation gentler; R must exceed the norm of every buffer, or the run stops with &quot;buffer norm ≥ R&quot;. Unused by RFPT.</source>
         <extracomment>help of controller.R</extracomment>
-        <translation>A pufferek egy dimenzióval magasabb térben egy R sugarú gömbre kerülnek, ott dolgozik az absztrakt forgatás. Nagyobb R mellett minden forgatás kisebb, az adaptáció szelídebb; R-nek minden puffer normájánál nagyobbnak kell lennie, különben a futás „buffer norm ≥ R” üzenettel leáll. Az RFPT nem használja.</translation>
+        <translation>A pufferek egy dimenzióval magasabb térben egy R sugarú gömbre kerülnek, ott dolgozik az absztrakt forgatás. Nagyobb R mellett minden forgatás kisebb, az adaptáció szelídebb; R-nek minden puffer normájánál nagyobbnak kell lennie, különben a futás „puffernorma ≥ R” üzenettel leáll. Az RFPT nem használja.</translation>
     </message>
     <message>
         <source>λₐ</source>
@@ -2774,16 +2798,24 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
 <context>
     <name>fpi::ui::EventMarkers</name>
     <message>
-        <source>step %1 N</source>
-        <translation>ugrás %1 N</translation>
+        <source>load %1 %2</source>
+        <translation>terhelés %1 %2</translation>
     </message>
     <message>
-        <source>pulse %1 N, %2 ms</source>
-        <translation>impulzus %1 N, %2 ms</translation>
+        <source>kick %1 %2 · %3 ms</source>
+        <translation>lökés %1 %2 · %3 ms</translation>
     </message>
     <message>
-        <source>sine %1 N, ω = %2 rad/s</source>
-        <translation>szinusz %1 N, ω = %2 rad/s</translation>
+        <source>sine force %1 %2 · ω = %3 rad/s</source>
+        <translation>szinuszos erő %1 %2 · ω = %3 rad/s</translation>
+    </message>
+    <message>
+        <source>adaptation on</source>
+        <translation>adaptáció be</translation>
+    </message>
+    <message>
+        <source>adaptation off</source>
+        <translation>adaptáció ki</translation>
     </message>
 </context>
 <context>
@@ -2957,6 +2989,33 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>As fast as possible</source>
         <translation>Lehető leggyorsabban</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::ui::RunText</name>
+    <message>
+        <source>|q| &gt; 1e6</source>
+        <translation>|q| &gt; 1e6</translation>
+    </message>
+    <message>
+        <source>buffer norm ≥ R</source>
+        <translation>puffernorma ≥ R</translation>
+    </message>
+    <message>
+        <source>non-finite value of %1</source>
+        <translation>nem véges érték: %1</translation>
+    </message>
+    <message>
+        <source>non-finite value</source>
+        <translation>nem véges érték</translation>
+    </message>
+    <message>
+        <source>stopped by the user</source>
+        <translation>a felhasználó leállította</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>megszakítva</translation>
     </message>
 </context>
 <context>

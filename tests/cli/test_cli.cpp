@@ -793,6 +793,27 @@ TEST(Cli, BadSweepsAreRefusedWithStatusTwo) {
   }
 }
 
+// The pendulum's finding and table row give its errors in rad (its position is an angle),
+// where the van der Pol presets' are in m.
+void expectPendulumUnits(const QString& page) {
+  const qsizetype figure = page.indexOf("<figure id=\"beyond-pendulum-step\">");
+  ASSERT_GE(figure, 0);
+  const QString caption = page.mid(figure, page.indexOf("</figure>", figure) - figure);
+  const QRegularExpression metres("\\d m\\b"), radians("\\d rad\\b");
+  EXPECT_TRUE(caption.contains(radians)) << caption.toStdString();
+  EXPECT_FALSE(caption.contains(metres)) << caption.toStdString();
+  const qsizetype row = page.indexOf("<tr><td><a href=\"#beyond-pendulum-step\">");
+  ASSERT_GE(row, 0);
+  const QString cells = page.mid(row, page.indexOf("</tr>", row) - row);
+  EXPECT_TRUE(cells.contains(radians)) << cells.toStdString();
+  EXPECT_FALSE(cells.contains(metres)) << cells.toStdString();
+  // A van der Pol preset keeps metres.
+  const qsizetype kick = page.indexOf("<figure id=\"beyond-kick\">");
+  ASSERT_GE(kick, 0);
+  EXPECT_TRUE(page.mid(kick, page.indexOf("</figure>", kick) - kick).contains(metres));
+}
+
+
 TEST(Cli, PaperReportHasEveryPresetTheClaimsAndTheStabilityMap) {
   QTemporaryDir tmp;
   const QString out = tmp.filePath("report");
@@ -828,4 +849,33 @@ TEST(Cli, PaperReportHasEveryPresetTheClaimsAndTheStabilityMap) {
   EXPECT_EQ(readJson(out + "/beyond-rfpt-L5-noise/adaptive/metrics.json")["status"], "diverged");
   EXPECT_EQ(readJson(out + "/beyond-rfpt-L5-noise-K1e7/adaptive/metrics.json")["status"], "ok");
   EXPECT_EQ(readJson(out + "/beyond-kick/nonadaptive/scenario.json")["disturbance"][0]["amplitude"], 400.0);
+  expectPendulumUnits(page);
+}
+
+// --lang hu: the report says why runs diverged in Hungarian (RFPT's and the rotation's
+// reasons alike), and its status cells too; the data files keep the English reason.
+TEST(Cli, PaperReportInHungarianSaysWhyRunsDivergedInHungarian) {
+  QTemporaryDir tmp;
+  const QString out = tmp.filePath("report");
+  const Result r = fpisim({"--headless", "--lang", "hu", "--paper-report", "--out", out}, {}, 280000);
+  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  const QString page = readText(out + "/index.html");
+  ASSERT_FALSE(page.isEmpty());
+  // The explanations stay English; the reasons in them, and the tables' cells, do not.
+  for (const char* english : {"buffer norm", "non-finite"}) EXPECT_FALSE(page.contains(english)) << english;
+  EXPECT_TRUE(page.contains("puffernorma ≥ R"));
+  auto rowOf = [&](const QString& start) {
+    const qsizetype at = page.indexOf(start);
+    return at < 0 ? QString() : page.mid(at, page.indexOf("</tr>", at) - at);
+  };
+  for (const QString& row : {rowOf("<tr><td><a href=\"paper-L10-adaptive/\">"),
+                             rowOf("<tr><td><a href=\"#beyond-rfpt-L5-noise\">"),
+                             rowOf("<tr><td><a href=\"#beyond-mass-drop\">")}) {
+    ASSERT_FALSE(row.isEmpty());
+    EXPECT_TRUE(row.contains("divergált: t =")) << row.toStdString();
+    EXPECT_FALSE(row.contains("diverged")) << row.toStdString();
+  }
+  EXPECT_TRUE(rowOf("<tr><td><a href=\"paper-L5-adaptive/\">").contains("<td>rendben</td>"));
+  EXPECT_EQ(readJson(out + "/paper-L10-adaptive/metrics.json")["reason"], "buffer norm ≥ R");
+  expectPendulumUnits(page);
 }

@@ -94,6 +94,18 @@ fpi_add_qt_test_cases(fpi_language_tests ui.language 60
     languageSetBeforeTheWindowOpens
     helpPagesHaveTheSameSectionsInBothLanguages
     reviewScreenshotsInHungarian)
+# What the window says besides its plots (issue 17): icons of its own, every column of the
+# metrics table with three controllers, a divergence told in the chosen language.
+add_executable(fpi_window_text_tests test_window_text.cpp)
+set_target_properties(fpi_window_text_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_window_text_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Svg Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_window_text_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_window_text_tests ui.windowText 60
+    iconsAreTheProgramsOwnAndRender
+    metricsTableShowsEveryColumnWithThreeControllers
+    metricsTableShowsEveryColumnWithThreeControllersInHungarian
+    divergenceIsToldInTheChosenLanguage)
 # The committed translations/fpilab_hu.ts: complete, and up to date with the sources
 # (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what
 # tools/core_strings.cpp writes).
