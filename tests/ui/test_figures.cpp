@@ -551,13 +551,14 @@ std::vector<QCPItemText*> shownEventLabels(QCustomPlot& plot) {
 }
 
 // Events a teacher adds in a lecture: a kick and a damping change 10 ms apart (their lines
-// a pixel or two apart), three keys at once, and a load from t = 0 (its line on the axis).
+// a pixel or two apart), five keys at once, and a load from t = 0 (its line on the axis).
 const RunRecord& eventfulRun() {
   static const RunRecord run = presetRun(
       "paper-L5-adaptive",
       {{"duration_s", "2"},
        {"events", R"([{"t_s": 1.0, "set": {"plant.b2": 20}},
-                     {"t_s": 1.5, "set": {"plant.m": 3, "controller.lambda_a": 0.5, "model.k": 120}}])"},
+                     {"t_s": 1.5, "set": {"plant.m": 3, "controller.lambda_a": 0.5, "model.k": 120,
+                                           "controller.Lambda_per_s": 3, "noise_amplitude": 0.01}}])"},
        {"disturbance", R"([{"kind": "pulse", "t_s": 1.01, "width_s": 0.05, "amplitude": 400},
                           {"kind": "step", "t_s": 0, "amplitude": 5}])"}});
   return run;
@@ -569,7 +570,7 @@ TEST(EventLabels, NameTheKeysBySymbolAndUnitAndTheKickByItsForceAndWidth) {
   EXPECT_EQ(marks[0].second, QStringList{"load 5 N"});
   EXPECT_EQ(marks[1].second, QStringList{"b₂ = 20 N·s/m"});  // van der Pol's damping, as the help writes it
   EXPECT_EQ(marks[2].second, QStringList{"kick 400 N · 50 ms"});
-  ASSERT_EQ(marks[3].second.size(), 3);
+  ASSERT_EQ(marks[3].second.size(), 5);
   for (const QString& key : {QStringLiteral("m = 3 kg"), QStringLiteral("λₐ = 0.5"), QString::fromUtf8("k\u0302 = 120 N/m")})
     EXPECT_TRUE(marks[3].second.contains(key)) << key.toStdString() << " not in " << marks[3].second.join("; ").toStdString();
   // A pendulum's kick is a torque.
@@ -585,6 +586,7 @@ TEST(EventLabels, StayInsideTheAxisRectDoNotOverlapAndShortenAtWords) {
     SCOPED_TRACE(QStringLiteral("%1 × %2").arg(size.width()).arg(size.height()).toStdString());
     QCustomPlot plot;
     plot.resize(size);
+    plot.setViewport(QRect(QPoint(0, 0), size));  // a hidden widget gets its resize event only when shown
     setupFigure(plot, Figure::Trajectory, {"adaptive"});
     setFigureData(plot, Figure::Trajectory, 0, eventfulRun());
     plot.replot();
@@ -613,10 +615,18 @@ TEST(EventLabels, StayInsideTheAxisRectDoNotOverlapAndShortenAtWords) {
         EXPECT_TRUE(overlap.width() < 0.5 || overlap.height() < 0.5)
             << labels[i]->text().toStdString() << " overlaps " << labels[j]->text().toStdString();
       }
-    // The three keys of t = 1.5 s ("λₐ = 0.5; k̂ = 120 N/m; m = 3 kg", about 200 px) fit a
-    // 1000 px plot whole and a 190 px one only shortened.
+    // A label is whole where its text fits the rect's height, shortened where it does not;
+    // the five keys of t = 1.5 s (about 300 px) are longer than the smallest plot is tall.
+    bool tooLong = false;
+    for (QCPItemText* t : labels) {
+      const QString full = t->property(kEventLabelProp).toString();
+      const double length = QFontMetricsF(t->font()).horizontalAdvance(full) + t->padding().left() + t->padding().right();
+      tooLong = tooLong || length > rect.height();
+      if (length + 12 < rect.height()) EXPECT_EQ(t->text(), full);
+    }
+    EXPECT_EQ(shortened, tooLong) << "axis rect " << rect.height() << " px tall";
     if (size.height() >= 1000) EXPECT_FALSE(shortened);
-    if (size.height() < 200) EXPECT_TRUE(shortened);
+    if (size.height() < 200) EXPECT_TRUE(tooLong) << "axis rect " << rect.height() << " px tall";
   }
 }
 

@@ -95,7 +95,15 @@ QString englishLeftIn(const QString& text) {
 // section and every column lies inside the viewport.
 QString metricsTableProblem(MainWindow& w) {
   QTableWidget* table = w.metricsPanel()->table();
-  if (table->columnCount() != 5) return QStringLiteral("%1 columns, not 5").arg(table->columnCount());
+  // A column per controller; the ratios stand under the values ("0.05791" over "×0.0893").
+  if (table->columnCount() != 3) return QStringLiteral("%1 columns, not 3").arg(table->columnCount());
+  if (!table->item(2, 1)->text().contains(QStringLiteral("\n×0.")))
+    return QStringLiteral("no ratio under the rotation's rms error: '%1'").arg(table->item(2, 1)->text());
+  // What the user sees of the table: the part of it inside the window and its dock.
+  const QRect seen = table->visibleRegion().boundingRect();
+  if (seen.width() < table->width() || seen.height() < table->height())
+    return QStringLiteral("the dock shows %1 × %2 px of the table's %3 × %4")
+        .arg(seen.width()).arg(seen.height()).arg(table->width()).arg(table->height());
   QHeaderView* header = table->horizontalHeader();
   const QFontMetrics fm(header->font());
   const int viewport = table->viewport()->width();
@@ -165,7 +173,7 @@ class WindowTextTest : public QObject {
     for (const char* name : {"Run", "Pause", "Stop", "Reset", "Help", "Open scenario…", "Save scenario…",
                              "Export data (CSV)…", "Export figures…", "Export animation…", "Presentation mode",
                              "Stability map…", "Buffer view", "Undo", "Redo"})
-      QVERIFY2(withIcon.contains(QLatin1String(name)),
+      QVERIFY2(withIcon.contains(QString::fromUtf8(name)),
                qPrintable(QStringLiteral("%1 has no icon (icons: %2)").arg(name, QStringList(withIcon.values()).join(", "))));
     // Two actions with the same picture would not tell the user which is which.
     QHash<QString, QString> seen;
@@ -183,8 +191,8 @@ class WindowTextTest : public QObject {
   void metricsTableShowsEveryColumnWithThreeControllers() { threeControllersTable(QStringLiteral("en")); }
   void metricsTableShowsEveryColumnWithThreeControllersInHungarian() { threeControllersTable(QStringLiteral("hu")); }
 
-  // paper-L10-adaptive diverges (buffer norm ≥ R): in Hungarian the banner, the figures'
-  // status lines and the metrics table's tooltip say so in Hungarian.
+  // paper-L10-adaptive diverges (buffer norm ≥ R): in Hungarian the banner, the metrics
+  // table's tooltip and an exported figure's status line say so in Hungarian.
   void divergenceIsToldInTheChosenLanguage() {
     QVERIFY(setLanguage(QStringLiteral("hu")));
     {
@@ -199,8 +207,6 @@ class WindowTextTest : public QObject {
       QVERIFY2(englishLeftIn(banner).isEmpty(), qPrintable(banner));
       const QString tip = w->metricsPanel()->table()->item(0, 0)->toolTip();
       QVERIFY2(tip.contains(QStringLiteral("puffernorma ≥ R")) && englishLeftIn(tip).isEmpty(), qPrintable(tip));
-      const QString title = titleOf(*w->plotPanel()->plot(Figure::Trajectory));
-      QVERIFY2(title.contains(QStringLiteral("puffernorma ≥ R")) && englishLeftIn(title).isEmpty(), qPrintable(title));
       test::saveIfAsked(*w, QStringLiteral("diverged-hu"));
     }
     // A headless figure (the export's): every status line of a run.
