@@ -17,6 +17,7 @@
 #include "core/keys.h"
 #include "core/presets.h"
 #include "gui_test_support.h"
+#include "ui/event_markers.h"
 #include "ui/events_editor.h"
 #include "ui/field_table.h"
 #include "ui/kick_control.h"
@@ -169,8 +170,8 @@ class BeyondWindowTest : public QObject {
     int marks = 0;
     QCustomPlot* plot = w->plotPanel()->plot(Figure::Trajectory);
     for (int i = 0; i < plot->itemCount(); ++i)
-      if (auto* text = qobject_cast<QCPItemText*>(plot->item(i)); text && plot->item(i)->property("fpiEventMark").toBool())
-        marks += text->text().contains(QStringLiteral("lambda_a = 0.5")) + text->text().contains(QStringLiteral("pulse 300 N"));
+      if (const QString text = plot->item(i)->property(kEventLabelProp).toString(); !text.isEmpty())
+        marks += text.contains(QStringLiteral("λₐ = 0.5")) + text.contains(QStringLiteral("kick 300 N"));
     QCOMPARE(marks, 2);
     grabIfAsked(*w, QStringLiteral("live-change-and-kick-finished"));
 
@@ -230,9 +231,10 @@ class BeyondWindowTest : public QObject {
         QVERIFY(std::abs((r.recording[Channel::q_meas][i] - r.recording[Channel::q][i]) - n0) < 1e-15);
       }
     }
-    // One column each, then the ratios of rotation and RFPT to the non-adaptive controller.
+    // One column each; the ratios of rotation and RFPT to the non-adaptive controller stand
+    // under their values.
     MetricsPanel* m = w->metricsPanel();
-    QCOMPARE(m->table()->columnCount(), 5);
+    QCOMPARE(m->table()->columnCount(), 3);
     const int rmsRow = 2;
     for (int v : {1, 2}) {
       const double want = *w->liveRun().metrics(v).rmsError / *w->liveRun().metrics(0).rmsError;
