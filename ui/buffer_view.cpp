@@ -243,6 +243,24 @@ void BufferView::refresh() {
     if (!chooseCycle(lastCycle()) && shown_) show(std::nullopt);
   }
   updateSlider();
+  emitIfSettled();
+}
+
+bool BufferView::isSettled() const {
+  if (!run_ || run_->sideCount() == 0) return true;  // nothing to show, nothing coming
+  if (run_->generation() != generation_ || following_ || requestedCycle_ >= 0) return false;
+  if (run_->active() && !(paused_ && paused_())) return false;
+  return shown_.has_value() || lastCycle() < 0;
+}
+
+void BufferView::settleNow() {
+  refresh();
+  redraw();
+  plot_->replot(QCustomPlot::rpImmediateRefresh);
+}
+
+void BufferView::emitIfSettled() {
+  if (isSettled()) emit settled();
 }
 
 bool BufferView::chooseCycle(std::int64_t cycle) {
@@ -275,6 +293,7 @@ void BufferView::replayed(std::uint64_t request, std::optional<CycleBuffers> cyc
   requestedCycle_ = -1;
   show(std::move(cycle));
   updateSlider();
+  emitIfSettled();
 }
 
 bool BufferView::chooseTime(double t_s) {

@@ -69,6 +69,13 @@ class BufferView : public QWidget {
   std::int64_t shownCycle() const { return shown_ ? shown_->buffers.cycle : -1; }
   const std::optional<CycleBuffers>& shown() const { return shown_; }
   bool following() const { return following_; }  // the run streams: its newest cycle
+  // Nothing of the run is still to come here: it has ended (or is paused), the view has
+  // looked at it since, and the cycle chosen is drawn (no replay in hand). A screenshot
+  // waits for this (settled() says when it becomes true).
+  bool isSettled() const;
+  // Looks at the run now (rather than at the next tick) and draws the figure at once, not
+  // at the next queued replot.
+  void settleNow();
 
   QSize sizeHint() const override { return {440, 640}; }
 
@@ -85,6 +92,8 @@ class BufferView : public QWidget {
 
  signals:
   void cycleShown(qint64 cycle);
+  // The view looked at the run (or a replay came back) and found itself settled.
+  void settled();
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -96,6 +105,7 @@ class BufferView : public QWidget {
   void show(std::optional<CycleBuffers> cycle);
   BufferFigureInput figureInput() const;
   void redraw();
+  void emitIfSettled();
   std::int64_t lastCycle() const;  // the newest cycle of the side that can be shown; −1: none
   void updateSlider();
   void updateMarkers();

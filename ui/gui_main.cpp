@@ -2,12 +2,14 @@
 #include "ui/gui_main.h"
 
 #include <cstdio>
+#include <memory>
 
 #include <QApplication>
 #include <QFileInfo>
 #include <QSaveFile>
 #include <QTimer>
 
+#include "ui/buffer_view.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
@@ -33,9 +35,23 @@ bool grabToPng(QWidget& window, const QString& path, QString* error) {
   return true;
 }
 
+void whenSettled(BufferView& view, QObject* context, std::function<void()> then) {
+  view.settleNow();
+  if (view.isSettled()) {
+    then();
+    return;
+  }
+  auto once = std::make_shared<QMetaObject::Connection>();
+  *once = QObject::connect(&view, &BufferView::settled, context, [once, then = std::move(then)] {
+    QObject::disconnect(*once);
+    then();
+  });
+}
+
 int runScreenshot(QApplication& app, const Scenario& scenario, const QString& sourceDescription,
-                  const std::vector<ControllerChoice>& controllers,
-                  const QString& path, QSize size, const std::optional<PresentationSettings>& presentation) {
+                  const std::vector<ControllerChoice>& controllers, const QString& path, QSize size,
+                  const std::optional<PresentationSettings>& presentation,
+                  const std::function<void(MainWindow&)>& beforeGrab) {
   MainWindow window(MainWindow::Options{/*useSettings=*/false});
   window.setAttribute(Qt::WA_DontShowOnScreen);  // rendered, never flashed on a real display
   window.resize(size);
@@ -49,17 +65,22 @@ int runScreenshot(QApplication& app, const Scenario& scenario, const QString& so
 
   int status = 1;
   bool finished = false;
+  auto grab = [&] {
+    window.plotPanel()->replot(true);
+    window.bufferView()->settleNow();
+    if (beforeGrab) beforeGrab(window);
+    QString error;
+    if (grabToPng(window, path, &error)) status = 0;
+    else std::fprintf(stderr, "fpisim: %s\n", error.toLocal8Bit().constData());
+    app.quit();
+  };
   QObject::connect(&window, &MainWindow::runFinished, &window, [&] {
     if (finished) return;
     finished = true;
-    // Let the layout and the queued replots settle, then draw everything once more.
-    QTimer::singleShot(0, &window, [&] {
-      window.plotPanel()->replot(true);
-      QString error;
-      if (grabToPng(window, path, &error)) status = 0;
-      else std::fprintf(stderr, "fpisim: %s\n", error.toLocal8Bit().constData());
-      app.quit();
-    });
+    // Let the layout and the queued replots settle; then the buffer view must have looked at
+    // the ended run and drawn its last cycle (replayed on its thread when the worker's
+    // newest buffers are older), whatever its timer did meanwhile.
+    QTimer::singleShot(0, &window, [&] { whenSettled(*window.bufferView(), &window, grab); });
   });
   if (!window.setScenario(scenario, sourceDescription)) {
     std::fprintf(stderr, "fpisim: cannot take the screenshot '%s': the window cannot run this scenario\n",

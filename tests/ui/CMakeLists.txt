@@ -81,6 +81,16 @@ add_test(NAME ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow
 set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES
   TIMEOUT 120 LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 
+# Screenshot mode (ui/screenshot.h): the buffer view's last cycle in every screenshot.
+add_executable(fpi_screenshot_tests test_screenshot.cpp)
+set_target_properties(fpi_screenshot_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_screenshot_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_screenshot_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_screenshot_tests ui.screenshot 300
+    fiftyScreenshotsInARowShowTheBufferViewsLastCycle
+    twinScreenshotShowsTheBufferView)
+
 # The Hungarian translation: the Language menu, and the translations of core's texts.
 add_executable(fpi_language_tests test_language.cpp)
 set_target_properties(fpi_language_tests PROPERTIES AUTOMOC ON)

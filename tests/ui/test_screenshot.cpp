@@ -1,0 +1,108 @@
+// Offscreen tests of screenshot mode (ui/screenshot.h): a screenshot shows the finished
+// window with every dock, the buffer view's last cycle included, every time — not only when
+// the view's timer happened to look at the run before the window was grabbed.
+
+#include "gui_test_support.h"
+
+#include <cstdint>
+
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <qcustomplot.h>
+
+#include "core/presets.h"
+#include "ui/buffer_view.h"
+#include "ui/main_window.h"
+#include "ui/screenshot.h"
+
+using namespace fpi;
+using namespace fpi::ui;
+
+namespace {
+
+Scenario shortPreset(const char* name, double duration_s) {
+  Scenario s = scenarioFromJson(presetJson(name));
+  s.duration_s = duration_s;
+  validate(s);
+  return s;
+}
+
+// Pixels of the fitted buffer's colour (ui/buffer_figure.cpp: F = O is drawn in blue
+// 0, 114, 178, which the figure's empty state "No cycle computed yet" does not use) in
+// `area` of `image`.
+int fittedBufferPixels(const QImage& image, const QRect& area) {
+  int n = 0;
+  const QRect inside = area.intersected(image.rect());
+  for (int y = inside.top(); y <= inside.bottom(); ++y)
+    for (int x = inside.left(); x <= inside.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - 0) <= 8 && std::abs(c.green() - 114) <= 8 && std::abs(c.blue() - 178) <= 8) ++n;
+    }
+  return n;
+}
+
+}  // namespace
+
+class ScreenshotTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QVERIFY(fpi::test::isolateSettings(settingsDir_)); }
+  void fiftyScreenshotsInARowShowTheBufferViewsLastCycle();
+  void twinScreenshotShowsTheBufferView();
+
+ private:
+  void takeAndCheck(const Scenario& s, const std::vector<ControllerChoice>& controllers, int times);
+  QTemporaryDir settingsDir_;
+};
+
+void ScreenshotTest::takeAndCheck(const Scenario& s, const std::vector<ControllerChoice>& controllers, int times) {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  // A run of 300 cycles ends well within the buffer view's first look at it (100 ms).
+  const std::int64_t lastCycle = s.cycleCount() - 1;
+  for (int i = 0; i < times; ++i) {
+    const QString path = dir.filePath(QStringLiteral("shot-%1.png").arg(i));
+    std::int64_t shown = -2;
+    bool settled = false;
+    QRect plotArea;
+    const int status = runScreenshot(*qApp, s, QStringLiteral("test"), controllers, path, kScreenshotSize, std::nullopt,
+                                     [&](MainWindow& w) {
+                                       BufferView* view = w.bufferView();
+                                       shown = view->shownCycle();
+                                       settled = view->isSettled();
+                                       plotArea = QRect(view->plot()->mapTo(&w, QPoint(0, 0)), view->plot()->size());
+                                     });
+    QCOMPARE(status, 0);
+    QVERIFY2(settled, qPrintable(QStringLiteral("screenshot %1: the buffer view had not settled").arg(i)));
+    QVERIFY2(shown == lastCycle,
+             qPrintable(QStringLiteral("screenshot %1: the buffer view showed cycle %2, not the last, %3")
+                            .arg(i)
+                            .arg(shown)
+                            .arg(lastCycle)));
+    const QImage image(path);
+    QVERIFY2(!image.isNull(), qPrintable(path));
+    QVERIFY(!plotArea.isEmpty());
+    const qreal dpr = static_cast<qreal>(image.width()) / kScreenshotSize.width();
+    const QRect scaled(QPoint(qRound(plotArea.x() * dpr), qRound(plotArea.y() * dpr)), plotArea.size() * dpr);
+    const int blue = fittedBufferPixels(image, scaled);
+    QVERIFY2(blue > 200, qPrintable(QStringLiteral("screenshot %1: %2 pixels of the fitted buffer in the buffer view")
+                                         .arg(i)
+                                         .arg(blue)));
+    QFile::remove(path);
+  }
+}
+
+void ScreenshotTest::fiftyScreenshotsInARowShowTheBufferViewsLastCycle() {
+  takeAndCheck(shortPreset("paper-L5-adaptive", 0.3), {}, 50);
+}
+
+void ScreenshotTest::twinScreenshotShowsTheBufferView() {
+  takeAndCheck(shortPreset("paper-L5-adaptive", 0.3), {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive}, 5);
+}
+
+QTEST_MAIN(ScreenshotTest)
+#include "test_screenshot.moc"
