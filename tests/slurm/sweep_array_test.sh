@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # contrib/slurm/sweep.sbatch, tested two ways; both merge the parts and compare the merged
-# sweep.csv with the unsharded sweep's, byte for byte.
+# sweep.csv with the unsharded sweep's, byte for byte; then remove one part, run it again as
+# an array of that one task (as after a failed task), and merge and compare once more.
 #
 #   sweep_array_test.sh script FPISIM SBATCH   the script's own logic without Slurm: run as 4
-#                                              array tasks numbered 1-4 would run it
+#                                              array tasks numbered 0-3 would run it, and as
+#                                              the array of only task 2
 #   sweep_array_test.sh slurm FPISIM SBATCH    a single-node Slurm started here (munged,
 #                                              slurmctld and slurmd for localhost, everything in
 #                                              a temporary directory, stopped at the end),
@@ -43,11 +45,47 @@ trap cleanup EXIT
 
 "$fpisim" --headless "${sweep[@]}" --formats csv --out "$work/unsharded" >/dev/null
 
+# As Slurm sets them for task ID of the array FIRST-LAST.
+run_task() {  # ID FIRST LAST
+  SLURM_ARRAY_TASK_ID=$1 SLURM_ARRAY_TASK_MIN=$2 SLURM_ARRAY_TASK_MAX=$3 SLURM_ARRAY_TASK_STEP=1 \
+    SLURM_ARRAY_TASK_COUNT=$(($3 - $2 + 1)) FPISIM="$fpisim" bash "$sbatch_script" $tasks "$work/parts" "${sweep[@]}" \
+    >/dev/null
+}
+merge_and_compare() {
+  ls "$work/parts"
+  rm -rf "$work/merged"
+  "$fpisim" --merge-sweep "$work/parts" --formats csv --out "$work/merged"
+  cmp "$work/unsharded/sweep.csv" "$work/merged/sweep.csv"
+  echo "the merged sweep.csv of $tasks parts equals the unsharded one ($(($(wc -l <"$work/merged/sweep.csv") - 1)) rows)"
+}
+expect_parts() {
+  local want="" k
+  for k in $(seq 0 $((tasks - 1))); do want+="sweep.part-$k-of-$tasks.csv"$'\n'; done
+  [ "$(ls "$work/parts")"$'\n' = "$want" ] || { echo "the parts are not those of $tasks tasks:"; ls "$work/parts"; exit 1; }
+}
+
 if [ "$mode" = script ]; then
-  for id in $(seq 1 $tasks); do
-    SLURM_ARRAY_TASK_ID=$id SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_STEP=1 SLURM_ARRAY_TASK_COUNT=$tasks \
-      FPISIM="$fpisim" bash "$sbatch_script" "$work/parts" "${sweep[@]}" >/dev/null
+  for id in $(seq 0 $((tasks - 1))); do run_task "$id" 0 $((tasks - 1)); done
+  expect_parts
+  merge_and_compare
+  # A task that failed, run again alone: the array of index 2 only.
+  rm "$work/parts/sweep.part-2-of-$tasks.csv"
+  run_task 2 2 2
+  expect_parts
+  merge_and_compare
+  # Refused: no N, an N that is not a number, a task beyond N.
+  for bad in "x" "0" "-1"; do
+    if SLURM_ARRAY_TASK_ID=0 FPISIM="$fpisim" bash "$sbatch_script" "$bad" "$work/bad" "${sweep[@]}" 2>"$work/err.log"; then
+      echo "N = '$bad' was accepted"; exit 1
+    fi
+    grep -q "number of parts" "$work/err.log" || { cat "$work/err.log"; exit 1; }
   done
+  if SLURM_ARRAY_TASK_ID=4 FPISIM="$fpisim" bash "$sbatch_script" $tasks "$work/bad" "${sweep[@]}" 2>"$work/err.log"; then
+    echo "task 4 of 4 parts was accepted"; exit 1
+  fi
+  grep -q "not a part of 4" "$work/err.log" || { cat "$work/err.log"; exit 1; }
+  [ ! -e "$work/bad" ] || { echo "a refused task wrote $work/bad"; exit 1; }
+  exit 0
 else
   for tool in munged slurmctld slurmd sbatch sinfo scancel; do
     command -v "$tool" >/dev/null || { echo "$tool is not installed (Debian: slurm-wlm, munge): skipped"; exit 77; }
@@ -112,10 +150,13 @@ EOF
   [ "$(sinfo -h -n localhost -o %T 2>/dev/null)" = idle ] || { echo "the node did not become idle"; sinfo || true; exit 1; }
 
   FPISIM="$fpisim" timeout 300 sbatch --wait --quiet --array=0-$((tasks - 1)) --chdir="$work" \
-    --output="$work/out/task-%a.log" "$sbatch_script" "$work/parts" "${sweep[@]}"
+    --output="$work/out/task-%a.log" "$sbatch_script" $tasks "$work/parts" "${sweep[@]}"
+  expect_parts
+  merge_and_compare
+  # A task that failed, submitted again alone: the array of index 2 only.
+  rm "$work/parts/sweep.part-2-of-$tasks.csv"
+  FPISIM="$fpisim" timeout 300 sbatch --wait --quiet --array=2 --chdir="$work" \
+    --output="$work/out/rerun-%a.log" "$sbatch_script" $tasks "$work/parts" "${sweep[@]}"
+  expect_parts
+  merge_and_compare
 fi
-
-ls "$work/parts"
-"$fpisim" --merge-sweep "$work/parts" --formats csv --out "$work/merged"
-cmp "$work/unsharded/sweep.csv" "$work/merged/sweep.csv"
-echo "the merged sweep.csv of $tasks parts equals the unsharded one ($(($(wc -l <"$work/merged/sweep.csv") - 1)) rows)"
