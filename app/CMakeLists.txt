@@ -1,6 +1,7 @@
 add_library(fpi_app STATIC
   animate.cpp
   cli.cpp
+  core_messages.cpp
   headless.cpp
   output_size.cpp
   paper_report.cpp

@@ -1,5 +1,7 @@
 #include "app/animate.h"
 
+#include "ui/language.h"
+
 #include <cstdio>
 #include <filesystem>
 
@@ -53,6 +55,7 @@ void say(std::FILE* to, const QString& line) {
 
 int runAnimate(const Options& o, const std::atomic<bool>* stop) {
   const QString label = QString::fromStdString(controllerLabel(o.scenario));
+  const QString drawnLabel = ui::coreText(controllerLabel(o.scenario));  // in the figures' language
   ExportedRun run;
   {
     Progress progress(static_cast<std::uint64_t>(o.scenario.cycleCount()), "cycles");
@@ -62,7 +65,7 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
       makeDirectory(dir);
       Options keep = o;
       keep.keepRows = true;
-      run = exportRun(o.scenario, dir, keep, label, hooks);
+      run = exportRun(o.scenario, dir, keep, drawnLabel, hooks);
       progress.finish();
       printSummary(o.sourceDescription + " (" + label + ")", run, dir);
     } else {
@@ -84,7 +87,7 @@ int runAnimate(const Options& o, const std::atomic<bool>* stop) {
   {
     const auto format = ui::animationFormatOf(o.animatePath);
     const int fps = format ? ui::effectiveFps(o.animation, *format) : 1;
-    const std::vector<ui::RunView> views{ui::RunView{&run.record, label}};
+    const std::vector<ui::RunView> views{ui::RunView{&run.record, drawnLabel}};
     Progress progress(
         static_cast<std::uint64_t>(ui::animationFrameCount(ui::animationDuration(views), o.animation.speed, fps)),
         "frames", "animation");

@@ -7,7 +7,9 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QTemporaryFile>
 
+#include "app/core_messages.h"
 #include "app/sweep_shards.h"
 #include "core/keys.h"
 #include "core/presets.h"
@@ -49,6 +51,22 @@ bool parseSize(const QString& text, int& w, int& h) {
   return okW && okH && w >= 200 && h >= 150 && w <= 10000 && h <= 10000;
 }
 
+// Why no file can be made in the directory `dir`; nullopt when one can. A probe file is made
+// and removed: permissions alone do not tell (root may write anywhere but on a read-only file
+// system), and a run must not compute for minutes to find out at the end.
+std::optional<QString> unwritableDirectory(const QString& dir) {
+  QTemporaryFile probe(QDir(dir).filePath(QStringLiteral(".fpisim-probe-XXXXXX")));
+  if (probe.open()) return std::nullopt;
+  return probe.errorString();
+}
+
+// The nearest directory of `path` (itself or an ancestor) that exists.
+QString nearestExistingDirectory(const QString& path) {
+  QFileInfo at(QFileInfo(path).absoluteFilePath());
+  while (!at.exists() && !at.isRoot()) at = QFileInfo(at.absolutePath());
+  return at.absoluteFilePath();
+}
+
 // The context of this file's translations.
 class Cli {
   Q_DECLARE_TR_FUNCTIONS(fpisim)
@@ -67,6 +85,8 @@ std::optional<QString> readAnimationOptions(const QCommandLineParser& parser, Op
   if (target.isDir()) return Cli::tr("--animate: '%1' is a directory").arg(path);
   if (!target.absoluteDir().exists())
     return Cli::tr("--animate: the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath()));
+  if (const auto why = unwritableDirectory(target.absolutePath()))
+    return Cli::tr("--animate: cannot write '%1': %2").arg(QDir::toNativeSeparators(path), *why);
   ui::AnimationSettings& a = o.animation;
   if (parser.isSet("plots")) {
     QString error;
@@ -266,6 +286,12 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                           &animateSize})
     if (parser.values(*opt).size() > 1) return usageError(tr("--%1 given more than once").arg(opt->names().constLast()));
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError(tr("give --preset or --scenario, not both"));
+  // The sweeps' kernel (core/lockstep.h): a misspelt choice would silently be the default.
+  if (qEnvironmentVariableIsSet("FPI_LOCKSTEP")) {
+    const QString kernel = qEnvironmentVariable("FPI_LOCKSTEP");
+    if (kernel != "off" && kernel != "sse2" && kernel != "avx2")
+      return usageError(Cli::tr("the environment variable FPI_LOCKSTEP must be off, sse2 or avx2, got '%1'").arg(kernel));
+  }
   if (parser.isSet(lang)) {
     o.language = parser.value(lang);
     if (o.language != "hu" && o.language != "en")
@@ -292,8 +318,14 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     }
     for (const auto& s : parser.values(sweep)) o.sweeps.push_back(parseSweepAxis(s.toStdString()));
   } catch (const ScenarioError& e) {
-    return usageError(QString::fromUtf8(e.what()));
+    return usageError(coreMessage(e.what()));
   }
+  // Two axes of one key would be two columns of one name, and combinations that are not.
+  for (std::size_t a = 0; a < o.sweeps.size(); ++a)
+    for (std::size_t b = a + 1; b < o.sweeps.size(); ++b)
+      if (o.sweeps[a].key == o.sweeps[b].key)
+        return usageError(Cli::tr("--sweep %1 is given twice: give all its values in one --sweep")
+                              .arg(QString::fromStdString(o.sweeps[a].key)));
 
   if (parser.isSet(twin) && isHeadless) return usageError(tr("--twin is for the window; use --compare with --headless"));
   if (parser.isSet(twin) && (parser.isSet(compare) || parser.isSet(compareList)))
@@ -305,7 +337,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (o.compareList) o.controllers = parseControllerList(parser.value(compareList).toStdString());
     else if (o.compare || parser.isSet(twin)) o.controllers = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
   } catch (const ScenarioError& e) {
-    return usageError(QString::fromUtf8(e.what()));
+    return usageError(coreMessage(e.what()));
   }
   if (parser.isSet(presentation)) {
     bool ok = false;
@@ -350,6 +382,13 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     o.screenshotPath = parser.value(screenshot);
     if (!o.screenshotPath.endsWith(".png", Qt::CaseInsensitive))
       return usageError(tr("--screenshot needs a file name ending in .png, got '%1'").arg(o.screenshotPath));
+    const QFileInfo target(o.screenshotPath);
+    if (target.isDir()) return usageError(Cli::tr("--screenshot: '%1' is a directory").arg(o.screenshotPath));
+    if (!target.absoluteDir().exists())
+      return usageError(Cli::tr("--screenshot: the directory '%1' does not exist")
+                            .arg(QDir::toNativeSeparators(target.absolutePath())));
+    if (const auto why = unwritableDirectory(target.absolutePath()))
+      return usageError(Cli::tr("--screenshot: cannot write '%1': %2").arg(o.screenshotPath, *why));
   }
 
   if (isHeadless && parser.isSet(animate)) {
@@ -367,6 +406,12 @@ ParseOutcome parseCommandLine(const QStringList& args) {
     if (o.outDir.isEmpty()) return usageError(tr("--out needs a directory name"));
     const QFileInfo outInfo(o.outDir);
     if (outInfo.exists() && !outInfo.isDir()) return usageError(tr("--out '%1' exists and is not a directory").arg(o.outDir));
+    // Made (if missing) only after the checks of the run; it must be possible before any cycle.
+    const QString existing = nearestExistingDirectory(o.outDir);
+    if (!QFileInfo(existing).isDir())
+      return usageError(Cli::tr("--out '%1': '%2' is not a directory").arg(o.outDir, existing));
+    if (const auto why = unwritableDirectory(existing))
+      return usageError(Cli::tr("--out '%1': cannot write in '%2': %3").arg(o.outDir, existing, *why));
     if (parser.isSet(formats)) {
       o.formats = OutputFormats{false, false, false, false, false};
       const auto list = parser.value(formats).split(',');

@@ -7,8 +7,10 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+#include <QCoreApplication>
 
 #include "app/animate.h"
+#include "app/core_messages.h"
 #include "app/output_size.h"
 #include "app/paper_report.h"
 #include "app/progress.h"
@@ -25,12 +27,19 @@
 #include "core/trajectory_csv.h"
 #include "ui/buffer_figure.h"
 #include "ui/figures.h"
+#include "ui/language.h"
 #include "ui/sweep_figure.h"
 
 namespace fpi::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// lupdate files the tr() of this namespace under "fpi::app", as in cli.cpp.
+QString tr(const char* text) { return QCoreApplication::translate("fpi::app", text); }
+
+// A refusal of the command line on stderr.
+void say(const QString& message) { std::fprintf(stderr, "fpisim: %s\n", message.toLocal8Bit().constData()); }
 
 std::vector<ui::ImageFormat> imageFormats(const OutputFormats& f) {
   std::vector<ui::ImageFormat> out;
@@ -71,27 +80,13 @@ int runCompare(const Options& o, const fs::path& dir, const RunHooks& hooks) {
   RunHooks next = hooks;
   for (const Variant& v : c.variants) {
     makeDirectory(dir / v.tag);
-    runs.push_back(exportRun(v.scenario, dir / v.tag, o, QString::fromStdString(v.label), next));
+    runs.push_back(exportRun(v.scenario, dir / v.tag, o, ui::coreText(v.label), next));
     next.cyclesBefore += static_cast<std::uint64_t>(v.scenario.cycleCount());
     if (runs.back().stopped) break;
   }
   if (hooks.progress) hooks.progress->finish();
   const bool stopped = runs.back().stopped;
   const bool all = runs.size() == c.variants.size() && !stopped;
-  if (all) {
-    std::vector<ui::RunView> views;
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      views.push_back(ui::RunView{&runs[i].record, QString::fromStdString(c.variants[i].label)});
-    for (auto format : imageFormats(o.formats))
-      for (auto figure : ui::kFigures) {
-        const QString path = QString::fromStdString(
-            (dir / ("compare-" + std::string(ui::figureName(figure)) + "." + std::string(ui::formatExtension(format))))
-                .string());
-        QString error;
-        if (!ui::saveFigure(figure, views, format, path, o.imageWidth, o.imageHeight, &error))
-          throw OutputError(error.toStdString());
-      }
-  }
   const Variant& base = c.variants[c.baseline];
   if (o.formats.json) {
     nlohmann::ordered_json j;
@@ -110,6 +105,20 @@ int runCompare(const Options& o, const fs::path& dir, const RunHooks& hooks) {
       j["ratio_to_" + base.tag] = r;
     }
     writeFileAtomically(dir / "metrics.json", j.dump(2) + "\n");
+  }
+  if (all) {
+    std::vector<ui::RunView> views;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      views.push_back(ui::RunView{&runs[i].record, ui::coreText(c.variants[i].label)});
+    for (auto format : imageFormats(o.formats))
+      for (auto figure : ui::kFigures) {
+        const QString path = QString::fromStdString(
+            (dir / ("compare-" + std::string(ui::figureName(figure)) + "." + std::string(ui::formatExtension(format))))
+                .string());
+        QString error;
+        if (!ui::saveFigure(figure, views, format, path, o.imageWidth, o.imageHeight, &error))
+          throw OutputError(error.toStdString());
+      }
   }
   for (std::size_t i = 0; i < runs.size(); ++i)
     printSummary(o.sourceDescription + " (" + QString::fromStdString(c.variants[i].label) + ")", runs[i],
@@ -146,9 +155,14 @@ int runSweepExport(const Options& o, const fs::path& dir, const SweepPlan& plan,
   std::size_t diverged = 0;
   for (std::size_t i = 0; i < result.done.size(); ++i)
     if (result.done[i] && result.metrics[i].outcome.status == RunStatus::Diverged) ++diverged;
-  std::printf("sweep: %zu of %zu runs in %.2f s on %u thread(s), %zu diverged\n  written to %s\n", result.completed,
-              total, seconds, o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency()),
-              diverged, absoluteText(dir).c_str());
+  // A part names itself and its file: the merge needs every part, and a rerun must know which.
+  const std::string what =
+      o.shard ? "sweep part " + std::to_string(o.shard->index) + " of " + std::to_string(o.shard->count) : "sweep";
+  const std::string where = o.shard ? absoluteText(dir / sweepPartName(*o.shard)) : absoluteText(dir);
+  std::printf("%s: %zu of %zu runs in %.2f s on %u thread(s), %zu diverged\n  written to %s\n", what.c_str(),
+              result.completed, total, seconds,
+              o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency()), diverged,
+              where.c_str());
   if (result.cancelled) {
     std::fprintf(stderr, "fpisim: sweep interrupted: %zu of %zu runs finished and kept in %s\n", result.completed, total,
                  (dir / (o.shard ? sweepPartName(*o.shard) : "sweep.csv")).string().c_str());
@@ -265,9 +279,11 @@ ExportedRun exportRun(const Scenario& s, const fs::path& dir, const Options& o, 
   plotted.flush();
   result.record.recording = plotted.rows();
   result.record.outcome = result.metrics.outcome;
-  if (csv) csv->commit();
+  // What ran and what it gave first: small files that fit where the larger ones may not, so
+  // that an export that fails on a full disk still says what ran.
   if (o.formats.json) writeFileAtomically(dir / "metrics.json", metricsJsonOf(result));
   writeFileAtomically(dir / "scenario.json", scenarioToJson(s));
+  if (csv) csv->commit();
   for (auto format : imageFormats(o.formats))
     for (auto figure : ui::kFigures) {
       const QString path = QString::fromStdString(
@@ -301,19 +317,17 @@ int runHeadless(const Options& o) {
   if (!o.sweeps.empty()) {
     const std::uint64_t count = combinationCount(o.sweeps);
     if (count > 10000 && !o.yes) {
-      std::fprintf(stderr, "fpisim: --sweep gives %llu combinations; add --yes to run more than 10000\n",
-                   static_cast<unsigned long long>(count));
+      say(tr("--sweep gives %1 combinations; add --yes to run more than 10000").arg(count));
       return 2;
     }
     if (count > 10'000'000) {
-      std::fprintf(stderr, "fpisim: --sweep gives %llu combinations; at most 10000000 are supported\n",
-                   static_cast<unsigned long long>(count));
+      say(tr("--sweep gives %1 combinations; at most 10000000 are supported").arg(count));
       return 2;
     }
     try {
       plan = planSweep(o.scenario, o.sweeps);
     } catch (const ScenarioError& e) {
-      std::fprintf(stderr, "fpisim: %s\n", e.what());
+      say(coreMessage(e.what()));
       return 2;
     }
   }
@@ -321,7 +335,7 @@ int runHeadless(const Options& o) {
   // (--animate without --out writes no CSV.)
   if (const auto refusal = o.outDir.isEmpty() ? std::optional<std::string>{}
                                               : csvSizeRefusal(csvEstimateOf(o), o.yes, freeBytesFor(dir), dir)) {
-    std::fprintf(stderr, "fpisim: %s\n", refusal->c_str());
+    say(QString::fromStdString(*refusal));
     return 2;
   }
 
@@ -339,7 +353,8 @@ int runHeadless(const Options& o) {
     const RunHooks hooks{stop.flag(), &progress, 0};
     if (o.compare) return runCompare(o, dir, hooks);
     const QString label = QString::fromStdString(controllerLabel(o.scenario));
-    const ExportedRun run = exportRun(o.scenario, dir, o, label, hooks);
+    // The figures name the controller in their language; the summary line stays as it prints.
+    const ExportedRun run = exportRun(o.scenario, dir, o, ui::coreText(label.toStdString()), hooks);
     progress.finish();
     printSummary(o.sourceDescription + " (" + label + ")", run, dir);
     if (run.stopped) {

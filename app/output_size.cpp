@@ -1,5 +1,8 @@
 #include "app/output_size.h"
 
+#include <QCoreApplication>
+#include <QString>
+
 #include <cstdio>
 #include <system_error>
 
@@ -34,20 +37,27 @@ std::optional<std::uint64_t> freeBytesFor(const std::filesystem::path& dir) {
 
 std::optional<std::string> csvSizeRefusal(const CsvEstimate& estimate, bool yes, std::optional<std::uint64_t> freeBytes,
                                           const std::filesystem::path& dir) {
+  // lupdate files these under "fpi::app", as the command line's other messages.
+  auto tr = [](const char* text) { return QCoreApplication::translate("fpi::app", text); };
   if (estimate.files == 0) return std::nullopt;
-  const std::string what =
-      (estimate.files == 1 ? std::string("trajectory.csv would be about ")
-                           : "the " + std::to_string(estimate.files) + " trajectory.csv files would be about ") +
-      formatBytes(estimate.bytes) + " (" + std::to_string(estimate.rows) + " rows" +
-      (estimate.files == 1 ? "" : " in all") + ")";
-  const std::string fewerRows =
-      "--csv-stride N (every N-th cycle) or --csv-window START:STOP (only the rows with START <= t <= STOP)";
+  const QString size = QString::fromStdString(formatBytes(estimate.bytes));
+  const QString what = estimate.files == 1
+                           ? tr("trajectory.csv would be about %1 (%2 rows)").arg(size).arg(estimate.rows)
+                           : tr("the %1 trajectory.csv files would be about %2 (%3 rows in all)")
+                                 .arg(estimate.files)
+                                 .arg(size)
+                                 .arg(estimate.rows);
+  const QString fewerRows =
+      tr("--csv-stride N (every N-th cycle) or --csv-window START:STOP (only the rows with START <= t <= STOP)");
   if (freeBytes && estimate.bytes > *freeBytes)
-    return what + ", more than the " + formatBytes(*freeBytes) + " free on the file system of '" + dir.string() +
-           "'; write fewer rows with " + fewerRows + ", or leave csv out of --formats";
+    return tr("%1, more than the %2 free on the file system of '%3'; write fewer rows with %4, or leave csv out of "
+              "--formats")
+        .arg(what, QString::fromStdString(formatBytes(*freeBytes)), QString::fromStdString(dir.string()), fewerRows)
+        .toStdString();
   if (estimate.bytes > kCsvConfirmBytes && !yes)
-    return what + "; above " + formatBytes(kCsvConfirmBytes) + " write fewer rows with " + fewerRows +
-           ", leave csv out of --formats, or add --yes";
+    return tr("%1; above %2 write fewer rows with %3, leave csv out of --formats, or add --yes")
+        .arg(what, QString::fromStdString(formatBytes(kCsvConfirmBytes)), fewerRows)
+        .toStdString();
   return std::nullopt;
 }
 

@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 #include <QRegularExpression>
 
+#include "app/core_messages.h"
 #include "app/headless.h"
 #include "core/output_file.h"
 #include "core/sweep_parts.h"
@@ -64,21 +65,28 @@ namespace {
 // The parts in `dir`, in name order; throws SweepMergeError naming what cannot be read.
 void readParts(const fs::path& dir, std::vector<SweepPart>& parts) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw SweepMergeError("--merge-sweep: '" + dir.string() + "' is not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw SweepMergeError(tr("--merge-sweep: '%1' is not a directory").arg(QString::fromStdString(dir.string())).toStdString());
   static const QRegularExpression partName(QStringLiteral("^sweep\\.part-([0-9]+)-of-([0-9]+)\\.csv$"));
   std::vector<fs::path> found;
   for (const auto& entry : fs::directory_iterator(dir, ec))
     if (partName.match(QString::fromStdString(entry.path().filename().string())).hasMatch()) found.push_back(entry.path());
-  if (ec) throw SweepMergeError("--merge-sweep: cannot list '" + dir.string() + "': " + ec.message());
+  if (ec)
+    throw SweepMergeError(tr("--merge-sweep: cannot list '%1': %2")
+                              .arg(QString::fromStdString(dir.string()), QString::fromStdString(ec.message()))
+                              .toStdString());
   std::sort(found.begin(), found.end());
   for (const fs::path& path : found) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    if (!in || in.bad()) throw SweepMergeError("cannot read '" + path.string() + "'");
+    if (!in || in.bad())
+      throw SweepMergeError(tr("cannot read '%1'").arg(QString::fromStdString(path.string())).toStdString());
     SweepPart part = parseSweepPart(text.str(), path.string());
     if (sweepPartName(part.shard) != path.filename().string())
-      throw SweepMergeError(path.string() + " holds " + sweepPartName(part.shard) + ", not the part its name says");
+      throw SweepMergeError(tr("%1 holds %2, not the part its name says")
+                                .arg(QString::fromStdString(path.string()), QString::fromStdString(sweepPartName(part.shard)))
+                                .toStdString());
     parts.push_back(std::move(part));
   }
 }
@@ -94,10 +102,10 @@ int runMergeSweep(const Options& o) {
       readParts(d.toStdString(), parts);
       dirs += (dirs.isEmpty() ? "" : ", ") + d;
     }
-    if (parts.empty()) throw SweepMergeError("--merge-sweep: no sweep.part-K-of-N.csv in " + dirs.toStdString());
+    if (parts.empty()) throw SweepMergeError(tr("--merge-sweep: no sweep.part-K-of-N.csv in %1").arg(dirs).toStdString());
     merged = mergeSweepParts(parts);
   } catch (const SweepMergeError& e) {
-    std::fprintf(stderr, "fpisim: %s\n", e.what());
+    std::fprintf(stderr, "fpisim: %s\n", coreMessage(e.what()).toLocal8Bit().constData());
     return 2;
   }
   const fs::path out = o.outDir.toStdString();

@@ -111,7 +111,8 @@ SweepAxis parseSweepAxis(const std::string& spec) {
   SweepAxis axis;
   axis.key = spec.substr(0, eq);
   const std::string rest = spec.substr(eq + 1);
-  if (!isScenarioKey(axis.key)) throw sweepError(axis.key, "unknown key '" + axis.key + "'");
+  // The valid keys listed as --set lists them (of the default kinds: no scenario is known here).
+  if (!isScenarioKey(axis.key)) throw unknownKeyError(axis.key, Scenario{}).withoutContext().within("--sweep " + axis.key);
   if (rest.empty()) throw sweepError(axis.key, "no values given");
   if (rest.find(':') != std::string::npos) {
     const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);

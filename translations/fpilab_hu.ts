@@ -1665,6 +1665,185 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>--shard must be K/N with N &gt;= 1 and 0 &lt;= K &lt; N (K counts from 0), got &apos;%1&apos;</source>
         <translation>a --shard K/N alakú legyen, N &gt;= 1 és 0 &lt;= K &lt; N (K 0-tól számol), a megadott érték &apos;%1&apos;</translation>
     </message>
+    <message>
+        <source>--sweep gives %1 combinations; add --yes to run more than 10000</source>
+        <translation>a --sweep %1 kombinációt ad; 10000-nél többhöz add meg a --yes kapcsolót</translation>
+    </message>
+    <message>
+        <source>--sweep gives %1 combinations; at most 10000000 are supported</source>
+        <translation>a --sweep %1 kombinációt ad; legfeljebb 10000000 támogatott</translation>
+    </message>
+    <message>
+        <source>trajectory.csv would be about %1 (%2 rows)</source>
+        <translation>a trajectory.csv kb. %1 lenne (%2 sor)</translation>
+    </message>
+    <message>
+        <source>the %1 trajectory.csv files would be about %2 (%3 rows in all)</source>
+        <translation>a(z) %1 trajectory.csv fájl együtt kb. %2 lenne (összesen %3 sor)</translation>
+    </message>
+    <message>
+        <source>--csv-stride N (every N-th cycle) or --csv-window START:STOP (only the rows with START &lt;= t &lt;= STOP)</source>
+        <translation>--csv-stride N (minden N-edik ciklus) vagy --csv-window START:STOP (csak a START &lt;= t &lt;= STOP sorok)</translation>
+    </message>
+    <message>
+        <source>%1, more than the %2 free on the file system of &apos;%3&apos;; write fewer rows with %4, or leave csv out of --formats</source>
+        <translation>%1, több, mint a(z) &apos;%3&apos; fájlrendszerén szabad %2; írj kevesebb sort ezzel: %4, vagy hagyd ki a csv-t a --formats listából</translation>
+    </message>
+    <message>
+        <source>%1; above %2 write fewer rows with %3, leave csv out of --formats, or add --yes</source>
+        <translation>%1; %2 fölött írj kevesebb sort ezzel: %3, hagyd ki a csv-t a --formats listából, vagy add meg a --yes kapcsolót</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: &apos;%1&apos; is not a directory</source>
+        <translation>--merge-sweep: a(z) &apos;%1&apos; nem könyvtár</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: cannot list &apos;%1&apos;: %2</source>
+        <translation>--merge-sweep: a(z) &apos;%1&apos; tartalma nem listázható: %2</translation>
+    </message>
+    <message>
+        <source>cannot read &apos;%1&apos;</source>
+        <translation>a(z) &apos;%1&apos; nem olvasható</translation>
+    </message>
+    <message>
+        <source>%1 holds %2, not the part its name says</source>
+        <translation>a(z) %1 a(z) %2 részt tartalmazza, nem azt, amit a neve mond</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: no sweep.part-K-of-N.csv in %1</source>
+        <translation>--merge-sweep: nincs sweep.part-K-of-N.csv itt: %1</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::app::CoreMessages</name>
+    <message>
+        <source>unknown preset &apos;%1&apos; (valid presets: %2)</source>
+        <translation>ismeretlen előbeállítás: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--compare: unknown controller &apos;%1&apos; (valid: %2)</source>
+        <translation>--compare: ismeretlen szabályozó: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--compare names &apos;%1&apos; twice</source>
+        <translation>a --compare kétszer nevezi meg ezt: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--set expects KEY=VALUE with a non-empty KEY, got &apos;%1&apos;</source>
+        <translation>a --set KULCS=ÉRTÉK alakot vár, nem üres KULCCSAL, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--set expects KEY=VALUE, got &apos;%1&apos;</source>
+        <translation>a --set KULCS=ÉRTÉK alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got &apos;%1&apos;</source>
+        <translation>a --sweep KULCS=START:STOP:STEP vagy KULCS=É1,É2,... alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the range %1 is empty</source>
+        <translation>a(z) %1 tartomány üres</translation>
+    </message>
+    <message>
+        <source>the range %1 has more than 1000000 values</source>
+        <translation>a(z) %1 tartomány 1000000-nál több értéket ad</translation>
+    </message>
+    <message>
+        <source>STEP must not be 0</source>
+        <translation>a STEP nem lehet 0</translation>
+    </message>
+    <message>
+        <source>a range is START:STOP:STEP, got &apos;%1&apos;</source>
+        <translation>a tartomány alakja START:STOP:STEP, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>START must be a finite number, got &apos;%1&apos;</source>
+        <translation>a START véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>STOP must be a finite number, got &apos;%1&apos;</source>
+        <translation>a STOP véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>STEP must be a finite number, got &apos;%1&apos;</source>
+        <translation>a STEP véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>no values given</source>
+        <translation>nincs megadva érték</translation>
+    </message>
+    <message>
+        <source>empty value in &apos;%1&apos;</source>
+        <translation>üres érték ebben: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%1&apos; (valid keys in %2: %3)</source>
+        <translation>ismeretlen kulcs: &apos;%1&apos; (a(z) %2 érvényes kulcsai: %3)</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%1&apos; (valid keys: %2)</source>
+        <translation>ismeretlen kulcs: &apos;%1&apos; (érvényes kulcsok: %2)</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos;: it is a directory</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható: könyvtár</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos; (is it a directory?)</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható (könyvtár?)</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos;</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható</translation>
+    </message>
+    <message>
+        <source>%1 is not a parameter of %2 (its parameters: %3)</source>
+        <translation>a(z) %1 nem paramétere ennek: %2 (paraméterei: %3)</translation>
+    </message>
+    <message>
+        <source>--sweep combination %1: %2</source>
+        <translation>--sweep, a(z) %1 kombináció: %2</translation>
+    </message>
+    <message>
+        <source>--sweep %1: %2</source>
+        <translation>--sweep %1: %2</translation>
+    </message>
+    <message>
+        <source>--set %1: %2</source>
+        <translation>--set %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 must be %2, got %3</source>
+        <translation>a(z) %1 értéke %2 legyen, a megadott érték %3</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source>an integer &lt;= %1</source>
+        <translation>egész szám, &lt;= %1</translation>
+    </message>
+    <message>
+        <source>an integer from %1 to %2</source>
+        <translation>egész szám %1 és %2 között</translation>
+    </message>
+    <message>
+        <source>one of %1</source>
+        <translation>ezek egyike: %1</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true vagy false</translation>
+    </message>
+    <message>
+        <source>a list (a JSON array)</source>
+        <translation>lista (JSON-tömb)</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>objektum</translation>
+    </message>
 </context>
 <context>
     <name>fpi::app::PaperReport</name>
@@ -2909,12 +3088,12 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>a kép nem írható ki</translation>
     </message>
     <message>
-        <source>the directory is not writable</source>
-        <translation>a mappa nem írható</translation>
-    </message>
-    <message>
         <source>cannot write &apos;%1&apos;: drawing a figure needs a QApplication</source>
         <translation>nem írható: &apos;%1&apos;: az ábra rajzolásához QApplication kell</translation>
+    </message>
+    <message>
+        <source>the image could not be drawn</source>
+        <translation>a képet nem sikerült megrajzolni</translation>
     </message>
 </context>
 <context>
@@ -3087,6 +3266,38 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--%1 needs --out DIR</source>
         <translation>a --%1 csak a --out KÖNYVTÁR mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--animate: cannot write &apos;%1&apos;: %2</source>
+        <translation>--animate: a(z) &apos;%1&apos; nem írható: %2</translation>
+    </message>
+    <message>
+        <source>the environment variable FPI_LOCKSTEP must be off, sse2 or avx2, got &apos;%1&apos;</source>
+        <translation>az FPI_LOCKSTEP környezeti változó értéke off, sse2 vagy avx2 legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep %1 is given twice: give all its values in one --sweep</source>
+        <translation>a --sweep %1 kétszer szerepel: minden értékét egyetlen --sweep adja meg</translation>
+    </message>
+    <message>
+        <source>--screenshot: &apos;%1&apos; is a directory</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; könyvtár</translation>
+    </message>
+    <message>
+        <source>--screenshot: the directory &apos;%1&apos; does not exist</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; könyvtár nem létezik</translation>
+    </message>
+    <message>
+        <source>--screenshot: cannot write &apos;%1&apos;: %2</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; nem írható: %2</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos;: &apos;%2&apos; is not a directory</source>
+        <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; nem könyvtár</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos;: cannot write in &apos;%2&apos;: %3</source>
+        <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; könyvtárba nem lehet írni: %3</translation>
     </message>
 </context>
 </TS>

@@ -304,8 +304,12 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
   } catch (const OutputError& e) {
     std::error_code ec;
     std::filesystem::remove(partPath, ec);
+    // The encoders name the file they write, the hidden temporary: name the one asked for.
+    QString why = QString::fromStdString(e.what());
+    const QString prefix = QStringLiteral("cannot write '%1': ").arg(QString::fromStdString(partPath.string()));
+    if (why.startsWith(prefix)) return fail(why.mid(prefix.size()));
     out.ok = false;
-    out.error = QString::fromStdString(e.what());
+    out.error = why.replace(QString::fromStdString(partPath.string()), shown);
     return out;
   }
   out.ok = true;

@@ -1,6 +1,8 @@
 #include "ui/figures.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -8,10 +10,12 @@
 #include <system_error>
 
 #include <QApplication>
+#include <QBuffer>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QFontInfo>
+#include <QImage>
 #include <QLocale>
 #include <QPainter>
 #include <QPixmap>
@@ -659,34 +663,45 @@ void styleAxis(QCPAxis* axis, const QFont& tickFont, const QFont& labelFont) {
 
 QString qtPath(const QString& p) { return QDir::toNativeSeparators(p); }
 
-bool writeSvg(QCustomPlot& plot, const QString& file, int width, int height, const QString& title) {
+// The SVG text of `plot`, drawn in memory; empty when drawing failed.
+QByteArray svgBytes(QCustomPlot& plot, int width, int height, const QString& title) {
+  QByteArray drawn;
   {
+    QBuffer buffer(&drawn);
+    buffer.open(QIODevice::WriteOnly);
     QSvgGenerator generator;
-    generator.setFileName(file);
+    generator.setOutputDevice(&buffer);
     generator.setSize(QSize(width, height));
     generator.setViewBox(QRect(0, 0, width, height));
     generator.setResolution(96);  // as the PNG, so text has the same size relative to the plot
     generator.setTitle(title);
     generator.setDescription(QStringLiteral("FPI Lab"));
     QCPPainter painter;
-    if (!painter.begin(&generator)) return false;
+    if (!painter.begin(&generator)) return {};
     painter.setMode(QCPPainter::pmVectorized);
     plot.toPainter(&painter, width, height);
-    if (!painter.end()) return false;
+    if (!painter.end()) return {};
   }
+  QString text = QString::fromUtf8(drawn);
+  if (!text.contains(QLatin1String("</svg>"))) return {};
   // A viewer without the font falls back to its sans-serif rather than its default serif.
-  QFile svg(file);
-  if (!svg.open(QIODevice::ReadOnly)) return false;
-  QString text = QString::fromUtf8(svg.readAll());
-  svg.close();
-  if (!text.contains(QLatin1String("</svg>"))) return false;
   text.replace(QRegularExpression(QStringLiteral("font-family=\"([^\",]*)\"")),
                QStringLiteral("font-family=\"\\1, sans-serif\""));
-  if (!svg.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
-  const QByteArray bytes = text.toUtf8();
-  const bool ok = svg.write(bytes) == bytes.size();
-  svg.close();
-  return ok && svg.error() == QFileDevice::NoError;
+  return text.toUtf8();
+}
+
+// The PNG of `plot` in memory, as QCustomPlot::savePng writes it (96 dots per inch).
+QByteArray pngBytes(QCustomPlot& plot, int width, int height) {
+  QImage image = plot.toPixmap(width, height, 1.0).toImage();
+  if (image.isNull()) return {};
+  const int dotsPerMeter = static_cast<int>(96 / 0.0254);
+  image.setDotsPerMeterX(dotsPerMeter);
+  image.setDotsPerMeterY(dotsPerMeter);
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) return {};
+  return bytes;
 }
 
 }  // namespace
@@ -956,11 +971,11 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
         QCoreApplication::translate("fpi::ui::Figures", "the directory '%1' does not exist").arg(qtPath(dir.path())));
   if (target.isDir()) return fail(QCoreApplication::translate("fpi::ui::Figures", "it is a directory"));
 
-  // Hidden temporary in the same directory (same file system, so the rename is atomic);
-  // the image format is passed explicitly, never guessed from this name.
+  // The image is drawn in memory and written by the checked writer of every output
+  // (core/output_file.h): under a hidden temporary of the same directory, renamed when whole,
+  // and a failure names its cause ("No space left on device"). QPrinter writes only files: a
+  // PDF is drawn into such a temporary, read back and written the same way.
   const std::filesystem::path finalPath(QFile::encodeName(target.absoluteFilePath()).toStdString());
-  const std::filesystem::path partPath = temporaryNameFor(finalPath);
-  const QString part = QFile::decodeName(QByteArray::fromStdString(partPath.string()));
   const QString title = plot.property(kFigureProp).isValid()
                             ? figureTitle(static_cast<Figure>(plot.property(kFigureProp).toInt() - 1))
                             : QFileInfo(path).completeBaseName();
@@ -976,26 +991,39 @@ bool savePlot(QCustomPlot& plot, ImageFormat format, const QString& path, int wi
         dots.emplace_back(curve, curve->scatterStyle());
         curve->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, curve->pen().color(), curve->scatterStyle().size()));
       }
-  bool written = false;
+  QByteArray bytes;
   switch (format) {
-    case ImageFormat::Png: written = plot.savePng(part, width, height, 1.0); break;
-    case ImageFormat::Pdf:
-      written = plot.savePdf(part, width, height, QCP::epAllowCosmetic, QStringLiteral("FPI Lab"), title);
+    case ImageFormat::Png: bytes = pngBytes(plot, width, height); break;
+    case ImageFormat::Svg: bytes = svgBytes(plot, width, height, title); break;
+    case ImageFormat::Pdf: {
+      const std::filesystem::path partPath = temporaryNameFor(finalPath);
+      const QString part = QFile::decodeName(QByteArray::fromStdString(partPath.string()));
+      if (plot.savePdf(part, width, height, QCP::epAllowCosmetic, QStringLiteral("FPI Lab"), title)) {
+        QFile drawn(part);
+        if (drawn.open(QIODevice::ReadOnly)) bytes = drawn.readAll();
+      }
+      QFile::remove(part);
+      // QPrinter does not say when a write failed: a PDF cut short has no end-of-file mark.
+      if (!bytes.trimmed().endsWith("%%EOF")) {
+        for (auto& [curve, style] : dots) curve->setScatterStyle(style);
+        std::error_code ec;
+        const auto space = std::filesystem::space(finalPath.parent_path(), ec);
+        if (!ec && space.available < 64 * 1024) return fail(QString::fromLocal8Bit(std::strerror(ENOSPC)));
+        return fail(QCoreApplication::translate("fpi::ui::Figures", "the image could not be written"));
+      }
       break;
-    case ImageFormat::Svg: written = writeSvg(plot, part, width, height, title); break;
+    }
   }
   for (auto& [curve, style] : dots) curve->setScatterStyle(style);
-  if (!written || QFileInfo(part).size() <= 0) {
-    QFile::remove(part);
-    return fail(QFileInfo(dir.path()).isWritable()
-                    ? QCoreApplication::translate("fpi::ui::Figures", "the image could not be written")
-                    : QCoreApplication::translate("fpi::ui::Figures", "the directory is not writable"));
-  }
-  std::error_code ec;
-  std::filesystem::rename(partPath, finalPath, ec);  // replaces an existing file atomically
-  if (ec) {
-    QFile::remove(part);
-    return fail(QString::fromStdString(ec.message()));
+  if (bytes.isEmpty()) return fail(QCoreApplication::translate("fpi::ui::Figures", "the image could not be drawn"));
+  try {
+    writeFileAtomically(finalPath, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  } catch (const OutputError& e) {
+    // "cannot write 'PATH': CAUSE": the cause, after the path as the user gave it.
+    QString why = QString::fromLocal8Bit(e.what());
+    const QString prefix = QStringLiteral("cannot write '%1': ").arg(QString::fromStdString(finalPath.string()));
+    if (why.startsWith(prefix)) why = why.mid(prefix.size());
+    return fail(why);
   }
   return true;
 }

@@ -23,7 +23,10 @@ QString figureListText(const std::vector<Figure>& figures) {
 std::optional<std::vector<Figure>> parseFigureList(const QString& list, QString* error) {
   if (list.trimmed().compare(QLatin1String("all"), Qt::CaseInsensitive) == 0)
     return std::vector<Figure>(kFigures.begin(), kFigures.end());
-  const auto names = parsePlotList(list, error);
+  // Only the figures an animation draws are offered (not the buffer view of presentation mode).
+  QStringList drawable;
+  for (Figure f : kFigures) drawable << nameOf(f);
+  const auto names = parsePlotList(list, drawable, error);
   if (!names) return std::nullopt;
   std::vector<Figure> out;
   for (const QString& name : *names) {

@@ -14,11 +14,14 @@ QStringList plotNames() {
 }
 
 std::optional<QStringList> parsePlotList(const QString& text, QString* error) {
+  return parsePlotList(text, plotNames(), error);
+}
+
+std::optional<QStringList> parsePlotList(const QString& text, const QStringList& valid, QString* error) {
   auto fail = [error](const QString& why) -> std::optional<QStringList> {
     if (error) *error = why;
     return std::nullopt;
   };
-  const QStringList valid = plotNames();
   const QString validText = valid.join(QStringLiteral(", "));
   QStringList chosen;
   for (const QString& raw : text.split(QLatin1Char(','))) {

@@ -17,5 +17,7 @@ QStringList plotNames();
 // the order given, each once, blanks around a name ignored. nullopt with *error naming the
 // entry that is not a plot (and the valid names), an empty entry, or a repeated one.
 std::optional<QStringList> parsePlotList(const QString& text, QString* error = nullptr);
+// The same over the names `valid` (a choice of fewer plots: those an animation draws).
+std::optional<QStringList> parsePlotList(const QString& text, const QStringList& valid, QString* error = nullptr);
 
 }  // namespace fpi::ui

@@ -41,6 +41,10 @@ class Shards : public ::testing::Test {
       const Result part = fpisim(kSweep + QStringList{"--shard", QString("%1/3").arg(k), "--jobs", "1", "--out",
                                                    path(k == 1 ? "b" : "a")});
       ASSERT_EQ(part.exitCode, 0) << part.err.toStdString();
+      // The part names itself and its file (18 combinations: 6 to each part).
+      EXPECT_TRUE(part.out.startsWith(QString("sweep part %1 of 3: 6 of 6 runs").arg(k))) << part.out.toStdString();
+      EXPECT_TRUE(part.out.contains(QDir(path(k == 1 ? "b" : "a")).filePath(QString("sweep.part-%1-of-3.csv").arg(k))))
+          << part.out.toStdString();
     }
   }
   QString path(const QString& name) const { return tmp_.filePath(name); }
