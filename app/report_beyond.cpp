@@ -182,7 +182,7 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
     heads += "<th>" + text(head) + "</th>";
   QString page = "<h2 id=\"beyond\">" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Beyond the paper")) +
                  "</h2>\n<p>Twelve presets that ask the method new questions "
-                 "(SPEC.md §9.5): the single-variable RFPT deformation that the rotation generalises, plants that change "
+                 "(docs/method.md §9.5): the single-variable RFPT deformation that the rotation generalises, plants that change "
                  "while they run (events), disturbance forces the model does not know, other plants and models, and "
                  "other nominal motions. Each starts from paper-L5-adaptive (10 s) and runs against its non-adaptive "
                  "twin with the same noise and the same events; the dotted lines in the figures mark the events and "

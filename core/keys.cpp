@@ -199,7 +199,7 @@ std::vector<KeyRow> buildTable() {
   describeRow(add(integerRow<std::uint64_t>("seed", [](Scenario& s) -> std::uint64_t& { return s.seed; }, 0,
                                             kUint64Max, G::Timing, 1)),
               "", "seed", "Seed",
-              "SplitMix64 seed of the measurement noise (SPEC.md §4): the same seed gives the same noise on every "
+              "SplitMix64 seed of the measurement noise (docs/method.md §4): the same seed gives the same noise on every "
               "machine, and every controller of a comparison gets the same sequence.");
   describeRow(add(numberRow("metrics_from_s", [](Scenario& s) -> double& { return s.metricsFrom_s; },
                             Rule::NonNegative, G::Timing, 0.0)),
@@ -265,7 +265,7 @@ std::vector<KeyRow> buildTable() {
               "", "", "Deformation",
               "abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of "
               "positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which "
-              "deforms the acceleration itself (SPEC.md §9.2).");
+              "deforms the acceleration itself (docs/method.md §9.2).");
   {
     KeyRow& r = describeRow(add(numberRow("controller.rfpt.K", [](Scenario& s) -> double& { return s.controller.rfpt.K; },
                                           Rule::NonZero, G::Rfpt, 1e5)),

@@ -36,3 +36,11 @@ endif()
 if(FPI_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The project explains itself: docs/method.md exists, and the README, help pages and the
+# program's texts cite its sections, never a document that is not shipped.
+if(Python3_EXECUTABLE)
+  add_test(NAME docs.methodReferences
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/method_references.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.methodReferences PROPERTIES TIMEOUT 60 LABELS docs)
+endif()

@@ -29,7 +29,7 @@
     //: label of seed
     QT_TRANSLATE_NOOP("fpi::keys", "Seed"),
     //: help of seed
-    QT_TRANSLATE_NOOP("fpi::keys", "SplitMix64 seed of the measurement noise (SPEC.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence."),
+    QT_TRANSLATE_NOOP("fpi::keys", "SplitMix64 seed of the measurement noise (docs/method.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence."),
     //: label of metrics_from_s
     QT_TRANSLATE_NOOP("fpi::keys", "Metrics from"),
     //: help of metrics_from_s
@@ -63,7 +63,7 @@
     //: label of controller.deformation
     QT_TRANSLATE_NOOP("fpi::keys", "Deformation"),
     //: help of controller.deformation
-    QT_TRANSLATE_NOOP("fpi::keys", "abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (SPEC.md §9.2)."),
+    QT_TRANSLATE_NOOP("fpi::keys", "abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (docs/method.md §9.2)."),
     //: a choice of controller.deformation
     QT_TRANSLATE_NOOP("fpi::keys", "abstract-rotation"),
     //: a choice of controller.deformation

@@ -265,8 +265,8 @@ X = D, nincs forgatás</translation>
         <translation>Itt nincs forgatás</translation>
     </message>
     <message>
-        <source>The rotation in the plane (e1, e2) of SPEC §3</source>
-        <translation>A forgatás az (e1, e2) síkban (SPEC §3)</translation>
+        <source>The rotation in the plane (e1, e2) of docs/method.md §3</source>
+        <translation>A forgatás az (e1, e2) síkban (docs/method.md §3)</translation>
     </message>
 </context>
 <context>
@@ -475,10 +475,6 @@ X = D, nincs forgatás</translation>
         <translation>Forgatókönyv &amp;megnyitása…</translation>
     </message>
     <message>
-        <source>Load a scenario file (JSON, SPEC.md §6)</source>
-        <translation>Forgatókönyvfájl betöltése (JSON, SPEC.md §6)</translation>
-    </message>
-    <message>
         <source>&amp;Save scenario…</source>
         <translation>Forgatókönyv &amp;mentése…</translation>
     </message>
@@ -489,10 +485,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>&amp;Export data (CSV)…</source>
         <translation>&amp;Adatok exportálása (CSV)…</translation>
-    </message>
-    <message>
-        <source>Write the recorded channels of the run as trajectory CSV (SPEC.md §7)</source>
-        <translation>A futás rögzített csatornáinak kiírása trajektória-CSV-ként (SPEC.md §7)</translation>
     </message>
     <message>
         <source>Export &amp;figures…</source>
@@ -617,10 +609,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Metrics</source>
         <translation>Mérőszámok</translation>
-    </message>
-    <message>
-        <source>SPEC.md §7 metrics of each run so far, side by side for twins</source>
-        <translation>Az egyes futások eddigi mérőszámai (SPEC.md §7), ikreknél egymás mellett</translation>
     </message>
     <message>
         <source>Help</source>
@@ -854,6 +842,18 @@ X = D, nincs forgatás</translation>
         <source>Animation of %1 frames written to %2</source>
         <translation>%1 képkockás animáció ide került: %2</translation>
     </message>
+    <message>
+        <source>Load a scenario file (JSON, docs/method.md §6)</source>
+        <translation>Forgatókönyvfájl betöltése (JSON, docs/method.md §6)</translation>
+    </message>
+    <message>
+        <source>Write the recorded channels of the run as trajectory CSV (docs/method.md §7)</source>
+        <translation>A futás rögzített csatornáinak kiírása trajektória-CSV-ként (docs/method.md §7)</translation>
+    </message>
+    <message>
+        <source>docs/method.md §7 metrics of each run so far, side by side for twins</source>
+        <translation>Az egyes futások eddigi mérőszámai (docs/method.md §7), ikreknél egymás mellett</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -880,10 +880,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>y</source>
         <translation>y</translation>
-    </message>
-    <message>
-        <source>The scenario key on this axis (SPEC.md §6)</source>
-        <translation>A tengelyhez tartozó forgatókönyvkulcs (SPEC.md §6)</translation>
     </message>
     <message>
         <source>Compute map</source>
@@ -937,16 +933,16 @@ X = D, nincs forgatás</translation>
         <source>%1 runs in %2 s. Click a cell to run the simulation with its values.</source>
         <translation>%1 futás %2 s alatt. Egy cellára kattintva a szimuláció annak értékeivel fut.</translation>
     </message>
+    <message>
+        <source>The scenario key on this axis (docs/method.md §6)</source>
+        <translation>A tengelyhez tartozó forgatókönyvkulcs (docs/method.md §6)</translation>
+    </message>
 </context>
 <context>
     <name>MetricsPanel</name>
     <message>
         <source>status</source>
         <translation>állapot</translation>
-    </message>
-    <message>
-        <source>running, ok, stopped, or diverged at t (SPEC.md §5)</source>
-        <translation>fut, rendben, leállítva, vagy divergált t-nél (SPEC.md §5)</translation>
     </message>
     <message>
         <source>cycles</source>
@@ -1017,14 +1013,6 @@ X = D, nincs forgatás</translation>
         <translation>divergencia ideje</translation>
     </message>
     <message>
-        <source>t of the cycle that broke a rule of SPEC.md §5</source>
-        <translation>annak a ciklusnak a t-je, amely megsértette a SPEC.md §5 egy szabályát</translation>
-    </message>
-    <message>
-        <source>Metrics of SPEC.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
-        <translation>A SPEC.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
-    </message>
-    <message>
         <source>run</source>
         <translation>futás</translation>
     </message>
@@ -1063,6 +1051,18 @@ X = D, nincs forgatás</translation>
     <message>
         <source>diverged at t = %1 s: %2</source>
         <translation>divergált: t = %1 s, %2</translation>
+    </message>
+    <message>
+        <source>running, ok, stopped, or diverged at t (docs/method.md §5)</source>
+        <translation>fut, rendben, leállítva, vagy divergált t-nél (docs/method.md §5)</translation>
+    </message>
+    <message>
+        <source>t of the cycle that broke a rule of docs/method.md §5</source>
+        <translation>annak a ciklusnak a t-je, amely megsértette a docs/method.md §5 egy szabályát</translation>
+    </message>
+    <message>
+        <source>Metrics of docs/method.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
+        <translation>A docs/method.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
     </message>
 </context>
 <context>
@@ -1169,36 +1169,8 @@ X = D, nincs forgatás</translation>
         <translation>Események</translation>
     </message>
     <message>
-        <source>The fixed point iteration-based adaptive controller (SPEC.md §2, §3, §9.2)</source>
-        <translation>A fixpont-iteráción alapuló adaptív szabályozó (SPEC.md §2, §3, §9.2)</translation>
-    </message>
-    <message>
-        <source>The Robust Fixed Point Transformation (SPEC.md §9.2)</source>
-        <translation>A robusztus fixpont-transzformáció (RFPT, SPEC.md §9.2)</translation>
-    </message>
-    <message>
-        <source>Control cycle, run length and measurement noise (SPEC.md §2, §4)</source>
-        <translation>Szabályozási ciklus, futáshossz és mérési zaj (SPEC.md §2, §4)</translation>
-    </message>
-    <message>
-        <source>The system that is really controlled (SPEC.md §1, §9.1)</source>
-        <translation>A ténylegesen szabályozott rendszer (SPEC.md §1, §9.1)</translation>
-    </message>
-    <message>
         <source>The imprecise model the controller computes its force from (hatted symbols)</source>
         <translation>A pontatlan modell, amelyből a szabályozó az erőt számítja (kalapos jelölések)</translation>
-    </message>
-    <message>
-        <source>The motion to track (SPEC.md §2, §9.4)</source>
-        <translation>A követendő mozgás (SPEC.md §2, §9.4)</translation>
-    </message>
-    <message>
-        <source>Forces on the plant that the model does not know (SPEC.md §9.3)</source>
-        <translation>A szakaszra ható erők, amelyeket a modell nem ismer (SPEC.md §9.3)</translation>
-    </message>
-    <message>
-        <source>Changes of parameters during the run (SPEC.md §9.3)</source>
-        <translation>Paraméterváltozások futás közben (SPEC.md §9.3)</translation>
     </message>
     <message>
         <source>an integer &gt;= %1</source>
@@ -1225,10 +1197,6 @@ X = D, nincs forgatás</translation>
         <translation>A kiinduló cikk ábrái (%1): %2</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Preset&lt;/b&gt;&lt;br&gt;The simulations of the seed paper (SPEC.md §8) and twelve beyond it (§9.5). Choosing one replaces every parameter and restarts the run; editing any parameter afterwards shows &quot;Custom&quot;.</source>
-        <translation>&lt;b&gt;Előbeállítás&lt;/b&gt;&lt;br&gt;A kiinduló cikk szimulációi (SPEC.md §8) és tizenkettő azon túl (§9.5). Kiválasztása minden paramétert lecserél és újraindítja a futást; ha utána bármelyik paramétert módosítja, az „Egyéni” jelenik meg.</translation>
-    </message>
-    <message>
         <source>Preset</source>
         <translation>Előbeállítás</translation>
     </message>
@@ -1243,6 +1211,38 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Parameters edited by hand or loaded from a file.</source>
         <translation>Kézzel szerkesztett vagy fájlból betöltött paraméterek.</translation>
+    </message>
+    <message>
+        <source>The fixed point iteration-based adaptive controller (docs/method.md §2, §3, §9.2)</source>
+        <translation>A fixpont-iteráción alapuló adaptív szabályozó (docs/method.md §2, §3, §9.2)</translation>
+    </message>
+    <message>
+        <source>The Robust Fixed Point Transformation (docs/method.md §9.2)</source>
+        <translation>A robusztus fixpont-transzformáció (RFPT, docs/method.md §9.2)</translation>
+    </message>
+    <message>
+        <source>Control cycle, run length and measurement noise (docs/method.md §2, §4)</source>
+        <translation>Szabályozási ciklus, futáshossz és mérési zaj (docs/method.md §2, §4)</translation>
+    </message>
+    <message>
+        <source>The system that is really controlled (docs/method.md §1, §9.1)</source>
+        <translation>A ténylegesen szabályozott rendszer (docs/method.md §1, §9.1)</translation>
+    </message>
+    <message>
+        <source>The motion to track (docs/method.md §2, §9.4)</source>
+        <translation>A követendő mozgás (docs/method.md §2, §9.4)</translation>
+    </message>
+    <message>
+        <source>Forces on the plant that the model does not know (docs/method.md §9.3)</source>
+        <translation>A szakaszra ható erők, amelyeket a modell nem ismer (docs/method.md §9.3)</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run (docs/method.md §9.3)</source>
+        <translation>Paraméterváltozások futás közben (docs/method.md §9.3)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Preset&lt;/b&gt;&lt;br&gt;The simulations of the seed paper (docs/method.md §8) and twelve beyond it (§9.5). Choosing one replaces every parameter and restarts the run; editing any parameter afterwards shows &quot;Custom&quot;.</source>
+        <translation>&lt;b&gt;Előbeállítás&lt;/b&gt;&lt;br&gt;A kiinduló cikk szimulációi (docs/method.md §8) és tizenkettő azon túl (§9.5). Kiválasztása minden paramétert lecserél és újraindítja a futást; ha utána bármelyik paramétert módosítja, az „Egyéni” jelenik meg.</translation>
     </message>
 </context>
 <context>
@@ -2015,11 +2015,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>Mag (seed)</translation>
     </message>
     <message>
-        <source>SplitMix64 seed of the measurement noise (SPEC.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence.</source>
-        <extracomment>help of seed</extracomment>
-        <translation>A mérési zaj SplitMix64-magja (SPEC.md §4): ugyanaz a mag minden gépen ugyanazt a zajt adja, és egy összehasonlítás minden szabályozója ugyanazt a sorozatot kapja.</translation>
-    </message>
-    <message>
         <source>Metrics from</source>
         <extracomment>label of metrics_from_s</extracomment>
         <translation>Mérőszámok ettől</translation>
@@ -2098,11 +2093,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>Deformation</source>
         <extracomment>label of controller.deformation</extracomment>
         <translation>Deformáció</translation>
-    </message>
-    <message>
-        <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (SPEC.md §9.2).</source>
-        <extracomment>help of controller.deformation</extracomment>
-        <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (SPEC.md §9.2).</translation>
     </message>
     <message>
         <source>abstract-rotation</source>
@@ -2948,6 +2938,16 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>adaptive (RFPT)</source>
         <extracomment>a controller, as legends and the metrics table name it</extracomment>
         <translation>adaptív (RFPT)</translation>
+    </message>
+    <message>
+        <source>SplitMix64 seed of the measurement noise (docs/method.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence.</source>
+        <extracomment>help of seed</extracomment>
+        <translation>A mérési zaj SplitMix64-magja (docs/method.md §4): ugyanaz a mag minden gépen ugyanazt a zajt adja, és egy összehasonlítás minden szabályozója ugyanazt a sorozatot kapja.</translation>
+    </message>
+    <message>
+        <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (docs/method.md §9.2).</source>
+        <extracomment>help of controller.deformation</extracomment>
+        <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (docs/method.md §9.2).</translation>
     </message>
 </context>
 <context>

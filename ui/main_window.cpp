@@ -257,12 +257,12 @@ void MainWindow::buildActions() {
     addAction(a);  // shortcuts work while the menu bar is hidden too
     return a;
   };
-  actOpen_ = make(tr("&Open scenario…"), QKeySequence::Open, tr("Load a scenario file (JSON, SPEC.md §6)"),
+  actOpen_ = make(tr("&Open scenario…"), QKeySequence::Open, tr("Load a scenario file (JSON, docs/method.md §6)"),
                   [this] { openScenarioDialog(); });
   actSave_ = make(tr("&Save scenario…"), QKeySequence::Save, tr("Save the current scenario as JSON"),
                   [this] { saveScenarioDialog(); });
   actExportData_ = make(tr("&Export data (CSV)…"), QKeySequence(Qt::CTRL | Qt::Key_E),
-                        tr("Write the recorded channels of the run as trajectory CSV (SPEC.md §7)"),
+                        tr("Write the recorded channels of the run as trajectory CSV (docs/method.md §7)"),
                         [this] { exportDataDialog(); });
   actExportFigures_ = make(tr("Export &figures…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
                            tr("Save one plot or all six as PNG, SVG or PDF"), [this] { exportFiguresDialog(); });
@@ -371,7 +371,7 @@ void MainWindow::buildDocks() {
   params_->setObjectName(QStringLiteral("parameterPanel"));
   layout->addWidget(params_, 1);
   auto* metricsBox = new QGroupBox(tr("Metrics"), side);
-  metricsBox->setToolTip(tr("SPEC.md §7 metrics of each run so far, side by side for twins"));
+  metricsBox->setToolTip(tr("docs/method.md §7 metrics of each run so far, side by side for twins"));
   auto* metricsLayout = new QVBoxLayout(metricsBox);
   metricsLayout->setContentsMargins(4, 2, 4, 4);
   metrics_ = new MetricsPanel(metricsBox);

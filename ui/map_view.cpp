@@ -62,7 +62,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     e.key = new QComboBox(this);
     e.key->addItems(numericKeys());
     e.key->setObjectName(prefix + QStringLiteral("key"));
-    e.key->setToolTip(tr("The scenario key on this axis (SPEC.md §6)"));
+    e.key->setToolTip(tr("The scenario key on this axis (docs/method.md §6)"));
     grid->addWidget(e.key, a + 1, 1);
     QLineEdit** edits[3] = {&e.start, &e.stop, &e.step};
     const char* parts[3] = {"start", "stop", "step"};

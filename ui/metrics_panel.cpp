@@ -27,7 +27,7 @@ struct Row {
 std::vector<Row> rows(int kind = 0) {
   const QString m = unitOf(Channel::q, kind), n = unitOf(Channel::u, kind), s = unitOf(Channel::t, kind);
   return {
-      {MetricsPanel::tr("status"), {}, MetricsPanel::tr("running, ok, stopped, or diverged at t (SPEC.md §5)")},
+      {MetricsPanel::tr("status"), {}, MetricsPanel::tr("running, ok, stopped, or diverged at t (docs/method.md §5)")},
       {MetricsPanel::tr("cycles"), {}, MetricsPanel::tr("control cycles computed")},
       {MetricsPanel::tr("rms error"), m, MetricsPanel::tr("root mean square of e = qᴺ − q (exact q)")},
       {MetricsPanel::tr("max |e|"), m, MetricsPanel::tr("largest tracking error")},
@@ -36,7 +36,7 @@ std::vector<Row> rows(int kind = 0) {
       {MetricsPanel::tr("rms u"), n, MetricsPanel::tr("root mean square of the control force")},
       {MetricsPanel::tr("max |u|"), n, MetricsPanel::tr("largest control force")},
       {MetricsPanel::tr("control effort"), n + QStringLiteral("²·") + s, MetricsPanel::tr("Σu²·δt")},
-      {MetricsPanel::tr("diverged at"), s, MetricsPanel::tr("t of the cycle that broke a rule of SPEC.md §5")},
+      {MetricsPanel::tr("diverged at"), s, MetricsPanel::tr("t of the cycle that broke a rule of docs/method.md §5")},
   };
 }
 
@@ -64,7 +64,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-  table_->setToolTip(tr("Metrics of SPEC.md §7 over the computed cycles with t ≥ \"Metrics from\"; they grow "
+  table_->setToolTip(tr("Metrics of docs/method.md §7 over the computed cycles with t ≥ \"Metrics from\"; they grow "
                         "while the run streams in."));
   table_->setRowCount(static_cast<int>(rows().size()));
   setPlantKind(0);

@@ -68,14 +68,14 @@ QString groupTitle(KeyGroup g) {
 
 QString groupToolTip(KeyGroup g) {
   switch (g) {
-    case KeyGroup::Controller: return ParameterPanel::tr("The fixed point iteration-based adaptive controller (SPEC.md §2, §3, §9.2)");
-    case KeyGroup::Rfpt: return ParameterPanel::tr("The Robust Fixed Point Transformation (SPEC.md §9.2)");
-    case KeyGroup::Timing: return ParameterPanel::tr("Control cycle, run length and measurement noise (SPEC.md §2, §4)");
-    case KeyGroup::Plant: return ParameterPanel::tr("The system that is really controlled (SPEC.md §1, §9.1)");
+    case KeyGroup::Controller: return ParameterPanel::tr("The fixed point iteration-based adaptive controller (docs/method.md §2, §3, §9.2)");
+    case KeyGroup::Rfpt: return ParameterPanel::tr("The Robust Fixed Point Transformation (docs/method.md §9.2)");
+    case KeyGroup::Timing: return ParameterPanel::tr("Control cycle, run length and measurement noise (docs/method.md §2, §4)");
+    case KeyGroup::Plant: return ParameterPanel::tr("The system that is really controlled (docs/method.md §1, §9.1)");
     case KeyGroup::Model: return ParameterPanel::tr("The imprecise model the controller computes its force from (hatted symbols)");
-    case KeyGroup::Nominal: return ParameterPanel::tr("The motion to track (SPEC.md §2, §9.4)");
-    case KeyGroup::Disturbance: return ParameterPanel::tr("Forces on the plant that the model does not know (SPEC.md §9.3)");
-    case KeyGroup::Events: return ParameterPanel::tr("Changes of parameters during the run (SPEC.md §9.3)");
+    case KeyGroup::Nominal: return ParameterPanel::tr("The motion to track (docs/method.md §2, §9.4)");
+    case KeyGroup::Disturbance: return ParameterPanel::tr("Forces on the plant that the model does not know (docs/method.md §9.3)");
+    case KeyGroup::Events: return ParameterPanel::tr("Changes of parameters during the run (docs/method.md §9.3)");
   }
   return {};
 }
@@ -147,7 +147,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                                                  : description),
                               Qt::ToolTipRole);
   }
-  presetCombo_->setToolTip(withMathFont(tr("<b>Preset</b><br>The simulations of the seed paper (SPEC.md §8) and twelve "
+  presetCombo_->setToolTip(withMathFont(tr("<b>Preset</b><br>The simulations of the seed paper (docs/method.md §8) and twelve "
                                            "beyond it (§9.5). Choosing one replaces every parameter and restarts the "
                                            "run; editing any parameter afterwards shows \"Custom\".")));
   presetRow->addRow(tr("Preset"), presetCombo_);

@@ -7,7 +7,7 @@ controller, computed by the same core library as the fpisim program.
     r.trajectory["q"]                         # numpy arrays, one per column of trajectory.csv
     rows = fpilab.sweep("paper-L5-adaptive", {"buffer_length": [3, 5, 7]})
 
-A scenario dict has the keys of the scenario file (SPEC.md §6, §9); fpilab.preset(name)
+A scenario dict has the keys of the scenario file (docs/method.md §6, §9); fpilab.preset(name)
 gives a preset's whole scenario to start from. Refused input raises fpilab.ScenarioError,
 a ValueError whose message names the key.
 """
