@@ -75,7 +75,8 @@ Finding findingOf(const std::string& name, const ExportedRun& adaptive, const Ex
   if (name == "beyond-rfpt-L5-noise")
     return {"With noise 0.02 the estimated accelerations (divided by δt²) reach thousands of m/s², no longer far below "
             "K = 1e5: the transformation stops contracting and RFPT " +
-                outcome(adaptive) + "; the non-adaptive twin has rms error " + f(b) + " m.",
+                outcome(adaptive) + "; the non-adaptive twin has rms error " + f(b) + " m " + window +
+                " (the table's figure is over the whole run).",
             diverged(adaptive)};
   if (name == "beyond-rfpt-L5-noise-K1e7")
     return {"With K = 1e7 (and A = 1e-7, so that A·K·|B| stays 1) K is again far above |q̈ᴰᵉᶠ| and RFPT tracks under the "

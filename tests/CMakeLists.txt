@@ -44,3 +44,9 @@ if(Python3_EXECUTABLE)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/method_references.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.methodReferences PROPERTIES TIMEOUT 60 LABELS docs)
 endif()
+if(Python3_EXECUTABLE AND TARGET fpisim)
+  add_test(NAME docs.readmeEventKeys
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_event_keys.py $<TARGET_FILE:fpisim>
+                   ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(docs.readmeEventKeys PROPERTIES TIMEOUT 60 LABELS docs)
+endif()

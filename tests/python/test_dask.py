@@ -37,3 +37,21 @@ def test_a_local_cluster_of_two_processes_gives_the_rows_of_jobs_2(client):
 def test_bad_input_is_refused_before_any_task_starts(client):
     with pytest.raises(fpilab.ScenarioError, match="^controller.lambda_a must be a number from 0 to 1, got 2$"):
         fpilab.sweep(scenario(), {"controller.lambda_a": [0.5, 2]}, client=client)
+
+
+def test_the_readme_snippet_runs_as_a_script(tmp_path):
+    """The README's Dask example, saved as a script and run as one: it finishes (a LocalCluster
+    in a script without the __main__ guard starts its worker processes, which import the
+    script again, and never returns)."""
+    import pathlib
+    import re
+    import subprocess
+
+    readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    blocks = [b for b in re.findall(r"```python\n(.*?)```", readme, re.S) if "LocalCluster" in b]
+    assert len(blocks) == 1, "the README has one Dask example"
+    script = tmp_path / "dask_sweep.py"
+    script.write_text(blocks[0], encoding="utf-8")
+    done = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=240)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.strip().endswith("200 rows"), done.stdout
