@@ -380,18 +380,21 @@ TEST(Cli, FailingRunPrintsOnlyItsOwnLine) {
   unset.remove("XDG_RUNTIME_DIR");
   otherPermissions.insert("XDG_RUNTIME_DIR", runtimeDir);
   for (const auto& env : {unset, otherPermissions}) {
+    // Refused before the window opens (the destination is checked first): bad input, status 2.
     const Result r = fpisim({"--screenshot", "/proc/fpisim-cannot-be-here/shot.png", "--set", "duration_s=0.2"}, {}, 60000, env);
-    EXPECT_EQ(r.exitCode, 1);
-    EXPECT_EQ(r.err.toStdString(), "fpisim: cannot write screenshot '/proc/fpisim-cannot-be-here/shot.png': No such file or directory\n")
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.toStdString(), "fpisim: --screenshot: the directory '/proc/fpisim-cannot-be-here' does not exist\n")
         << "XDG_RUNTIME_DIR=" << env.value("XDG_RUNTIME_DIR", "(unset)").toStdString();
   }
 }
 
-// A directory that cannot be created is a failure to write: status 1, the path named.
-TEST(Cli, UnwritableOutputIsStatusOneAndNamesThePath) {
+// A directory that cannot be created is bad input, found before any cycle is computed:
+// status 2, the path named, nothing written.
+TEST(Cli, UnwritableOutputIsRefusedBeforeTheRunAndNamesThePath) {
   const Result r = fpisim({"--headless", "--set", "duration_s=0.1", "--out", "/proc/fpisim-cannot-be-here/out"});
-  EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+  EXPECT_EQ(r.exitCode, 2) << r.err.toStdString();
   EXPECT_TRUE(r.err.contains("/proc/fpisim-cannot-be-here/out")) << r.err.toStdString();
+  EXPECT_TRUE(r.out.isEmpty()) << "no run was made: " << r.out.toStdString();
 }
 
 // A killed export never leaves a truncated file under a final name: the CSV is written
