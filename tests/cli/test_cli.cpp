@@ -270,6 +270,9 @@ TEST(Cli, LanguageChangesTheFiguresButNotTheFiles) {
   }
   EXPECT_TRUE(readText(hu + "/phase.svg").contains(QString::fromUtf8("Fázisportré")));
   EXPECT_FALSE(readText(hu + "/phase.svg").contains("Phase portrait"));
+  // The controller's name in the status line of the figures too ("adaptive — …" before).
+  EXPECT_TRUE(readText(hu + "/phase.svg").contains(QString::fromUtf8("adaptív — "))) << "the controller's name";
+  EXPECT_TRUE(readText(en + "/phase.svg").contains(QString::fromUtf8("adaptive — ")));
   EXPECT_TRUE(readText(en + "/phase.svg").contains("Phase portrait"));
   EXPECT_TRUE(readText(hu + "/control.svg").contains(QString::fromUtf8("Vezérlő erő")));
 
