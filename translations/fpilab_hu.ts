@@ -265,8 +265,8 @@ X = D, nincs forgatás</translation>
         <translation>Itt nincs forgatás</translation>
     </message>
     <message>
-        <source>The rotation in the plane (e1, e2) of docs/method.md §3</source>
-        <translation>A forgatás az (e1, e2) síkban (docs/method.md §3)</translation>
+        <source>Rotation in the plane (e1, e2), method.md §3</source>
+        <translation>Forgatás az (e1, e2) síkban, method.md §3</translation>
     </message>
 </context>
 <context>

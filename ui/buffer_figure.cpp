@@ -356,7 +356,7 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
         planeRect->setMinimumSize(120, 100);
         Plane p{plot, planeRect, font(9), penWidth};
         planeNote = drawPlane(p, plane, b->lambdaA);
-        planeTitle = BufferFigure::tr("The rotation in the plane (e1, e2) of docs/method.md §3");
+        planeTitle = BufferFigure::tr("Rotation in the plane (e1, e2), method.md §3");
         planeRect_ = planeRect;
       }
     }

@@ -72,7 +72,8 @@ TEST(Sweep, RunsUseTheRoundedValues) {
 }
 
 TEST(Sweep, BadSpecificationsNameTheProblem) {
-  EXPECT_EQ(refusal("controller.foo=1:2:1"), "--sweep controller.foo: unknown key 'controller.foo'");
+  EXPECT_EQ(refusal("controller.foo=1:2:1"), "--sweep controller.foo: unknown key 'controller.foo' (valid keys in controller: Lambda_per_s, R, adaptive, "
+            "deformation, kinematic, lambda_a, rfpt)");
   EXPECT_EQ(refusal("buffer_length=3:9:0"), "--sweep buffer_length: STEP must not be 0");
   EXPECT_EQ(refusal("buffer_length=9:3:1"), "--sweep buffer_length: the range 9:3:1 is empty");
   EXPECT_EQ(refusal("buffer_length=3:x:1"), "--sweep buffer_length: STOP must be a finite number, got 'x'");
