@@ -97,7 +97,8 @@ Finding findingOf(const std::string& name, const ExportedRun& adaptive, const Ex
   if (name == "beyond-rfpt-L5-noise")
     return {"With noise 0.02 the estimated accelerations (divided by δt²) reach thousands of" + acc +
                 ", no longer far below K = 1e5: the transformation stops contracting and RFPT " + outcome(adaptive) +
-                "; the non-adaptive twin has rms error " + f(b) + m + ".",
+                "; the non-adaptive twin has rms error " + f(b) + m + " " + window +
+                " (the table's figure is over the whole run).",
             diverged(adaptive)};
   if (name == "beyond-rfpt-L5-noise-K1e7")
     return {"With K = 1e7 (and A = 1e-7, so that A·K·|B| stays 1) K is again far above |q̈ᴰᵉᶠ| and RFPT tracks under the "
@@ -203,7 +204,7 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
     heads += "<th>" + text(head) + "</th>";
   QString page = "<h2 id=\"beyond\">" + text(QT_TRANSLATE_NOOP("fpi::app::PaperReport", "Beyond the paper")) +
                  "</h2>\n<p>Twelve presets that ask the method new questions "
-                 "(SPEC.md §9.5): the single-variable RFPT deformation that the rotation generalises, plants that change "
+                 "(docs/method.md §9.5): the single-variable RFPT deformation that the rotation generalises, plants that change "
                  "while they run (events), disturbance forces the model does not know, other plants and models, and "
                  "other nominal motions. Each starts from paper-L5-adaptive (10 s) and runs against its non-adaptive "
                  "twin with the same noise and the same events; the dotted lines in the figures mark the events and "

@@ -265,8 +265,8 @@ X = D, nincs forgatás</translation>
         <translation>Itt nincs forgatás</translation>
     </message>
     <message>
-        <source>The rotation in the plane (e1, e2) of SPEC §3</source>
-        <translation>A forgatás az (e1, e2) síkban (SPEC §3)</translation>
+        <source>Rotation in the plane (e1, e2), method.md §3</source>
+        <translation>Forgatás az (e1, e2) síkban, method.md §3</translation>
     </message>
 </context>
 <context>
@@ -475,10 +475,6 @@ X = D, nincs forgatás</translation>
         <translation>Forgatókönyv &amp;megnyitása…</translation>
     </message>
     <message>
-        <source>Load a scenario file (JSON, SPEC.md §6)</source>
-        <translation>Forgatókönyvfájl betöltése (JSON, SPEC.md §6)</translation>
-    </message>
-    <message>
         <source>&amp;Save scenario…</source>
         <translation>Forgatókönyv &amp;mentése…</translation>
     </message>
@@ -489,10 +485,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>&amp;Export data (CSV)…</source>
         <translation>&amp;Adatok exportálása (CSV)…</translation>
-    </message>
-    <message>
-        <source>Write the recorded channels of the run as trajectory CSV (SPEC.md §7)</source>
-        <translation>A futás rögzített csatornáinak kiírása trajektória-CSV-ként (SPEC.md §7)</translation>
     </message>
     <message>
         <source>Export &amp;figures…</source>
@@ -617,10 +609,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Metrics</source>
         <translation>Mérőszámok</translation>
-    </message>
-    <message>
-        <source>SPEC.md §7 metrics of each run so far, side by side for twins</source>
-        <translation>Az egyes futások eddigi mérőszámai (SPEC.md §7), ikreknél egymás mellett</translation>
     </message>
     <message>
         <source>Help</source>
@@ -854,6 +842,18 @@ X = D, nincs forgatás</translation>
         <source>Animation of %1 frames written to %2</source>
         <translation>%1 képkockás animáció ide került: %2</translation>
     </message>
+    <message>
+        <source>Load a scenario file (JSON, docs/method.md §6)</source>
+        <translation>Forgatókönyvfájl betöltése (JSON, docs/method.md §6)</translation>
+    </message>
+    <message>
+        <source>Write the recorded channels of the run as trajectory CSV (docs/method.md §7)</source>
+        <translation>A futás rögzített csatornáinak kiírása trajektória-CSV-ként (docs/method.md §7)</translation>
+    </message>
+    <message>
+        <source>docs/method.md §7 metrics of each run so far, side by side for twins</source>
+        <translation>Az egyes futások eddigi mérőszámai (docs/method.md §7), ikreknél egymás mellett</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -880,10 +880,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>y</source>
         <translation>y</translation>
-    </message>
-    <message>
-        <source>The scenario key on this axis (SPEC.md §6)</source>
-        <translation>A tengelyhez tartozó forgatókönyvkulcs (SPEC.md §6)</translation>
     </message>
     <message>
         <source>Compute map</source>
@@ -937,16 +933,16 @@ X = D, nincs forgatás</translation>
         <source>%1 runs in %2 s. Click a cell to run the simulation with its values.</source>
         <translation>%1 futás %2 s alatt. Egy cellára kattintva a szimuláció annak értékeivel fut.</translation>
     </message>
+    <message>
+        <source>The scenario key on this axis (docs/method.md §6)</source>
+        <translation>A tengelyhez tartozó forgatókönyvkulcs (docs/method.md §6)</translation>
+    </message>
 </context>
 <context>
     <name>MetricsPanel</name>
     <message>
         <source>status</source>
         <translation>állapot</translation>
-    </message>
-    <message>
-        <source>running, ok, stopped, or diverged at t (SPEC.md §5)</source>
-        <translation>fut, rendben, leállítva, vagy divergált t-nél (SPEC.md §5)</translation>
     </message>
     <message>
         <source>cycles</source>
@@ -1017,14 +1013,6 @@ X = D, nincs forgatás</translation>
         <translation>divergencia ideje</translation>
     </message>
     <message>
-        <source>t of the cycle that broke a rule of SPEC.md §5</source>
-        <translation>annak a ciklusnak a t-je, amely megsértette a SPEC.md §5 egy szabályát</translation>
-    </message>
-    <message>
-        <source>Metrics of SPEC.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
-        <translation>A SPEC.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
-    </message>
-    <message>
         <source>run</source>
         <translation>futás</translation>
     </message>
@@ -1067,6 +1055,18 @@ X = D, nincs forgatás</translation>
     <message>
         <source>%1; under each value its ratio %1 ÷ %2 (below 1 where the %1 run has the smaller value)</source>
         <translation>%1; minden érték alatt a %1 ÷ %2 arány (1 alatti, ahol a(z) %1 futás értéke a kisebb)</translation>
+    </message>
+    <message>
+        <source>running, ok, stopped, or diverged at t (docs/method.md §5)</source>
+        <translation>fut, rendben, leállítva, vagy divergált t-nél (docs/method.md §5)</translation>
+    </message>
+    <message>
+        <source>t of the cycle that broke a rule of docs/method.md §5</source>
+        <translation>annak a ciklusnak a t-je, amely megsértette a docs/method.md §5 egy szabályát</translation>
+    </message>
+    <message>
+        <source>Metrics of docs/method.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
+        <translation>A docs/method.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
     </message>
 </context>
 <context>
@@ -1173,36 +1173,8 @@ X = D, nincs forgatás</translation>
         <translation>Események</translation>
     </message>
     <message>
-        <source>The fixed point iteration-based adaptive controller (SPEC.md §2, §3, §9.2)</source>
-        <translation>A fixpont-iteráción alapuló adaptív szabályozó (SPEC.md §2, §3, §9.2)</translation>
-    </message>
-    <message>
-        <source>The Robust Fixed Point Transformation (SPEC.md §9.2)</source>
-        <translation>A robusztus fixpont-transzformáció (RFPT, SPEC.md §9.2)</translation>
-    </message>
-    <message>
-        <source>Control cycle, run length and measurement noise (SPEC.md §2, §4)</source>
-        <translation>Szabályozási ciklus, futáshossz és mérési zaj (SPEC.md §2, §4)</translation>
-    </message>
-    <message>
-        <source>The system that is really controlled (SPEC.md §1, §9.1)</source>
-        <translation>A ténylegesen szabályozott rendszer (SPEC.md §1, §9.1)</translation>
-    </message>
-    <message>
         <source>The imprecise model the controller computes its force from (hatted symbols)</source>
         <translation>A pontatlan modell, amelyből a szabályozó az erőt számítja (kalapos jelölések)</translation>
-    </message>
-    <message>
-        <source>The motion to track (SPEC.md §2, §9.4)</source>
-        <translation>A követendő mozgás (SPEC.md §2, §9.4)</translation>
-    </message>
-    <message>
-        <source>Forces on the plant that the model does not know (SPEC.md §9.3)</source>
-        <translation>A szakaszra ható erők, amelyeket a modell nem ismer (SPEC.md §9.3)</translation>
-    </message>
-    <message>
-        <source>Changes of parameters during the run (SPEC.md §9.3)</source>
-        <translation>Paraméterváltozások futás közben (SPEC.md §9.3)</translation>
     </message>
     <message>
         <source>an integer &gt;= %1</source>
@@ -1229,10 +1201,6 @@ X = D, nincs forgatás</translation>
         <translation>A kiinduló cikk ábrái (%1): %2</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Preset&lt;/b&gt;&lt;br&gt;The simulations of the seed paper (SPEC.md §8) and twelve beyond it (§9.5). Choosing one replaces every parameter and restarts the run; editing any parameter afterwards shows &quot;Custom&quot;.</source>
-        <translation>&lt;b&gt;Előbeállítás&lt;/b&gt;&lt;br&gt;A kiinduló cikk szimulációi (SPEC.md §8) és tizenkettő azon túl (§9.5). Kiválasztása minden paramétert lecserél és újraindítja a futást; ha utána bármelyik paramétert módosítja, az „Egyéni” jelenik meg.</translation>
-    </message>
-    <message>
         <source>Preset</source>
         <translation>Előbeállítás</translation>
     </message>
@@ -1247,6 +1215,38 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Parameters edited by hand or loaded from a file.</source>
         <translation>Kézzel szerkesztett vagy fájlból betöltött paraméterek.</translation>
+    </message>
+    <message>
+        <source>The fixed point iteration-based adaptive controller (docs/method.md §2, §3, §9.2)</source>
+        <translation>A fixpont-iteráción alapuló adaptív szabályozó (docs/method.md §2, §3, §9.2)</translation>
+    </message>
+    <message>
+        <source>The Robust Fixed Point Transformation (docs/method.md §9.2)</source>
+        <translation>A robusztus fixpont-transzformáció (RFPT, docs/method.md §9.2)</translation>
+    </message>
+    <message>
+        <source>Control cycle, run length and measurement noise (docs/method.md §2, §4)</source>
+        <translation>Szabályozási ciklus, futáshossz és mérési zaj (docs/method.md §2, §4)</translation>
+    </message>
+    <message>
+        <source>The system that is really controlled (docs/method.md §1, §9.1)</source>
+        <translation>A ténylegesen szabályozott rendszer (docs/method.md §1, §9.1)</translation>
+    </message>
+    <message>
+        <source>The motion to track (docs/method.md §2, §9.4)</source>
+        <translation>A követendő mozgás (docs/method.md §2, §9.4)</translation>
+    </message>
+    <message>
+        <source>Forces on the plant that the model does not know (docs/method.md §9.3)</source>
+        <translation>A szakaszra ható erők, amelyeket a modell nem ismer (docs/method.md §9.3)</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run (docs/method.md §9.3)</source>
+        <translation>Paraméterváltozások futás közben (docs/method.md §9.3)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Preset&lt;/b&gt;&lt;br&gt;The simulations of the seed paper (docs/method.md §8) and twelve beyond it (§9.5). Choosing one replaces every parameter and restarts the run; editing any parameter afterwards shows &quot;Custom&quot;.</source>
+        <translation>&lt;b&gt;Előbeállítás&lt;/b&gt;&lt;br&gt;A kiinduló cikk szimulációi (docs/method.md §8) és tizenkettő azon túl (§9.5). Kiválasztása minden paramétert lecserél és újraindítja a futást; ha utána bármelyik paramétert módosítja, az „Egyéni” jelenik meg.</translation>
     </message>
 </context>
 <context>
@@ -1669,6 +1669,185 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>--shard must be K/N with N &gt;= 1 and 0 &lt;= K &lt; N (K counts from 0), got &apos;%1&apos;</source>
         <translation>a --shard K/N alakú legyen, N &gt;= 1 és 0 &lt;= K &lt; N (K 0-tól számol), a megadott érték &apos;%1&apos;</translation>
     </message>
+    <message>
+        <source>--sweep gives %1 combinations; add --yes to run more than 10000</source>
+        <translation>a --sweep %1 kombinációt ad; 10000-nél többhöz add meg a --yes kapcsolót</translation>
+    </message>
+    <message>
+        <source>--sweep gives %1 combinations; at most 10000000 are supported</source>
+        <translation>a --sweep %1 kombinációt ad; legfeljebb 10000000 támogatott</translation>
+    </message>
+    <message>
+        <source>trajectory.csv would be about %1 (%2 rows)</source>
+        <translation>a trajectory.csv kb. %1 lenne (%2 sor)</translation>
+    </message>
+    <message>
+        <source>the %1 trajectory.csv files would be about %2 (%3 rows in all)</source>
+        <translation>a(z) %1 trajectory.csv fájl együtt kb. %2 lenne (összesen %3 sor)</translation>
+    </message>
+    <message>
+        <source>--csv-stride N (every N-th cycle) or --csv-window START:STOP (only the rows with START &lt;= t &lt;= STOP)</source>
+        <translation>--csv-stride N (minden N-edik ciklus) vagy --csv-window START:STOP (csak a START &lt;= t &lt;= STOP sorok)</translation>
+    </message>
+    <message>
+        <source>%1, more than the %2 free on the file system of &apos;%3&apos;; write fewer rows with %4, or leave csv out of --formats</source>
+        <translation>%1, több, mint a(z) &apos;%3&apos; fájlrendszerén szabad %2; írj kevesebb sort ezzel: %4, vagy hagyd ki a csv-t a --formats listából</translation>
+    </message>
+    <message>
+        <source>%1; above %2 write fewer rows with %3, leave csv out of --formats, or add --yes</source>
+        <translation>%1; %2 fölött írj kevesebb sort ezzel: %3, hagyd ki a csv-t a --formats listából, vagy add meg a --yes kapcsolót</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: &apos;%1&apos; is not a directory</source>
+        <translation>--merge-sweep: a(z) &apos;%1&apos; nem könyvtár</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: cannot list &apos;%1&apos;: %2</source>
+        <translation>--merge-sweep: a(z) &apos;%1&apos; tartalma nem listázható: %2</translation>
+    </message>
+    <message>
+        <source>cannot read &apos;%1&apos;</source>
+        <translation>a(z) &apos;%1&apos; nem olvasható</translation>
+    </message>
+    <message>
+        <source>%1 holds %2, not the part its name says</source>
+        <translation>a(z) %1 a(z) %2 részt tartalmazza, nem azt, amit a neve mond</translation>
+    </message>
+    <message>
+        <source>--merge-sweep: no sweep.part-K-of-N.csv in %1</source>
+        <translation>--merge-sweep: nincs sweep.part-K-of-N.csv itt: %1</translation>
+    </message>
+</context>
+<context>
+    <name>fpi::app::CoreMessages</name>
+    <message>
+        <source>unknown preset &apos;%1&apos; (valid presets: %2)</source>
+        <translation>ismeretlen előbeállítás: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--compare: unknown controller &apos;%1&apos; (valid: %2)</source>
+        <translation>--compare: ismeretlen szabályozó: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--compare names &apos;%1&apos; twice</source>
+        <translation>a --compare kétszer nevezi meg ezt: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--set expects KEY=VALUE with a non-empty KEY, got &apos;%1&apos;</source>
+        <translation>a --set KULCS=ÉRTÉK alakot vár, nem üres KULCCSAL, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--set expects KEY=VALUE, got &apos;%1&apos;</source>
+        <translation>a --set KULCS=ÉRTÉK alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got &apos;%1&apos;</source>
+        <translation>a --sweep KULCS=START:STOP:STEP vagy KULCS=É1,É2,... alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the range %1 is empty</source>
+        <translation>a(z) %1 tartomány üres</translation>
+    </message>
+    <message>
+        <source>the range %1 has more than 1000000 values</source>
+        <translation>a(z) %1 tartomány 1000000-nál több értéket ad</translation>
+    </message>
+    <message>
+        <source>STEP must not be 0</source>
+        <translation>a STEP nem lehet 0</translation>
+    </message>
+    <message>
+        <source>a range is START:STOP:STEP, got &apos;%1&apos;</source>
+        <translation>a tartomány alakja START:STOP:STEP, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>START must be a finite number, got &apos;%1&apos;</source>
+        <translation>a START véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>STOP must be a finite number, got &apos;%1&apos;</source>
+        <translation>a STOP véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>STEP must be a finite number, got &apos;%1&apos;</source>
+        <translation>a STEP véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>no values given</source>
+        <translation>nincs megadva érték</translation>
+    </message>
+    <message>
+        <source>empty value in &apos;%1&apos;</source>
+        <translation>üres érték ebben: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%1&apos; (valid keys in %2: %3)</source>
+        <translation>ismeretlen kulcs: &apos;%1&apos; (a(z) %2 érvényes kulcsai: %3)</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%1&apos; (valid keys: %2)</source>
+        <translation>ismeretlen kulcs: &apos;%1&apos; (érvényes kulcsok: %2)</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos;: it is a directory</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható: könyvtár</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos; (is it a directory?)</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható (könyvtár?)</translation>
+    </message>
+    <message>
+        <source>cannot read scenario file &apos;%1&apos;</source>
+        <translation>a(z) &apos;%1&apos; forgatókönyvfájl nem olvasható</translation>
+    </message>
+    <message>
+        <source>%1 is not a parameter of %2 (its parameters: %3)</source>
+        <translation>a(z) %1 nem paramétere ennek: %2 (paraméterei: %3)</translation>
+    </message>
+    <message>
+        <source>--sweep combination %1: %2</source>
+        <translation>--sweep, a(z) %1 kombináció: %2</translation>
+    </message>
+    <message>
+        <source>--sweep %1: %2</source>
+        <translation>--sweep %1: %2</translation>
+    </message>
+    <message>
+        <source>--set %1: %2</source>
+        <translation>--set %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 must be %2, got %3</source>
+        <translation>a(z) %1 értéke %2 legyen, a megadott érték %3</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source>an integer &lt;= %1</source>
+        <translation>egész szám, &lt;= %1</translation>
+    </message>
+    <message>
+        <source>an integer from %1 to %2</source>
+        <translation>egész szám %1 és %2 között</translation>
+    </message>
+    <message>
+        <source>one of %1</source>
+        <translation>ezek egyike: %1</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true vagy false</translation>
+    </message>
+    <message>
+        <source>a list (a JSON array)</source>
+        <translation>lista (JSON-tömb)</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>objektum</translation>
+    </message>
 </context>
 <context>
     <name>fpi::app::PaperReport</name>
@@ -1860,11 +2039,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>Mag (seed)</translation>
     </message>
     <message>
-        <source>SplitMix64 seed of the measurement noise (SPEC.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence.</source>
-        <extracomment>help of seed</extracomment>
-        <translation>A mérési zaj SplitMix64-magja (SPEC.md §4): ugyanaz a mag minden gépen ugyanazt a zajt adja, és egy összehasonlítás minden szabályozója ugyanazt a sorozatot kapja.</translation>
-    </message>
-    <message>
         <source>Metrics from</source>
         <extracomment>label of metrics_from_s</extracomment>
         <translation>Mérőszámok ettől</translation>
@@ -1943,11 +2117,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>Deformation</source>
         <extracomment>label of controller.deformation</extracomment>
         <translation>Deformáció</translation>
-    </message>
-    <message>
-        <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (SPEC.md §9.2).</source>
-        <extracomment>help of controller.deformation</extracomment>
-        <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (SPEC.md §9.2).</translation>
     </message>
     <message>
         <source>abstract-rotation</source>
@@ -2794,6 +2963,16 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <extracomment>a controller, as legends and the metrics table name it</extracomment>
         <translation>adaptív (RFPT)</translation>
     </message>
+    <message>
+        <source>SplitMix64 seed of the measurement noise (docs/method.md §4): the same seed gives the same noise on every machine, and every controller of a comparison gets the same sequence.</source>
+        <extracomment>help of seed</extracomment>
+        <translation>A mérési zaj SplitMix64-magja (docs/method.md §4): ugyanaz a mag minden gépen ugyanazt a zajt adja, és egy összehasonlítás minden szabályozója ugyanazt a sorozatot kapja.</translation>
+    </message>
+    <message>
+        <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (docs/method.md §9.2).</source>
+        <extracomment>help of controller.deformation</extracomment>
+        <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (docs/method.md §9.2).</translation>
+    </message>
 </context>
 <context>
     <name>fpi::ui::EventMarkers</name>
@@ -2941,12 +3120,12 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>a kép nem írható ki</translation>
     </message>
     <message>
-        <source>the directory is not writable</source>
-        <translation>a mappa nem írható</translation>
-    </message>
-    <message>
         <source>cannot write &apos;%1&apos;: drawing a figure needs a QApplication</source>
         <translation>nem írható: &apos;%1&apos;: az ábra rajzolásához QApplication kell</translation>
+    </message>
+    <message>
+        <source>the image could not be drawn</source>
+        <translation>a képet nem sikerült megrajzolni</translation>
     </message>
 </context>
 <context>
@@ -3146,6 +3325,38 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--%1 needs --out DIR</source>
         <translation>a --%1 csak a --out KÖNYVTÁR mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--animate: cannot write &apos;%1&apos;: %2</source>
+        <translation>--animate: a(z) &apos;%1&apos; nem írható: %2</translation>
+    </message>
+    <message>
+        <source>the environment variable FPI_LOCKSTEP must be off, sse2 or avx2, got &apos;%1&apos;</source>
+        <translation>az FPI_LOCKSTEP környezeti változó értéke off, sse2 vagy avx2 legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--sweep %1 is given twice: give all its values in one --sweep</source>
+        <translation>a --sweep %1 kétszer szerepel: minden értékét egyetlen --sweep adja meg</translation>
+    </message>
+    <message>
+        <source>--screenshot: &apos;%1&apos; is a directory</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; könyvtár</translation>
+    </message>
+    <message>
+        <source>--screenshot: the directory &apos;%1&apos; does not exist</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; könyvtár nem létezik</translation>
+    </message>
+    <message>
+        <source>--screenshot: cannot write &apos;%1&apos;: %2</source>
+        <translation>--screenshot: a(z) &apos;%1&apos; nem írható: %2</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos;: &apos;%2&apos; is not a directory</source>
+        <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; nem könyvtár</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos;: cannot write in &apos;%2&apos;: %3</source>
+        <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; könyvtárba nem lehet írni: %3</translation>
     </message>
 </context>
 </TS>
