@@ -1332,6 +1332,22 @@ X = D, nincs forgatás</translation>
         <source>Page %1 of %2</source>
         <translation>%1. oldal / %2</translation>
     </message>
+    <message>
+        <source>&amp;Plots</source>
+        <translation>&amp;Grafikonok</translation>
+    </message>
+    <message>
+        <source>Plots to a page</source>
+        <translation>Grafikonok oldalanként</translation>
+    </message>
+    <message>
+        <source>&amp;Auto: as many as stay readable</source>
+        <translation>&amp;Automatikus: ahány olvasható marad</translation>
+    </message>
+    <message>
+        <source>As many plots to a page as keep every plot&apos;s data area at least %1 × %2 px at the window&apos;s size</source>
+        <translation>Oldalanként annyi grafikon, hogy mindegyik adatterülete legalább %1 × %2 képpont maradjon az ablak méreténél</translation>
+    </message>
 </context>
 <context>
     <name>QCommandLineParser</name>
@@ -1385,6 +1401,25 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Cancel</source>
         <translation>Mégse</translation>
+    </message>
+</context>
+<context>
+    <name>RunStrip</name>
+    <message>
+        <source>Controllers:</source>
+        <translation>Szabályozók:</translation>
+    </message>
+    <message>
+        <source>Colour says which controller, line style which quantity. Click a controller to hide or show it in every plot.</source>
+        <translation>A szín a szabályozót, a vonal stílusa a mennyiséget jelöli. Egy szabályozóra kattintva az minden grafikonon elrejthető vagy megjeleníthető.</translation>
+    </message>
+    <message>
+        <source>%1: shown in every plot; click to hide it</source>
+        <translation>%1: minden grafikonon látható; kattintásra elrejthető</translation>
+    </message>
+    <message>
+        <source>%1: hidden; click to show it again</source>
+        <translation>%1: elrejtve; kattintásra újra látható</translation>
     </message>
 </context>
 <context>
@@ -3070,10 +3105,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>tracking error e = qᴺ − q</source>
         <translation>követési hiba e = qᴺ − q</translation>
-    </message>
-    <message>
-        <source>diverged</source>
-        <translation>divergált</translation>
     </message>
     <message>
         <source>diverged at t = %1 s</source>
