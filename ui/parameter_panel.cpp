@@ -173,7 +173,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   scroll_->setObjectName(QStringLiteral("parameterScroll"));
   scroll_->setWidgetResizable(true);
   scroll_->setFrameShape(QFrame::NoFrame);
-  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // A panel narrowed below its editors' width scrolls sideways rather than cutting them.
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   outer->addWidget(scroll_, 1);
 
   connect(presetCombo_, &QComboBox::activated, this, [this](int index) {
