@@ -377,9 +377,7 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
     heading->setMargins(QMargins(6, 4, 6, 0));
     side->addElement(at++, 0, heading);
     side->addElement(at++, 0, planeRect_);
-    QStringList noteLines = planeNote.split(QLatin1Char('\n'));
-    for (QString& l : noteLines) l = wrapAtWords(l, font(9), room);  // never cut in a narrow dock
-    auto* note = new QCPTextElement(&plot, noteLines.join(QLatin1Char('\n')), font(9));
+    auto* note = new QCPTextElement(&plot, planeNote, font(9));
     note->setMargins(QMargins(6, 0, 6, 4));
     side->addElement(at++, 0, note);
     sideStretch << 0.001 << 1.0 << 0.001;
