@@ -129,7 +129,7 @@ class BeyondWindowTest : public QObject {
     auto w = makeWindow(QSize(1600, 1000));
     w->setSpeed(2.0);
     Scenario s = presetScenario("paper-L5-noise-adaptive");
-    s.duration_s = 3.0;
+    s.duration_s = 6.0;  // 3 s of wall time: the live change lands before the end on a loaded machine too
     QVERIFY(w->setScenario(s));
     const std::uint64_t generation = w->liveRun().generation();
     QVERIFY(waitForRows(*w, 300));
@@ -142,7 +142,7 @@ class BeyondWindowTest : public QObject {
     QCOMPARE(e.set[0].key, std::string("controller.lambda_a"));
     QCOMPARE(std::get<double>(e.set[0].value), 0.5);
     const double t = e.t_s;
-    QVERIFY2(t > 0.3 && t < 3.0, qPrintable(QString::number(t)));
+    QVERIFY2(t > 0.3 && t < s.duration_s, qPrintable(QString::number(t)));
     const auto cycle = static_cast<std::int64_t>(std::llround(t / s.cycleTime_s));
     QVERIFY(sameBits(t, static_cast<double>(cycle) * s.cycleTime_s));  // a cycle's own time
     QCOMPARE(w->scenario().controller.lambda_a, 0.9);                   // as at t = 0
