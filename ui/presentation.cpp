@@ -111,23 +111,14 @@ Presentation::Presentation(QMainWindow* window, PlotPanel* plots) : QObject(wind
     a->setCheckable(true);
     a->setData(PlotPanel::kAutoPerScreen);
     windowLayoutGroup_->addAction(a);
-    connect(a, &QAction::triggered, this, [this] {
-      PlotLayout l = windowLayout_;
-      l.perScreen = PlotPanel::kAutoPerScreen;
-      setWindowLayout(l);
-    });
+    connect(a, &QAction::triggered, this, [this] { setWindowPlotsPerScreen(PlotPanel::kAutoPerScreen); });
   }
   for (int n : kPlotsPerScreen) {
     QAction* a = windowMenu_->addAction(tr("%n plot(s)", nullptr, n));
     a->setCheckable(true);
     a->setData(n);
     windowLayoutGroup_->addAction(a);
-    connect(a, &QAction::triggered, this, [this, n] {
-      PlotLayout l = windowLayout_;
-      l.page = plots_->page() * plots_->shownPerScreen() / n;  // the first plot shown stays on screen
-      l.perScreen = n;
-      setWindowLayout(l);
-    });
+    connect(a, &QAction::triggered, this, [this, n] { setWindowPlotsPerScreen(n); });
   }
   windowMenu_->addSeparator();
   windowPlotsMenu_ = windowMenu_->addMenu(tr("Plots &shown"));
@@ -239,12 +230,17 @@ void Presentation::setWindowPlots(const QStringList& names) {
   setWindowLayout(l);
 }
 
+void Presentation::setWindowPlotsPerScreen(int n) {
+  PlotLayout l = windowLayout_;
+  // The first plot shown stays on screen (Auto chooses its own page size).
+  if (n != PlotPanel::kAutoPerScreen) l.page = plots_->page() * plots_->shownPerScreen() / std::max(1, n);
+  l.perScreen = n;
+  setWindowLayout(l);
+}
+
 void Presentation::setPlotsPerScreen(int n) {
   if (!on_) {
-    PlotLayout l = windowLayout_;
-    if (n != PlotPanel::kAutoPerScreen) l.page = plots_->page() * plots_->shownPerScreen() / std::max(1, n);
-    l.perScreen = n;
-    setWindowLayout(l);
+    setWindowPlotsPerScreen(n);
     return;
   }
   PresentationSettings s = settings_;

@@ -95,6 +95,7 @@ class Presentation : public QObject {
   void updateControls();
   void fillPlotsMenu(QMenu* menu, bool presentation);
   void setWindowPlots(const QStringList& names);
+  void setWindowPlotsPerScreen(int n);  // 0: Auto
   void scaleDocks(double scale);
 
  protected:
