@@ -1,5 +1,5 @@
 #pragma once
-// The command line of SPEC.md §7, parsed and checked before anything is written.
+// The command line (README, "The command line"), parsed and checked before anything is written.
 
 #include <optional>
 #include <string>

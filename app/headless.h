@@ -1,5 +1,5 @@
 #pragma once
-// --headless: run without a window and export (SPEC.md §7).
+// --headless: run without a window and export (docs/method.md §7).
 
 #include <atomic>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // fpisim: the window by default, or a headless export, a screenshot, a comparison or a
-// sweep (SPEC.md §7).
+// sweep (README, "The command line").
 
 #include <cstdio>
 #include <cstdlib>

@@ -35,7 +35,7 @@ struct PaperFigure {
   Pair pair;
 };
 
-// Figures 2–22 of the seed paper, each rebuilt from one preset (SPEC.md §8).
+// Figures 2–22 of the seed paper, each rebuilt from one preset (docs/method.md §8).
 const PaperFigure kPaperFigures[] = {
     {2, "paper-L5-nonadaptive", Pair::TrajectoryPhase},
     {3, "paper-L5-nonadaptive", Pair::AccelerationsControl},

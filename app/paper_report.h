@@ -1,5 +1,5 @@
 #pragma once
-// --paper-report: the seed paper's simulations (the twelve presets of SPEC.md §8), its
+// --paper-report: the seed paper's simulations (the twelve presets of docs/method.md §8), its
 // figures 2–22 regrouped from them, a metrics table, each qualitative claim checked
 // against these runs, and a stability map of L × λa — one self-contained index.html.
 

@@ -78,7 +78,7 @@ struct Finding {
   bool agrees;
 };
 
-// One sentence per preset on what it shows (SPEC.md §9.5), with the numbers of its runs.
+// One sentence per preset on what it shows (docs/method.md §9.5), with the numbers of its runs.
 Finding findingOf(const std::string& name, const ExportedRun& adaptive, const ExportedRun& twin,
                   const ExportedRun& rotation) {
   const Scenario& s = adaptive.record.scenario;

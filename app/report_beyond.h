@@ -1,5 +1,5 @@
 #pragma once
-// The report's section "Beyond the paper": the twelve beyond-* presets of SPEC.md §9.5
+// The report's section "Beyond the paper": the twelve beyond-* presets of docs/method.md §9.5
 // against their non-adaptive twins, their overlays, and one sentence each on what they
 // show, checked against the runs.
 

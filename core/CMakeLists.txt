@@ -1,7 +1,7 @@
 # The simulation: plain C++20 and Eigen (plus the header-only nlohmann-json for the
 # scenario file). No Qt here: a test of the core links this library alone.
 
-# The presets of SPEC.md §8 live in resources/presets.json and are compiled in.
+# The presets of docs/method.md §8 live in resources/presets.json and are compiled in.
 set(FPI_PRESETS_JSON "${PROJECT_SOURCE_DIR}/resources/presets.json")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${FPI_PRESETS_JSON}")
 file(READ "${FPI_PRESETS_JSON}" FPI_PRESETS_TEXT)

@@ -40,7 +40,7 @@ void sinCos(double h, double& sinH, double& cosH) {
 
 AbstractRotation::AbstractRotation(int length) : w_(length + 1) {}
 
-// SPEC.md §3 with the loops fused: the augmented vectors are never stored. With
+// docs/method.md §3 with the loops fused: the augmented vectors are never stored. With
 // B = [b; B_L], A = [a; A_L], X = [x; X_L] (B_L = √(R² − ‖b‖²), …):
 //   e1 = B/R, c = e1·A/R, w = A/R − c·e1, e2 = w/‖w‖, x1 = e1·X, x2 = e2·X.
 // w is formed component by component (as the spec writes it) because s = ‖w‖ is tiny

@@ -1,5 +1,5 @@
 #pragma once
-// The abstract rotation Rot(b → a; R, λa) of SPEC.md §3: the generalised Rodrigues
+// The abstract rotation Rot(b → a; R, λa) of docs/method.md §3: the generalised Rodrigues
 // formula with one extra "buffer dimension" that makes ‖B‖ = ‖A‖ = R, so that the
 // observed buffer b can be rotated onto the desired buffer a. The same rotation, scaled
 // to the angle λa·φ, is applied to the deformed buffer x. O(L), no (L+1)×(L+1) matrix.

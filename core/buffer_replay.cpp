@@ -60,7 +60,7 @@ RotationPlane rotationPlane(const BufferSnapshot& b) {
   }
   p.theta = b.lambdaA * p.phi;
 
-  // e1, e2 and X's coordinates in their plane (SPEC.md §3), for the picture.
+  // e1, e2 and X's coordinates in their plane (docs/method.md §3), for the picture.
   Eigen::VectorXd e1(L + 1), a(L + 1), xa(L + 1);
   e1 << F, std::sqrt(R2 - ff);
   a << D, std::sqrt(R2 - dd);

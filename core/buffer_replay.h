@@ -5,7 +5,7 @@
 // A replay costs what the run's first k+1 cycles cost (a 10⁴-cycle run: about a
 // millisecond); a replay to a later cycle of the same scenario continues the last one.
 //
-// Also the geometry the view draws: the rotation's plane (e1, e2) of SPEC.md §3.
+// Also the geometry the view draws: the rotation's plane (e1, e2) of docs/method.md §3.
 
 #include <atomic>
 #include <cstdint>
@@ -46,7 +46,7 @@ class BufferReplay {
   std::vector<Sample> scratch_;
 };
 
-// The rotation of SPEC.md §3 seen in its plane: e1 = B/R along the augmented observed
+// The rotation of docs/method.md §3 seen in its plane: e1 = B/R along the augmented observed
 // buffer O = F, e2 the unit vector of the augmented desired buffer's component orthogonal
 // to e1. The desired buffer lies at the angle φ from e1; the deformed buffer is turned by
 // λa·φ in this plane. `x` are X's coordinates (x1, x2)/R in it.

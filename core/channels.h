@@ -1,5 +1,5 @@
 #pragma once
-// The fifteen recorded channels of one control cycle (SPEC.md §7), declared once.
+// The fifteen recorded channels of one control cycle (docs/method.md §7), declared once.
 // Every consumer (CSV writer, plots, legends, tooltips) reads this list.
 
 #include <array>
@@ -66,7 +66,7 @@ static_assert(sizeof(Sample) == kChannelCount * sizeof(double), "Sample must be 
 
 const ChannelInfo& info(Channel c);
 
-// The CSV header line of SPEC.md §7 (no newline).
+// The CSV header line of docs/method.md §7 (no newline).
 std::string_view csvHeader();
 
 }  // namespace fpi

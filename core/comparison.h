@@ -21,14 +21,14 @@ enum class ControllerChoice {
 };
 
 // The scenario with that controller. Switching the adaptation on or off is the twin of
-// SPEC.md §9.3: controller.adaptive flips in every event too.
+// docs/method.md §9.3: controller.adaptive flips in every event too.
 Scenario withController(const Scenario& s, ControllerChoice c);
 std::string_view choiceName(ControllerChoice c);   // "nonadaptive", "abstract-rotation", …
 std::string_view choiceLabel(ControllerChoice c);  // "non-adaptive", "abstract rotation", …
 // "nonadaptive,abstract-rotation,rfpt" → the choices; throws ScenarioError naming a bad one.
 std::vector<ControllerChoice> parseControllerList(std::string_view list);
 
-// The adaptive controller with its non-adaptive twin; the three controllers of SPEC.md §9.
+// The adaptive controller with its non-adaptive twin; the three controllers of docs/method.md §9.
 inline const std::vector<ControllerChoice> kTwinChoices = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
 inline const std::vector<ControllerChoice> kThreeControllers = {
     ControllerChoice::NonAdaptive, ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
@@ -61,7 +61,7 @@ Comparison comparisonOf(const Scenario& s, const std::vector<ControllerChoice>& 
 std::string choiceNames(const std::vector<ControllerChoice>& choices);
 
 // An event's keys as variant `v` of a comparison of `base` takes them: its twin flips
-// controller.adaptive (SPEC.md §9.3).
+// controller.adaptive (docs/method.md §9.3).
 std::vector<Assignment> forVariant(const Scenario& base, const Variant& v, std::vector<Assignment> set);
 
 // The label of a scenario's own controller, as singleRun gives it.

@@ -1,5 +1,5 @@
 #pragma once
-// The controller's cycle (SPEC.md §2 steps 2–8): buffer, window filter, kinematic block,
+// The controller's cycle (docs/method.md §2 steps 2–8): buffer, window filter, kinematic block,
 // the adaptive deformation, and the control force from the approximate model. The
 // model's kind and the deformation are template parameters, chosen once per run.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The adaptive deformation of the controller (SPEC.md §2 steps 6–7, §9.2): what it makes of
+// The adaptive deformation of the controller (docs/method.md §2 steps 6–7, §9.2): what it makes of
 // the kinematic block's demand q̈ᴰᵉˢ. Two kinds, each a class of its own with the same
 // members, chosen once per run as a template parameter of the controller:
 //
@@ -8,7 +8,7 @@
 //                                           nullptr when the cycle needs no D
 //   Deformed adapt(i, F, q̈ᴰᵉˢ, q̈ᴼᵇˢ)     an adaptive cycle
 //   void follow(i, F, q̈ᴰᵉˢ)                 a non-adaptive cycle (q̈ᴰᵉᶠ = q̈ᴰᵉˢ): keeps what
-//                                           an adaptive cycle continues from (SPEC.md §9.3)
+//                                           an adaptive cycle continues from (docs/method.md §9.3)
 //   void setParameters(const ControllerParams&)   an event changed R, λa, K, B or A
 
 #include "core/stop_cause.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The exact plant of SPEC.md §1 and §9.1, m·q̈(t) = −g(q(t−τ), q̇(t−τ)) + u(t) + d(t) with
+// The exact plant of docs/method.md §1 and §9.1, m·q̈(t) = −g(q(t−τ), q̇(t−τ)) + u(t) + d(t) with
 // the restoring force g of a plant kind, integrated by Euler steps with u held over each
 // control cycle. The kind is a template parameter: chosen once per run, never per step.
 
@@ -63,7 +63,7 @@ class DelayedPlant {
       const State& d = history_[next];
       double qdd;
       if (disturbance_) {
-        // d at t = i·δt + j·h, added last in the numerator (SPEC.md §9.1, §9.3).
+        // d at t = i·δt + j·h, added last in the numerator (docs/method.md §9.1, §9.3).
         const double t = cycleStart_s + static_cast<double>(n) * h_;
         qdd = (negativeG<Kind>(values_.data(), d.q, d.qDot) + u + disturbanceAt(*disturbance_, t)) * invM_;
       } else {

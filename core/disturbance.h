@@ -1,5 +1,5 @@
 #pragma once
-// The disturbance force d(t) of SPEC.md §9.3: the sum of step, pulse and sine terms that
+// The disturbance force d(t) of docs/method.md §9.3: the sum of step, pulse and sine terms that
 // act on the exact plant and that the approximate model does not know.
 
 #include <cmath>

@@ -138,7 +138,7 @@ KeyRow kindRow(bool model) {
       return;
     }
     if (kind == s.plant.kind) return;
-    // The model follows the plant's kind while it has the plant's kind (SPEC.md §9.1:
+    // The model follows the plant's kind while it has the plant's kind (docs/method.md §9.1:
     // model.kind defaults to plant.kind).
     if (s.model.kind == s.plant.kind) resetToKind(s.model, kind, true);
     resetToKind(s.plant, kind, false);
@@ -166,7 +166,7 @@ std::vector<KeyRow> buildTable() {
   };
   using G = KeyGroup;
 
-  // ---- timing, noise, buffer (SPEC.md §2, §4, §6) -------------------------------------
+  // ---- timing, noise, buffer (docs/method.md §2, §4, §6) -------------------------------------
   describeRow(add(numberRow("duration_s", [](Scenario& s) -> double& { return s.duration_s; }, Rule::Positive,
                             G::Timing, 10.0)),
               "s", "T", "Duration T",
@@ -207,7 +207,7 @@ std::vector<KeyRow> buildTable() {
               "The metrics (rms error, IAE, control effort, …) count only the cycles with t ≥ this time, e.g. to "
               "leave out the initial transient.");
 
-  // ---- the controller (SPEC.md §2, §3, §9.2) ------------------------------------------
+  // ---- the controller (docs/method.md §2, §3, §9.2) ------------------------------------------
   {
     KeyRow r;
     r.key = "controller.adaptive";
@@ -294,7 +294,7 @@ std::vector<KeyRow> buildTable() {
                                      {Sigmoid::Tanh, Sigmoid::Algebraic}, G::Rfpt)),
               "", "σ", "RFPT sigmoid", "tanh, or the algebraic σ(x) = x/(1 + |x|).");
 
-  // ---- the exact plant and the approximate model (SPEC.md §1, §9.1) -------------------
+  // ---- the exact plant and the approximate model (docs/method.md §1, §9.1) -------------------
   describeRow(add(kindRow(false)), "", "", "Plant kind",
               "The system really controlled: m·q̈ = −g(q(t−τ), q̇(t−τ)) + u + d. Choosing a kind gives its "
               "parameters their defaults; the model follows while it has the plant's kind.");
@@ -319,7 +319,7 @@ std::vector<KeyRow> buildTable() {
               "wrong model). By default the plant's kind.");
   addKindRows(t, true);
 
-  // ---- the nominal trajectory (SPEC.md §2, §9.4) --------------------------------------
+  // ---- the nominal trajectory (docs/method.md §2, §9.4) --------------------------------------
   {
     KeyRow r = choiceRow<NominalKind>("nominal.kind", [](Scenario& s) -> NominalKind& { return s.nominal.kind; },
                                       {NominalKind::Sine, NominalKind::Multisine, NominalKind::SmoothStep}, G::Nominal);
@@ -381,7 +381,7 @@ std::vector<KeyRow> buildTable() {
       .applies = nominalOf(NominalKind::SmoothStep);
   t.back().nominalKinds = "smooth-step";
 
-  // ---- disturbances and events (SPEC.md §9.3) -----------------------------------------
+  // ---- disturbances and events (docs/method.md §9.3) -----------------------------------------
   describeRow(add(listRow("disturbance", G::Disturbance)), "", "d", "Disturbance forces",
               "Force terms d(t) acting on the exact plant, unknown to the model: {\"kind\": \"step\", \"t_s\", "
               "\"amplitude\"}, {\"kind\": \"pulse\", \"t_s\", \"width_s\", \"amplitude\"}, {\"kind\": \"sine\", "

@@ -60,7 +60,7 @@ struct Batch {
         *modelHistory = nullptr;
   std::size_t plantSlot = 0, modelSlot = 0;  // positions in the delay lines, shared by the lanes
 
-  std::uint64_t rng[kLanes] = {};           // SplitMix64 states (SPEC.md §4)
+  std::uint64_t rng[kLanes] = {};           // SplitMix64 states (docs/method.md §4)
   const double* nominal[kLanes] = {};       // kNominalBlock points (q, q̇, q̈) from cycle nominalFrom
   int nominalNext[kLanes] = {};             // the next point of the block to use
   // Fills lane's block with the nominal at cycles i … i + kNominalBlock − 1.

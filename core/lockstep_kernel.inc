@@ -94,7 +94,7 @@ inline V vsqrt(V x) {  // sqrtpd: exact, as sqrtsd
   return fromArray(a);
 }
 
-// SplitMix64 (SPEC.md §4), as core/splitmix64.h.
+// SplitMix64 (docs/method.md §4), as core/splitmix64.h.
 inline double uniform(std::uint64_t& state) {
   state += 0x9E3779B97F4A7C15ULL;
   std::uint64_t z = state;

@@ -1,5 +1,5 @@
 #pragma once
-// The metrics of SPEC.md §7 over the computed cycles with t ≥ metrics_from_s.
+// The metrics of docs/method.md §7 over the computed cycles with t ≥ metrics_from_s.
 
 #include <cstdint>
 #include <optional>
@@ -48,7 +48,7 @@ class MetricsAccumulator {
   double sumE2_ = 0, sumAbsE_ = 0, maxAbsE_ = 0, sumU2_ = 0, maxAbsU_ = 0;
 };
 
-// metrics.json (SPEC.md §7): keys in a fixed order, null where no cycle counted.
+// metrics.json (docs/method.md §7): keys in a fixed order, null where no cycle counted.
 std::string metricsToJson(const Metrics& m);
 
 std::string_view toString(RunStatus s);

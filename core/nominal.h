@@ -1,5 +1,5 @@
 #pragma once
-// The nominal trajectory qᴺ(t) with its exact derivatives (SPEC.md §2, §9.4): a sine, a
+// The nominal trajectory qᴺ(t) with its exact derivatives (docs/method.md §2, §9.4): a sine, a
 // sum of up to 8 sines, or a quintic smooth step.
 
 #include <array>

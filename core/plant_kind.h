@@ -1,5 +1,5 @@
 #pragma once
-// What a plant kind declares (SPEC.md §9.1): its name, the restoring force g(q, q̇) of
+// What a plant kind declares (docs/method.md §9.1): its name, the restoring force g(q, q̇) of
 //     m·q̈(t) = −g(q(t−τ), q̇(t−τ)) + u(t) + d(t)
 // and its parameter rows. One kind is one header in core/plants/, listed once in
 // core/plant_kinds.h; the table of scenario keys, the JSON reader and writer, the checks
@@ -46,7 +46,7 @@ struct PlantKindInfo {
   const char* forceUnit = "N";     // the unit of u and d ("N·m" for a torque)
 };
 
-// The two rows every kind has, with the defaults of SPEC.md §9.1.
+// The two rows every kind has, with the defaults of docs/method.md §9.1.
 inline constexpr PlantParameter kMassParameter{
     "m", kMassSlot, 1.5, 1.0, Rule::Positive, "kg", "m", "Inertia m",
     "Divides the sum of the forces: m·q̈ = −g + u + d. A larger m responds more slowly to u; the adaptive "

@@ -1,5 +1,5 @@
 #pragma once
-// The list of plant kinds (SPEC.md §9.1). Adding a kind: write its header in core/plants/
+// The list of plant kinds (docs/method.md §9.1). Adding a kind: write its header in core/plants/
 // (its g(q, q̇) and its parameter rows, see core/plant_kind.h) and name it in PlantKinds.
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// The presets of SPEC.md §8 (the seed paper's simulations), compiled in from
+// The presets of docs/method.md §8 (the seed paper's simulations), compiled in from
 // resources/presets.json.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The single-variable Robust Fixed Point Transformation (SPEC.md §9.2), the deformation
+// The single-variable Robust Fixed Point Transformation (docs/method.md §9.2), the deformation
 // that the multiple-components rotation generalises: it acts on the acceleration itself,
 //     q̈ᴰᵉᶠ_i = (K + q̈ᴰᵉᶠ_{i−1})·(1 + B·σ(A·(q̈ᴼᵇˢ_i − q̈ᴰᵉˢ_i))) − K    for i ≥ L − 1.
 // For small arguments a cycle adds about A·K·|B|·(q̈ᴰᵉˢ − q̈ᴼᵇˢ), so it needs K ≫ |q̈ᴰᵉᶠ|.

@@ -1,5 +1,5 @@
 #pragma once
-// The multiple-components deformation of the seed paper (SPEC.md §2 steps 6–7, §3): the
+// The multiple-components deformation of the seed paper (docs/method.md §2 steps 6–7, §3): the
 // deformed buffer X is rotated, cycle by cycle, by λa times the angle between the observed
 // buffer O = F and the desired buffer D in the space augmented by the buffer dimension.
 

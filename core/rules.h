@@ -1,5 +1,5 @@
 #pragma once
-// The rules a scenario value must satisfy (SPEC.md §6, §9), shared by the table of keys,
+// The rules a scenario value must satisfy (docs/method.md §6, §9), shared by the table of keys,
 // the plant kinds and the event checks.
 
 #include <string>

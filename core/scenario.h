@@ -1,5 +1,5 @@
 #pragma once
-// The parameters of one run (SPEC.md §6, §9): one immutable value, validated once. Which
+// The parameters of one run (docs/method.md §6, §9): one immutable value, validated once. Which
 // keys a scenario has, their rules, defaults, units and help texts are declared once, in
 // the table of keys (core/keys.h); the JSON reader and writer, --set and the checks here
 // walk that table.
@@ -27,7 +27,7 @@ enum class DisturbanceKind { Step, Pulse, Sine };
 // all >= 0) or a name (kinds, integrator, kinematic).
 using KeyValue = std::variant<bool, double, std::uint64_t, std::string>;
 
-// A plant kind's parameters (SPEC.md §9.1): m and τ, which every kind has, and the kind's
+// A plant kind's parameters (docs/method.md §9.1): m and τ, which every kind has, and the kind's
 // own values by slot (core/plant_kind.h). Slots the kind does not use hold 0.
 struct PhysicalParams {
   int kind = 0;  // index into PlantKinds (core/plant_kinds.h); 0 is van der Pol
@@ -38,7 +38,7 @@ struct PhysicalParams {
   bool operator==(const PhysicalParams&) const = default;
 };
 
-// The exact plant (SPEC.md §1, §9.1); by default the van der Pol oscillator of §1.
+// The exact plant (docs/method.md §1, §9.1); by default the van der Pol oscillator of §1.
 struct PlantParams : PhysicalParams {
   PlantParams();
   double q0 = 0.0;
@@ -59,7 +59,7 @@ struct ModelParams : PhysicalParams {
 // approximate model's.
 void resetToKind(PhysicalParams& p, int kind, bool model);
 
-// The single-variable Robust Fixed Point Transformation (SPEC.md §9.2).
+// The single-variable Robust Fixed Point Transformation (docs/method.md §9.2).
 struct RfptParams {
   double K = 1e5;
   double B = -1.0;
@@ -89,7 +89,7 @@ struct MultisineTerm {
   bool operator==(const MultisineTerm&) const = default;
 };
 
-// The nominal trajectory (SPEC.md §2, §9.4). Keys of the kinds not chosen keep their
+// The nominal trajectory (docs/method.md §2, §9.4). Keys of the kinds not chosen keep their
 // defaults, so that two scenarios with the same nominal compare equal.
 struct NominalParams {
   NominalKind kind = NominalKind::Sine;
@@ -106,7 +106,7 @@ struct NominalParams {
 };
 inline constexpr std::size_t kMaxMultisineTerms = 8;
 
-// One force term of d(t) (SPEC.md §9.3). Fields a kind does not use stay 0.
+// One force term of d(t) (docs/method.md §9.3). Fields a kind does not use stay 0.
 struct Disturbance {
   DisturbanceKind kind = DisturbanceKind::Step;
   double t_s = 0.0;
@@ -126,7 +126,7 @@ struct Assignment {
   bool operator==(const Assignment&) const = default;
 };
 
-// Changes of parameters during a run (SPEC.md §9.3): they take effect at the start of the
+// Changes of parameters during a run (docs/method.md §9.3): they take effect at the start of the
 // first cycle i with i·δt ≥ t_s, in the order of the list.
 struct Event {
   double t_s = 0.0;
@@ -151,11 +151,11 @@ struct Scenario {
 
   bool operator==(const Scenario&) const = default;
 
-  // N = round(T/δt), SPEC.md §2.
+  // N = round(T/δt), docs/method.md §2.
   std::int64_t cycleCount() const;
 };
 
-// Upper limits the program sets where SPEC.md gives none, so that no value can make a
+// Upper limits the program sets where docs/method.md gives none, so that no value can make a
 // run allocate without bound or overflow a counter (documented in the README).
 inline constexpr int kMaxBufferLength = 100000;
 inline constexpr int kMaxSubsteps = 1000000;
@@ -190,7 +190,7 @@ class ScenarioError : public std::runtime_error {
   std::string key_, rule_, got_, detail_, context_;
 };
 
-// Checks every rule of SPEC.md §6 and §9 (and the limits above); throws ScenarioError.
+// Checks every rule of docs/method.md §6 and §9 (and the limits above); throws ScenarioError.
 void validate(const Scenario& s);
 
 // JSON text → validated scenario. Missing keys take the defaults; unknown keys, wrong
@@ -219,7 +219,7 @@ Scenario applyOverrides(const Scenario& base, const std::vector<Override>& overr
 // The same over a scenario given as JSON text (a file's or a preset's).
 Scenario scenarioWithOverrides(std::string_view baseJson, const std::vector<Override>& overrides);
 
-// The scenario with the other controller (SPEC.md §4, §9.3): controller.adaptive flipped
+// The scenario with the other controller (docs/method.md §4, §9.3): controller.adaptive flipped
 // in the scenario and in every event that sets it; the same seed, so the same noise.
 Scenario twinOf(const Scenario& s);
 

@@ -139,7 +139,7 @@ class Engine {
 };
 
 // Whether an event may switch the adaptation on: then non-adaptive cycles must leave what
-// an adaptive one continues from (SPEC.md §9.3).
+// an adaptive one continues from (docs/method.md §9.3).
 bool mayStartAdapting(const Scenario& s) {
   for (const Event& e : s.events)
     for (const Assignment& a : e.set)

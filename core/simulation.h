@@ -1,5 +1,5 @@
 #pragma once
-// The simulation loop (SPEC.md §2, §5, §9): events, measurement, the controller's cycle,
+// The simulation loop (docs/method.md §2, §5, §9): events, measurement, the controller's cycle,
 // the plant, the stop rules. All state of a run lives in one Simulation object; the
 // Scenario is an immutable copy, so two runs never share mutable data (twin runs and
 // sweeps run in parallel freely).
@@ -93,7 +93,7 @@ class Simulation {
   std::unique_ptr<detail::Engine> engine_;
 };
 
-// The first cycle i with i·δt ≥ t (SPEC.md §9.3), or `never` when none below `never`.
+// The first cycle i with i·δt ≥ t (docs/method.md §9.3), or `never` when none below `never`.
 std::int64_t firstCycleAtOrAfter(double t, double cycleTime_s, std::int64_t never);
 
 }  // namespace fpi

@@ -1,5 +1,5 @@
 #pragma once
-// SplitMix64 (SPEC.md §4): the same noise for a seed on every platform and compiler.
+// SplitMix64 (docs/method.md §4): the same noise for a seed on every platform and compiler.
 
 #include <cstdint>
 

@@ -127,7 +127,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     if (beyond) throw sweepError(axis.key, "the range " + rest + " is empty");
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
     if (count > 1e6) throw sweepError(axis.key, "the range " + rest + " has more than 1000000 values");
-    // START + k·STEP in decimal, exactly, at the most decimal places typed (SPEC.md §7): the
+    // START + k·STEP in decimal, exactly, at the most decimal places typed (docs/method.md §7): the
     // values a user wrote (0.3, 0.6, 0.9), not binary round-off (0.8999999999999999).
     const std::string texts[] = {rest.substr(0, c1), rest.substr(c1 + 1, c2 - c1 - 1), rest.substr(c2 + 1)};
     const int places = std::max({decimalPlaces(texts[0]), decimalPlaces(texts[1]), decimalPlaces(texts[2])});

@@ -1,5 +1,5 @@
 #pragma once
-// trajectory.csv rows (SPEC.md §7): comma separated, 17 significant digits.
+// trajectory.csv rows (docs/method.md §7): comma separated, 17 significant digits.
 
 #include <cstdint>
 #include <limits>

@@ -1068,6 +1068,21 @@ X = D, nincs forgatás</translation>
         <source>Metrics of docs/method.md §7 over the computed cycles with t ≥ &quot;Metrics from&quot;; they grow while the run streams in.</source>
         <translation>A docs/method.md §7 mérőszámai a kiszámított, t ≥ „Mérőszámok ettől” ciklusokra; a futás közben folyamatosan frissülnek.</translation>
     </message>
+    <message>
+        <source>rms e</source>
+        <comment>short head of the rms error</comment>
+        <translation>rms e</translation>
+    </message>
+    <message>
+        <source>Σu²δt</source>
+        <comment>short head of the control effort</comment>
+        <translation>Σu²δt</translation>
+    </message>
+    <message>
+        <source>t div.</source>
+        <comment>short head of &apos;diverged at&apos;</comment>
+        <translation>t div.</translation>
+    </message>
 </context>
 <context>
     <name>ParameterHistory</name>

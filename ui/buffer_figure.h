@@ -1,7 +1,7 @@
 #pragma once
 // The buffer figure: the controller's buffers at one cycle (measured W, fitted F = O,
 // desired D, deformed X against the buffer index 1 … L), the cycle's q̈ᴰᵉˢ, q̈ᴰᵉᶠ and φ,
-// and the rotation seen in its plane (e1, e2) of SPEC.md §3, drawn to scale (with the
+// and the rotation seen in its plane (e1, e2) of docs/method.md §3, drawn to scale (with the
 // angles magnified beside it when they are too small to see). The same code draws the
 // window's buffer view (ui/buffer_view.h) and the headless export buffer.<format>.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The marks of a scenario's events and disturbance onsets in a time figure (SPEC.md §9.3):
+// The marks of a scenario's events and disturbance onsets in a time figure (docs/method.md §9.3):
 // a dotted vertical line at each time, labelled with what happens there ("m = 6 kg",
 // "kick 400 N · 50 ms"). Drawn by the figures, so the window and every export show them.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The events list of a scenario (SPEC.md §9.3): one row per event, its time and what it
+// The events list of a scenario (docs/method.md §9.3): one row per event, its time and what it
 // sets ("plant.m = 6"), with Add, Edit and Remove. An event is edited in a dialog that
 // offers the keys an event may set under the scenario's kinds and checks every value
 // against the table of keys. Live changes made while a run is paced arrive here too.

@@ -37,7 +37,7 @@ namespace {
 // ---------------------------------------------------------------------------------------
 // What each figure draws
 
-enum class Value { Channel, TrackingError };  // TrackingError: e = qᴺ − q (SPEC.md §7)
+enum class Value { Channel, TrackingError };  // TrackingError: e = qᴺ − q (docs/method.md §7)
 
 struct SeriesSpec {
   Channel key;

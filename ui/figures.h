@@ -1,5 +1,5 @@
 #pragma once
-// The six figures of a run (SPEC.md §7), drawn with QCustomPlot. The same code draws the
+// The six figures of a run (docs/method.md §7), drawn with QCustomPlot. The same code draws the
 // window's live plots and the headless exports, so an exported image looks like the plot
 // on screen.
 //

@@ -17,7 +17,7 @@ namespace fpi::ui {
 
 struct GuiOptions {
   // Empty: interactive. Otherwise: let the run finish, grab the whole window into this
-  // PNG file, and exit (SPEC.md §7 --screenshot).
+  // PNG file, and exit (README, "The command line": --screenshot).
   QString screenshotPath;
   // Where the initial scenario came from, for the title bar ("preset paper-L5-adaptive").
   QString sourceDescription;

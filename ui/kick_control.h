@@ -1,6 +1,6 @@
 #pragma once
 // The toolbar's Kick: a pulse disturbance of the chosen amplitude and width, added to the
-// run in progress at its current time (SPEC.md §9.3: it becomes a disturbance term of the
+// run in progress at its current time (docs/method.md §9.3: it becomes a disturbance term of the
 // scenario, so a saved scenario run again gives the same kick).
 
 #include <QWidget>

@@ -1,5 +1,5 @@
 #pragma once
-// Changes made while a run goes on (SPEC.md §9.3). Keys an event may set, edited while a
+// Changes made while a run goes on (docs/method.md §9.3). Keys an event may set, edited while a
 // paced run is in progress, become events from the worker's next cycle on; a kick becomes
 // a pulse disturbance. The window then has two views of its scenario, kept here: the
 // scenario of the run (as at t = 0, with each change appended as the event or disturbance

@@ -384,7 +384,7 @@ void MainWindow::buildDocks() {
   auto* metricsBox = new QGroupBox(tr("Metrics"), side);
   metricsBox->setToolTip(tr("docs/method.md §7 metrics of each run so far, side by side for twins"));
   auto* metricsLayout = new QVBoxLayout(metricsBox);
-  metricsLayout->setContentsMargins(4, 2, 4, 4);
+  metricsLayout->setContentsMargins(1, 2, 1, 2);
   metrics_ = new MetricsPanel(metricsBox);
   metricsLayout->addWidget(metrics_);
   layout->addWidget(metricsBox, 0);

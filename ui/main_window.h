@@ -63,7 +63,7 @@ class MainWindow : public QMainWindow {
   // shows the error in the parameter panel and keeps the current scenario.
   bool openScenarioFile(const QString& path, QString* error = nullptr);
   bool saveScenarioFile(const QString& path, QString* error = nullptr);
-  // The trajectory CSV of SPEC.md §7; with twins one file per side, named
+  // The trajectory CSV of docs/method.md §7; with twins one file per side, named
   // "<stem>-adaptive.csv" and "<stem>-nonadaptive.csv". Every computed row: a side whose
   // rows the window decimated is computed again (deterministically) on a thread of its
   // own and streamed to the file, while a progress dialog waits.

@@ -23,21 +23,28 @@ struct Row {
   QString name;
   QString unit;
   QString toolTip;
+  QString shortName;  // the head of a narrow table (three or more variants): "rms e" over its unit
 };
 
 std::vector<Row> rows(int kind = 0) {
   const QString m = unitOf(Channel::q, kind), n = unitOf(Channel::u, kind), s = unitOf(Channel::t, kind);
   return {
-      {MetricsPanel::tr("status"), {}, MetricsPanel::tr("running, ok, stopped, or diverged at t (docs/method.md §5)")},
-      {MetricsPanel::tr("cycles"), {}, MetricsPanel::tr("control cycles computed")},
-      {MetricsPanel::tr("rms error"), m, MetricsPanel::tr("root mean square of e = qᴺ − q (exact q)")},
-      {MetricsPanel::tr("max |e|"), m, MetricsPanel::tr("largest tracking error")},
-      {MetricsPanel::tr("IAE"), m + QStringLiteral("·") + s, MetricsPanel::tr("integrated absolute error Σ|e|·δt")},
-      {MetricsPanel::tr("ISE"), m + QStringLiteral("²·") + s, MetricsPanel::tr("integrated squared error Σe²·δt")},
-      {MetricsPanel::tr("rms u"), n, MetricsPanel::tr("root mean square of the control force")},
-      {MetricsPanel::tr("max |u|"), n, MetricsPanel::tr("largest control force")},
-      {MetricsPanel::tr("control effort"), n + QStringLiteral("²·") + s, MetricsPanel::tr("Σu²·δt")},
-      {MetricsPanel::tr("diverged at"), s, MetricsPanel::tr("t of the cycle that broke a rule of docs/method.md §5")},
+      {MetricsPanel::tr("status"), {}, MetricsPanel::tr("running, ok, stopped, or diverged at t (docs/method.md §5)"),
+       MetricsPanel::tr("status")},
+      {MetricsPanel::tr("cycles"), {}, MetricsPanel::tr("control cycles computed"), MetricsPanel::tr("cycles")},
+      {MetricsPanel::tr("rms error"), m, MetricsPanel::tr("root mean square of e = qᴺ − q (exact q)"),
+       MetricsPanel::tr("rms e", "short head of the rms error")},
+      {MetricsPanel::tr("max |e|"), m, MetricsPanel::tr("largest tracking error"), MetricsPanel::tr("max |e|")},
+      {MetricsPanel::tr("IAE"), m + QStringLiteral("·") + s, MetricsPanel::tr("integrated absolute error Σ|e|·δt"),
+       MetricsPanel::tr("IAE")},
+      {MetricsPanel::tr("ISE"), m + QStringLiteral("²·") + s, MetricsPanel::tr("integrated squared error Σe²·δt"),
+       MetricsPanel::tr("ISE")},
+      {MetricsPanel::tr("rms u"), n, MetricsPanel::tr("root mean square of the control force"), MetricsPanel::tr("rms u")},
+      {MetricsPanel::tr("max |u|"), n, MetricsPanel::tr("largest control force"), MetricsPanel::tr("max |u|")},
+      {MetricsPanel::tr("control effort"), n + QStringLiteral("²·") + s, MetricsPanel::tr("Σu²·δt"),
+       MetricsPanel::tr("Σu²δt", "short head of the control effort")},
+      {MetricsPanel::tr("diverged at"), s, MetricsPanel::tr("t of the cycle that broke a rule of docs/method.md §5"),
+       MetricsPanel::tr("t div.", "short head of 'diverged at'")},
   };
 }
 
@@ -55,22 +62,41 @@ bool hasRatio(int row) {
   return row >= 0 && row < static_cast<int>(kRatioRows) && ratioOperands(all)[static_cast<std::size_t>(row)].has_value();
 }
 
-QString value(const std::optional<double>& v) { return v ? QString::number(*v, 'g', 4) : QStringLiteral("—"); }
+// A value with four significant digits, or three in a narrow table (three or more variants).
+QString value(const std::optional<double>& v, int digits = 4) {
+  return v ? QString::number(*v, 'g', digits) : QStringLiteral("—");
+}
 // A ratio under its value: "×0.123" (three digits say enough of a ratio).
 QString ratioLine(const std::optional<double>& r) {
   return r ? QStringLiteral("×") + QString::number(*r, 'g', 3) : QStringLiteral("×—");
 }
 
-// `text` broken at spaces into lines no wider than `width` where it is wider (a word
-// longer than the width keeps its line: the column widens for it).
+// `text` broken at spaces, and after the hyphen of a compound ("non-" over "adaptive"),
+// into lines no wider than `width` where it is wider (a word longer than the width keeps
+// its line: the column widens for it).
 QString wrapped(const QString& text, const QFontMetrics& fm, int width) {
   if (fm.horizontalAdvance(text) <= width) return text;
-  QStringList lines;
+  struct Piece {
+    QString text;
+    bool spaceBefore;
+  };
+  std::vector<Piece> pieces;
   for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-    if (!lines.isEmpty() && fm.horizontalAdvance(lines.last() + QLatin1Char(' ') + word) <= width)
-      lines.last() += QLatin1Char(' ') + word;
+    bool first = true;
+    for (QString rest = word; !rest.isEmpty(); first = false) {
+      const qsizetype hyphen = rest.indexOf(QLatin1Char('-'), 1);
+      const qsizetype end = hyphen < 0 || hyphen + 1 >= rest.size() ? rest.size() : hyphen + 1;
+      pieces.push_back({rest.left(end), first});
+      rest = rest.mid(end);
+    }
+  }
+  QStringList lines;
+  for (const Piece& p : pieces) {
+    const QString joined = lines.isEmpty() ? QString() : lines.last() + (p.spaceBefore ? QStringLiteral(" ") : QString()) + p.text;
+    if (!lines.isEmpty() && fm.horizontalAdvance(joined) <= width)
+      lines.last() = joined;
     else
-      lines << word;
+      lines << p.text;
   }
   return lines.join(QLatin1Char('\n'));
 }
@@ -101,12 +127,22 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void MetricsPanel::setPlantKind(int kind) {
-  const auto list = rows(kind);
+  kind_ = kind;
+  updateRowHeads();
+}
+
+void MetricsPanel::updateRowHeads() {
+  const auto list = rows(kind_);
   for (int r = 0; r < static_cast<int>(list.size()); ++r) {
-    auto* header = new QTableWidgetItem(list[r].unit.isEmpty() ? list[r].name
-                                                               : QStringLiteral("%1 (%2)").arg(list[r].name, list[r].unit));
-    header->setToolTip(list[r].toolTip);
-    table_->setVerticalHeaderItem(r, header);
+    const Row& row = list[static_cast<std::size_t>(r)];
+    const QString full = row.unit.isEmpty() ? row.name : QStringLiteral("%1 (%2)").arg(row.name, row.unit);
+    // Narrow (three columns or more): the short head over its unit, the full name in the tooltip.
+    const QString head = !compact_ ? full
+                         : row.unit.isEmpty() ? row.shortName
+                                              : QStringLiteral("%1\n%2").arg(row.shortName, row.unit);
+    auto* item = new QTableWidgetItem(head);
+    item->setToolTip(compact_ ? QStringLiteral("%1: %2").arg(full, row.toolTip) : row.toolTip);
+    table_->setVerticalHeaderItem(r, item);
   }
 }
 
@@ -123,6 +159,10 @@ void MetricsPanel::setSides(const std::vector<QString>& labels, int baseline) {
   // then stands under its value, in its variant's column ("×0.12").
   ratiosUnder_ = ratioOf_.size() > 1;
   table_->setColumnCount(sides_ + (ratiosUnder_ ? 0 : static_cast<int>(ratioOf_.size())));
+  // Three columns or more (twins and their ratio, three controllers) fit a side dock only
+  // with short row heads over their units and three digits.
+  compact_ = table_->columnCount() >= 3;
+  updateRowHeads();
   for (int c = 0; c < table_->columnCount(); ++c) {
     QTableWidgetItem* header = nullptr;
     if (c < sides_) {
@@ -165,15 +205,20 @@ void MetricsPanel::fitToFont() {
   const QFontMetrics fm = table_->fontMetrics();
   const int line = fm.height() + 4;
   table_->verticalHeader()->setDefaultSectionSize(line);
-  // A row with ratios under its values is two lines tall.
-  for (int r = 0; r < table_->rowCount(); ++r)
-    table_->verticalHeader()->resizeSection(r, ratiosUnder_ && hasRatio(r) ? 2 * fm.height() + 6 : line);
-  // A column is as wide as the longest number ("-9.999e+99"); a head wider than that is
-  // broken at its spaces ("abstract" over "rotation"), never cut: the columns stretch to
+  // A row with ratios under its values, or with its unit under its head, is two lines tall.
+  const auto list = rows(kind_);
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    const bool twoLines = (ratiosUnder_ && hasRatio(r)) || (compact_ && !list[static_cast<std::size_t>(r)].unit.isEmpty());
+    table_->verticalHeader()->resizeSection(r, twoLines ? 2 * fm.height() + 6 : line);
+  }
+  // A column is as wide as the longest number ("9.999e+99"); a head wider than that is
+  // broken at its spaces and hyphens ("abstract" over "rotation"), never cut: the columns stretch to
   // the dock's width, and with three of them a narrow dock would elide a long name.
-  const int number = fm.horizontalAdvance(QStringLiteral("-9.999e+99"));
+  // (metrics are never negative; a narrow table shows three digits)
+  const int number = fm.horizontalAdvance(compact_ ? QStringLiteral("9.99e+99") : QStringLiteral("9.999e+99"));
+  const int pad = compact_ ? 8 : 14;
   const QFontMetrics headFm(table_->horizontalHeader()->font());
-  int width = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth() + 4;
+  int width = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth() + (compact_ ? 0 : 4);
   for (int c = 0; c < table_->columnCount(); ++c) {
     QTableWidgetItem* head = table_->horizontalHeaderItem(c);
     const QString full = c < sides_ ? labels_[static_cast<std::size_t>(c)] : head->text().replace(QLatin1Char('\n'), QLatin1Char(' '));
@@ -181,7 +226,7 @@ void MetricsPanel::fitToFont() {
     head->setText(text);
     int widest = number;
     for (const QString& l : text.split(QLatin1Char('\n'))) widest = std::max(widest, headFm.horizontalAdvance(l));
-    width += widest + 14;
+    width += widest + pad;
   }
   table_->setMinimumWidth(width);
   table_->horizontalHeader()->setMinimumHeight(0);
@@ -200,9 +245,17 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
     case RunStatus::Ok: status = tr("ok"); break;
     case RunStatus::Diverged: status = tr("diverged"); break;
   }
-  const QString values[] = {status,        QString::number(m.outcome.steps), value(m.rmsError), value(m.maxAbsError),
-                            value(m.iae),  value(m.ise),  value(m.rmsU),  value(m.maxAbsU), value(m.controlEffort),
-                            value(m.outcome.divergedAt_s)};
+  const int d = compact_ ? 3 : 4;
+  const QString values[] = {status,
+                            QString::number(m.outcome.steps),
+                            value(m.rmsError, d),
+                            value(m.maxAbsError, d),
+                            value(m.iae, d),
+                            value(m.ise, d),
+                            value(m.rmsU, d),
+                            value(m.maxAbsU, d),
+                            value(m.controlEffort, d),
+                            value(m.outcome.divergedAt_s, d)};
   for (int r = 0; r < table_->rowCount() && r < static_cast<int>(std::size(values)); ++r) {
     QTableWidgetItem* item = table_->item(r, side);
     item->setText(values[r]);
@@ -222,10 +275,10 @@ void MetricsPanel::updateRatios() {
     const int v = ratioOf_[k];
     for (int r = 0; r < table_->rowCount(); ++r) {
       if (!ratiosUnder_) {
-        table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, v)));
+        table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, v), compact_ ? 3 : 4));
       } else if (hasRatio(r)) {
         const std::optional<double> own = ratioOperands(shown_[static_cast<std::size_t>(v)])[static_cast<std::size_t>(r)];
-        table_->item(r, v)->setText(value(own) + QLatin1Char('\n') + ratioLine(ratio(r, v)));
+        table_->item(r, v)->setText(value(own, 3) + QLatin1Char('\n') + ratioLine(ratio(r, v)));  // (ratiosUnder_: compact)
       }
     }
   }

@@ -1,8 +1,10 @@
 #pragma once
-// The live metrics of SPEC.md §7, one column per variant of a comparison (a run, the
+// The live metrics of docs/method.md §7, one column per variant of a comparison (a run, the
 // adaptive and non-adaptive twins, three controllers), and the ratio variant ÷ baseline of
 // every variant other than the baseline: for twins in a column of its own, for three or
-// more variants under each value ("×0.12"), so that every column fits a side dock.
+// more variants under each value ("×0.12"); with three columns or more the row heads are
+// short, over their units, and the values have three digits, so that every column fits a
+// side dock.
 
 #include <optional>
 #include <vector>
@@ -39,12 +41,15 @@ class MetricsPanel : public QWidget {
 
  private:
   void updateRatios();
+  void updateRowHeads();  // the row heads for the plant kind, full or short (three or more variants)
   void fitToFont();  // row height, table height and the columns' widths for the current font
 
   QTableWidget* table_ = nullptr;
   int sides_ = 0;
+  int kind_ = 0;
   int baseline_ = -1;
   std::vector<int> ratioOf_;  // per ratio: its variant
+  bool compact_ = false;      // short row heads over their units, three digits (three columns or more)
   bool ratiosUnder_ = false;  // the ratios stand under the values (three or more variants), else in columns of their own
   std::vector<QString> labels_;
   std::vector<Metrics> shown_;

@@ -121,7 +121,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   outer->setContentsMargins(0, 0, 0, 0);
   outer->setSpacing(4);
 
-  // Preset selector: the seed paper's simulations (SPEC.md §8), then those beyond it (§9.5).
+  // Preset selector: the seed paper's simulations (docs/method.md §8), then those beyond it (§9.5).
   auto* presetRow = new QFormLayout;
   presetRow->setContentsMargins(6, 6, 6, 0);
   presetCombo_ = new QComboBox(this);

@@ -61,6 +61,11 @@ class ParameterPanel : public QWidget {
   static QString labelOf(const KeyRow& row);
   static QString toolTipOf(const KeyRow& row);
 
+ // Its wrapped description would otherwise make the panel ask the height its scroll area
+  // would like at the dock's width, as a minimum, and squeeze the metrics under it: the
+  // panel takes what is left and scrolls.
+  bool hasHeightForWidth() const override { return false; }
+
  signals:
   void edited();                          // the user changed an editor
   void presetChosen(const QString& name);  // the user chose a preset

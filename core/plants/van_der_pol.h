@@ -1,5 +1,5 @@
 #pragma once
-// The van der Pol oscillator with delay of SPEC.md §1 (the seed paper's plant).
+// The van der Pol oscillator with delay of docs/method.md §1 (the seed paper's plant).
 
 #include "core/plant_kind.h"
 

@@ -60,7 +60,7 @@ BENCHMARK(BM_ControlCycle)
     ->Repetitions(9)
     ->ReportAggregatesOnly(true);
 
-// A cycle beyond the paper (SPEC.md §9): the presets that differ from paper-L5-adaptive by
+// A cycle beyond the paper (docs/method.md §9): the presets that differ from paper-L5-adaptive by
 // a plant or model kind, events, a disturbance, RFPT or the nominal, against that preset.
 // Their first 8 s are timed, again and again (a run restarts when it ends).
 void BM_ControlCycleBeyond(benchmark::State& state, const char* preset) {

@@ -25,7 +25,7 @@ TEST(Cli, ListPresetsPrintsTheTwentyFourWithADescriptionEach) {
   const Result r = fpisim({"--list-presets"});
   ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
   const auto lines = r.out.trimmed().split('\n');
-  ASSERT_EQ(lines.size(), 24);  // SPEC.md §8 and §9.5
+  ASSERT_EQ(lines.size(), 24);  // docs/method.md §8 and §9.5
   EXPECT_TRUE(lines[0].startsWith("paper-L5-nonadaptive "));
   EXPECT_TRUE(lines[12].startsWith("beyond-rfpt-L5 "));
   for (int i = 0; i < lines.size(); ++i) {
@@ -196,7 +196,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"jobs without sweep", {"--headless", "--out", "@OUT@", "--jobs", "2"}, "--jobs"},
         BadInput{"cycle time above duration", {"--headless", "--set", "cycle_time_s=20", "--out", "@OUT@"},
                  "cycle_time_s must be <= duration_s"},
-        // SPEC.md §9: kinds, RFPT, disturbances, events, nominals, --compare lists.
+        // docs/method.md §9: kinds, RFPT, disturbances, events, nominals, --compare lists.
         BadInput{"unknown plant kind", {"--headless", "--set", "plant.kind=rocket", "--out", "@OUT@"},
                  "plant.kind must be one of \"van-der-pol\""},
         BadInput{"key of another kind", {"--headless", "--set", "plant.k3=5", "--out", "@OUT@"},
@@ -740,7 +740,7 @@ TEST(Cli, SweepCsvIsTheSameForAnyNumberOfJobs) {
   EXPECT_EQ(row.split(',')[5].toDouble(), single["rms_error"].get<double>()) << row.toStdString();
 }
 
-// SPEC.md §7: 0.3:0.9:0.3 is 0.3, 0.6 and 0.9 exactly — in sweep.csv and in the runs,
+// docs/method.md §7: 0.3:0.9:0.3 is 0.3, 0.6 and 0.9 exactly — in sweep.csv and in the runs,
 // whose rows equal single runs with --set controller.lambda_a=0.9 (the double nearest 0.9).
 TEST(Cli, SweepRangesAreTheDecimalsTypedInTheCsvAndTheRuns) {
   QTemporaryDir tmp;
@@ -842,7 +842,7 @@ TEST(Cli, PaperReportHasEveryPresetTheClaimsAndTheStabilityMap) {
   EXPECT_TRUE(QFileInfo::exists(out + "/stability-L-lambda_a.csv"));
   EXPECT_EQ(readJson(out + "/paper-L10-adaptive/metrics.json")["status"], "diverged");
   EXPECT_EQ(readJson(out + "/paper-L5-adaptive/metrics.json")["status"], "ok");
-  // Beyond the paper (SPEC.md §9.5): every preset against its twin, with its finding.
+  // Beyond the paper (docs/method.md §9.5): every preset against its twin, with its finding.
   ASSERT_TRUE(page.contains("<h2 id=\"beyond\">Beyond the paper</h2>"));
   for (const auto& p : fpi::presets()) {
     if (!p.figures.empty()) continue;

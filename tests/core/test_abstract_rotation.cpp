@@ -25,7 +25,7 @@ Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
 
 }  // namespace
 
-// Reference cases computed independently from SPEC.md §3. The tolerance allows for the
+// Reference cases computed independently from docs/method.md §3. The tolerance allows for the
 // order of summation in the dot products: a few ulps of the inputs, scaled by R where
 // the buffer dimension enters.
 TEST(AbstractRotation, MatchesReferenceCases) {
@@ -101,7 +101,7 @@ TEST(AbstractRotation, AngleIsTheAngleOfTheAugmentedVectors) {
 
 // The rotation uses series for the arctangent and the sine/cosine of small angles and the
 // library above 1e-3 rad. On both sides of that threshold, and far from it, it agrees with
-// the formulas of SPEC.md §3 evaluated in long double with the library's functions.
+// the formulas of docs/method.md §3 evaluated in long double with the library's functions.
 TEST(AbstractRotation, AgreesWithLongDoubleOnBothSidesOfTheSmallAngleSeries) {
   const int L = 6;
   const double R = 3.0;
@@ -154,7 +154,7 @@ TEST(AbstractRotation, EqualBuffersMakeNoRotation) {
   EXPECT_EQ(x, before);
 }
 
-// ‖b‖, ‖a‖ or ‖x‖ ≥ R: no rotation exists (SPEC.md §3).
+// ‖b‖, ‖a‖ or ‖x‖ ≥ R: no rotation exists (docs/method.md §3).
 TEST(AbstractRotation, RefusesBuffersAtOrAboveR) {
   const int L = 3;
   Eigen::VectorXd small(L), big(L);

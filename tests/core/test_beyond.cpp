@@ -1,4 +1,4 @@
-// SPEC.md §9 against closed forms and against the rows of the runs themselves: the plant
+// docs/method.md §9 against closed forms and against the rows of the runs themselves: the plant
 // kinds' restoring forces and the model's force, disturbance timing on the fine grid, the
 // RFPT recursion, the nominal kinds, events (their cycle, their order, their end), live
 // changes, and the twin with events.
@@ -32,7 +32,7 @@ Scenario ofKind(const char* kind) {
   return s;
 }
 
-// g(q, q̇) of each kind as SPEC.md §9.1's table writes it, from the scenario's keys.
+// g(q, q̇) of each kind as docs/method.md §9.1's table writes it, from the scenario's keys.
 double gOf(const Scenario& s, const std::string& section, double q, double qd) {
   auto v = [&](const char* k) { return value(s, (section + "." + k).c_str()); };
   const std::string kind = std::get<std::string>(getKey(s, section + ".kind"));
@@ -67,7 +67,7 @@ TEST(PlantKinds, OneStepFollowsTheRestoringForceOfTheSpec) {
 }
 
 // Cycle 0 of a non-adaptive run: the buffer holds q̃_0 = q0 L times, so q̄ = q0 and q̄̇ = 0
-// (to rounding), and u_0 = m̂·q̈ᴰᵉᶠ_0 + ĝ(q̄_0, q̄̇_0) with the model's kind (SPEC.md §9.1), also when the model's
+// (to rounding), and u_0 = m̂·q̈ᴰᵉᶠ_0 + ĝ(q̄_0, q̄̇_0) with the model's kind (docs/method.md §9.1), also when the model's
 // kind differs from the plant's.
 TEST(PlantKinds, TheModelsForceUsesItsOwnKind) {
   for (const char* plant : {"van-der-pol", "duffing", "pendulum", "mass-spring-damper"})
@@ -98,7 +98,7 @@ TEST(PlantKinds, TheModelFollowsThePlantsKindUnlessGivenItsOwn) {
   EXPECT_EQ(value(b, "plant.k3"), 50.0);
 }
 
-// d(t) on the fine grid t = i·δt + j·h (SPEC.md §9.3): a free unit mass gains h·d(t_j) of
+// d(t) on the fine grid t = i·δt + j·h (docs/method.md §9.3): a free unit mass gains h·d(t_j) of
 // velocity per fine step, so a cycle's gain counts the fine steps at which each term acts.
 TEST(Disturbance, ActsOnTheFineStepsOfItsWindow) {
   Scenario s = ofKind("mass-spring-damper");
@@ -135,7 +135,7 @@ TEST(Disturbance, ActsOnTheFineStepsOfItsWindow) {
   }
 }
 
-// The RFPT recursion of SPEC.md §9.2, recomputed from each run's own recorded channels.
+// The RFPT recursion of docs/method.md §9.2, recomputed from each run's own recorded channels.
 TEST(Rfpt, EveryCycleFollowsTheRecursionOfTheSpec) {
   for (const char* sigmoid : {"tanh", "algebraic"}) {
     SCOPED_TRACE(sigmoid);
@@ -159,7 +159,7 @@ TEST(Rfpt, EveryCycleFollowsTheRecursionOfTheSpec) {
   }
 }
 
-// SPEC.md §9.5's first claim: without noise RFPT (A·K·|B| = 1 per cycle) tracks as the
+// docs/method.md §9.5's first claim: without noise RFPT (A·K·|B| = 1 per cycle) tracks as the
 // rotation does (λa = 0.9 per cycle at large R): the rms errors agree within 2 %.
 TEST(Rfpt, WithoutNoiseItTracksAsTheRotationDoes) {
   const auto rotation = test::runAll(presetScenario("paper-L5-adaptive")).metrics;
@@ -272,7 +272,7 @@ TEST(Events, ChangesDuringARunAreReproducedByTheScenarioTheyLeave) {
   EXPECT_THROW(sim.addEvent({Assignment{"plant.tau_s", 0.0}}), ScenarioError);
 }
 
-// SPEC.md §9.3: the twin flips controller.adaptive in the scenario and in every event.
+// docs/method.md §9.3: the twin flips controller.adaptive in the scenario and in every event.
 TEST(Events, TheTwinFlipsTheAdaptationInEveryEvent) {
   Scenario s;
   s.events = {Event{1.0, {Assignment{"controller.adaptive", false}, Assignment{"plant.m", 2.0}}},

@@ -54,7 +54,7 @@ TEST(BufferReplay, AnyCycleEqualsTheRunSteppedToIt) {
   EXPECT_NE(b->buffers.measured, truth[250].buffers.measured);
 }
 
-// SPEC.md §2: W ends with q̃_i, F = O ends with q̄_i, D ends with the next desired position
+// docs/method.md §2: W ends with q̃_i, F = O ends with q̄_i, D ends with the next desired position
 // (seed eq. 4), q̈ᴰᵉᶠ comes from X's last three entries (seed eq. 5), and the plane's φ
 // is the recorded φ; λa and R are those in force.
 TEST(BufferReplay, BuffersAgreeWithTheRecordedChannels) {

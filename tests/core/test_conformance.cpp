@@ -1,5 +1,6 @@
 // Conformance of all fifteen channels with the reference trajectories, which were
-// computed independently from SPEC.md (tests/data/, copied from the shared reference).
+// computed by a separate implementation of docs/method.md (tests/data/, copied from the
+// project's shared reference data).
 //
 // Tolerances. The two implementations evaluate the same formulas with different, equally
 // exact arithmetic (the filter here uses the orthogonal polynomial basis instead of a hat
@@ -14,7 +15,7 @@
 // The adaptive runs sit closest to it (~1.5e-10 relative): at R = 1e4 the rotation's
 // w = â − c·e1 subtracts two unit vectors that differ by φ ≈ 4e-7 rad, so a rounding of
 // 1e-16 in either becomes 1e-16 / 4e-7 ≈ 2.5e-10 relative in e2 — the same for any two
-// exact implementations of SPEC.md §3, and still a factor of ~7 inside the tolerance.
+// exact implementations of docs/method.md §3, and still a factor of ~7 inside the tolerance.
 
 #include <gtest/gtest.h>
 
@@ -94,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(Reference, Conformance,
                            return n;
                          });
 
-// The runs beyond the paper (SPEC.md §9): other plants and models, RFPT, disturbances,
+// The runs beyond the paper (docs/method.md §9): other plants and models, RFPT, disturbances,
 // events, nominals. The reference README allows 1e-6 of each channel's scale; the same
 // rounding argument as above puts the deviations near 1e-10. A run that diverged is
 // compared up to 0.15 s before it stopped (a blow-up amplifies rounding without bound),

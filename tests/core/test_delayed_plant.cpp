@@ -91,7 +91,7 @@ TEST(DelayedPlant, DelayUsesTheInitialHistory) {
   EXPECT_GT(std::abs(plant.qDot() - 8e-3 * qdd), 1e-9);
 }
 
-// SPEC.md §1: with u = 0 a small deviation from q = 0 grows into a limit cycle.
+// docs/method.md §1: with u = 0 a small deviation from q = 0 grows into a limit cycle.
 TEST(DelayedPlant, SmallDeviationGrowsIntoALimitCycle) {
   PlantParams p;  // the default exact plant
   p.q0 = 0.01;

@@ -5,7 +5,7 @@
 
 namespace fpi {
 
-// SPEC.md §8, row by row.
+// docs/method.md §8, row by row.
 TEST(Presets, TheTwelveOfTheSpec) {
   struct Row {
     const char* name;
@@ -51,7 +51,7 @@ TEST(Presets, UnknownNameListsTheValidOnes) {
   }
 }
 
-// SPEC.md §9.5: each starts from paper-L5-adaptive and changes only what the table lists.
+// docs/method.md §9.5: each starts from paper-L5-adaptive and changes only what the table lists.
 TEST(Presets, TheTwelveBeyondThePaperChangeOnlyWhatTheSpecLists) {
   const Scenario base = presetScenario("paper-L5-adaptive");
   auto with = [&](std::initializer_list<std::pair<const char*, KeyValue>> keys) {
@@ -97,7 +97,7 @@ TEST(Presets, TheTwelveBeyondThePaperChangeOnlyWhatTheSpecLists) {
     EXPECT_EQ(presetScenario(name), scenario) << scenarioToJson(presetScenario(name));
     EXPECT_FALSE(findPreset(name)->description.empty());
   }
-  // Duffing's own defaults (SPEC.md §9.1 table), in both the plant and the model.
+  // Duffing's own defaults (docs/method.md §9.1 table), in both the plant and the model.
   const Scenario duffing = presetScenario("beyond-duffing");
   EXPECT_EQ(numberOf(getKey(duffing, "plant.k3")), 50.0);
   EXPECT_EQ(numberOf(getKey(duffing, "model.k3")), 30.0);

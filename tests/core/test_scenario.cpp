@@ -222,7 +222,7 @@ TEST(Scenario, OverrideNumberOverflowIsRefusedByName) {
 
 
 
-// SPEC.md §9: every refusal names the key (with its list index) and the rule.
+// docs/method.md §9: every refusal names the key (with its list index) and the rule.
 TEST(Scenario, RefusalsBeyondThePaperNameTheKey) {
   struct Case {
     const char* json;

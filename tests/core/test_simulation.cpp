@@ -34,7 +34,7 @@ TEST(Simulation, SameScenarioAndSeedGiveBitIdenticalRows) {
   EXPECT_FALSE(bitIdentical(a.rows, test::runAll(s).rows));
 }
 
-// SPEC.md §4: exactly one draw per cycle, q̃_i = q_i + A·2·(0.5 − r_i).
+// docs/method.md §4: exactly one draw per cycle, q̃_i = q_i + A·2·(0.5 − r_i).
 TEST(Simulation, MeasurementUsesOneDrawPerCycle) {
   Scenario s = shortRun(0.5);
   s.noiseAmplitude = 0.05;
@@ -131,7 +131,7 @@ TEST(Simulation, APositionBeyondTheLimitStopsTheRun) {
   EXPECT_DOUBLE_EQ(*run.metrics.outcome.divergedAt_s, run.metrics.outcome.steps * 1e-3);
 }
 
-// SPEC.md §8: L = 10 with λa = 0.9 diverges under the rules of the spec.
+// docs/method.md §8: L = 10 with λa = 0.9 diverges under the rules of the spec.
 TEST(Simulation, PaperL10AdaptiveDivergesAndKeepsWhatItComputed) {
   const auto run = test::runAll(presetScenario("paper-L10-adaptive"));
   EXPECT_EQ(run.metrics.outcome.status, RunStatus::Diverged);

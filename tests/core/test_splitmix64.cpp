@@ -8,7 +8,7 @@
 
 namespace fpi {
 
-// The reference draws were computed independently from SPEC.md §4.
+// The reference draws were computed independently from docs/method.md §4.
 TEST(SplitMix64, MatchesReferenceDrawsForSeed1) {
   std::istringstream in(test::readFile(test::dataPath("splitmix64-seed1.txt")));
   std::string line;

@@ -29,7 +29,7 @@ Scenario shortScenario() {
 TEST(Sweep, RangesAreInclusiveWithinTheTolerance) {
   EXPECT_EQ(parseSweepAxis("buffer_length=3:9:2").values, (std::vector<std::string>{"3", "5", "7", "9"}));
   EXPECT_EQ(parseSweepAxis("controller.lambda_a=1:0:-0.5").values, (std::vector<std::string>{"1", "0.5", "0"}));
-  // STOP is kept when START + k·STEP passes it by at most 1e-9·|STEP| (SPEC.md §7).
+  // STOP is kept when START + k·STEP passes it by at most 1e-9·|STEP| (docs/method.md §7).
   EXPECT_EQ(parseSweepAxis("controller.R=1:2.0000000004:0.5").values, (std::vector<std::string>{"1", "1.5", "2"}));
   EXPECT_EQ(parseSweepAxis("controller.R=1:1.9999999999:0.5").values, (std::vector<std::string>{"1", "1.5", "2"}));
   EXPECT_EQ(parseSweepAxis("controller.R=1:1.999999999:0.5").values, (std::vector<std::string>{"1", "1.5"}));
@@ -37,7 +37,7 @@ TEST(Sweep, RangesAreInclusiveWithinTheTolerance) {
   EXPECT_EQ(parseSweepAxis("controller.kinematic=PID,PD").values, (std::vector<std::string>{"PID", "PD"}));
 }
 
-// SPEC.md §7: START + k·STEP rounded to the most decimal places written in START, STOP or
+// docs/method.md §7: START + k·STEP rounded to the most decimal places written in START, STOP or
 // STEP. In binary, 0.3 + 2·0.3 is 0.8999999999999999 and 0.1 + 2·0.1 is 0.30000000000000004.
 TEST(Sweep, RangesAreTheDecimalsTyped) {
   EXPECT_EQ(parseSweepAxis("controller.lambda_a=0.3:0.9:0.3").values, (std::vector<std::string>{"0.3", "0.6", "0.9"}));

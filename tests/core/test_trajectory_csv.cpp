@@ -166,7 +166,7 @@ TEST(TrajectoryCsvWriter, RowCountIsWhatTheWriterWrites) {
   EXPECT_EQ(csvRowCount({1000}, 100'000'000, 1e-3), 100'000 + 1);
 }
 
-// 300 bytes a row is what trajectory.csv holds for adaptive runs (SPEC.md §7's 17 digits):
+// 300 bytes a row is what trajectory.csv holds for adaptive runs (docs/method.md §7's 17 digits):
 // the estimate is never below a real file, and at most 10 % above it (non-adaptive runs
 // print φ = 0 as one character, about 20 bytes a row less).
 TEST(TrajectoryCsvWriter, SizeEstimateIsCloseToTheRealFile) {

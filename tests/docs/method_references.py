@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The project explains itself in docs/method.md: no text a user reads (the README, the help
 pages, the window's and the command line's texts and their translations, the Python module's
-documentation) points at a document that is not shipped, and every "docs/method.md §N" it
-cites is a section of docs/method.md.
+documentation) and no source, test or comment points at a document that is not shipped, and
+every "docs/method.md §N" cited is a section of docs/method.md.
 
   method_references.py SOURCE_DIR
 """
@@ -16,12 +16,13 @@ def user_texts(src):
     files = [src / "README.md", src / "translations" / "fpilab_hu.ts", src / "python" / "fpilab" / "__init__.py"]
     files += sorted((src / "resources").glob("*.html"))
     out = [(f, f.read_text(encoding="utf-8")) for f in files]
-    # The string literals of the sources (comments are for the reader of the code).
-    for sub in ("app", "ui", "core"):
-        for f in sorted((src / sub).rglob("*.cpp")):
-            text = f.read_text(encoding="utf-8")
-            code = "\n".join(line for line in text.splitlines() if not line.lstrip().startswith("//"))
-            out.append((f, "\n".join(re.findall(r'"(?:[^"\\\n]|\\.)*"', code))))
+    # The sources, their comments included: a reader of the code is pointed at the shipped
+    # account of the method too.
+    for sub in ("app", "ui", "core", "tests", "tools", "python", "contrib"):
+        for pattern in ("*.cpp", "*.h", "*.inc", "*.py", "*.sh", "CMakeLists.txt"):
+            for f in sorted((src / sub).rglob(pattern)):
+                if f.name != "method_references.py":
+                    out.append((f, f.read_text(encoding="utf-8")))
     return out
 
 

@@ -111,13 +111,11 @@ set_target_properties(fpi_window_text_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(fpi_window_text_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Svg Qt6::Test
   QCustomPlotQt6::QCustomPlotQt6)
 target_compile_options(fpi_window_text_tests PRIVATE -Wall -Wextra)
-# metricsTableShowsEveryColumnWithThreeControllers (and …InHungarian) are written but not
-# registered yet: with three controllers the metrics table needs about 400 px, and the
-# parameter dock that holds it is about 280 px at 1280 × 800 so that two columns of plots
-# fit beside it. They fail today, naming how much is cut; the table needs another shape
-# (e.g. a strip under the plots) before they can join the suite.
 fpi_add_qt_test_cases(fpi_window_text_tests ui.windowText 60
     iconsAreTheProgramsOwnAndRender
+    metricsTableShowsEveryColumnWithThreeControllers
+    metricsTableShowsEveryColumnWithThreeControllersInHungarian
+    metricsTableShowsEveryColumnOfTwins
     divergenceIsToldInTheChosenLanguage)
 # The committed translations/fpilab_hu.ts: complete, and up to date with the sources
 # (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what
@@ -132,7 +130,7 @@ add_test(NAME translations.upToDate
           --work ${CMAKE_CURRENT_BINARY_DIR}/translations-check)
 set_tests_properties(translations.complete translations.upToDate PROPERTIES TIMEOUT 60 LABELS ui)
 
-# The real executable's --screenshot (SPEC.md §7), offscreen.
+# The real executable's --screenshot (docs/method.md §7), offscreen.
 if(TARGET fpisim)
   add_test(NAME ui.window.screenshotCommandLine
     COMMAND ${CMAKE_COMMAND} -DFPISIM=$<TARGET_FILE:fpisim>

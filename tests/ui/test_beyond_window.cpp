@@ -1,4 +1,4 @@
-// The window beyond the paper (SPEC.md §9, offscreen): a plant kind rebuilds the panel
+// The window beyond the paper (docs/method.md §9, offscreen): a plant kind rebuilds the panel
 // with its keys; values the table accepts are never clamped by an editor; a change during
 // a paced run becomes an event at the cycle it took effect and the run goes on; Kick adds
 // a pulse; the scenario saved afterwards computes the shown run bit for bit; three
@@ -79,7 +79,7 @@ class BeyondWindowTest : public QObject {
     const std::uint64_t before = w->liveRun().generation();
     choose(w->findChild<QComboBox*>(QStringLiteral("plant.kind")), QStringLiteral("duffing"));
     QVERIFY(waitForFinishedRun(*w, before));
-    // The Duffing oscillator's keys with their defaults (SPEC.md §9.1), in plant and model.
+    // The Duffing oscillator's keys with their defaults (docs/method.md §9.1), in plant and model.
     auto* k3 = w->findChild<SciSpinBox*>(QStringLiteral("plant.k3"));
     QVERIFY(k3);
     QCOMPARE(k3->value(), 50.0);
@@ -241,7 +241,7 @@ class BeyondWindowTest : public QObject {
       QVERIFY(m->ratio(rmsRow, v).has_value());
       QCOMPARE(*m->ratio(rmsRow, v), want);
     }
-    // The rotation tracks far better; RFPT with its default K suffers from the noise (SPEC.md §9.2).
+    // The rotation tracks far better; RFPT with its default K suffers from the noise (docs/method.md §9.2).
     QVERIFY(*m->ratio(rmsRow, 1) < 0.5);
     QVERIFY(!m->ratio(rmsRow, 0).has_value());
     // The parameter panel shows RFPT's keys in this comparison.

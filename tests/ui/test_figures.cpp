@@ -149,7 +149,7 @@ TEST(FigureData, UnitsComeFromTheChannelList) {
   EXPECT_TRUE(plot.yAxis->label().endsWith("(m)"));
 }
 
-// A pendulum's position is an angle and its force a torque (SPEC.md §9.1).
+// A pendulum's position is an angle and its force a torque (docs/method.md §9.1).
 TEST(FigureData, UnitsFollowThePlantKind) {
   const RunRecord pendulum = presetRun("beyond-pendulum-step");
   QCustomPlot plot;
@@ -648,7 +648,7 @@ bool anyContains(const QStringList& list, const QString& part) {
 }
 }  // namespace
 
-// SPEC.md §2 step 6: before the buffer holds L real samples X = D and no rotation is made;
+// docs/method.md §2 step 6: before the buffer holds L real samples X = D and no rotation is made;
 // afterwards the figure draws the plane, wide (beside the buffers) or tall (below them).
 TEST(BufferFigure, SaysWhenThereIsNoRotationYetAndLaysOutBySize) {
   fpi::Scenario s = fpi::presetScenario("paper-L5-adaptive");

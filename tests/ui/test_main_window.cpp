@@ -192,7 +192,7 @@ void MainWindowTest::twinModeDrawsBothControllersFromOneNoiseSequence() {
   QVERIFY(!n.scenario.controller.adaptive);
   QCOMPARE(a.recording.size(), n.recording.size());
 
-  // Both saw the noise of one SplitMix64 sequence (SPEC.md §4).
+  // Both saw the noise of one SplitMix64 sequence (docs/method.md §4).
   SplitMix64 noise(a.scenario.seed);
   const double amplitude = a.scenario.noiseAmplitude;
   QVERIFY(amplitude > 0);

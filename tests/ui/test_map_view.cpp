@@ -328,9 +328,10 @@ void MapViewTest::twinMetricsShowTheirRatio() {
     const double expected = *(a.*fields[k]) / *(n.*fields[k]);
     QVERIFY(m->ratio(row).has_value());
     QCOMPARE(*m->ratio(row), expected);
-    QCOMPARE(m->text(row, 2), QString::number(expected, 'g', 4));
-    QCOMPARE(m->text(row, 0), QString::number(*(a.*fields[k]), 'g', 4));
-    QCOMPARE(m->text(row, 1), QString::number(*(n.*fields[k]), 'g', 4));
+    // Three columns in a side dock: three significant digits.
+    QCOMPARE(m->text(row, 2), QString::number(expected, 'g', 3));
+    QCOMPARE(m->text(row, 0), QString::number(*(a.*fields[k]), 'g', 3));
+    QCOMPARE(m->text(row, 1), QString::number(*(n.*fields[k]), 'g', 3));
   }
   QCOMPARE(m->text(0, 2), QStringLiteral("—"));  // no ratio of a status
   QCOMPARE(m->text(9, 0), QStringLiteral("—"));  // diverged at: neither diverged

@@ -93,12 +93,15 @@ QString englishLeftIn(const QString& text) {
 
 // The metrics table of a window with three controllers at 1280 × 800: every head fits its
 // section and every column lies inside the viewport.
-QString metricsTableProblem(MainWindow& w) {
+// With twins: the adaptive and non-adaptive columns and their ratio's.
+QString metricsTableProblem(MainWindow& w, bool twins = false) {
   QTableWidget* table = w.metricsPanel()->table();
   // A column per controller; the ratios stand under the values ("0.05791" over "×0.0893").
   if (table->columnCount() != 3) return QStringLiteral("%1 columns, not 3").arg(table->columnCount());
-  if (!table->item(2, 1)->text().contains(QStringLiteral("\n×0.")))
+  if (!twins && !table->item(2, 1)->text().contains(QStringLiteral("\n×0.")))
     return QStringLiteral("no ratio under the rotation's rms error: '%1'").arg(table->item(2, 1)->text());
+  if (twins && !table->item(2, 2)->text().startsWith(QStringLiteral("0.")))
+    return QStringLiteral("no ratio of the rms errors: '%1'").arg(table->item(2, 2)->text());
   // What the user sees of the table: the part of it inside the window and its dock.
   const QRect seen = table->visibleRegion().boundingRect();
   if (seen.width() < table->width() || seen.height() < table->height())
@@ -109,7 +112,8 @@ QString metricsTableProblem(MainWindow& w) {
   const int viewport = table->viewport()->width();
   for (int c = 0; c < table->columnCount(); ++c) {
     const QString head = table->horizontalHeaderItem(c)->text();
-    const int needed = fm.horizontalAdvance(head) + 8;  // the section's own margins
+    int needed = 0;  // its widest line ("non-" over "adaptive") and the section's own margins
+    for (const QString& line : head.split(QLatin1Char('\n'))) needed = std::max(needed, fm.horizontalAdvance(line) + 8);
     if (header->sectionSize(c) < needed)
       return QStringLiteral("head '%1' needs %2 px, its section has %3").arg(head).arg(needed).arg(header->sectionSize(c));
     const int right = header->sectionViewportPosition(c) + header->sectionSize(c);
@@ -121,14 +125,14 @@ QString metricsTableProblem(MainWindow& w) {
   const QFontMetrics cells(table->font());
   for (int r = 0; r < table->rowCount(); ++r)
     for (int c = 0; c < table->columnCount(); ++c) {
-      const QString text = table->item(r, c)->text();
+      for (const QString& text : table->item(r, c)->text().split(QLatin1Char('\n')))
       if (cells.horizontalAdvance(text) + 6 > header->sectionSize(c))
         return QStringLiteral("value '%1' in row %2 is wider than column %3").arg(text).arg(r).arg(c);
     }
   // The row heads too.
   QHeaderView* rows = table->verticalHeader();
   for (int r = 0; r < table->rowCount(); ++r) {
-    const QString head = table->verticalHeaderItem(r)->text();
+    for (const QString& head : table->verticalHeaderItem(r)->text().split(QLatin1Char('\n')))
     if (QFontMetrics(rows->font()).horizontalAdvance(head) + 8 > rows->width())
       return QStringLiteral("row head '%1' is wider than its header (%2 px)").arg(head).arg(rows->width());
   }
@@ -190,6 +194,19 @@ class WindowTextTest : public QObject {
 
   void metricsTableShowsEveryColumnWithThreeControllers() { threeControllersTable(QStringLiteral("en")); }
   void metricsTableShowsEveryColumnWithThreeControllersInHungarian() { threeControllersTable(QStringLiteral("hu")); }
+  void metricsTableShowsEveryColumnOfTwins() {
+    for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
+      QVERIFY(setLanguage(language));
+      auto w = test::makeWindow(QSize(1280, 800));
+      w->setControllers(parseControllerList("adaptive,nonadaptive"));
+      QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
+      QVERIFY(test::waitForFinishedRun(*w));
+      QTest::qWait(50);
+      const QString problem = metricsTableProblem(*w, true);
+      QVERIFY2(problem.isEmpty(), qPrintable(language + ": " + problem));
+    }
+    QVERIFY(setLanguage(QStringLiteral("en")));
+  }
 
   // paper-L10-adaptive diverges (buffer norm ≥ R): in Hungarian the banner, the metrics
   // table's tooltip and an exported figure's status line say so in Hungarian.
