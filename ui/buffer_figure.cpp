@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <QApplication>
 #include <QCoreApplication>
 #include <QFontInfo>
+#include <QHash>
 #include <qcustomplot.h>
 
 #include "core/plant_kinds.h"
@@ -138,9 +140,35 @@ QString drawPlane(Plane& p, const RotationPlane& r, double lambdaA) {
 QString bufferFigureTitle() { return BufferFigure::tr("Buffers of the controller"); }
 
 namespace {
-void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale);
+// The widths, in pixels, that the texts of the side (by object name) break at words to fit.
+using TextRooms = QHash<QString, int>;
+void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale,
+              const TextRooms& rooms = {});
+
+// Each line of `text` broken at words into lines of at most rooms[name] pixels (no room: as it is).
+QString fitted(const QString& text, const QFont& font, const TextRooms& rooms, const QString& name) {
+  const int room = rooms.value(name, 0);
+  if (room <= 0) return text;
+  QStringList lines = text.split(QLatin1Char('\n'));
+  for (QString& l : lines) l = wrapAtWords(l, font, room, 6);
+  return lines.join(QLatin1Char('\n'));
+}
+
+// The width a text element needs for its text on one line per line, margins included.
+int neededWidth(const QCPTextElement& t) {
+  const QFontMetrics fm(t.font());
+  return fm.boundingRect(QRect(), Qt::TextDontClip | t.textFlags(), t.text()).width() + t.margins().left() +
+         t.margins().right();
+}
 
 // How much wider than its place the widest text is (1: every text fits), after a layout.
+// The width the buffers' x axis label needs, and the axis' length.
+std::pair<int, int> xLabelNeedAndRoom(const QCustomPlot& plot) {
+  if (!plot.xAxis || plot.xAxis->label().isEmpty()) return {0, 0};
+  const QFontMetrics fm(plot.xAxis->labelFont());
+  return {fm.boundingRect(QRect(), Qt::TextDontClip, plot.xAxis->label()).width(), plot.xAxis->axisRect()->width()};
+}
+
 double overflow(QCustomPlot& plot) {
   plot.plotLayout()->setOuterRect(plot.viewport());
   plot.plotLayout()->update(QCPLayoutElement::upPreparation);
@@ -150,28 +178,60 @@ double overflow(QCustomPlot& plot) {
   for (QCPLayoutElement* e : plot.plotLayout()->elements(true)) {
     auto* t = qobject_cast<QCPTextElement*>(e);
     if (!t || t->text().isEmpty() || t->outerRect().width() <= 0) continue;
-    const QFontMetrics fm(t->font());
-    const int need = fm.boundingRect(QRect(), Qt::TextDontClip | t->textFlags(), t->text()).width() +
-                     t->margins().left() + t->margins().right();
-    worst = std::max(worst, static_cast<double>(need) / t->outerRect().width());
+    worst = std::max(worst, static_cast<double>(neededWidth(*t)) / t->outerRect().width());
   }
+  const auto [need, room] = xLabelNeedAndRoom(plot);
+  if (room > 0) worst = std::max(worst, static_cast<double>(need) / room);
   return worst;
+}
+
+// Breaks at words every text wider than its place (rooms: the widths); false when none can
+// (each is a single word too wide, or already broken at that width).
+bool breakWideTexts(QCustomPlot& plot, TextRooms& rooms) {
+  bool wrapped = false;
+  const auto narrower = [&](const QString& name, int room) {
+    if (room <= 40 || room >= rooms.value(name, std::numeric_limits<int>::max())) return;
+    rooms[name] = room;
+    wrapped = true;
+  };
+  for (QCPLayoutElement* e : plot.plotLayout()->elements(true)) {
+    auto* t = qobject_cast<QCPTextElement*>(e);
+    if (t && !t->objectName().isEmpty() && t->outerRect().width() > 0 && neededWidth(*t) > t->outerRect().width())
+      narrower(t->objectName(), t->outerRect().width() - t->margins().left() - t->margins().right());
+  }
+  const auto [need, room] = xLabelNeedAndRoom(plot);
+  if (need > room) narrower(QStringLiteral("xLabel"), room);
+  return wrapped;
 }
 }  // namespace
 
-// A large scale (presentation mode) in a narrow place: the text shrinks until it fits.
+// A narrow place (a narrowed dock, Hungarian words, presentation mode's larger text): the
+// text first shrinks, to 80 % of its size at most; a text still wider than its place then
+// breaks at words; what still does not fit (a word wider than its place) shrinks further,
+// to 60 %.
 void drawBufferFigure(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale) {
-  drawOnce(plot, in, penWidth, fontScale);
-  for (int i = 0; i < 4; ++i) {
+  const double gentle = 0.8 * fontScale;
+  TextRooms rooms;
+  drawOnce(plot, in, penWidth, fontScale, rooms);
+  for (int i = 0; i < 10; ++i) {
     const double over = overflow(plot);
-    if (over <= 1.0 || fontScale <= 0.6) break;
-    fontScale = std::max(0.6, fontScale / over * 0.97);
-    drawOnce(plot, in, penWidth, fontScale);
+    if (over <= 1.0) break;
+    if (fontScale > gentle + 1e-9) {
+      fontScale = std::max(gentle, fontScale / over * 0.97);
+    } else if (breakWideTexts(plot, rooms)) {
+      drawOnce(plot, in, penWidth, fontScale, rooms);
+      continue;
+    } else {
+      if (fontScale <= 0.6) break;
+      fontScale = std::max(0.6, fontScale / over * 0.97);
+      rooms.clear();  // (the smaller text may need no breaks)
+    }
+    drawOnce(plot, in, penWidth, fontScale, rooms);
   }
 }
 
 namespace {
-void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale) {
+void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, double fontScale, const TextRooms& rooms) {
   plot.clearPlottables();
   plot.clearItems();
   plot.setLocale(QLocale::c());
@@ -247,7 +307,8 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   plot.yAxis2->setTickLabels(false);
   plot.xAxis2->grid()->setVisible(false);
   plot.yAxis2->grid()->setVisible(false);
-  plot.xAxis->setLabel(BufferFigure::tr("buffer index j (1 oldest … L newest)"));
+  plot.xAxis->setLabel(fitted(BufferFigure::tr("buffer index j (1 oldest … L newest)"), font(11), rooms,
+                              QStringLiteral("xLabel")));
   plot.yAxis->setLabel(BufferFigure::tr("position (%1)").arg(posUnit));
 
   // Wide: the buffers | a column of the values and the plane. Tall: all in one column.
@@ -366,23 +427,28 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
     }
   }
   // The side, top to bottom: values, the plane's title, the plane (or why there is none), its note.
-  auto* values = new QCPTextElement(&plot, lines.join(QLatin1Char('\n')), font(10));
+  auto* values = new QCPTextElement(&plot, fitted(lines.join(QLatin1Char('\n')), font(10), rooms, QStringLiteral("values")), font(10));
+  values->setObjectName(QStringLiteral("values"));
   values->setTextFlags(Qt::AlignLeft | Qt::AlignVCenter);
   values->setMargins(QMargins(10, 4, 10, 4));
   int at = 0;
   side->addElement(at++, 0, values);
   QList<double> sideStretch{0.001};
   if (planeRect_) {
-    auto* heading = new QCPTextElement(&plot, planeTitle, font(10, true));
+    auto* heading = new QCPTextElement(&plot, fitted(planeTitle, font(10, true), rooms, QStringLiteral("planeTitle")),
+                                       font(10, true));
+    heading->setObjectName(QStringLiteral("planeTitle"));
     heading->setMargins(QMargins(6, 4, 6, 0));
     side->addElement(at++, 0, heading);
     side->addElement(at++, 0, planeRect_);
-    auto* note = new QCPTextElement(&plot, planeNote, font(9));
+    auto* note = new QCPTextElement(&plot, fitted(planeNote, font(9), rooms, QStringLiteral("planeNote")), font(9));
+    note->setObjectName(QStringLiteral("planeNote"));
     note->setMargins(QMargins(6, 0, 6, 4));
     side->addElement(at++, 0, note);
     sideStretch << 0.001 << 1.0 << 0.001;
   } else if (!message.isEmpty()) {
-    auto* m = new QCPTextElement(&plot, message, font(10, true));
+    auto* m = new QCPTextElement(&plot, fitted(message, font(10, true), rooms, QStringLiteral("message")), font(10, true));
+    m->setObjectName(QStringLiteral("message"));
     m->setTextColor(QColor(90, 90, 90));
     side->addElement(at++, 0, m);
     sideStretch << 0.001;

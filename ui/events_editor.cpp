@@ -10,10 +10,12 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "core/keys.h"
 #include "core/rules.h"
+#include "ui/icons.h"
 #include "ui/language.h"
 
 namespace fpi::ui {
@@ -57,27 +59,37 @@ EventsEditor::EventsEditor(QWidget* parent) : QWidget(parent) {
     }
   });
 
+  // Icons with their words in tooltips: three push buttons with Hungarian texts would be
+  // wider than a narrow dock.
   auto* buttons = new QHBoxLayout;
-  auto* add = new QPushButton(tr("Add…"), this);
-  add->setObjectName(QStringLiteral("addEvent"));
-  edit_ = new QPushButton(tr("Edit…"), this);
-  edit_->setObjectName(QStringLiteral("editEvent"));
-  remove_ = new QPushButton(tr("Remove"), this);
-  remove_->setObjectName(QStringLiteral("removeEvent"));
+  buttons->setSpacing(4);
+  const auto button = [this](const char* icon, const QString& text, const char* name) {
+    auto* b = new QToolButton(this);
+    b->setIcon(programIcon(icon));
+    b->setText(text);
+    b->setToolTip(text);
+    b->setAccessibleName(text);
+    b->setObjectName(QLatin1String(name));
+    b->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    return b;
+  };
+  auto* add = button("add", tr("Add…"), "addEvent");
+  edit_ = button("edit", tr("Edit…"), "editEvent");
+  remove_ = button("remove", tr("Remove"), "removeEvent");
   buttons->addWidget(add);
   buttons->addWidget(edit_);
   buttons->addWidget(remove_);
   buttons->addStretch(1);
   layout->addLayout(buttons);
-  connect(add, &QPushButton::clicked, this, [this] {
+  connect(add, &QToolButton::clicked, this, [this] {
     Event e;
     e.t_s = 1.0;
     if (editInDialog(e)) addEvent(e);
   });
-  connect(edit_, &QPushButton::clicked, this, [this] {
+  connect(edit_, &QToolButton::clicked, this, [this] {
     if (table_->currentRow() >= 0) emit table_->cellDoubleClicked(table_->currentRow(), 0);
   });
-  connect(remove_, &QPushButton::clicked, this, [this] {
+  connect(remove_, &QToolButton::clicked, this, [this] {
     if (table_->currentRow() >= 0) removeEvent(table_->currentRow());
   });
   refresh();

@@ -10,7 +10,7 @@
 
 #include "core/scenario.h"
 
-class QPushButton;
+class QToolButton;
 class QTableWidget;
 
 namespace fpi::ui {
@@ -42,8 +42,8 @@ class EventsEditor : public QWidget {
   Scenario scenario_;
   std::vector<Event> events_;
   QTableWidget* table_;
-  QPushButton* edit_;
-  QPushButton* remove_;
+  QToolButton* edit_;
+  QToolButton* remove_;
 };
 
 }  // namespace fpi::ui

@@ -116,6 +116,7 @@ fpi_add_qt_test_cases(fpi_window_text_tests ui.windowText 60
     metricsTableShowsEveryColumnWithThreeControllers
     metricsTableShowsEveryColumnWithThreeControllersInHungarian
     metricsTableShowsEveryColumnOfTwins
+    sideDocksCutNothing
     divergenceIsToldInTheChosenLanguage)
 # The committed translations/fpilab_hu.ts: complete, and up to date with the sources
 # (lupdate over them adds nothing unfinished and drops nothing; core_strings.cpp is what

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include <QAction>
+#include <QScrollArea>
 #include <QApplication>
 #include <QDir>
 #include <QHeaderView>
@@ -25,6 +26,7 @@
 
 #include "core/comparison.h"
 #include "core/presets.h"
+#include "ui/buffer_view.h"
 #include "ui/figures.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
@@ -194,6 +196,44 @@ class WindowTextTest : public QObject {
 
   void metricsTableShowsEveryColumnWithThreeControllers() { threeControllersTable(QStringLiteral("en")); }
   void metricsTableShowsEveryColumnWithThreeControllersInHungarian() { threeControllersTable(QStringLiteral("hu")); }
+  // At 1280 × 800 with three controllers, in either language, the side docks cut nothing:
+  // the parameter panel's editors are as wide as its viewport at most (no sideways
+  // scrolling), and every text of the buffer view, its x axis label too, has the room it
+  // needs (it breaks at words rather than run off the dock).
+  void sideDocksCutNothing() {
+    for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
+      QVERIFY(setLanguage(language));
+      auto w = test::makeWindow(QSize(1280, 800));
+      w->setControllers(parseControllerList("nonadaptive,abstract-rotation,rfpt"));
+      QVERIFY(w->setScenario(presetScenario("beyond-kick")));
+      QVERIFY(test::waitForFinishedRun(*w));
+      QTest::qWait(50);
+      auto* scroll = w->findChild<QScrollArea*>(QStringLiteral("parameterScroll"));
+      QVERIFY(scroll && scroll->widget());
+      QVERIFY2(scroll->widget()->minimumSizeHint().width() <= scroll->viewport()->width(),
+               qPrintable(QStringLiteral("%1: the parameters need %2 px of a viewport of %3")
+                              .arg(language)
+                              .arg(scroll->widget()->minimumSizeHint().width())
+                              .arg(scroll->viewport()->width())));
+      QCustomPlot* plot = w->bufferView()->plot();
+      plot->replot(QCustomPlot::rpImmediateRefresh);
+      for (auto* e : plot->findChildren<QCPTextElement*>()) {
+        if (e->text().isEmpty()) continue;
+        const QSize need =
+            QFontMetrics(e->font()).boundingRect(0, 0, 0, 0, Qt::TextDontClip | e->textFlags(), e->text()).size();
+        QVERIFY2(e->rect().width() >= need.width() - 1 && plot->rect().contains(e->outerRect()),
+                 qPrintable(QStringLiteral("%1: '%2' needs %3 px, has %4").arg(language, e->text()).arg(need.width()).arg(e->rect().width())));
+      }
+      const int labelNeed = QFontMetrics(plot->xAxis->labelFont())
+                                .boundingRect(0, 0, 0, 0, Qt::TextDontClip, plot->xAxis->label()).width();
+      QVERIFY2(labelNeed <= plot->xAxis->axisRect()->width(),
+               qPrintable(QStringLiteral("%1: '%2' needs %3 px of an axis of %4")
+                              .arg(language, plot->xAxis->label()).arg(labelNeed).arg(plot->xAxis->axisRect()->width())));
+      test::saveIfAsked(*w, QStringLiteral("side-docks-") + language);
+    }
+    QVERIFY(setLanguage(QStringLiteral("en")));
+  }
+
   void metricsTableShowsEveryColumnOfTwins() {
     for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
       QVERIFY(setLanguage(language));
