@@ -67,5 +67,9 @@ if(FPI_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
+# Precompiled headers for the Qt and test targets (cmake/PrecompiledHeaders.cmake).
+include(cmake/PrecompiledHeaders.cmake)
+fpi_precompiled_headers()
+
 # Desktop entry, icons, AppStream metainfo, manual page and the Debian package (CPack).
 include(cmake/Packaging.cmake)
