@@ -2,20 +2,23 @@
 # line and the tests. Every translation unit there that includes qcustomplot.h reads all of
 # QtWidgets, QtGui, QtCore and QtPrintSupport (qcustomplot.h includes the module headers),
 # and each test file reads GoogleTest or Qt Test: parsed once per group of targets instead
-# of once per file, the build takes about half the CPU time (README, Tests).
+# of once per file (README, Tests, for the figures).
 #
 # The core (fpi_core) gets none: its compile flags and its sources stay exactly as they
 # are, so every run keeps its bits. A precompiled header changes no compile option of the
 # targets that use it: GCC only reads the parsed headers instead of their text, and with
 # -Winvalid-pch (which CMake adds) says so when a header could not be used.
 #
-# One header per group, shared with REUSE_FROM where the compile flags match (GCC takes a
-# precompiled header only under the same predefined macros, e.g. __PIC__ and QT_*_LIB):
-#   Qt libraries and fpisim           host fpi_figures
-#   Qt Test programs (ui.window.*)    host fpi_gui_tests
-#   GoogleTest programs with Qt       host fpi_figures_tests
-#   GoogleTest programs of the core   host fpi_core_tests (no Qt, no -fPIC)
-# Called at the end of the top-level CMakeLists.txt, when every target exists.
+# GCC takes a precompiled header only where every macro that was defined when it was made
+# is defined the same way (e.g. QT_SVG_LIB, which only some targets have). So each group's
+# header is made by a small target of its own (fpi_pch_*) that links only what every user
+# of the group links, and the users take it with REUSE_FROM:
+#   fpi_pch_qt        Qt Core/Gui/Widgets/PrintSupport, QCustomPlot, Eigen: the ui/ and app/ libraries, fpisim
+#   fpi_pch_qt_test   the same and Qt Test: the window tests (ui.window.*, ui.language.*)
+#   fpi_pch_qt_gtest  the same and GoogleTest: the figure, animation and app unit tests
+#   fpi_core_tests    GoogleTest, Eigen, nlohmann-json: its own (no Qt, no -fPIC)
+# Called at the end of the top-level CMakeLists.txt, when every target exists. A test of
+# the command line (fpi_cli_tests, Qt Core and Gui only) has none.
 
 option(FPI_PRECOMPILED_HEADERS "Precompiled headers for Qt, QCustomPlot and the test frameworks (not for the core)" ON)
 
@@ -23,14 +26,20 @@ set(FPI_PCH_STD <algorithm> <array> <atomic> <cmath> <cstdint> <cstdio> <filesys
   <limits> <memory> <optional> <string> <string_view> <vector>)
 set(FPI_PCH_QT ${FPI_PCH_STD} <Eigen/Core> <qcustomplot.h>)
 
-# host: the target that compiles the header; users: targets that reuse it (where they exist).
-function(fpi_precompile host)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;USERS")
-  if(NOT TARGET ${host})
-    return()
+# A target that only makes the precompiled header: one empty source, the given links.
+function(fpi_pch_host name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;LINK")
+  set(src "${PROJECT_BINARY_DIR}/pch/${name}.cpp")
+  if(NOT EXISTS "${src}")
+    file(WRITE "${src}" "// makes the precompiled header of ${name} (cmake/PrecompiledHeaders.cmake)\n")
   endif()
-  target_precompile_headers(${host} PRIVATE ${arg_HEADERS})
-  foreach(user IN LISTS arg_USERS)
+  add_library(${name} OBJECT "${src}")
+  target_link_libraries(${name} PRIVATE ${arg_LINK})
+  target_precompile_headers(${name} PRIVATE ${arg_HEADERS})
+endfunction()
+
+function(fpi_pch_reuse host)
+  foreach(user IN LISTS ARGN)
     if(TARGET ${user})
       target_precompile_headers(${user} REUSE_FROM ${host})
     endif()
@@ -41,15 +50,22 @@ function(fpi_precompiled_headers)
   if(NOT FPI_PRECOMPILED_HEADERS)
     return()
   endif()
-  fpi_precompile(fpi_figures HEADERS ${FPI_PCH_QT}
-    USERS fpi_animation fpi_gui fpi_app fpisim)
-  set(qt_test_programs fpi_language_tests fpi_gui_animation_tests)
-  foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view)
-    list(APPEND qt_test_programs fpi_gui_${exe}_tests)
-  endforeach()
-  fpi_precompile(fpi_gui_tests HEADERS ${FPI_PCH_QT} <QtTest/QtTest>
-    USERS ${qt_test_programs})
-  fpi_precompile(fpi_figures_tests HEADERS ${FPI_PCH_QT} <gtest/gtest.h>
-    USERS fpi_sweep_figure_tests fpi_animation_tests fpi_app_tests fpi_cli_tests)
-  fpi_precompile(fpi_core_tests HEADERS ${FPI_PCH_STD} <Eigen/Core> <gtest/gtest.h> <nlohmann/json.hpp>)
+  if(TARGET fpi_figures)
+    set(qt Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Eigen3::Eigen)
+    fpi_pch_host(fpi_pch_qt HEADERS ${FPI_PCH_QT} LINK ${qt})
+    fpi_pch_reuse(fpi_pch_qt fpi_figures fpi_animation fpi_gui fpi_app fpisim)
+  endif()
+  if(TARGET fpi_gui_tests)
+    fpi_pch_host(fpi_pch_qt_test HEADERS ${FPI_PCH_QT} <QtTest/QtTest> LINK ${qt} Qt6::Test)
+    set(users fpi_gui_tests fpi_language_tests fpi_gui_animation_tests)
+    foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view)
+      list(APPEND users fpi_gui_${exe}_tests)
+    endforeach()
+    fpi_pch_reuse(fpi_pch_qt_test ${users})
+    fpi_pch_host(fpi_pch_qt_gtest HEADERS ${FPI_PCH_QT} <gtest/gtest.h> LINK ${qt} GTest::gtest)
+    fpi_pch_reuse(fpi_pch_qt_gtest fpi_figures_tests fpi_sweep_figure_tests fpi_animation_tests fpi_app_tests)
+  endif()
+  if(TARGET fpi_core_tests)
+    target_precompile_headers(fpi_core_tests PRIVATE ${FPI_PCH_STD} <Eigen/Core> <gtest/gtest.h> <nlohmann/json.hpp>)
+  endif()
 endfunction()
