@@ -56,6 +56,7 @@ function(fpi_precompiled_headers)
     fpi_pch_reuse(fpi_pch_qt fpi_figures fpi_animation fpi_gui fpi_app fpisim)
   endif()
   if(TARGET fpi_gui_tests)
+    find_package(GTest REQUIRED)  # its targets are local to tests/, where it is found first
     fpi_pch_host(fpi_pch_qt_test HEADERS ${FPI_PCH_QT} <QtTest/QtTest> LINK ${qt} Qt6::Test)
     set(users fpi_gui_tests fpi_language_tests fpi_gui_animation_tests)
     foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view)
