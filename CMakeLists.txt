@@ -43,6 +43,8 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+include(cmake/PrecompiledHeaders.cmake)  # (its functions; called when the targets exist)
+
 add_subdirectory(core)
 if(FPI_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test LinguistTools)
@@ -68,7 +70,6 @@ if(FPI_BUILD_FUZZERS)
 endif()
 
 # Precompiled headers for the Qt and test targets (cmake/PrecompiledHeaders.cmake).
-include(cmake/PrecompiledHeaders.cmake)
 fpi_precompiled_headers()
 
 # Desktop entry, icons, AppStream metainfo, manual page and the Debian package (CPack).

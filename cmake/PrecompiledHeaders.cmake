@@ -17,8 +17,9 @@
 #   fpi_pch_qt_test   the same and Qt Test: the window tests (ui.window.*, ui.language.*)
 #   fpi_pch_qt_gtest  the same and GoogleTest: the figure, animation and app unit tests
 #   fpi_core_tests    GoogleTest, Eigen, nlohmann-json: its own (no Qt, no -fPIC)
-# Called at the end of the top-level CMakeLists.txt, when every target exists. A test of
-# the command line (fpi_cli_tests, Qt Core and Gui only) has none.
+#   fpi_cli_tests     GoogleTest, nlohmann-json, Qt Core: its own
+# Called at the end of the top-level CMakeLists.txt, when every target exists. The window
+# text tests (they link Qt Svg too) have none.
 
 option(FPI_PRECOMPILED_HEADERS "Precompiled headers for Qt, QCustomPlot and the test frameworks (not for the core)" ON)
 
@@ -46,6 +47,22 @@ function(fpi_pch_reuse host)
   endforeach()
 endfunction()
 
+# The window tests' header, made in tests/ui (called at the end of its CMakeLists.txt): Qt
+# Test defines QT_TESTCASE_BUILDDIR as the binary directory of each target, and a header
+# made elsewhere would differ in it (clang refuses it; GCC silently parses the text).
+function(fpi_precompiled_headers_qt_test)
+  if(NOT FPI_PRECOMPILED_HEADERS OR NOT TARGET fpi_gui_tests)
+    return()
+  endif()
+  set(qt Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Eigen3::Eigen)
+  fpi_pch_host(fpi_pch_qt_test HEADERS ${FPI_PCH_QT} <QtTest/QtTest> LINK ${qt} Qt6::Test)
+  set(users fpi_gui_tests fpi_language_tests fpi_gui_animation_tests fpi_screenshot_tests)
+  foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view lectern)
+    list(APPEND users fpi_gui_${exe}_tests)
+  endforeach()
+  fpi_pch_reuse(fpi_pch_qt_test ${users})
+endfunction()
+
 function(fpi_precompiled_headers)
   if(NOT FPI_PRECOMPILED_HEADERS)
     return()
@@ -57,16 +74,14 @@ function(fpi_precompiled_headers)
   endif()
   if(TARGET fpi_gui_tests)
     find_package(GTest REQUIRED)  # its targets are local to tests/, where it is found first
-    fpi_pch_host(fpi_pch_qt_test HEADERS ${FPI_PCH_QT} <QtTest/QtTest> LINK ${qt} Qt6::Test)
-    set(users fpi_gui_tests fpi_language_tests fpi_gui_animation_tests)
-    foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view)
-      list(APPEND users fpi_gui_${exe}_tests)
-    endforeach()
-    fpi_pch_reuse(fpi_pch_qt_test ${users})
+    set(qt Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Eigen3::Eigen)
     fpi_pch_host(fpi_pch_qt_gtest HEADERS ${FPI_PCH_QT} <gtest/gtest.h> LINK ${qt} GTest::gtest)
     fpi_pch_reuse(fpi_pch_qt_gtest fpi_figures_tests fpi_sweep_figure_tests fpi_animation_tests fpi_app_tests)
   endif()
   if(TARGET fpi_core_tests)
     target_precompile_headers(fpi_core_tests PRIVATE ${FPI_PCH_STD} <Eigen/Core> <gtest/gtest.h> <nlohmann/json.hpp>)
+  endif()
+  if(TARGET fpi_cli_tests)  # its six files: GoogleTest, nlohmann-json, Qt Core
+    target_precompile_headers(fpi_cli_tests PRIVATE ${FPI_PCH_STD} <gtest/gtest.h> <nlohmann/json.hpp> <QString>)
   endif()
 endfunction()

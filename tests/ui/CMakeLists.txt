@@ -204,3 +204,6 @@ add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES
   TIMEOUT 300 LABELS "ui;threads;stress" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
 # ---- end of the map, determinism and stress tests -----------------------------------
+
+# The window tests' precompiled header, made here (cmake/PrecompiledHeaders.cmake).
+fpi_precompiled_headers_qt_test()
