@@ -76,6 +76,9 @@ function(fpi_precompiled_headers)
     find_package(GTest REQUIRED)  # its targets are local to tests/, where it is found first
     set(qt Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 Eigen3::Eigen)
     fpi_pch_host(fpi_pch_qt_gtest HEADERS ${FPI_PCH_QT} <gtest/gtest.h> LINK ${qt} GTest::gtest)
+    if(FPI_TESTS_O0)  # made here, used by tests compiled at -O0: the same __OPTIMIZE__
+      target_compile_options(fpi_pch_qt_gtest PRIVATE -O0)
+    endif()
     fpi_pch_reuse(fpi_pch_qt_gtest fpi_figures_tests fpi_sweep_figure_tests fpi_animation_tests fpi_app_tests)
   endif()
   if(TARGET fpi_core_tests)

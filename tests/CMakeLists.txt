@@ -1,6 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The sanitizer builds (presets asan, tsan) compile the tests' own code without
+# optimisation: the code under test (core/, ui/, app/ and fpisim) keeps the preset's -O1,
+# while the test programs, mostly GoogleTest and Qt Test macros, compile about three times
+# faster (tests/cli/test_cli.cpp under ASan + UBSan with clang: 78 s at -O1, 23 s at -O0).
+option(FPI_TESTS_O0 "Compile the test programs at -O0 (the sanitizer builds)" OFF)
+if(FPI_TESTS_O0)
+  add_compile_options(-O0)
+endif()
+
 set(FPI_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(fpi_core_tests
