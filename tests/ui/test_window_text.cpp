@@ -6,6 +6,7 @@
 #include "gui_test_support.h"
 
 #include <functional>
+#include <memory>
 
 #include <QAction>
 #include <QScrollArea>
@@ -141,6 +142,16 @@ QString metricsTableProblem(MainWindow& w, bool twins = false) {
   return {};
 }
 
+// A window at a projector's 1280 × 800 after a finished run of `preset` with `controllers`
+// (null when the run did not finish), laid out after its last values.
+std::unique_ptr<MainWindow> finishedWindow(const char* controllers, const char* preset) {
+  auto w = test::makeWindow(QSize(1280, 800));
+  w->setControllers(parseControllerList(controllers));
+  if (!w->setScenario(presetScenario(preset)) || !test::waitForFinishedRun(*w)) return nullptr;
+  QTest::qWait(50);
+  return w;
+}
+
 }  // namespace
 
 class WindowTextTest : public QObject {
@@ -203,11 +214,8 @@ class WindowTextTest : public QObject {
   void sideDocksCutNothing() {
     for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
       QVERIFY(setLanguage(language));
-      auto w = test::makeWindow(QSize(1280, 800));
-      w->setControllers(parseControllerList("nonadaptive,abstract-rotation,rfpt"));
-      QVERIFY(w->setScenario(presetScenario("beyond-kick")));
-      QVERIFY(test::waitForFinishedRun(*w));
-      QTest::qWait(50);
+      auto w = finishedWindow("nonadaptive,abstract-rotation,rfpt", "beyond-kick");
+      QVERIFY(w);
       auto* scroll = w->findChild<QScrollArea*>(QStringLiteral("parameterScroll"));
       QVERIFY(scroll && scroll->widget());
       QVERIFY2(scroll->widget()->minimumSizeHint().width() <= scroll->viewport()->width(),
@@ -237,11 +245,8 @@ class WindowTextTest : public QObject {
   void metricsTableShowsEveryColumnOfTwins() {
     for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
       QVERIFY(setLanguage(language));
-      auto w = test::makeWindow(QSize(1280, 800));
-      w->setControllers(parseControllerList("adaptive,nonadaptive"));
-      QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
-      QVERIFY(test::waitForFinishedRun(*w));
-      QTest::qWait(50);
+      auto w = finishedWindow("adaptive,nonadaptive", "paper-L5-noise-adaptive");
+      QVERIFY(w);
       const QString problem = metricsTableProblem(*w, true);
       QVERIFY2(problem.isEmpty(), qPrintable(language + ": " + problem));
     }
@@ -296,11 +301,8 @@ class WindowTextTest : public QObject {
   void threeControllersTable(const QString& language) {
     QVERIFY(setLanguage(language));
     {
-      auto w = test::makeWindow(QSize(1280, 800));
-      w->setControllers(parseControllerList("nonadaptive,abstract-rotation,rfpt"));
-      QVERIFY(w->setScenario(presetScenario("beyond-kick")));
-      QVERIFY(test::waitForFinishedRun(*w));
-      QTest::qWait(50);  // the layout after the last values
+      auto w = finishedWindow("nonadaptive,abstract-rotation,rfpt", "beyond-kick");
+      QVERIFY(w);
       const QString problem = metricsTableProblem(*w);
       QVERIFY2(problem.isEmpty(), qPrintable(language + ": " + problem));
       test::saveIfAsked(*w, QStringLiteral("metrics-three-") + language);
