@@ -56,7 +56,8 @@ auto withPlantKind(int index, KindList<Kinds...>, F&& f) {
   using Result = decltype(f.template operator()<VanDerPol>());
   Result r{};
   int k = 0;
-  ((k++ == index ? (r = f.template operator()<Kinds>(), true) : false) || ...);
+  // The fold stops at the first kind whose turn it is; the cast says its value is not needed.
+  static_cast<void>(((k++ == index ? (r = f.template operator()<Kinds>(), true) : false) || ...));
   return r;
 }
 

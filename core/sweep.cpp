@@ -46,11 +46,24 @@ double parseNumber(const std::string& key, const std::string& text, const char* 
   return v;
 }
 
+// The exponent written after the 'e' at `e` (0 without one), limited to ±100000: a finite
+// number that parsed has a larger one only when it is 0 ("0e-99999999999"), and beyond that
+// the places it implies change nothing but the time spent on them.
+int exponentOf(const std::string& text, std::size_t e) {
+  if (e == std::string::npos) return 0;
+  const char* first = text.data() + e + 1;
+  if (first != text.data() + text.size() && *first == '+') ++first;
+  long long exponent = 0;
+  const auto res = std::from_chars(first, text.data() + text.size(), exponent);
+  if (res.ec == std::errc::result_out_of_range) exponent = *first == '-' ? -100'000 : 100'000;
+  return static_cast<int>(std::clamp(exponent, -100'000LL, 100'000LL));
+}
+
 // The decimal places a number is written with: "0.30" has 2, "1e-3" 3, "2.5e1" 0.
 int decimalPlaces(const std::string& text) {
   const auto e = text.find_first_of("eE");
   const std::string mantissa = text.substr(0, e);
-  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
+  const int exponent = exponentOf(text, e);
   const auto dot = mantissa.find('.');
   const int fraction = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
   return std::max(0, fraction - exponent);
@@ -64,7 +77,7 @@ constexpr Wide kWideLimit = 100'000'000'000'000'000LL;  // 1e17: START + k·STEP
 std::optional<Wide> scaledInteger(const std::string& text, int places) {
   const auto e = text.find_first_of("eE");
   const std::string mantissa = text.substr(0, e);
-  int shift = places + (e == std::string::npos ? 0 : std::stoi(text.substr(e + 1)));
+  int shift = places + exponentOf(text, e);
   Wide value = 0;
   bool negative = false;
   for (char ch : mantissa) {
@@ -85,20 +98,32 @@ std::optional<Wide> scaledInteger(const std::string& text, int places) {
   return negative ? -value : value;
 }
 
-// The double nearest to scaled / 10^places, read from its decimal text.
+// The double nearest to scaled / 10^places, read from its decimal text. Once per swept
+// value (up to 10⁶ of them): digits written once into a buffer, no string grown at its front.
 double fromScaled(Wide scaled, int places) {
+  char digits[24];  // |scaled| ≤ 1e17: at most 18 digits
   const bool negative = scaled < 0;
-  if (negative) scaled = -scaled;
-  std::string digits;
-  do {
-    digits.insert(digits.begin(), static_cast<char>('0' + static_cast<int>(scaled % 10)));
-    scaled /= 10;
-  } while (scaled != 0);
-  if (static_cast<int>(digits.size()) <= places) digits.insert(0, places + 1 - digits.size(), '0');
-  if (places > 0) digits.insert(digits.size() - places, 1, '.');
-  if (negative) digits.insert(digits.begin(), '-');
+  const auto written = std::to_chars(digits, digits + sizeof digits, negative ? -scaled : scaled);
+  const int count = static_cast<int>(written.ptr - digits);
+  // sign, leading zeros (so that there is a digit before the point), the point, the digits
+  std::string text;
+  text.reserve(static_cast<std::size_t>(std::max(count, places + 1) + 2));
+  if (negative) text += '-';
+  const int whole = count - places;  // digits before the point (≤ 0: "0." and zeros)
+  if (whole <= 0) {
+    text += '0';
+    if (places > 0) text += '.';
+    text.append(static_cast<std::size_t>(-whole), '0');
+    text.append(digits, static_cast<std::size_t>(count));
+  } else {
+    text.append(digits, static_cast<std::size_t>(whole));
+    if (places > 0) {
+      text += '.';
+      text.append(digits + whole, static_cast<std::size_t>(places));
+    }
+  }
   double v = 0;
-  std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  std::from_chars(text.data(), text.data() + text.size(), v);
   return v;
 }
 
@@ -133,6 +158,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     const int places = std::max({decimalPlaces(texts[0]), decimalPlaces(texts[1]), decimalPlaces(texts[2])});
     const auto startI = scaledInteger(texts[0], places), stopI = scaledInteger(texts[1], places),
                stepI = scaledInteger(texts[2], places);
+    axis.values.reserve(static_cast<std::size_t>(count) + 1);
     if (startI && stopI && stepI && *stepI != 0) {
       const Wide stepAbs = *stepI < 0 ? -*stepI : *stepI;
       for (Wide v = *startI;; v += *stepI) {

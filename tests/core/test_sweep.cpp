@@ -55,6 +55,24 @@ TEST(Sweep, RangesAreTheDecimalsTyped) {
   EXPECT_EQ(parseSweepAxis("controller.R=1e300:3e300:1e300").values.size(), 3u);
 }
 
+// A zero may carry any exponent: "0e99999999999" is 0, not a failure to read the exponent, and
+// values below one are read with their leading zeros. Each value is shown as the shortest text
+// that reads back to it (README, --sweep): "5e-04" is shorter than "0.0005", "1e+06" than "1000000".
+TEST(Sweep, ZerosWithHugeExponentsAndSmallValuesAreNumbersLikeAnyOther) {
+  EXPECT_EQ(parseSweepAxis("controller.R=0e99999999999:2:1").values, (std::vector<std::string>{"0", "1", "2"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=0e-99999999999:2:1").values, (std::vector<std::string>{"0", "1", "2"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=0E+2147483648:1:0.5").values, (std::vector<std::string>{"0", "0.5", "1"}));
+  EXPECT_EQ(parseSweepAxis("noise_amplitude=0.0005:0.0015:0.0005").values,
+            (std::vector<std::string>{"5e-04", "0.001", "0.0015"}));
+  EXPECT_EQ(parseSweepAxis("controller.lambda_a=-0.002:0:0.001").values, (std::vector<std::string>{"-0.002", "-0.001", "0"}));
+  EXPECT_EQ(parseSweepAxis("controller.R=-12.5:-10:1.25").values, (std::vector<std::string>{"-12.5", "-11.25", "-10"}));
+  // The largest range there is: 10⁶ values, the last one exactly STOP.
+  const auto million = parseSweepAxis("seed=1:1000000:1").values;
+  ASSERT_EQ(million.size(), 1'000'000u);
+  EXPECT_EQ(million[999'998], "999999");
+  EXPECT_EQ(million.back(), "1e+06");
+}
+
 // The runs use the values the CSV shows: the doubles nearest to 0.3, 0.6 and 0.9.
 TEST(Sweep, RunsUseTheRoundedValues) {
   const auto plan = planSweep(shortScenario(), {parseSweepAxis("controller.lambda_a=0.3:0.9:0.3")});
