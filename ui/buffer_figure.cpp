@@ -27,7 +27,7 @@ const char* const kAspectProp = "fpiBufferPlaneAspect";
 
 // Okabe–Ito, as the other figures.
 const QColor kGrey(120, 120, 120), kBlue(0, 114, 178), kVermillion(213, 94, 0), kBlack(0, 0, 0),
-    kGreen(0, 158, 115), kLight(200, 200, 200);
+    kLight(200, 200, 200);
 
 // The plane's drawing spans this box (unit vectors from the origin, and their labels).
 constexpr double kPlaneX[2] = {-0.32, 1.42}, kPlaneY[2] = {-0.22, 1.3};

@@ -151,7 +151,6 @@ QString axisLabel(const char* quantity, Channel unitOf, int plantKind = 0) {
 // Colours: Okabe & Ito (2008), "Color Universal Design".
 
 const QColor kBlack(0x00, 0x00, 0x00);
-const QColor kOrange(0xE6, 0x9F, 0x00);
 const QColor kSkyBlue(0x56, 0xB4, 0xE9);
 const QColor kBluishGreen(0x00, 0x9E, 0x73);
 const QColor kBlue(0x00, 0x72, 0xB2);

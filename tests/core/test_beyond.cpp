@@ -335,6 +335,37 @@ TEST(Keys, EventableChangesAreThoseAnEventMaySet) {
   EXPECT_TRUE(eventableChanges(a, a)->empty());
 }
 
+// The table's defaults are the scenario's: for every plant kind (the model following it) and
+// every nominal kind, each key's value in a scenario that set nothing else equals the default
+// its row gives (what --help lists and the panel's "reset" restores), field by field.
+TEST(Keys, EveryRowsDefaultIsTheValueOfTheDefaultScenario) {
+  const KeyRow* nominalKind = findKey("nominal.kind", Scenario{});
+  ASSERT_NE(nominalKind, nullptr);
+  for (int k = 0; k < plantKindCount(); ++k) {
+    for (const std::string& nominal : nominalKind->choices) {
+      Scenario s;
+      setKey(s, "plant.kind", std::string(plantKind(k).name));
+      setKey(s, "nominal.kind", nominal);
+      int compared = 0;
+      for (const KeyRow* row : keysOf(s)) {
+        if (row->type == ValueType::List || !row->get || !row->defaultValue) continue;
+        if (row->key == "plant.kind" || row->key == "nominal.kind") continue;  // chosen above
+        EXPECT_EQ(row->get(s), row->defaultValue(s))
+            << plantKind(k).name << ", nominal " << nominal << ": " << row->key << " is " << describe(row->get(s))
+            << ", its row's default " << describe(row->defaultValue(s));
+        ++compared;
+      }
+      EXPECT_GT(compared, 20) << plantKind(k).name << ", " << nominal;
+    }
+  }
+  // The kinds themselves: the default scenario has the rows' default kinds.
+  for (const char* key : {"plant.kind", "model.kind", "nominal.kind", "controller.deformation"}) {
+    const KeyRow* row = findKey(key, Scenario{});
+    ASSERT_NE(row, nullptr) << key;
+    EXPECT_EQ(row->get(Scenario{}), row->defaultValue(Scenario{})) << key;
+  }
+}
+
 // The table of keys drives the file: every kind's scenario, with every key at a value other
 // than its default, reads back equal; every key of the table has a help text and a label.
 TEST(Keys, EveryKindsScenarioRoundTripsThroughJson) {

@@ -212,7 +212,7 @@ class WindowTextTest : public QObject {
   // scrolling), and every text of the buffer view, its x axis label too, has the room it
   // needs (it breaks at words rather than run off the dock).
   void sideDocksCutNothing() {
-    for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
+    for (const QString& language : {QStringLiteral("en"), QStringLiteral("hu")}) {
       QVERIFY(setLanguage(language));
       auto w = finishedWindow("nonadaptive,abstract-rotation,rfpt", "beyond-kick");
       QVERIFY(w);
@@ -243,7 +243,7 @@ class WindowTextTest : public QObject {
   }
 
   void metricsTableShowsEveryColumnOfTwins() {
-    for (const QString language : {QStringLiteral("en"), QStringLiteral("hu")}) {
+    for (const QString& language : {QStringLiteral("en"), QStringLiteral("hu")}) {
       QVERIFY(setLanguage(language));
       auto w = finishedWindow("adaptive,nonadaptive", "paper-L5-noise-adaptive");
       QVERIFY(w);
