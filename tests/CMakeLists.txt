@@ -1,11 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The sanitizer builds (presets asan, tsan) compile the tests' own code without
-# optimisation: the code under test (core/, ui/, app/ and fpisim) keeps the preset's -O1,
-# while the test programs, mostly GoogleTest and Qt Test macros, compile about three times
+# The default and sanitizer presets compile the tests' own code without optimisation: the
+# code under test (core/, ui/, app/ and fpisim) keeps the preset's -O2 or -O1, while the
+# test programs, mostly GoogleTest and Qt Test macros, compile about three times
 # faster (tests/cli/test_cli.cpp under ASan + UBSan with clang: 78 s at -O1, 23 s at -O0).
-option(FPI_TESTS_O0 "Compile the test programs at -O0 (the sanitizer builds)" OFF)
+option(FPI_TESTS_O0 "Compile the test programs at -O0 (on in the default and sanitizer presets)" OFF)
 if(FPI_TESTS_O0)
   add_compile_options(-O0)
 endif()
