@@ -771,46 +771,6 @@ X = D, nincs forgatás</translation>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <source>Export figures</source>
-        <translation>Ábrák exportálása</translation>
-    </message>
-    <message>
-        <source>All six plots (into a folder)</source>
-        <translation>Mind a hat grafikon (egy mappába)</translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation>Tallózás…</translation>
-    </message>
-    <message>
-        <source>Plot</source>
-        <translation>Grafikon</translation>
-    </message>
-    <message>
-        <source>Format</source>
-        <translation>Formátum</translation>
-    </message>
-    <message>
-        <source>Size (px)</source>
-        <translation>Méret (px)</translation>
-    </message>
-    <message>
-        <source>Save to</source>
-        <translation>Mentés ide</translation>
-    </message>
-    <message>
-        <source>Folder for the figures</source>
-        <translation>Az ábrák mappája</translation>
-    </message>
-    <message>
-        <source>Export figure</source>
-        <translation>Ábra exportálása</translation>
-    </message>
-    <message>
-        <source>Image (*.%1)</source>
-        <translation>Kép (*.%1)</translation>
-    </message>
-    <message>
         <source>&amp;Edit</source>
         <translation>S&amp;zerkesztés</translation>
     </message>
@@ -1408,14 +1368,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>%1 — %2 is not shown; this is the default scenario.</source>
         <translation>%1 — a(z) %2 nem jeleníthető meg; ez az alapértelmezett forgatókönyv.</translation>
-    </message>
-    <message>
-        <source>Computing the run again for its full trajectory…</source>
-        <translation>A futás újraszámítása a teljes trajektóriáért…</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Mégse</translation>
     </message>
 </context>
 <context>
@@ -3214,6 +3166,58 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>As fast as possible</source>
         <translation>Lehető leggyorsabban</translation>
+    </message>
+    <message>
+        <source>Computing the run again for its full trajectory…</source>
+        <translation>A futás újraszámítása a teljes trajektóriáért…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Mégse</translation>
+    </message>
+    <message>
+        <source>the export was cancelled</source>
+        <translation>az exportálás megszakadt</translation>
+    </message>
+    <message>
+        <source>Export figures</source>
+        <translation>Ábrák exportálása</translation>
+    </message>
+    <message>
+        <source>All six plots (into a folder)</source>
+        <translation>Mind a hat grafikon (egy mappába)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Tallózás…</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Grafikon</translation>
+    </message>
+    <message>
+        <source>Format</source>
+        <translation>Formátum</translation>
+    </message>
+    <message>
+        <source>Size (px)</source>
+        <translation>Méret (px)</translation>
+    </message>
+    <message>
+        <source>Save to</source>
+        <translation>Mentés ide</translation>
+    </message>
+    <message>
+        <source>Folder for the figures</source>
+        <translation>Az ábrák mappája</translation>
+    </message>
+    <message>
+        <source>Export figure</source>
+        <translation>Ábra exportálása</translation>
+    </message>
+    <message>
+        <source>Image (*.%1)</source>
+        <translation>Kép (*.%1)</translation>
     </message>
 </context>
 <context>

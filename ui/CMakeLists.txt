@@ -38,9 +38,12 @@ endif()
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
   animation_dialog.cpp animation_dialog.h
+  background_job.h
   buffer_view.cpp buffer_view.h
+  data_export.cpp data_export.h
   events_editor.cpp events_editor.h
   field_table.cpp field_table.h
+  figure_export_dialog.cpp figure_export_dialog.h
   help_panel.cpp help_panel.h
   kick_control.cpp kick_control.h
   language.cpp language.h

@@ -1,35 +1,24 @@
 #include "ui/main_window.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <stdexcept>
-#include <thread>
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
-#include <QProgressDialog>
-#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
-#include <QSpinBox>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -44,6 +33,8 @@
 #include "core/trajectory_csv.h"
 #include "ui/animation_dialog.h"
 #include "ui/buffer_view.h"
+#include "ui/data_export.h"
+#include "ui/figure_export_dialog.h"
 #include "ui/help_panel.h"
 #include "ui/icons.h"
 #include "ui/kick_control.h"
@@ -100,60 +91,6 @@ constexpr SpeedChoice kSpeeds[] = {
     {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "10× real time"), 10.0},
     {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "As fast as possible"), 0.0},
 };
-
-// A side of a run whose rows the window decimated: its first `cycles` cycles, computed
-// again from its scenario (runs are deterministic, so these are the rows it had).
-struct Recompute {
-  Scenario scenario;
-  std::int64_t cycles = 0;
-  std::filesystem::path target;
-};
-
-// Computes the sides on a thread of their own and streams them to their CSV files while
-// a progress dialog waits (~1 s per 3 million cycles, plus the formatting). Returns the
-// error, empty when every file was written; cancelling leaves no file behind.
-QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
-  std::int64_t total = 0;
-  for (const Recompute& r : sides) total += r.cycles;
-  std::atomic<std::int64_t> done{0};
-  std::atomic<bool> cancel{false}, finished{false};
-  std::string error;
-  std::thread thread([&] {
-    try {
-      for (const Recompute& r : sides) {
-        TrajectoryCsvWriter writer(r.target);
-        Simulation sim(r.scenario);
-        Sample row;
-        for (std::int64_t i = 0; i < r.cycles && sim.step(row); ++i) {
-          writer.append(row);
-          if ((i & 4095) == 4095) {
-            done.fetch_add(4096, std::memory_order_relaxed);
-            if (cancel.load(std::memory_order_relaxed)) throw std::runtime_error("the export was cancelled");
-          }
-        }
-        writer.commit();
-      }
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    finished = true;
-  });
-  QProgressDialog progress(QObject::tr("Computing the run again for its full trajectory…"), QObject::tr("Cancel"), 0,
-                           1000, parent);
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(300);
-  QApplication::setOverrideCursor(Qt::BusyCursor);
-  while (!finished.load()) {
-    progress.setValue(static_cast<int>(1000.0 * static_cast<double>(done.load()) / static_cast<double>(std::max<std::int64_t>(total, 1))));
-    if (progress.wasCanceled()) cancel = true;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 30);
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  thread.join();
-  QApplication::restoreOverrideCursor();
-  progress.reset();
-  return QString::fromStdString(error);
-}
 
 }  // namespace
 
@@ -1006,68 +943,11 @@ void MainWindow::exportDataDialog() {
 }
 
 void MainWindow::exportFiguresDialog(std::optional<Figure> preselected) {
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Export figures"));
-  auto* form = new QFormLayout(&dialog);
-  auto* which = new QComboBox(&dialog);
-  which->addItem(tr("All six plots (into a folder)"), -1);
-  for (Figure f : kFigures) which->addItem(figureTitle(f), static_cast<int>(f));
-  if (preselected) which->setCurrentIndex(which->findData(static_cast<int>(*preselected)));
-  auto* format = new QComboBox(&dialog);
-  format->addItem(QStringLiteral("PNG"), static_cast<int>(ImageFormat::Png));
-  format->addItem(QStringLiteral("SVG"), static_cast<int>(ImageFormat::Svg));
-  format->addItem(QStringLiteral("PDF"), static_cast<int>(ImageFormat::Pdf));
-  auto* width = new QSpinBox(&dialog);
-  width->setRange(200, 10000);
-  width->setValue(1200);
-  auto* height = new QSpinBox(&dialog);
-  height->setRange(150, 10000);
-  height->setValue(800);
-  auto* size = new QHBoxLayout;
-  size->addWidget(width);
-  size->addWidget(new QLabel(QStringLiteral("×"), &dialog));
-  size->addWidget(height);
-  auto* target = new QLineEdit(&dialog);
-  auto* browse = new QPushButton(tr("Browse…"), &dialog);
-  auto* targetRow = new QHBoxLayout;
-  targetRow->addWidget(target, 1);
-  targetRow->addWidget(browse);
-  form->addRow(tr("Plot"), which);
-  form->addRow(tr("Format"), format);
-  form->addRow(tr("Size (px)"), size);
-  form->addRow(tr("Save to"), targetRow);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel, &dialog);
-  form->addRow(buttons);
-
-  auto ext = [format] {
-    return QString::fromLatin1(formatExtension(static_cast<ImageFormat>(format->currentData().toInt())).data());
-  };
-  auto suggest = [&] {
-    const int f = which->currentData().toInt();
-    const QString dir = lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
-    target->setText(f < 0 ? dir : QDir(dir).filePath(QString::fromLatin1(figureName(static_cast<Figure>(f)).data()) + QLatin1Char('.') + ext()));
-  };
-  suggest();
-  connect(which, &QComboBox::activated, &dialog, suggest);
-  connect(format, &QComboBox::activated, &dialog, suggest);
-  connect(browse, &QPushButton::clicked, &dialog, [&] {
-    const QString chosen = which->currentData().toInt() < 0
-                               ? QFileDialog::getExistingDirectory(&dialog, tr("Folder for the figures"), target->text())
-                               : QFileDialog::getSaveFileName(&dialog, tr("Export figure"), target->text(),
-                                                              tr("Image (*.%1)").arg(ext()));
-    if (!chosen.isEmpty()) target->setText(chosen);
-  });
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, [&] {
-    const int f = which->currentData().toInt();
-    QString error;
-    const bool ok = exportFigures(f < 0 ? std::nullopt : std::optional<Figure>(static_cast<Figure>(f)),
-                                  static_cast<ImageFormat>(format->currentData().toInt()), target->text(),
-                                  width->value(), height->value(), &error);
-    if (ok) dialog.accept();
-    else QMessageBox::warning(&dialog, tr("Export figures"), error);
-  });
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  dialog.exec();
+  runFigureExportDialog(this, lastDir_.isEmpty() ? QDir::homePath() : lastDir_, preselected,
+                        [this](std::optional<Figure> figure, ImageFormat format, const QString& path, int width,
+                               int height, QString* error) {
+                          return exportFigures(figure, format, path, width, height, error);
+                        });
 }
 
 // ---- window events -------------------------------------------------------------------

@@ -61,6 +61,18 @@ function(fpi_add_qt_test_cases exe prefix timeout)
       TIMEOUT ${timeout} LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
   endforeach()
 endfunction()
+# ui/background_job.h, the window's one way to compute off the GUI thread (label threads:
+# it runs under TSan as well).
+add_executable(fpi_background_job_tests test_background_job.cpp)
+set_target_properties(fpi_background_job_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_background_job_tests PRIVATE Qt6::Core Qt6::Test)
+target_include_directories(fpi_background_job_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(fpi_background_job_tests PRIVATE -Wall -Wextra)
+fpi_add_qt_test_cases(fpi_background_job_tests ui.backgroundJob 30
+    theEndComesOnTheContextsThreadAfterTheWork
+    aNewStartDropsTheEndOfTheOldOne
+    aStopIsSeenByTheWork
+    aJobDestroyedBeforeItsEndIsDeliveredDeliversNothing)
 fpi_add_qt_test_cases(fpi_gui_tests ui.window 60
     presetRunCompletesAndCurvesHoldTheRecording
     lSliderRestartsWithADifferentTrajectory

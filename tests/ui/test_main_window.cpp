@@ -12,9 +12,12 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QLabel>
 #include <QProgressBar>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSet>
 #include <QSettings>
 #include <QSignalSpy>
@@ -22,6 +25,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <qcustomplot.h>
 
@@ -586,6 +590,26 @@ void MainWindowTest::longRunIsDecimatedKeepsPeaksAndExportsEveryRow() {
   QCOMPARE(lines, rows);
   QVERIFY2(std::abs(last.left(last.indexOf(',')).toDouble() - static_cast<double>(rows - 1) * s.cycleTime_s) < 1e-9,
            last.constData());
+
+  // Cancel in the progress dialog: the computation stops, no file is left, the message says
+  // so. (The click comes with the dialog's first event, long before a million rows are done.)
+  bool clicked = false;
+  QTimer::singleShot(0, w.get(), [&] {
+    if (auto* progress = w->findChild<QProgressDialog*>())
+      if (auto* button = progress->findChild<QPushButton*>()) {
+        button->click();
+        clicked = true;
+      }
+  });
+  const QString cancelled = dir.filePath(QStringLiteral("cancelled.csv"));
+  QVERIFY(!w->exportData(cancelled, &error));
+  QVERIFY(clicked);
+  QCOMPARE(error, QStringLiteral("the export was cancelled"));
+  QVERIFY(!QFileInfo::exists(cancelled));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("long.csv")});
+  // The window goes on: the same export again writes every row.
+  QVERIFY2(w->exportData(cancelled, &error), qPrintable(error));
+  QCOMPARE(QFileInfo(cancelled).size(), QFileInfo(dir.filePath(QStringLiteral("long.csv"))).size());
 }
 
 void MainWindowTest::plotsZoomPanResetHideCurvesAndReadOut() {
