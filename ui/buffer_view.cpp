@@ -1,12 +1,12 @@
 #include "ui/buffer_view.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <limits>
 #include <memory>
-#include <mutex>
-#include <thread>
+#include <optional>
+#include <stop_token>
 
 #include <QComboBox>
 #include <QDir>
@@ -22,6 +22,7 @@
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
+#include "ui/background_job.h"
 #include "ui/buffer_figure.h"
 #include "ui/live_run.h"
 #include "ui/plot_panel.h"
@@ -34,73 +35,36 @@ constexpr int kRefresh_ms = 100;  // the view follows a run ~10 times per second
 constexpr int kClickSlop_px = 3;  // a press and release farther apart is a drag (a pan)
 }  // namespace
 
-// One thread that replays runs to the cycle asked for, the newest request first: a new
-// request cancels the replay in hand. Results go back to the view by a queued call (the
-// thread is joined before the view goes, so none arrives after it).
+// Replays runs to the cycle asked for on a BackgroundJob (ui/background_job.h), the newest
+// request first: a new request stops the replay in hand (within a batch of cycles) and its
+// end is never delivered. The replay's state is kept from one request to the next, so a
+// later cycle of the same run continues from where the last one stopped; only one job at a
+// time touches it. Results go back to the view by the job's queued call (the job is stopped
+// and joined before the view goes, so none arrives after it).
 class BufferView::Replayer {
  public:
-  explicit Replayer(BufferView* view) : view_(view), thread_([this] { loop(); }) {}
-  ~Replayer() {
-    {
-      std::lock_guard lock(mutex_);
-      quit_ = true;
-      cancel_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
+  explicit Replayer(BufferView* view) : view_(view) {}
   void request(std::uint64_t id, const Scenario& s, std::int64_t cycle) {
-    {
-      std::lock_guard lock(mutex_);
-      pending_ = Request{id, s, cycle};
-      cancel_ = true;  // the replay in hand is of an older choice
-    }
-    wake_.notify_all();
+    job_.start(
+        view_,
+        [this, s, cycle](std::stop_token stop, BackgroundJob::Progress&) {
+          std::atomic<bool> cancel{false};  // BufferReplay's way to be stopped
+          const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+          result_ = replay_.at(s, cycle, &cancel);
+        },
+        [this, id] { view_->replayed(id, std::move(result_)); });
   }
   // A new run: replays of the old one are useless.
   void forget() {
-    std::lock_guard lock(mutex_);
-    pending_.reset();
-    cancel_ = true;
-    reset_ = true;
+    job_.wait();
+    replay_ = BufferReplay{};
   }
 
  private:
-  struct Request {
-    std::uint64_t id;
-    Scenario scenario;
-    std::int64_t cycle;
-  };
-  void loop() {
-    BufferReplay replay;
-    for (;;) {
-      Request r;
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
-        if (quit_) return;
-        r = std::move(*pending_);
-        pending_.reset();
-        cancel_ = false;
-        if (reset_) replay = BufferReplay{};
-        reset_ = false;
-      }
-      std::optional<CycleBuffers> result = replay.at(r.scenario, r.cycle, &cancel_);
-      if (cancel_.load()) continue;  // a newer request came in meanwhile
-      QMetaObject::invokeMethod(
-          view_, [view = view_, id = r.id, result = std::move(result)]() mutable { view->replayed(id, std::move(result)); },
-          Qt::QueuedConnection);
-    }
-  }
-
   BufferView* view_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::optional<Request> pending_;  // guarded by mutex_
-  bool quit_ = false;               // guarded by mutex_
-  bool reset_ = false;              // guarded by mutex_
-  std::atomic<bool> cancel_{false};
-  std::thread thread_;  // last: starts after every member above exists
+  BufferReplay replay_;                   // the job's while one runs
+  std::optional<CycleBuffers> result_;    // the last job's, read by its end
+  BackgroundJob job_;  // last: stopped and joined before the rest goes
 };
 
 BufferView::~BufferView() { replayer_.reset(); }

@@ -5,8 +5,8 @@
 // slider under it, or a click on any time plot, chooses the cycle shown — its buffers are
 // computed again from the run's scenario (core/buffer_replay.h: runs are deterministic,
 // and the scenario holds the live changes as events), so any past cycle can be shown
-// without keeping the buffers of every cycle. The replay runs on a thread of the view's
-// own (the GUI thread computes no simulation); a newer choice cancels an older replay.
+// without keeping the buffers of every cycle. The replay runs on a background job of the
+// view's own (the GUI thread computes no simulation); a newer choice stops an older replay.
 //
 // With several runs overlaid (twins, three controllers) a selector chooses the run; the
 // adaptive run with the abstract rotation is shown first.

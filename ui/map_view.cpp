@@ -1,5 +1,8 @@
 #include "ui/map_view.h"
 
+#include <atomic>
+#include <stop_token>
+
 #include <QComboBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -130,10 +133,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
   setAxis(1, QStringLiteral("controller.lambda_a"), QStringLiteral("0.1"), QStringLiteral("1.0"), QStringLiteral("0.1"));
 }
 
-MapView::~MapView() {
-  cancel_ = true;
-  joinThread();
-}
+MapView::~MapView() { job_.wait(); }
 
 void MapView::setScenarioSource(std::function<Scenario()> source) { source_ = std::move(source); }
 
@@ -154,8 +154,7 @@ void MapView::setError(const QString& message) {
 
 bool MapView::compute() {
   if (computing_) {
-    cancel_ = true;
-    joinThread();  // prompt: runSweep gives up within 1024 cycles of each running combination
+    job_.wait();  // prompt: runSweep gives up within 1024 cycles of each running combination
     computing_ = false;
     drawTimer_->stop();
   }
@@ -194,8 +193,6 @@ bool MapView::compute() {
   setError({});
   pending_ = plan;
   computing_ = true;
-  cancel_ = false;
-  const std::uint64_t generation = ++generation_;
   progress_->setRange(0, static_cast<int>(plan.size()));
   progress_->setValue(0);
   cancelButton_->setEnabled(true);
@@ -207,30 +204,29 @@ bool MapView::compute() {
   {
     std::lock_guard lock(mutex_);
     finishedCells_.clear();
+    delivered_.reset();  // of a job stopped above
   }
   drawTimer_->start();
-  thread_ = std::thread([this, generation, plan = std::move(plan)] {
-    SweepResult r = runSweep(
-        plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel_, {},
-        [this](std::size_t cell, const Metrics& m) {  // a previous thread was joined, its cells cleared
-          std::lock_guard lock(mutex_);
-          finishedCells_.emplace_back(cell, m);
-        });
-    {
-      std::lock_guard lock(mutex_);
-      delivered_.emplace(generation, std::move(r));
-    }
-    QMetaObject::invokeMethod(this, [this, generation] { onThreadDone(generation); }, Qt::QueuedConnection);
-  });
+  job_.start(
+      this,
+      [this, plan = std::move(plan)](std::stop_token stop, BackgroundJob::Progress&) {
+        std::atomic<bool> cancel{false};  // runSweep's way to be stopped
+        const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
+        SweepResult r = runSweep(
+            plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel, {},
+            [this](std::size_t cell, const Metrics& m) {  // a previous job was joined, its cells cleared
+              std::lock_guard lock(mutex_);
+              finishedCells_.emplace_back(cell, m);
+            });
+        std::lock_guard lock(mutex_);
+        delivered_ = std::move(r);
+      },
+      [this] { onComputed(); });
   return true;
 }
 
 void MapView::cancel() {
-  if (computing_) cancel_ = true;
-}
-
-void MapView::joinThread() {
-  if (thread_.joinable()) thread_.join();
+  if (computing_) job_.requestStop();
 }
 
 void MapView::onProgress(qulonglong done, qulonglong total) {
@@ -238,15 +234,15 @@ void MapView::onProgress(qulonglong done, qulonglong total) {
   progress_->setValue(static_cast<int>(done));
 }
 
-void MapView::onThreadDone(quint64 generation) {
-  if (!computing_ || generation != generation_) return;  // a cancelled computation's late notice
-  std::optional<std::pair<std::uint64_t, SweepResult>> taken;
+void MapView::onComputed() {  // only the running job's end comes here
+  if (!computing_) return;
+  std::optional<SweepResult> taken;
   {
     std::lock_guard lock(mutex_);
     taken.swap(delivered_);
   }
-  if (!taken || taken->first != generation) return;
-  joinThread();  // it has left runSweep; only its return remains
+  if (!taken) return;
+  job_.wait();  // it has left runSweep; only its return remains
   computing_ = false;
   drawTimer_->stop();
   {
@@ -256,7 +252,7 @@ void MapView::onThreadDone(quint64 generation) {
   cancelButton_->setEnabled(false);
   plan_ = std::move(pending_);
   pending_ = {};
-  result_ = std::move(taken->second);
+  result_ = std::move(*taken);
   progress_->setValue(static_cast<int>(result_.completed));
   const double seconds = clock_.elapsed() / 1000.0;
   status_->setText(result_.cancelled

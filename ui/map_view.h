@@ -5,24 +5,24 @@
 // a cell hands that cell's two values to the window (cellChosen); the map itself is not
 // recomputed.
 //
-// Threads: the computing thread owns a copy of the plan, reports progress through a
-// queued signal, hands each finished cell over under a mutex (drawn at most every
-// kProgressiveDrawMs while the map is computed: the cells appear as they finish) and leaves
-// its result under the mutex; only the GUI thread touches widgets.
-// Destroying the view cancels the computation and joins the thread.
+// Threads: the computation is a BackgroundJob (ui/background_job.h) that owns a copy of the
+// plan, reports progress through a queued signal, hands each finished cell over under a
+// mutex (drawn at most every kProgressiveDrawMs while the map is computed: the cells appear
+// as they finish) and leaves its result under the mutex; its end comes back as a queued call
+// (a computation stopped by a newer one never delivers). Only the GUI thread touches widgets.
+// Destroying the view stops the computation and waits for it.
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include <QElapsedTimer>
 #include <QStringList>
 #include <QWidget>
 
 #include "core/sweep.h"
+#include "ui/background_job.h"
 
 class QComboBox;
 class QTimer;
@@ -98,8 +98,7 @@ class MapView : public QWidget {
   };
 
   void onProgress(qulonglong done, qulonglong total);
-  void onThreadDone(quint64 generation);
-  void joinThread();
+  void onComputed();
   void redraw();
   void setError(const QString& message);
   std::optional<std::pair<double, double>> operatingPoint(const SweepPlan& plan) const;
@@ -117,17 +116,15 @@ class MapView : public QWidget {
   SweepResult result_;
   SweepPlan pending_;   // of the map being computed
   bool computing_ = false;
-  std::uint64_t generation_ = 0;
   QElapsedTimer clock_;
 
-  std::thread thread_;
-  std::atomic<bool> cancel_{false};
   std::mutex mutex_;  // guards delivered_ and finishedCells_
-  std::optional<std::pair<std::uint64_t, SweepResult>> delivered_;
-  std::vector<std::pair<std::size_t, Metrics>> finishedCells_;  // of generation_, not drawn yet
+  std::optional<SweepResult> delivered_;
+  std::vector<std::pair<std::size_t, Metrics>> finishedCells_;  // of the running job, not drawn yet
   SweepResult partial_;  // of pending_: the cells drawn so far
   QTimer* drawTimer_ = nullptr;
   int progressiveDraws_ = 0;
+  BackgroundJob job_;  // last: stopped and joined before the members its work uses go
 };
 
 }  // namespace fpi::ui
