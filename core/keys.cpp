@@ -128,6 +128,7 @@ KeyRow kindRow(bool model) {
   KeyRow r;
   r.key = model ? "model.kind" : "plant.kind";
   r.type = ValueType::Choice;
+  r.isKind = true;
   for (int k = 0; k < plantKindCount(); ++k) r.choices.emplace_back(plantKind(k).name);
   r.group = model ? KeyGroup::Model : KeyGroup::Plant;
   r.get = [model](const Scenario& s) { return KeyValue(std::string(plantKind(model ? s.model.kind : s.plant.kind).name)); };
@@ -265,7 +266,8 @@ std::vector<KeyRow> buildTable() {
               "", "", "Deformation",
               "abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of "
               "positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which "
-              "deforms the acceleration itself (docs/method.md §9.2).");
+              "deforms the acceleration itself (docs/method.md §9.2).")
+      .isKind = true;
   {
     KeyRow& r = describeRow(add(numberRow("controller.rfpt.K", [](Scenario& s) -> double& { return s.controller.rfpt.K; },
                                           Rule::NonZero, G::Rfpt, 1e5)),
@@ -323,6 +325,7 @@ std::vector<KeyRow> buildTable() {
   {
     KeyRow r = choiceRow<NominalKind>("nominal.kind", [](Scenario& s) -> NominalKind& { return s.nominal.kind; },
                                       {NominalKind::Sine, NominalKind::Multisine, NominalKind::SmoothStep}, G::Nominal);
+    r.isKind = true;
     r.assign = [](Scenario& s, const KeyValue& v) {
       for (NominalKind k : {NominalKind::Sine, NominalKind::Multisine, NominalKind::SmoothStep})
         if (toString(k) == std::get<std::string>(v) && k != s.nominal.kind) {

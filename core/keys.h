@@ -49,6 +49,8 @@ struct KeyRow {
   std::string help;                  // tooltip and glossary text
   KeyGroup group = KeyGroup::Controller;
   bool eventable = false;            // an event (and a live change) may set it
+  bool isKind = false;               // a kind: its value decides which other rows apply or are shown
+                                     // (the panel rebuilds them, undo names the change of kind)
   Editor editor = Editor::Spin;
   double sliderMin = 0.0, sliderMax = 0.0;  // the slider's usual range
   std::string kindName;              // the plant kind this row belongs to ("duffing"); empty: every kind

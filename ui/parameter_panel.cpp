@@ -83,10 +83,7 @@ QString groupToolTip(KeyGroup g) {
 constexpr KeyGroup kGroups[] = {KeyGroup::Controller, KeyGroup::Rfpt,    KeyGroup::Timing,      KeyGroup::Plant,
                                 KeyGroup::Model,      KeyGroup::Nominal, KeyGroup::Disturbance, KeyGroup::Events};
 
-bool isKindKey(const KeyRow& row) {
-  return row.key == "plant.kind" || row.key == "model.kind" || row.key == "nominal.kind" ||
-         row.key == "controller.deformation";
-}
+bool isKindKey(const KeyRow& row) { return row.isKind; }
 
 }  // namespace
 

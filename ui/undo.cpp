@@ -32,9 +32,7 @@ QString valueText(const KeyRow& row, const KeyValue& v) {
   return utf8(describe(v, false));
 }
 
-bool isKindKey(std::string_view key) {
-  return key == "plant.kind" || key == "model.kind" || key == "nominal.kind" || key == "controller.deformation";
-}
+bool isKindKey(const KeyRow& row) { return row.isKind; }
 
 // "add event", "remove event", "edit event" for a list that changed.
 template <typename List>
@@ -63,7 +61,7 @@ std::string singleKey(const Scenario& from, const Scenario& to) {
 // became an event of it stays). A kind changed: all of `to` (a kind resets its keys).
 Scenario carried(const Scenario& now, const Scenario& from, const Scenario& to) {
   for (const KeyRow* row : keysOf(to)) {
-    if (!isKindKey(row->key) || !row->get) continue;
+    if (!isKindKey(*row) || !row->get) continue;
     const KeyRow* before = findKey(row->key, from);
     if (!before || describe(before->get(from)) != describe(row->get(to))) return to;
   }
@@ -87,7 +85,7 @@ QString describeChange(const Scenario& from, const Scenario& to) {
   if (from == to) return {};
   // A kind first: choosing one resets the keys of that kind.
   for (const KeyRow* row : keysOf(to)) {
-    if (!isKindKey(row->key) || !row->get) continue;
+    if (!isKindKey(*row) || !row->get) continue;
     const KeyRow* before = findKey(row->key, from);
     if (!before) continue;
     const KeyValue a = before->get(from), b = row->get(to);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -364,6 +365,33 @@ TEST(Keys, EveryRowsDefaultIsTheValueOfTheDefaultScenario) {
     ASSERT_NE(row, nullptr) << key;
     EXPECT_EQ(row->get(Scenario{}), row->defaultValue(Scenario{})) << key;
   }
+}
+
+// The kinds are marked in the table, not listed by the window: every choice that changes
+// which keys a scenario has is a kind, every kind is a choice, and they are the four the
+// panel and undo used to list by hand.
+TEST(Keys, EveryChoiceThatChangesTheKeysIsMarkedAsAKind) {
+  auto keysAfter = [](const KeyRow& row, const std::string& choice) {
+    Scenario s;
+    setKey(s, row.key, choice);
+    std::vector<std::string> keys;
+    for (const KeyRow* r : keysOf(s)) keys.push_back(r->key);
+    return keys;
+  };
+  std::vector<std::string> defaults;
+  for (const KeyRow* r : keysOf(Scenario{})) defaults.push_back(r->key);
+  std::vector<std::string> kinds;
+  for (const KeyRow& row : keyTable()) {
+    if (row.isKind) {
+      kinds.push_back(row.key);
+      EXPECT_EQ(row.type, ValueType::Choice) << row.key;
+    }
+    if (row.type != ValueType::Choice || !row.appliesTo(Scenario{})) continue;
+    for (const std::string& choice : row.choices)
+      if (keysAfter(row, choice) != defaults) EXPECT_TRUE(row.isKind) << row.key << " = " << choice << " changes the keys";
+  }
+  std::sort(kinds.begin(), kinds.end());
+  EXPECT_EQ(kinds, (std::vector<std::string>{"controller.deformation", "model.kind", "nominal.kind", "plant.kind"}));
 }
 
 // The table of keys drives the file: every kind's scenario, with every key at a value other
