@@ -70,7 +70,6 @@ class BackgroundJob {
   }
 
   bool running() const { return running_.load(); }
-  std::uint64_t generation() const { return generation_->load(); }
   // done / total in [0, 1]; 0 before the work says its total.
   double fraction() const {
     const auto total = progress_.total.load(std::memory_order_relaxed);

@@ -83,8 +83,6 @@ QString groupToolTip(KeyGroup g) {
 constexpr KeyGroup kGroups[] = {KeyGroup::Controller, KeyGroup::Rfpt,    KeyGroup::Timing,      KeyGroup::Plant,
                                 KeyGroup::Model,      KeyGroup::Nominal, KeyGroup::Disturbance, KeyGroup::Events};
 
-bool isKindKey(const KeyRow& row) { return row.isKind; }
-
 }  // namespace
 
 QString ParameterPanel::labelOf(const KeyRow& row) {
@@ -205,7 +203,7 @@ QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayou
     e.combo->setToolTip(tip);
     const KeyRow* r = &row;
     connect(e.combo, &QComboBox::activated, this, [this, r, combo = e.combo] {
-      if (isKindKey(*r)) onKindChosen(*r, combo->currentData().toString());
+      if (r->isKind) onKindChosen(*r, combo->currentData().toString());
       else emit edited();
     });
     field = e.combo;
@@ -362,7 +360,7 @@ void ParameterPanel::setShowAllControllers(bool on) {
 Scenario ParameterPanel::scenario() const {
   Scenario s = base_;
   for (const KeyEditor& e : editors_) {
-    if (isKindKey(*e.row)) continue;  // in base_ already: applied when chosen (a kind resets its keys)
+    if (e.row->isKind) continue;  // in base_ already: applied when chosen (a kind resets its keys)
     if (e.combo) e.row->assign(s, e.combo->currentData().toString().toStdString());
     else if (e.line) {
       const QByteArray text = e.line->text().trimmed().toLatin1();

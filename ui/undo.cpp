@@ -32,8 +32,6 @@ QString valueText(const KeyRow& row, const KeyValue& v) {
   return utf8(describe(v, false));
 }
 
-bool isKindKey(const KeyRow& row) { return row.isKind; }
-
 // "add event", "remove event", "edit event" for a list that changed.
 template <typename List>
 void listChange(const List& from, const List& to, const QString& add, const QString& remove, const QString& edit,
@@ -61,7 +59,7 @@ std::string singleKey(const Scenario& from, const Scenario& to) {
 // became an event of it stays). A kind changed: all of `to` (a kind resets its keys).
 Scenario carried(const Scenario& now, const Scenario& from, const Scenario& to) {
   for (const KeyRow* row : keysOf(to)) {
-    if (!isKindKey(*row) || !row->get) continue;
+    if (!row->isKind || !row->get) continue;
     const KeyRow* before = findKey(row->key, from);
     if (!before || describe(before->get(from)) != describe(row->get(to))) return to;
   }
@@ -85,7 +83,7 @@ QString describeChange(const Scenario& from, const Scenario& to) {
   if (from == to) return {};
   // A kind first: choosing one resets the keys of that kind.
   for (const KeyRow* row : keysOf(to)) {
-    if (!isKindKey(*row) || !row->get) continue;
+    if (!row->isKind || !row->get) continue;
     const KeyRow* before = findKey(row->key, from);
     if (!before) continue;
     const KeyValue a = before->get(from), b = row->get(to);
