@@ -23,6 +23,11 @@ set(FPI_WITH_FFMPEG AUTO CACHE STRING
     "MP4 animations through FFmpeg's libavformat, libavcodec, libswscale: AUTO (when found), ON (required), OFF")
 set_property(CACHE FPI_WITH_FFMPEG PROPERTY STRINGS AUTO ON OFF)
 option(FPI_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+# The sanitizer presets compile everything but the control cycle at -O0: the window, the
+# figures, the command line and core's readers and writers of scenario files, presets and
+# sweep parts (nlohmann-json's templates, the costliest code to compile under ASan). The
+# code that runs cycles in bulk keeps the preset's -O1 (core/CMakeLists.txt names it).
+option(FPI_O0_OUTSIDE_THE_CYCLE "Compile all but the control cycle at -O0 (on in the sanitizer presets)" OFF)
 
 # The Python module fpilab, for Debian's python3 (the one that python3-numpy and
 # python3-distributed serve) unless -DPython3_EXECUTABLE=... names another interpreter.
@@ -46,6 +51,10 @@ find_package(nlohmann_json 3.10 REQUIRED)
 include(cmake/PrecompiledHeaders.cmake)  # (its functions; called when the targets exist)
 
 add_subdirectory(core)
+# moc runs as soon as the build starts, beside the core: it reads only the project's own
+# headers, never a file that a library the Qt target links is still generating (by default
+# a target's moc waits for every library it links to be built).
+set(CMAKE_AUTOGEN_ORIGIN_DEPENDS OFF)
 if(FPI_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test LinguistTools)
   find_package(QCustomPlotQt6 REQUIRED)

@@ -1,3 +1,7 @@
+if(FPI_O0_OUTSIDE_THE_CYCLE)
+  add_compile_options(-O0)
+endif()
+
 add_library(fpi_app STATIC
   animate.cpp
   cli.cpp

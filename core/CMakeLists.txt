@@ -47,6 +47,19 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS FPI_LOCKSTEP_AVX2)
 endif()
+# Sanitizer builds (FPI_O0_OUTSIDE_THE_CYCLE): what reads and writes scenario files, presets,
+# metrics and sweep parts compiles at -O0; the cycle (simulation, filter, rotation, plants,
+# nominals, lockstep, sweeps, recordings) keeps -O1.
+if(FPI_O0_OUTSIDE_THE_CYCLE)
+  set_source_files_properties(channels.cpp keys.cpp metrics.cpp output_file.cpp presets.cpp rules.cpp
+    scenario.cpp stop_cause.cpp sweep_parts.cpp "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
+    PROPERTIES COMPILE_OPTIONS -O0)
+endif()
+# The fuzz targets (tests/fuzz) need the core's coverage: with FPI_BUILD_FUZZERS it is
+# instrumented for libFuzzer, which the sanitizer runtimes of the other programs accept.
+if(FPI_BUILD_FUZZERS)
+  target_compile_options(fpi_core PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # The control cycle crosses three translation units (simulation with the controller and
 # the plant, filter, rotation); inlined across them at link time it needs 8 % fewer instructions. No
 # result changes: no reassociation, and no fused multiply-add on the x86-64 baseline.

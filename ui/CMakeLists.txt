@@ -1,3 +1,7 @@
+if(FPI_O0_OUTSIDE_THE_CYCLE)
+  add_compile_options(-O0)
+endif()
+
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
 add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h

@@ -215,6 +215,11 @@ add_dependencies(fpi_threads_tests fpi_gui_stress_tests)
 add_test(NAME ui.window.stress COMMAND fpi_gui_stress_tests)
 set_tests_properties(ui.window.stress PROPERTIES
   TIMEOUT 300 LABELS "ui;threads;stress" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+# The longest tests start first (CTest orders by COST when it has no timings of its own, as
+# in a fresh clone): begun last, each would run on alone at the end of the suite.
+set_tests_properties(ui.window.stress PROPERTIES COST 60)
+set_tests_properties(ui.screenshot.fiftyScreenshotsInARowShowTheBufferViewsLastCycle PROPERTIES COST 50)
+set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES COST 15)
 # ---- end of the map, determinism and stress tests -----------------------------------
 
 # The window tests' precompiled header, made here (cmake/PrecompiledHeaders.cmake).
