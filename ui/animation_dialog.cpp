@@ -1,4 +1,5 @@
 #include "ui/animation_dialog.h"
+#include "ui/run_text.h"
 
 #include <atomic>
 
@@ -108,7 +109,7 @@ bool AnimationDialog::save() {
     accept();
     return true;
   }
-  error_->setText(error.isEmpty() ? tr("the animation was not written") : error);
+  error_->setText(error.isEmpty() ? tr("the animation was not written") : withShortWords(error));
   error_->show();
   return false;
 }

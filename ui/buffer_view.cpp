@@ -24,6 +24,7 @@
 
 #include "ui/background_job.h"
 #include "ui/buffer_figure.h"
+#include "ui/live_plot.h"
 #include "ui/live_run.h"
 #include "ui/plot_panel.h"
 #include "ui/presentation.h"
@@ -82,7 +83,7 @@ BufferView::BufferView(QWidget* parent) : QWidget(parent), replayer_(std::make_u
   sides_->setVisible(false);
   column->addWidget(sides_);
 
-  plot_ = new QCustomPlot(this);
+  plot_ = new LivePlot(this);
   plot_->setObjectName(QStringLiteral("bufferPlot"));
   plot_->setMinimumSize(240, 300);  // its text shrinks to fit a narrowed dock
   plot_->setContextMenuPolicy(Qt::CustomContextMenu);

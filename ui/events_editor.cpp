@@ -17,6 +17,7 @@
 #include "core/rules.h"
 #include "ui/icons.h"
 #include "ui/language.h"
+#include "ui/run_text.h"
 
 namespace fpi::ui {
 
@@ -201,7 +202,7 @@ bool EventsEditor::editInDialog(Event& e) {
       result = candidate;
       dialog.accept();
     } catch (const ScenarioError& ex) {
-      error->setText(QString::fromUtf8(ex.what()));
+      error->setText(withShortWords(QString::fromUtf8(ex.what())));
       error->show();
     }
   });

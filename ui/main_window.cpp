@@ -182,6 +182,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 MainWindow::~MainWindow() {
   frameTimer_.stop();
   worker_.reset();  // cancels the run and joins the thread before the widgets go
+  // The widgets are deleted by ~QWidget, after this window's members: what they signal
+  // while they go (a floating dock is closed, and a spin box hidden with a value typed
+  // into it reports that value) must not reach slots of this window any more.
+  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
 }
 
 // ---- construction --------------------------------------------------------------------
@@ -600,7 +604,7 @@ void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const Q
 
 void MainWindow::showError(const QString& message) {
   params_->setError(message);
-  statusBar()->showMessage(message, 10000);
+  statusBar()->showMessage(withShortWords(message), 10000);
 }
 
 // ---- running -------------------------------------------------------------------------

@@ -17,6 +17,8 @@
 #include <qcustomplot.h>
 
 #include "core/keys.h"
+#include "ui/live_plot.h"
+#include "ui/run_text.h"
 #include "ui/sweep_figure.h"
 
 namespace fpi::ui {
@@ -111,7 +113,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
   status_->setWordWrap(true);
   column->addWidget(status_);
 
-  plot_ = new QCustomPlot(this);
+  plot_ = new LivePlot(this);
   plot_->setObjectName(QStringLiteral("map/plot"));
   plot_->setMinimumSize(320, 280);
   plot_->setToolTip(tr("rms tracking error of each combination (log colour scale); × diverged; ○ the current "
@@ -148,7 +150,7 @@ void MapView::setAxis(int axis, const QString& key, const QString& start, const 
 }
 
 void MapView::setError(const QString& message) {
-  error_->setText(message);
+  error_->setText(withShortWords(message));
   error_->setVisible(!message.isEmpty());
 }
 

@@ -22,6 +22,7 @@
 #include "ui/field_table.h"
 #include "ui/language.h"
 #include "ui/parameter_widgets.h"
+#include "ui/run_text.h"
 
 namespace fpi::ui {
 
@@ -309,7 +310,14 @@ void ParameterPanel::rebuild() {
   int labelWidth = 0;
   for (QLabel* l : labels) labelWidth = std::max(labelWidth, l->sizeHint().width());
   for (QLabel* l : labels) l->setMinimumWidth(labelWidth);
-  scroll_->setWidget(content);  // deletes the previous content
+  // The previous content goes once control is back in the event loop, not here: a rebuild
+  // may come from inside a signal of one of its editors (a kind chosen in its combo box
+  // with the keyboard), which goes on using the editor after its slots return.
+  if (QWidget* previous = scroll_->takeWidget()) {
+    previous->hide();
+    previous->deleteLater();
+  }
+  scroll_->setWidget(content);
   scroll_->verticalScrollBar()->setValue(scrolled);
 }
 
@@ -396,7 +404,7 @@ void ParameterPanel::onKindChosen(const KeyRow& row, const QString& value) {
 }
 
 void ParameterPanel::setError(const QString& message) {
-  errorLabel_->setText(message);
+  errorLabel_->setText(withShortWords(message));
   errorLabel_->setVisible(!message.isEmpty());
 }
 

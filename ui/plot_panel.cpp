@@ -12,6 +12,7 @@
 
 #include <qcustomplot.h>
 
+#include "ui/live_plot.h"
 #include "ui/run_strip.h"
 
 namespace fpi::ui {
@@ -91,7 +92,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   for (std::size_t i = 0; i < kFigures.size(); ++i) {
     PlotState& s = plots_[i];
     s.figure = kFigures[i];
-    s.plot = new QCustomPlot(grid_);
+    s.plot = new LivePlot(grid_);
     s.plot->setObjectName(QStringLiteral("plot/") + QString::fromUtf8(figureName(s.figure).data()));
     s.plot->setMinimumSize(220, 160);
     s.plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);

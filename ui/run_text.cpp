@@ -1,6 +1,7 @@
 #include "ui/run_text.h"
 
 #include <QCoreApplication>
+#include <QRegularExpression>
 
 #include "core/channels.h"
 
@@ -31,6 +32,19 @@ QString reasonText(StopCause cause, int channel) {
 QString reasonText(const RunOutcome& o) {
   if (o.cause == StopCause::None) return QString::fromStdString(o.reason);
   return reasonText(o.cause, o.channel);
+}
+
+QString withShortWords(const QString& message) {
+  static const QRegularExpression longWord(QStringLiteral("\\S{61,}"));
+  QString out;
+  qsizetype from = 0;
+  for (auto it = longWord.globalMatch(message); it.hasNext();) {
+    const QRegularExpressionMatch m = it.next();
+    out += message.mid(from, m.capturedStart() - from);
+    out += m.captured().left(28) + QChar(0x2026) + m.captured().right(28);
+    from = m.capturedEnd();
+  }
+  return from == 0 ? message : out + message.mid(from);
 }
 
 }  // namespace fpi::ui

@@ -16,4 +16,9 @@ QString reasonText(const RunOutcome& o);
 // The same for a cause and the channel of a NonFinite one.
 QString reasonText(StopCause cause, int channel = -1);
 
+// `message` with every word longer than 60 characters cut to its ends around "…": a
+// refusal names the value as it was typed, and a pasted megabyte would otherwise make the
+// label that shows it, and the window around it, a megabyte wide.
+QString withShortWords(const QString& message);
+
 }  // namespace fpi::ui

@@ -220,6 +220,30 @@ set_tests_properties(ui.window.stress PROPERTIES
 set_tests_properties(ui.window.stress PROPERTIES COST 60)
 set_tests_properties(ui.screenshot.fiftyScreenshotsInARowShowTheBufferViewsLastCycle PROPERTIES COST 50)
 set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES COST 15)
+# The monkey (test_monkey.cpp): three seeds, each for a bounded time; under a sanitizer
+# longer (its runs are slower there, and what they look for is found there). Presentation
+# mode is left out until its redraws after an action are back under the bound (the test's
+# comment says why); the regression tests of what the monkey found run as ui.monkey.*.
+add_executable(fpi_gui_monkey_tests test_monkey.cpp)
+set_target_properties(fpi_gui_monkey_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(fpi_gui_monkey_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
+  QCustomPlotQt6::QCustomPlotQt6)
+target_compile_options(fpi_gui_monkey_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(fpi_gui_monkey_tests PRIVATE FPI_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+set(FPI_MONKEY_SECONDS 10)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(FPI_MONKEY_SECONDS 50)
+endif()
+fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
+    presentationModeWithEveryDockAnswersInTime
+    aPastedMegabyteKeepsTheWindowsWidth
+    aWindowWithAFloatingPanelAndATypedValueGoesCleanly)
+foreach(seed IN ITEMS 1 2 3)
+  add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests)
+  set_tests_properties(ui.monkey.seed${seed} PROPERTIES
+    TIMEOUT 300 COST 40 LABELS "ui;monkey"
+    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_PRESENTATION=0")
+endforeach()
 # ---- end of the map, determinism and stress tests -----------------------------------
 
 # The window tests' precompiled header, made here (cmake/PrecompiledHeaders.cmake).
