@@ -28,6 +28,7 @@ add_library(fpi_core STATIC
   sweep.cpp
   sweep_parts.cpp
   trajectory_csv.cpp
+  tune.cpp
   window_filter.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
 )
@@ -35,6 +36,11 @@ target_include_directories(fpi_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_features(fpi_core PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(fpi_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# The tune's search (core/tune.cpp): NLopt's global and local derivative-free optimisers
+# (Debian: libnlopt-cxx-dev, whose pkg-config module is nlopt_cxx).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FPI_NLOPT REQUIRED IMPORTED_TARGET GLOBAL nlopt_cxx)
+target_link_libraries(fpi_core PRIVATE PkgConfig::FPI_NLOPT)
 # sqrt and friends need not set errno (the results are the same, the checks go away).
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -33,16 +33,17 @@ std::string formatSweptValue(double v) {
   return std::string(buf, res.ptr);
 }
 
-// An error about the values of one swept key; the command line shows it after "--sweep KEY".
-ScenarioError sweepError(const std::string& key, const std::string& message) {
-  return ScenarioError::about(key, message).within("--sweep " + key);
+// An error about the values of one swept key; the command line shows it after "--sweep KEY"
+// (or the option that took the axis: "--over KEY").
+ScenarioError sweepError(const std::string& option, const std::string& key, const std::string& message) {
+  return ScenarioError::about(key, message).within(option + " " + key);
 }
 
-double parseNumber(const std::string& key, const std::string& text, const char* what) {
+double parseNumber(const std::string& option, const std::string& key, const std::string& text, const char* what) {
   double v = 0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(v))
-    throw sweepError(key, std::string(what) + " must be a finite number, got '" + text + "'");
+    throw sweepError(option, key, std::string(what) + " must be a finite number, got '" + text + "'");
   return v;
 }
 
@@ -129,29 +130,29 @@ double fromScaled(Wide scaled, int places) {
 
 }  // namespace
 
-SweepAxis parseSweepAxis(const std::string& spec) {
+SweepAxis parseSweepAxis(const std::string& spec, const std::string& option) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ScenarioError("--sweep expects KEY=START:STOP:STEP or KEY=V1,V2,..., got '" + spec + "'");
+    throw ScenarioError(option + " expects KEY=START:STOP:STEP or KEY=V1,V2,..., got '" + spec + "'");
   SweepAxis axis;
   axis.key = spec.substr(0, eq);
   const std::string rest = spec.substr(eq + 1);
   // The valid keys listed as --set lists them (of the default kinds: no scenario is known here).
-  if (!isScenarioKey(axis.key)) throw unknownKeyError(axis.key, Scenario{}).withoutContext().within("--sweep " + axis.key);
-  if (rest.empty()) throw sweepError(axis.key, "no values given");
+  if (!isScenarioKey(axis.key)) throw unknownKeyError(axis.key, Scenario{}).withoutContext().within(option + " " + axis.key);
+  if (rest.empty()) throw sweepError(option, axis.key, "no values given");
   if (rest.find(':') != std::string::npos) {
     const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);
     if (c2 == std::string::npos || rest.find(':', c2 + 1) != std::string::npos)
-      throw sweepError(axis.key, "a range is START:STOP:STEP, got '" + rest + "'");
-    const double start = parseNumber(axis.key, rest.substr(0, c1), "START");
-    const double stop = parseNumber(axis.key, rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
-    const double step = parseNumber(axis.key, rest.substr(c2 + 1), "STEP");
-    if (step == 0.0) throw sweepError(axis.key, "STEP must not be 0");
+      throw sweepError(option, axis.key, "a range is START:STOP:STEP, got '" + rest + "'");
+    const double start = parseNumber(option, axis.key, rest.substr(0, c1), "START");
+    const double stop = parseNumber(option, axis.key, rest.substr(c1 + 1, c2 - c1 - 1), "STOP");
+    const double step = parseNumber(option, axis.key, rest.substr(c2 + 1), "STEP");
+    if (step == 0.0) throw sweepError(option, axis.key, "STEP must not be 0");
     const double tolerance = 1e-9 * std::abs(step);
     const bool beyond = step > 0 ? start > stop + tolerance : start < stop - tolerance;
-    if (beyond) throw sweepError(axis.key, "the range " + rest + " is empty");
+    if (beyond) throw sweepError(option, axis.key, "the range " + rest + " is empty");
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
-    if (count > 1e6) throw sweepError(axis.key, "the range " + rest + " has more than 1000000 values");
+    if (count > 1e6) throw sweepError(option, axis.key, "the range " + rest + " has more than 1000000 values");
     // START + k·STEP in decimal, exactly, at the most decimal places typed (docs/method.md §7): the
     // values a user wrote (0.3, 0.6, 0.9), not binary round-off (0.8999999999999999).
     const std::string texts[] = {rest.substr(0, c1), rest.substr(c1 + 1, c2 - c1 - 1), rest.substr(c2 + 1)};
@@ -178,7 +179,7 @@ SweepAxis parseSweepAxis(const std::string& spec) {
     for (;;) {
       const auto comma = rest.find(',', begin);
       std::string item = rest.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-      if (item.empty()) throw sweepError(axis.key, "empty value in '" + rest + "'");
+      if (item.empty()) throw sweepError(option, axis.key, "empty value in '" + rest + "'");
       axis.values.push_back(std::move(item));
       if (comma == std::string::npos) break;
       begin = comma + 1;

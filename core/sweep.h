@@ -23,8 +23,9 @@ struct SweepAxis {
 
 // KEY=START:STOP:STEP (values START + k·STEP while they do not pass STOP by more than
 // 1e-9·|STEP|, each rounded to the most decimal places written in START, STOP or STEP) or
-// KEY=V1,V2,...; throws ScenarioError naming the problem.
-SweepAxis parseSweepAxis(const std::string& spec);
+// KEY=V1,V2,...; throws ScenarioError naming the problem, and the option that took it
+// ("--sweep", or "--over" for a tune's variants).
+SweepAxis parseSweepAxis(const std::string& spec, const std::string& option = "--sweep");
 
 // The combinations of a sweep, made one at a time when asked for (the last axis varying
 // fastest): a combination is its index, its scenario the base with the combination's
