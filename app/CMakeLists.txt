@@ -7,6 +7,7 @@ add_library(fpi_app STATIC
   paper_report.cpp
   report_beyond.cpp
   sweep_shards.cpp
+  tune_export.cpp
   progress.cpp
   stop_request.cpp
 )

@@ -173,7 +173,26 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   compareList.setFlags(QCommandLineOption::HiddenFromHelp);
   const QCommandLineOption sweep("sweep", tr("With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "
                                           "(repeatable: every combination)."), "SPEC");
-  const QCommandLineOption jobs("jobs", tr("Threads of --sweep (default: the number of cores)."), "N");
+  const QCommandLineOption jobs("jobs", tr("Threads of --sweep, and for the variants of a --tune point (default: the "
+                                          "number of cores)."), "N");
+  const QCommandLineOption tune(
+      "tune", Cli::tr("With --headless: tune KEY=LO:HI (repeatable): search the box for the values with the smallest "
+                      "--objective; writes tune.csv, tune.json, best.json and tune.png."),
+      "SPEC");
+  const QCommandLineOption over(
+      "over", Cli::tr("With --tune: vary KEY=V1,V2,... or KEY=START:STOP:STEP (repeatable: every combination is a "
+                      "variant, run at each point)."),
+      "SPEC");
+  const QCommandLineOption objective(
+      "objective", Cli::tr("With --tune: the metric of metrics.json to minimise: rms_error (default), max_abs_error, "
+                           "iae, ise, rms_u, max_abs_u or control_effort."),
+      "NAME");
+  const QCommandLineOption robust(
+      "robust", Cli::tr("With --over: a point's objective is its worst variant's (worst, the default) or the variants' "
+                        "mean (mean)."),
+      "HOW");
+  const QCommandLineOption budget(
+      "budget", Cli::tr("With --tune: at most N points evaluated, each one run per variant (default 300)."), "N");
   const QCommandLineOption yes("yes", tr("Allow a sweep of more than 10000 combinations, and a trajectory.csv of more "
                                       "than 2 GB."));
   const QCommandLineOption csvStride("csv-stride", tr("With --headless: write every N-th cycle to trajectory.csv (and "
@@ -210,7 +229,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       "animate-size", Cli::tr("With --animate: the frame size in pixels, at most 3840x2160 (default 960x540)."), "WxH");
   parser.addOptions({help, version, preset, scenario, set, headless, out, formats, imageSize, listPresets, screenshot,
                      screenshotSize, presentation, layout, plots, page, compare, compareList, sweep, jobs, yes, csvStride,
-                     csvWindow, paperReport, twin, lang, animate, fps, speed, animateSize});
+                     csvWindow, paperReport, twin, lang, animate, fps, speed, animateSize, tune, over, objective, robust,
+                     budget});
   parser.addOptions(shardOptions());
 
   // --compare takes an optional list: "--compare LIST" and "--compare=LIST" name it.
@@ -267,7 +287,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       return usageError(Cli::tr("--%1 needs --animate").arg(opt->names().constLast()));
   if (parser.isSet(animate) && !isHeadless)
     return usageError(Cli::tr("--animate needs --headless (in the window: File, Export animation)"));
-  for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow})
+  for (const auto* opt : {&out, &formats, &sweep, &jobs, &yes, &imageSize, &paperReport, &csvStride, &csvWindow, &tune,
+                          &over, &objective, &robust, &budget})
     if (!isHeadless && parser.isSet(*opt))
       return usageError(tr("--%1 needs --headless").arg(opt->names().constLast()));
   for (const auto* opt : {&presentation, &layout, &page, &screenshotSize})
@@ -283,7 +304,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   if (parser.isSet(screenshotSize) && !isScreenshot) return usageError(tr("--screenshot-size needs --screenshot"));
   for (const auto* opt : {&preset, &scenario, &out, &formats, &screenshot, &jobs, &imageSize, &csvStride, &csvWindow,
                           &presentation, &layout, &plots, &page, &screenshotSize, &lang, &animate, &fps, &speed,
-                          &animateSize})
+                          &animateSize, &objective, &robust, &budget})
     if (parser.values(*opt).size() > 1) return usageError(tr("--%1 given more than once").arg(opt->names().constLast()));
   if (parser.isSet(preset) && parser.isSet(scenario)) return usageError(tr("give --preset or --scenario, not both"));
   // The sweeps' kernel (core/lockstep.h): a misspelt choice would silently be the default.
@@ -317,6 +338,14 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       o.scenarioGiven = !overrides.empty();
     }
     for (const auto& s : parser.values(sweep)) o.sweeps.push_back(parseSweepAxis(s.toStdString()));
+    if (parser.isSet(tune)) {
+      TuneSettings t;
+      for (const auto& s : parser.values(tune)) t.axes.push_back(parseTuneAxis(s.toStdString()));
+      for (const auto& s : parser.values(over)) t.over.push_back(parseSweepAxis(s.toStdString(), "--over"));
+      if (parser.isSet(objective)) t.objective = parseTuneObjective(parser.value(objective).toStdString());
+      if (parser.isSet(robust)) t.robust = parseTuneRobust(parser.value(robust).toStdString());
+      o.tune = std::move(t);
+    }
   } catch (const ScenarioError& e) {
     return usageError(coreMessage(e.what()));
   }
@@ -326,6 +355,36 @@ ParseOutcome parseCommandLine(const QStringList& args) {
       if (o.sweeps[a].key == o.sweeps[b].key)
         return usageError(Cli::tr("--sweep %1 is given twice: give all its values in one --sweep")
                               .arg(QString::fromStdString(o.sweeps[a].key)));
+
+  // --tune and the options that shape it.
+  for (const auto* opt : {&over, &objective, &budget})
+    if (!parser.isSet(tune) && parser.isSet(*opt))
+      return usageError(Cli::tr("--%1 needs --tune").arg(opt->names().constLast()));
+  if (parser.isSet(robust) && !parser.isSet(over)) return usageError(Cli::tr("--robust needs --over"));
+  for (const char* other : {"sweep", "compare", "compare-list", "paper-report", "animate", "shard", "merge-sweep",
+                            "csv-stride", "csv-window"})
+    if (parser.isSet(tune) && parser.isSet(other))
+      return usageError(Cli::tr("--tune excludes --%1").arg(QString(other) == "compare-list" ? "compare" : other));
+  for (std::size_t a = 0; o.tune && a < o.tune->over.size(); ++a)
+    for (std::size_t b = a + 1; b < o.tune->over.size(); ++b)
+      if (o.tune->over[a].key == o.tune->over[b].key)
+        return usageError(Cli::tr("--over %1 is given twice: give all its values in one --over")
+                              .arg(QString::fromStdString(o.tune->over[a].key)));
+  if (o.tune && parser.isSet(budget)) {
+    bool ok = false;
+    const qlonglong n = parser.value(budget).toLongLong(&ok);
+    if (!ok || n < 1 || n > static_cast<qlonglong>(kMaxTuneBudget))
+      return usageError(Cli::tr("--budget must be an integer from 1 to %1, got '%2'")
+                            .arg(QString::number(kMaxTuneBudget), parser.value(budget)));
+    o.tune->budget = static_cast<std::size_t>(n);
+  }
+  if (o.tune) {
+    try {
+      checkTune(o.scenario, *o.tune);
+    } catch (const ScenarioError& e) {
+      return usageError(coreMessage(e.what()));
+    }
+  }
 
   if (parser.isSet(twin) && isHeadless) return usageError(tr("--twin is for the window; use --compare with --headless"));
   if (parser.isSet(twin) && (parser.isSet(compare) || parser.isSet(compareList)))
@@ -468,7 +527,7 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                                          'g', 10)));
     }
     if (parser.isSet(jobs)) {
-      if (o.sweeps.empty()) return usageError(tr("--jobs needs --sweep"));
+      if (o.sweeps.empty() && !o.tune) return usageError(Cli::tr("--jobs needs --sweep or --tune"));
       bool ok = false;
       o.jobs = parser.value(jobs).toInt(&ok);
       if (!ok || o.jobs < 1 || o.jobs > 256) return usageError(

@@ -12,6 +12,7 @@
 #include "core/scenario.h"
 #include "core/sweep.h"
 #include "core/trajectory_csv.h"
+#include "core/tune.h"
 #include "ui/animation.h"
 
 namespace fpi::app {
@@ -40,7 +41,10 @@ struct Options {
   std::vector<ControllerChoice> controllers;
   bool paperReport = false;
   std::vector<SweepAxis> sweeps;
-  int jobs = 0;  // 0: the number of cores
+  // --tune (with --over, --objective, --robust, --budget): the search of core/tune.h,
+  // checked against the scenario (checkTune).
+  std::optional<TuneSettings> tune;
+  int jobs = 0;  // 0: the number of cores (of --sweep, or for the variants of a --tune point)
   std::optional<SweepShard> shard;  // --shard K/N: run that slice of the sweep and write its part
   QStringList mergeDirs;            // --merge-sweep: the directories of the parts to join
   bool yes = false;                 // more than 10000 combinations, or trajectory CSVs beyond 2 GB

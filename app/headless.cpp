@@ -16,6 +16,7 @@
 #include "app/progress.h"
 #include "app/stop_request.h"
 #include "app/sweep_shards.h"
+#include "app/tune_export.h"
 #include "core/comparison.h"
 #include "core/decimated_recording.h"
 #include "core/output_file.h"
@@ -180,7 +181,7 @@ CsvEstimate csvEstimateOf(const Options& o) {
     e.rows += n;
     e.bytes += csvSizeEstimate(static_cast<std::int64_t>(n));
   };
-  if (!o.sweeps.empty()) return e;
+  if (!o.sweeps.empty() || o.tune) return e;  // no trajectory.csv
   if (o.paperReport) {  // the report writes every preset's CSV, every row (and the twins of those beyond)
     for (const auto& p : presets()) {
       add(scenarioFromJson(p.scenarioJson), {});
@@ -348,6 +349,7 @@ int runHeadless(const Options& o) {
     if (!o.animatePath.isEmpty()) return runAnimate(o, stop.flag());
     makeDirectory(dir);
     if (plan) return runSweepExport(o, dir, *plan, stop.flag());
+    if (o.tune) return runTuneExport(o, dir, stop.flag());
     const auto cycles = static_cast<std::uint64_t>(o.scenario.cycleCount());
     Progress progress(o.compare ? o.controllers.size() * cycles : cycles, "cycles");
     const RunHooks hooks{stop.flag(), &progress, 0};

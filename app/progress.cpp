@@ -77,7 +77,7 @@ void Progress::update(std::uint64_t done) {
   if (terminal_) {
     drawBar(done_, now);
   } else {
-    std::fprintf(out_, "%s%s\n", prefix_.c_str(), progressLine(done_, total_, unit_, now).c_str());
+    std::fprintf(out_, "%s%s%s\n", prefix_.c_str(), progressLine(done_, total_, unit_, now).c_str(), note_.c_str());
     std::fflush(out_);
   }
 }
@@ -86,8 +86,9 @@ void Progress::drawBar(std::uint64_t done, double now_s) {
   constexpr int kWidth = 30;
   const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
   // \r returns to the line's start, \033[K erases what a longer earlier bar left.
-  std::fprintf(out_, "\r%s[%s%s] %s\033[K", prefix_.c_str(), std::string(filled, '#').c_str(),
-               std::string(kWidth - filled, '.').c_str(), progressLine(done, total_, unit_, now_s).c_str());
+  std::fprintf(out_, "\r%s[%s%s] %s%s\033[K", prefix_.c_str(), std::string(filled, '#').c_str(),
+               std::string(kWidth - filled, '.').c_str(), progressLine(done, total_, unit_, now_s).c_str(),
+               note_.c_str());
   std::fflush(out_);
   barOnScreen_ = true;
 }

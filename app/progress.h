@@ -35,6 +35,9 @@ class Progress {
   // `done` of the total so far. Cheap enough to call every few thousand cycles; not
   // thread-safe (a sweep calls it under its lock).
   void update(std::uint64_t done);
+  // A text after the count, rate and time left of every line from now on (", best
+  // rms_error 0.0123"); empty: none.
+  void setNote(std::string note) { note_ = std::move(note); }
   // Erases the bar so that a line can be printed; the next update draws it again.
   void clear();
   // Draws the bar's final state and ends its line; lines need no end.
@@ -50,6 +53,7 @@ class Progress {
   std::uint64_t total_;
   std::string unit_;
   std::string prefix_;  // "label: ", or nothing
+  std::string note_;    // after the line, or nothing
   std::FILE* out_;
   bool terminal_;
   Clock clock_;

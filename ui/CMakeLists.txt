@@ -2,7 +2,7 @@
 # API draws into a caller's QCustomPlot.
 add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h
   run_text.cpp run_text.h
-  sweep_figure.cpp sweep_figure.h plot_list.cpp plot_list.h)
+  sweep_figure.cpp sweep_figure.h tune_figure.cpp tune_figure.h plot_list.cpp plot_list.h)
 target_link_libraries(fpi_figures
   PUBLIC fpi_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE Qt6::Svg Qt6::PrintSupport)
