@@ -132,7 +132,7 @@ TuneObjective parseTuneObjective(std::string_view name) {
     if (name == o.name) return o.objective;
     valid += (valid.empty() ? "" : ", ") + std::string(o.name);
   }
-  throw ScenarioError("unknown objective '" + std::string(name) + "' (valid: " + valid + ")");
+  throw ScenarioError("--objective: unknown metric '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
 std::string_view toString(TuneObjective o) {

@@ -42,7 +42,8 @@ TuneAxis parseTuneAxis(const std::string& spec);
 
 // The metrics of metrics.json a tune may minimise.
 enum class TuneObjective { RmsError, MaxAbsError, Iae, Ise, RmsU, MaxAbsU, ControlEffort };
-// "rms_error", … as metrics.json names them; throws ScenarioError for another name.
+// "rms_error", … as metrics.json names them; throws ScenarioError for another name (naming
+// --objective).
 TuneObjective parseTuneObjective(std::string_view name);
 std::string_view toString(TuneObjective o);
 // The objective of one run: the metric of a run that ended ok, +inf for a run that diverged

@@ -30,6 +30,7 @@ add_executable(fpi_core_tests
   core/test_sweep.cpp
   core/test_sweep_parts.cpp
   core/test_trajectory_csv.cpp
+  core/test_tune.cpp
   core/test_window_filter.cpp
   core/test_support.cpp
 )
