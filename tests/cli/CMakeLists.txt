@@ -1,6 +1,7 @@
 # Command-line tests: run the real fpisim executable and check exit status, stdout,
 # stderr and the files it writes.
 add_executable(fpi_cli_tests test_cli.cpp test_cli_messages.cpp test_cli_full_disk.cpp test_cli_presentation.cpp test_sweep_shards.cpp test_animate_cli.cpp
+  test_tune_cli.cpp
   ../core/test_support.cpp)
 target_link_libraries(fpi_cli_tests PRIVATE fpi_core Qt6::Core Qt6::Gui GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   GIF::GIF)
