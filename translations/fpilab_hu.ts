@@ -1516,10 +1516,6 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
         <translation>A --headless mellett: paraméterpásztázás KEY=START:STOP:STEP vagy KEY=V1,V2,... alakban (többször is megadható: minden kombináció lefut).</translation>
     </message>
     <message>
-        <source>Threads of --sweep (default: the number of cores).</source>
-        <translation>A --sweep szálainak száma (alapértelmezés: a processzormagok száma).</translation>
-    </message>
-    <message>
         <source>Allow a sweep of more than 10000 combinations, and a trajectory.csv of more than 2 GB.</source>
         <translation>10000-nél több kombinációs pásztázás és 2 GB-nál nagyobb trajectory.csv engedélyezése.</translation>
     </message>
@@ -1644,10 +1640,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>a --csv-window %1 a futás egyetlen ciklusát sem tartalmazza (t = 0 és %2 s között)</translation>
     </message>
     <message>
-        <source>--jobs needs --sweep</source>
-        <translation>a --jobs csak a --sweep mellett adható meg</translation>
-    </message>
-    <message>
         <source>--jobs must be an integer from 1 to 256, got &apos;%1&apos;</source>
         <translation>a --jobs 1 és 256 közötti egész szám legyen, a megadott érték &apos;%1&apos;</translation>
     </message>
@@ -1718,6 +1710,10 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--merge-sweep: no sweep.part-K-of-N.csv in %1</source>
         <translation>--merge-sweep: nincs sweep.part-K-of-N.csv itt: %1</translation>
+    </message>
+    <message>
+        <source>Threads of --sweep, and for the variants of a --tune point (default: the number of cores).</source>
+        <translation>A --sweep szálainak száma, és egy --tune pont változatainak szálai (alapértelmezés: a processzormagok száma).</translation>
     </message>
 </context>
 <context>
@@ -1849,6 +1845,86 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>an object</source>
         <translation>objektum</translation>
+    </message>
+    <message>
+        <source>--over expects KEY=START:STOP:STEP or KEY=V1,V2,..., got &apos;%1&apos;</source>
+        <translation>a --over KULCS=START:STOP:STEP vagy KULCS=É1,É2,... alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--tune expects KEY=LO:HI, got &apos;%1&apos;</source>
+        <translation>a --tune KULCS=LO:HI alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a box is LO:HI, got &apos;%1&apos;</source>
+        <translation>a tartomány alakja LO:HI, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>LO must be a finite number, got &apos;%1&apos;</source>
+        <translation>a LO véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>HI must be a finite number, got &apos;%1&apos;</source>
+        <translation>a HI véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>LO must be less than HI, got %1</source>
+        <translation>a LO kisebb legyen a HI-nál, a megadott érték %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a number: it cannot be tuned</source>
+        <translation>a(z) %1 nem szám: nem hangolható</translation>
+    </message>
+    <message>
+        <source>the seed chooses the noise: it cannot be tuned (vary it with --over)</source>
+        <translation>a seed a zajt választja ki: nem hangolható (a --over változtathatja)</translation>
+    </message>
+    <message>
+        <source>the box %1 holds 0, which %2 must not be</source>
+        <translation>a(z) %1 tartomány tartalmazza a 0-t, a(z) %2 értéke pedig nem lehet 0</translation>
+    </message>
+    <message>
+        <source>given twice: give one box per key</source>
+        <translation>kétszer szerepel: kulcsonként egy tartományt adjon meg</translation>
+    </message>
+    <message>
+        <source>also varied by --over: a key is tuned or varied, not both</source>
+        <translation>a --over is változtatja: egy kulcs vagy hangolható, vagy változtatható, a kettő együtt nem</translation>
+    </message>
+    <message>
+        <source>at most %1 keys can be tuned at once, got %2</source>
+        <translation>egyszerre legfeljebb %1 kulcs hangolható, a megadott szám %2</translation>
+    </message>
+    <message>
+        <source>--over gives %1 variants; at most %2 are supported</source>
+        <translation>a --over %1 változatot ad; legfeljebb %2 támogatott</translation>
+    </message>
+    <message>
+        <source>--objective: unknown metric &apos;%1&apos; (valid: %2)</source>
+        <translation>--objective: ismeretlen mérőszám: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--robust must be worst or mean, got &apos;%1&apos;</source>
+        <translation>a --robust értéke worst vagy mean legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--over combination %1: %2</source>
+        <translation>--over, a(z) %1 kombináció: %2</translation>
+    </message>
+    <message>
+        <source>--tune corner %1, --over %2: %3</source>
+        <translation>--tune, a(z) %1 sarokpont, --over %2: %3</translation>
+    </message>
+    <message>
+        <source>--tune corner %1: %2</source>
+        <translation>--tune, a(z) %1 sarokpont: %2</translation>
+    </message>
+    <message>
+        <source>--over %1: %2</source>
+        <translation>--over %1: %2</translation>
+    </message>
+    <message>
+        <source>--tune %1: %2</source>
+        <translation>--tune %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3295,6 +3371,61 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     </message>
 </context>
 <context>
+    <name>fpi::ui::TuneFigure</name>
+    <message>
+        <source>tune of %1: no point evaluated</source>
+        <translation>%1 hangolása: egyetlen pont sem lett kiértékelve</translation>
+    </message>
+    <message>
+        <source>best %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb %1: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best worst-variant %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb %1 a legrosszabb változatra: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best mean %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb átlagos %1: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best so far</source>
+        <translation>eddigi legjobb</translation>
+    </message>
+    <message>
+        <source>global phase</source>
+        <translation>globális szakasz</translation>
+    </message>
+    <message>
+        <source>local phase</source>
+        <translation>lokális szakasz</translation>
+    </message>
+    <message>
+        <source>the scenario&apos;s own values</source>
+        <translation>a forgatókönyv saját értékei</translation>
+    </message>
+    <message>
+        <source>diverged (%1)</source>
+        <translation>divergált (%1)</translation>
+    </message>
+    <message>
+        <source>evaluation</source>
+        <translation>kiértékelés</translation>
+    </message>
+    <message>
+        <source>%1 of the worst variant</source>
+        <translation>a legrosszabb változat %1 értéke</translation>
+    </message>
+    <message>
+        <source>mean %1 of the variants</source>
+        <translation>a változatok átlagos %1 értéke</translation>
+    </message>
+    <message>
+        <source>best point</source>
+        <translation>legjobb pont</translation>
+    </message>
+</context>
+<context>
     <name>fpisim</name>
     <message>
         <source>empty plot name in &apos;%1&apos; (valid: %2)</source>
@@ -3407,6 +3538,50 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--out &apos;%1&apos;: cannot write in &apos;%2&apos;: %3</source>
         <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; könyvtárba nem lehet írni: %3</translation>
+    </message>
+    <message>
+        <source>With --headless: tune KEY=LO:HI (repeatable): search the box for the values with the smallest --objective; writes tune.csv, tune.json, best.json and tune.png.</source>
+        <translation>A --headless mellett: hangolás KEY=LO:HI alakban (többször is megadható): a tartományban a legkisebb --objective értéket adó értékek keresése; a tune.csv, tune.json, best.json és tune.png fájlokat írja.</translation>
+    </message>
+    <message>
+        <source>With --tune: vary KEY=V1,V2,... or KEY=START:STOP:STEP (repeatable: every combination is a variant, run at each point).</source>
+        <translation>A --tune mellett: változtatás KEY=V1,V2,... vagy KEY=START:STOP:STEP alakban (többször is megadható: minden kombináció egy változat, amely minden pontban lefut).</translation>
+    </message>
+    <message>
+        <source>With --tune: the metric of metrics.json to minimise: rms_error (default), max_abs_error, iae, ise, rms_u, max_abs_u or control_effort.</source>
+        <translation>A --tune mellett: a metrics.json minimalizálandó mérőszáma: rms_error (alapértelmezés), max_abs_error, iae, ise, rms_u, max_abs_u vagy control_effort.</translation>
+    </message>
+    <message>
+        <source>With --over: a point&apos;s objective is its worst variant&apos;s (worst, the default) or the variants&apos; mean (mean).</source>
+        <translation>A --over mellett: egy pont célértéke a legrosszabb változaté (worst, alapértelmezés) vagy a változatok átlaga (mean).</translation>
+    </message>
+    <message>
+        <source>With --tune: at most N points evaluated, each one run per variant (default 300).</source>
+        <translation>A --tune mellett: legfeljebb N kiértékelt pont, mindegyik változatonként egy futással (alapértelmezés 300).</translation>
+    </message>
+    <message>
+        <source>--%1 needs --tune</source>
+        <translation>a --%1 csak a --tune mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--robust needs --over</source>
+        <translation>a --robust csak a --over mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--tune excludes --%1</source>
+        <translation>a --tune mellé nem adható meg: --%1</translation>
+    </message>
+    <message>
+        <source>--over %1 is given twice: give all its values in one --over</source>
+        <translation>a --over %1 kétszer szerepel: minden értékét egyetlen --over adja meg</translation>
+    </message>
+    <message>
+        <source>--budget must be an integer from 1 to %1, got &apos;%2&apos;</source>
+        <translation>a --budget 1 és %1 közötti egész szám legyen, a megadott érték &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>--jobs needs --sweep or --tune</source>
+        <translation>a --jobs csak a --sweep vagy a --tune mellett adható meg</translation>
     </message>
 </context>
 </TS>

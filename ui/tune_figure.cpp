@@ -15,8 +15,6 @@ const QColor kDivergedColour(213, 94, 0);  // Okabe–Ito vermillion, as the swe
 const QColor kGlobalColour(0, 114, 178);   // blue
 const QColor kLocalColour(230, 159, 0);    // orange
 
-QString tr(const char* text) { return QCoreApplication::translate("fpi::ui::TuneFigure", text); }
-
 // Viridis, as the sweep's heat map: perceptually uniform and readable with colour-vision
 // deficiencies.
 QCPColorGradient viridis() {
@@ -34,16 +32,16 @@ QString number(double v) { return QString::number(v, 'g', 4); }
 
 QString titleOf(const TuneSettings& settings, const TuneResult& result) {
   const QString metric = QString::fromLatin1(toString(settings.objective).data());
-  if (!result.best) return tr("tune of %1: no point evaluated").arg(metric);
+  if (!result.best) return QCoreApplication::translate("fpi::ui::TuneFigure", "tune of %1: no point evaluated").arg(metric);
   const TuneEvaluation& best = result.evaluations[*result.best];
   QStringList at;
   for (std::size_t k = 0; k < settings.axes.size(); ++k)
     at << QString::fromStdString(settings.axes[k].key) + " = " + number(best.values[k]);
   QString title = settings.over.empty()
-                      ? tr("best %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
+                      ? QCoreApplication::translate("fpi::ui::TuneFigure", "best %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
                       : settings.robust == TuneRobust::Worst
-                            ? tr("best worst-variant %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
-                            : tr("best mean %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective));
+                            ? QCoreApplication::translate("fpi::ui::TuneFigure", "best worst-variant %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
+                            : QCoreApplication::translate("fpi::ui::TuneFigure", "best mean %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective));
   title = title.arg(*result.best + 1).arg(result.evaluations.size());
   return title + "\n" + at.join(", ");
 }
@@ -132,26 +130,26 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
     }
   }
   auto* bestLine = plot.addGraph(history->axis(QCPAxis::atBottom), history->axis(QCPAxis::atLeft));
-  bestLine->setName(tr("best so far"));
+  bestLine->setName(QCoreApplication::translate("fpi::ui::TuneFigure", "best so far"));
   bestLine->setLineStyle(QCPGraph::lsStepLeft);
   bestLine->setPen(QPen(Qt::black, 2));
   bestLine->setData(bx, by, true);
-  dots(plot, history, tr("global phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kGlobalColour, 5))->setData(gx, gy, true);
-  dots(plot, history, tr("local phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kLocalColour, 5))->setData(lx, ly, true);
+  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "global phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kGlobalColour, 5))->setData(gx, gy, true);
+  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "local phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kLocalColour, 5))->setData(lx, ly, true);
   if (!sx.isEmpty())
-    dots(plot, history, tr("the scenario's own values"),
+    dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "the scenario's own values"),
          QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black, 1.5), Qt::white, 8))
         ->setData(sx, sy, true);
   if (!dx.isEmpty())
-    dots(plot, history, tr("diverged (%1)").arg(dx.size()),
+    dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "diverged (%1)").arg(dx.size()),
          QCPScatterStyle(QCPScatterStyle::ssCross, QPen(kDivergedColour, 2), Qt::NoBrush, 8))
         ->setData(dx, dy, true);
   QCPAxis* hx = history->axis(QCPAxis::atBottom);
   QCPAxis* hy = history->axis(QCPAxis::atLeft);
-  hx->setLabel(tr("evaluation"));
+  hx->setLabel(QCoreApplication::translate("fpi::ui::TuneFigure", "evaluation"));
   const QString objectiveLabel = settings.over.empty() ? metric
-                                 : settings.robust == TuneRobust::Worst ? tr("%1 of the worst variant").arg(metric)
-                                                                        : tr("mean %1 of the variants").arg(metric);
+                                 : settings.robust == TuneRobust::Worst ? QCoreApplication::translate("fpi::ui::TuneFigure", "%1 of the worst variant").arg(metric)
+                                                                        : QCoreApplication::translate("fpi::ui::TuneFigure", "mean %1 of the variants").arg(metric);
   hy->setLabel(objectiveLabel);
   setObjectiveAxis(hy, logarithmic);
   hx->setRange(0, std::max<double>(1.0, static_cast<double>(result.evaluations.size())) + 1);
@@ -203,7 +201,7 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
     }
     if (result.best) {
       const TuneEvaluation& b = result.evaluations[*result.best];
-      auto* mark = dots(plot, box, tr("best point"),
+      auto* mark = dots(plot, box, QCoreApplication::translate("fpi::ui::TuneFigure", "best point"),
                         QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 2.5), Qt::NoBrush, 16));
       mark->setData(QVector<double>{b.values[0]}, QVector<double>{b.values[1]});
     }
