@@ -12,6 +12,8 @@
 #include <atomic>
 #include <chrono>
 #include <thread>
+#include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include "core/scenario.h"
 #include "core/sweep.h"
 #include "core/sweep_parts.h"
+#include "core/tune.h"
 
 namespace py = pybind11;
 
@@ -291,6 +294,84 @@ py::list mergeParts(const std::vector<std::string>& texts) {
   return rows(merged.csv, merged.base, merged.plan.axes);
 }
 
+using RangesArg = std::vector<std::tuple<std::string, std::string, std::string>>;
+
+// A number of tune.csv as Python reads it: a float (inf for +inf).
+double csvNumber(const std::string& cell) {
+  if (cell == "inf") return std::numeric_limits<double>::infinity();
+  double v = 0;
+  std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  return v;
+}
+
+// The tune of core/tune.h: ranges (key, LO, HI as texts), the variants' axes, the objective,
+// the budget, worst or mean, threads. Runs without the GIL; Ctrl+C stops it with
+// KeyboardInterrupt. Returns tune.json as a dict, tune.csv's columns (texts and floats) and
+// best.json as a dict.
+py::dict tune(const std::string& scenarioText, const RangesArg& ranges, const AxesArg& over, const std::string& objective,
+              std::size_t budget, const std::string& robust, unsigned jobs) {
+  const Scenario base = resolveScenario(scenarioText);
+  TuneSettings t;
+  for (const auto& [key, lo, hi] : ranges) t.axes.push_back(parseTuneAxis(key + "=" + lo + ":" + hi));
+  t.over = toAxes(over);
+  t.objective = parseTuneObjective(objective);
+  t.robust = parseTuneRobust(robust);
+  t.budget = budget;
+  t.jobs = jobs;
+  checkTune(base, t);
+  TuneResult result;
+  std::atomic<bool> cancel{false};  // set when Ctrl+C raised KeyboardInterrupt
+  {
+    SignalWatch signals;
+    py::gil_scoped_release nogil;
+    result = runTune(
+        base, t, [&](const TuneResult&) {
+          if (signals.interrupted()) cancel = true;
+        },
+        &cancel);
+  }
+  if (cancel) throw py::error_already_set();
+
+  // tune.csv's columns, in its order: the texts of the phases, statuses and worst
+  // variants, the numbers as floats.
+  const std::string csv = tuneCsv(base, t, result);
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> cells;
+  std::size_t begin = 0;
+  for (bool first = true; begin < csv.size(); first = false) {
+    const std::size_t end = csv.find('\n', begin);
+    std::vector<std::string> row;
+    for (std::size_t at = begin;;) {
+      const std::size_t comma = csv.find(',', at);
+      if (comma == std::string::npos || comma > end) {
+        row.push_back(csv.substr(at, end - at));
+        break;
+      }
+      row.push_back(csv.substr(at, comma - at));
+      at = comma + 1;
+    }
+    if (first) header = std::move(row);
+    else cells.push_back(std::move(row));
+    begin = end + 1;
+  }
+  py::dict columns;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const bool text = header[c] == "phase" || header[c] == "worst" || header[c].rfind("status", 0) == 0;
+    py::list values;
+    for (const auto& row : cells) {
+      if (text) values.append(py::str(row[c]));
+      else values.append(py::float_(csvNumber(row[c])));
+    }
+    columns[py::str(header[c])] = std::move(values);
+  }
+  py::dict out;
+  out["summary"] = jsonLoads(tuneJson(base, t, result));
+  out["columns"] = std::move(columns);
+  out["scenario"] = result.best ? scenarioDict(tunedScenario(base, t, result.evaluations[*result.best].values))
+                                : py::object(py::none());
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -344,6 +425,9 @@ PYBIND11_MODULE(_core, m) {
         py::arg("jobs"), "Runs shard `index` of `count` of the sweep; returns its part (sweep.part-K-of-N.csv's text).");
   m.def("merge_parts", &mergeParts, py::arg("parts"),
         "Joins the parts of one sweep (their texts) into sweep.csv's rows; refuses missing, duplicated or foreign parts.");
+  m.def("tune", &tune, py::arg("scenario"), py::arg("ranges"), py::arg("over"), py::arg("objective"), py::arg("budget"),
+        py::arg("robust"), py::arg("jobs"),
+        "The tune of fpisim --tune: tune.json as a dict, tune.csv's columns and best.json as a dict.");
   std::vector<std::string> columns;
   for (const ChannelInfo& c : kChannels) columns.emplace_back(c.csvName);
   m.attr("columns") = columns;

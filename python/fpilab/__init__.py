@@ -6,6 +6,7 @@ controller, computed by the same core library as the fpisim program.
     r.status, r.steps, r.metrics["rms_error"]
     r.trajectory["q"]                         # numpy arrays, one per column of trajectory.csv
     rows = fpilab.sweep("paper-L5-adaptive", {"buffer_length": [3, 5, 7]})
+    t = fpilab.tune("paper-L5-adaptive", {"controller.lambda_a": (0.1, 1)})   # t.best, t.objective
 
 A scenario dict has the keys of the scenario file (docs/method.md §6, §9); fpilab.preset(name)
 gives a preset's whole scenario to start from. Refused input raises fpilab.ScenarioError,
@@ -22,7 +23,7 @@ import numpy as np
 from . import _core
 from ._core import ScenarioError
 
-__all__ = ["Result", "ScenarioError", "columns", "preset", "presets", "run", "sweep", "twin"]
+__all__ = ["Result", "ScenarioError", "TuneResult", "columns", "preset", "presets", "run", "sweep", "tune", "twin"]
 
 #: The columns of a trajectory, in the order of trajectory.csv.
 columns = tuple(_core.columns)
@@ -39,6 +40,19 @@ class Result:
     metrics: dict                 #: as metrics.json
     trajectory: dict = field(repr=False)  #: column name -> numpy float64 array (empty with trajectory=False)
     scenario: dict = field(repr=False)    #: the effective scenario (every key)
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    """The outcome of a tune, as fpisim --tune writes it."""
+
+    best: dict                    #: tuned key -> its value at the best point (int for an integer key)
+    objective: float              #: the best point's objective (inf when every point diverged)
+    worst_variant: str | None     #: the worst variant at the best point ("plant.m=6"), None without over
+    stop_reason: str              #: "budget" or "converged"
+    evaluations: dict = field(repr=False)  #: column of tune.csv -> numpy array, one entry per point in order
+    scenario: dict = field(repr=False)     #: the scenario at the best point (best.json)
+    summary: dict = field(repr=False)      #: tune.json
 
 
 def _scenario_error(message, key=None, rule=None, got=None):
@@ -167,3 +181,52 @@ def sweep(scenario, axes, jobs=None, client=None):
     futures = client.map(_sweep_part, range(shards), scenario=text, axes=plan_axes, count=shards, jobs=threads,
                          pure=False)
     return _core.merge_parts(client.gather(futures))
+
+
+def _ranges(ranges):
+    if not isinstance(ranges, dict) or not ranges:
+        raise TypeError("the tuned keys are a dict of dotted key -> (LO, HI), e.g. {\"controller.lambda_a\": (0.1, 1)}")
+    out = []
+    for key, box in ranges.items():
+        if isinstance(box, (str, bytes)) or not hasattr(box, "__len__") or len(box) != 2:
+            raise TypeError(f"the box of {key} is (LO, HI), got {box!r}")
+        lo, hi = (_plain(v, key) for v in box)
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (lo, hi)):
+            raise TypeError(f"the box of {key} is two numbers (LO, HI), got {box!r}")
+        out.append((key, json.dumps(lo), json.dumps(hi)))
+    return out
+
+
+def tune(scenario, ranges, over=None, objective="rms_error", budget=300, robust="worst", jobs=None):
+    """The values within a box that minimise a metric, as fpisim --tune finds them.
+
+    ranges: a dict of dotted key -> (LO, HI), e.g. {"controller.lambda_a": (0.1, 1),
+    "buffer_length": (3, 12)} (an integer key is searched on the integers). over: None, or a
+    dict of dotted key -> list of values as for sweep(): every combination is a variant run
+    at each point, and a point's objective is the worst variant's (robust="worst") or their
+    mean (robust="mean"). objective: a metric of metrics.json. budget: at most this many
+    points, each one run per variant. jobs: threads for a point's variants (None: one per
+    core). The points and the result are those of fpisim --tune with the same settings.
+    Computes without the GIL; Ctrl+C stops it with KeyboardInterrupt.
+    """
+    text = _scenario_text(scenario)
+    if isinstance(budget, bool) or not isinstance(budget, numbers.Integral) or not 1 <= budget <= 1_000_000:
+        raise ValueError(f"budget must be an integer from 1 to 1000000, got {budget!r}")
+    if not isinstance(objective, str) or not isinstance(robust, str):
+        raise TypeError("objective and robust are names, e.g. objective=\"rms_error\", robust=\"worst\"")
+    over_axes = [] if over is None else _axes(over)
+    r = _core.tune(text, _ranges(ranges), over_axes, objective, int(budget), robust, _jobs(jobs))
+    summary = r["summary"]
+    integer = {key: box["integer"] for key, box in summary["keys"].items()}
+    evaluations = {}
+    for name, values in r["columns"].items():
+        if name in ("phase", "worst") or name.startswith("status"):
+            evaluations[name] = np.array(values, dtype=str)
+        elif name == "evaluation" or integer.get(name, False):
+            evaluations[name] = np.array(values, dtype=np.int64)
+        else:
+            evaluations[name] = np.array(values, dtype=np.float64)
+    best = summary["best"]
+    return TuneResult(best=dict(best["values"]), objective=math.inf if best["objective"] is None else best["objective"],
+                      worst_variant=best.get("worst_variant"), stop_reason=summary["stop_reason"],
+                      evaluations=evaluations, scenario=r["scenario"], summary=summary)

@@ -267,3 +267,63 @@ def test_ctrl_c_stops_a_long_run():
             fpilab.run(short("paper-L5-adaptive", 1e8), trajectory=False)
     finally:
         timer.cancel()
+
+
+# ---- tunes -----------------------------------------------------------------------------
+
+@needs_fpisim
+def test_tune_is_fpisims_tune(tmp_path):
+    out = tmp_path / "tune"
+    done = fpisim("--headless", "--preset", "paper-L5-noise-adaptive", "--set", "duration_s=1",
+                  "--tune", "controller.lambda_a=0.1:1", "--tune", "controller.Lambda_per_s=0.5:20",
+                  "--over", "plant.m=1.5,3", "--budget", 25, "--formats", "csv,json", "--out", out)
+    assert done.returncode == 0, done.stderr
+    t = fpilab.tune(short("paper-L5-noise-adaptive", 1),
+                    {"controller.lambda_a": (0.1, 1), "controller.Lambda_per_s": (0.5, 20)},
+                    over={"plant.m": [1.5, 3]}, budget=25, jobs=2)
+    assert t.summary == json.loads((out / "tune.json").read_text())
+    assert t.scenario == json.loads((out / "best.json").read_text())
+    assert t.best == t.summary["best"]["values"]
+    assert t.objective == t.summary["best"]["objective"]
+    assert t.worst_variant == t.summary["best"]["worst_variant"]
+    assert t.stop_reason == "budget"
+    with open(out / "tune.csv", newline="") as f:
+        table = list(csv.reader(f))
+    header, body = table[0], table[1:]
+    assert header == list(t.evaluations)
+    for k, name in enumerate(header):
+        got = t.evaluations[name]
+        assert got.shape == (25,)
+        if got.dtype.kind == "U":
+            assert list(got) == [row[k] for row in body], name
+        else:
+            want = np.array([float(row[k]) for row in body], dtype=np.float64)  # 17 digits: the doubles themselves
+            assert np.array_equal(got.astype(np.float64), want), name
+    assert t.objective == min(t.evaluations["objective"])
+
+
+def test_tune_searches_integer_keys_on_the_integers():
+    t = fpilab.tune(short("paper-L5-adaptive", 0.5), {"buffer_length": (3, 9)}, budget=12)
+    assert t.evaluations["buffer_length"].dtype == np.int64
+    assert sorted(t.evaluations["buffer_length"]) == [3, 4, 5, 6, 7, 8, 9]  # each integer once
+    assert isinstance(t.best["buffer_length"], int)
+    # The best point is the single run of its value.
+    r = fpilab.run({**short("paper-L5-adaptive", 0.5), "buffer_length": t.best["buffer_length"]}, trajectory=False)
+    assert r.metrics["rms_error"] == t.objective
+
+
+@pytest.mark.parametrize("ranges, kwargs, error, message", [
+    ({"controller.nope": (0, 1)}, {}, fpilab.ScenarioError, "unknown key 'controller.nope'"),
+    ({"controller.lambda_a": (0.5, 2)}, {}, fpilab.ScenarioError, "controller.lambda_a must be a number from 0 to 1, got 2"),
+    ({"controller.lambda_a": (0.5, 0.1)}, {}, fpilab.ScenarioError, "LO must be less than HI, got 0.5:0.1"),
+    ({"seed": (1, 5)}, {}, fpilab.ScenarioError, "cannot be tuned"),
+    ({"controller.lambda_a": (0.1, 1)}, {"objective": "rms"}, fpilab.ScenarioError, "unknown metric 'rms'"),
+    ({"controller.lambda_a": (0.1, 1)}, {"robust": "max"}, fpilab.ScenarioError, "worst or mean"),
+    ({"controller.lambda_a": (0.1, 1)}, {"budget": 0}, ValueError, "budget must be an integer"),
+    ({"controller.lambda_a": 0.5}, {}, TypeError, "(LO, HI)"),
+    ({}, {}, TypeError, "dict of dotted key"),
+])
+def test_bad_tunes_are_refused_before_anything_runs(ranges, kwargs, error, message):
+    with pytest.raises(error) as e:
+        fpilab.tune("paper-L5-adaptive", ranges, **kwargs)
+    assert message in str(e.value)
