@@ -46,13 +46,32 @@ QString titleOf(const TuneSettings& settings, const TuneResult& result) {
   return title + "\n" + at.join(", ");
 }
 
+// Log ticks at 1, 2 and 5 times the powers of ten within the range, so that a range of a
+// decade or two is labelled along its whole length (QCPAxisTickerLog labels only the
+// powers of ten there, or falls back to linear steps).
+class OneTwoFiveTicker : public QCPAxisTicker {
+ protected:
+  QVector<double> createTickVector(double, const QCPRange& range) override {
+    QVector<double> ticks;
+    if (!(range.lower > 0) || !(range.upper > range.lower)) return ticks;
+    for (int e = static_cast<int>(std::floor(std::log10(range.lower))); e <= std::ceil(std::log10(range.upper)); ++e)
+      for (const double m : {1.0, 2.0, 5.0}) {
+        const double v = m * std::pow(10.0, e);
+        if (v >= range.lower && v <= range.upper) ticks << v;
+      }
+    return ticks;
+  }
+  QVector<double> createSubTickVector(int, const QVector<double>&) override { return {}; }
+  QString getTickLabel(double tick, const QLocale& locale, QChar, int) override {
+    return locale.toString(tick, 'g', 3);
+  }
+};
+
 // The objective axis: logarithmic when every finite objective is positive.
 void setObjectiveAxis(QCPAxis* axis, bool logarithmic) {
   if (!logarithmic) return;
   axis->setScaleType(QCPAxis::stLogarithmic);
-  axis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
-  axis->setNumberFormat("gb");
-  axis->setNumberPrecision(3);
+  axis->setTicker(QSharedPointer<OneTwoFiveTicker>::create());
 }
 
 QCPGraph* dots(QCustomPlot& plot, QCPAxisRect* rect, const QString& name, QCPScatterStyle style) {
@@ -152,7 +171,8 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
                                                                         : QCoreApplication::translate("fpi::ui::TuneFigure", "mean %1 of the variants").arg(metric);
   hy->setLabel(objectiveLabel);
   setObjectiveAxis(hy, logarithmic);
-  hx->setRange(0, std::max<double>(1.0, static_cast<double>(result.evaluations.size())) + 1);
+  hx->setRange(-0.01 * static_cast<double>(result.evaluations.size()),
+               std::max<double>(1.0, static_cast<double>(result.evaluations.size())) + 1);
   if (anyFinite) {
     if (logarithmic) hy->setRange(lo / 1.5, (dx.isEmpty() ? hi : top) * 1.5);
     else hy->setRange(lo - 0.05 * (top - lo + 1e-300), top + 0.05 * (top - lo + 1e-300));
@@ -198,6 +218,12 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
       auto* d = dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssCross, QPen(kDivergedColour, 2), Qt::NoBrush, 8));
       d->setData(ddx, ddy);
       d->removeFromLegend();
+    }
+    if (!result.evaluations.empty() && result.evaluations.front().phase == TunePhase::Start) {
+      const TuneEvaluation& own = result.evaluations.front();
+      auto* mark = dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black, 1.5), Qt::NoBrush, 10));
+      mark->setData(QVector<double>{own.values[0]}, QVector<double>{own.values[1]});
+      mark->removeFromLegend();
     }
     if (result.best) {
       const TuneEvaluation& b = result.evaluations[*result.best];
