@@ -61,7 +61,8 @@ int runTuneExport(const Options& o, const fs::path& dir, const std::atomic<bool>
       throw OutputError(error.toStdString());
   }
 
-  const unsigned threads = o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
   std::printf("tune: %zu points (%zu runs, %zu repeated points) in %.2f s on %u thread(s), stop: %s\n",
               result.evaluations.size(), result.runs, result.repeats, seconds, threads, result.stopReason.c_str());
   if (result.best) {
@@ -70,11 +71,12 @@ int runTuneExport(const Options& o, const fs::path& dir, const std::atomic<bool>
     for (std::size_t k = 0; k < settings.axes.size(); ++k)
       at += (at.empty() ? "" : " ") + settings.axes[k].key + "=" + formatNumber(best.values[k]);
     std::printf("  best %s%s %s at %s (evaluation %zu)\n",
-                settings.over.empty() ? "" : settings.robust == TuneRobust::Worst ? "worst-variant " : "mean ",
+                settings.over.empty()                  ? ""
+                : settings.robust == TuneRobust::Worst ? "worst-variant "
+                                                       : "mean ",
                 metric.c_str(), shortNumber(best.objective).c_str(), at.c_str(), *result.best + 1);
     if (!settings.over.empty())
-      std::printf("  worst variant there: %s\n",
-                  variantName(tuneVariants(o.scenario, settings), best.worst).c_str());
+      std::printf("  worst variant there: %s\n", variantName(tuneVariants(o.scenario, settings), best.worst).c_str());
   }
   std::printf("  written to %s\n", fs::absolute(dir).lexically_normal().string().c_str());
   if (result.interrupted) {

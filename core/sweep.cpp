@@ -138,7 +138,8 @@ SweepAxis parseSweepAxis(const std::string& spec, const std::string& option) {
   axis.key = spec.substr(0, eq);
   const std::string rest = spec.substr(eq + 1);
   // The valid keys listed as --set lists them (of the default kinds: no scenario is known here).
-  if (!isScenarioKey(axis.key)) throw unknownKeyError(axis.key, Scenario{}).withoutContext().within(option + " " + axis.key);
+  if (!isScenarioKey(axis.key))
+    throw unknownKeyError(axis.key, Scenario{}).withoutContext().within(option + " " + axis.key);
   if (rest.empty()) throw sweepError(option, axis.key, "no values given");
   if (rest.find(':') != std::string::npos) {
     const auto c1 = rest.find(':'), c2 = rest.find(':', c1 + 1);

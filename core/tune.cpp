@@ -113,7 +113,8 @@ TuneAxis parseTuneAxis(const std::string& spec) {
   if (eq == std::string::npos || eq == 0) throw ScenarioError("--tune expects KEY=LO:HI, got '" + spec + "'");
   TuneAxis axis;
   axis.key = spec.substr(0, eq);
-  if (!isScenarioKey(axis.key)) throw unknownKeyError(axis.key, Scenario{}).withoutContext().within("--tune " + axis.key);
+  if (!isScenarioKey(axis.key))
+    throw unknownKeyError(axis.key, Scenario{}).withoutContext().within("--tune " + axis.key);
   const std::string rest = spec.substr(eq + 1);
   const auto colon = rest.find(':');
   if (colon == std::string::npos || rest.find(':', colon + 1) != std::string::npos)
@@ -363,7 +364,8 @@ class Search {
     e.phase = phase;
     e.position = x;
     e.values = values;
-    const SweepPlan variants = tuneVariants(tunedScenario(base_, settings_, values), settings_);  // checked at the corners
+    // Valid: checkTune checked the corners of the box with every variant.
+    const SweepPlan variants = tuneVariants(tunedScenario(base_, settings_, values), settings_);
     const SweepResult r = runSweep(variants, settings_.jobs, {}, cancel_);
     if (r.cancelled) {
       result_.interrupted = true;
@@ -395,7 +397,7 @@ class Search {
   std::map<std::vector<double>, std::size_t> cache_;  // values → the evaluation that ran them
   std::size_t cap_ = 0;                               // the evaluations the phase may reach
   TunePhase phase_ = TunePhase::Global;
-  std::vector<double> lastEnd_;                       // where the last search ended
+  std::vector<double> lastEnd_;  // where the last search ended
 };
 
 }  // namespace

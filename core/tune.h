@@ -33,7 +33,7 @@ struct TuneAxis {
   std::string key;
   std::string loText, hiText;  // as written
   double lo = 0.0, hi = 0.0;
-  bool integer = false;        // an integer key, searched on the integers LO…HI (set by checkTune)
+  bool integer = false;  // an integer key, searched on the integers LO…HI (set by checkTune)
 };
 
 // KEY=LO:HI with two finite numbers LO < HI and a known key; throws ScenarioError naming
@@ -84,11 +84,11 @@ std::string_view toString(TunePhase p);
 
 struct TuneEvaluation {
   TunePhase phase = TunePhase::Global;
-  std::vector<double> position;  // in [0, 1]ⁿ, as the search asked
-  std::vector<double> values;    // the keys' values as run (integer keys rounded)
-  std::vector<Metrics> variants; // one per variant, in the order of the variants' plan
+  std::vector<double> position;   // in [0, 1]ⁿ, as the search asked
+  std::vector<double> values;     // the keys' values as run (integer keys rounded)
+  std::vector<Metrics> variants;  // one per variant, in the order of the variants' plan
   double objective = std::numeric_limits<double>::infinity();
-  std::size_t worst = 0;         // the variant with the greatest objective (the first of equals)
+  std::size_t worst = 0;  // the variant with the greatest objective (the first of equals)
 };
 
 struct TuneResult {
@@ -96,8 +96,8 @@ struct TuneResult {
   std::optional<std::size_t> best;          // the first evaluation of the least objective
   std::size_t repeats = 0;                  // points asked again, answered from the first evaluation
   std::size_t globalEvaluations = 0, localEvaluations = 0, localStarts = 0;
-  std::size_t runs = 0;                     // evaluations × variants
-  std::string stopReason;                   // "budget", "converged" or "interrupted"
+  std::size_t runs = 0;    // evaluations × variants
+  std::string stopReason;  // "budget", "converged" or "interrupted"
   bool interrupted = false;
 };
 
@@ -118,7 +118,8 @@ std::size_t globalBudget(std::size_t budget);
 // *cancel is true no new point starts, the point in hand is dropped and the result so far
 // is returned (stopReason "interrupted").
 TuneResult runTune(const Scenario& base, const TuneSettings& settings,
-                   const std::function<void(const TuneResult&)>& progress = {}, const std::atomic<bool>* cancel = nullptr);
+                   const std::function<void(const TuneResult&)>& progress = {},
+                   const std::atomic<bool>* cancel = nullptr);
 
 // tune.csv: one row per evaluation in order: evaluation, phase, the tuned keys (as given),
 // objective, worst (the worst variant's name, with --over), then per variant its metric

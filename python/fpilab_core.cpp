@@ -308,8 +308,8 @@ double csvNumber(const std::string& cell) {
 // the budget, worst or mean, threads. Runs without the GIL; Ctrl+C stops it with
 // KeyboardInterrupt. Returns tune.json as a dict, tune.csv's columns (texts and floats) and
 // best.json as a dict.
-py::dict tune(const std::string& scenarioText, const RangesArg& ranges, const AxesArg& over, const std::string& objective,
-              std::size_t budget, const std::string& robust, unsigned jobs) {
+py::dict tune(const std::string& scenarioText, const RangesArg& ranges, const AxesArg& over,
+              const std::string& objective, std::size_t budget, const std::string& robust, unsigned jobs) {
   const Scenario base = resolveScenario(scenarioText);
   TuneSettings t;
   for (const auto& [key, lo, hi] : ranges) t.axes.push_back(parseTuneAxis(key + "=" + lo + ":" + hi));

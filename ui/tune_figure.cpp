@@ -32,16 +32,20 @@ QString number(double v) { return QString::number(v, 'g', 4); }
 
 QString titleOf(const TuneSettings& settings, const TuneResult& result) {
   const QString metric = QString::fromLatin1(toString(settings.objective).data());
-  if (!result.best) return QCoreApplication::translate("fpi::ui::TuneFigure", "tune of %1: no point evaluated").arg(metric);
+  if (!result.best)
+    return QCoreApplication::translate("fpi::ui::TuneFigure", "tune of %1: no point evaluated").arg(metric);
   const TuneEvaluation& best = result.evaluations[*result.best];
   QStringList at;
   for (std::size_t k = 0; k < settings.axes.size(); ++k)
     at << QString::fromStdString(settings.axes[k].key) + " = " + number(best.values[k]);
-  QString title = settings.over.empty()
-                      ? QCoreApplication::translate("fpi::ui::TuneFigure", "best %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
-                      : settings.robust == TuneRobust::Worst
-                            ? QCoreApplication::translate("fpi::ui::TuneFigure", "best worst-variant %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective))
-                            : QCoreApplication::translate("fpi::ui::TuneFigure", "best mean %1 %2 at evaluation %3 of %4").arg(metric, number(best.objective));
+  QString title =
+      settings.over.empty() ? QCoreApplication::translate("fpi::ui::TuneFigure", "best %1 %2 at evaluation %3 of %4")
+                                  .arg(metric, number(best.objective))
+      : settings.robust == TuneRobust::Worst
+          ? QCoreApplication::translate("fpi::ui::TuneFigure", "best worst-variant %1 %2 at evaluation %3 of %4")
+                .arg(metric, number(best.objective))
+          : QCoreApplication::translate("fpi::ui::TuneFigure", "best mean %1 %2 at evaluation %3 of %4")
+                .arg(metric, number(best.objective));
   title = title.arg(*result.best + 1).arg(result.evaluations.size());
   return title + "\n" + at.join(", ");
 }
@@ -153,8 +157,12 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
   bestLine->setLineStyle(QCPGraph::lsStepLeft);
   bestLine->setPen(QPen(Qt::black, 2));
   bestLine->setData(bx, by, true);
-  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "global phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kGlobalColour, 5))->setData(gx, gy, true);
-  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "local phase"), QCPScatterStyle(QCPScatterStyle::ssDisc, kLocalColour, 5))->setData(lx, ly, true);
+  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "global phase"),
+       QCPScatterStyle(QCPScatterStyle::ssDisc, kGlobalColour, 5))
+      ->setData(gx, gy, true);
+  dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "local phase"),
+       QCPScatterStyle(QCPScatterStyle::ssDisc, kLocalColour, 5))
+      ->setData(lx, ly, true);
   if (!sx.isEmpty())
     dots(plot, history, QCoreApplication::translate("fpi::ui::TuneFigure", "the scenario's own values"),
          QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black, 1.5), Qt::white, 8))
@@ -166,9 +174,11 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
   QCPAxis* hx = history->axis(QCPAxis::atBottom);
   QCPAxis* hy = history->axis(QCPAxis::atLeft);
   hx->setLabel(QCoreApplication::translate("fpi::ui::TuneFigure", "evaluation"));
-  const QString objectiveLabel = settings.over.empty() ? metric
-                                 : settings.robust == TuneRobust::Worst ? QCoreApplication::translate("fpi::ui::TuneFigure", "%1 of the worst variant").arg(metric)
-                                                                        : QCoreApplication::translate("fpi::ui::TuneFigure", "mean %1 of the variants").arg(metric);
+  const QString objectiveLabel =
+      settings.over.empty() ? metric
+      : settings.robust == TuneRobust::Worst
+          ? QCoreApplication::translate("fpi::ui::TuneFigure", "%1 of the worst variant").arg(metric)
+          : QCoreApplication::translate("fpi::ui::TuneFigure", "mean %1 of the variants").arg(metric);
   hy->setLabel(objectiveLabel);
   setObjectiveAxis(hy, logarithmic);
   hx->setRange(-0.01 * static_cast<double>(result.evaluations.size()),
@@ -215,13 +225,15 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
       g->addData(e.values[0], e.values[1]);
     }
     if (!ddx.isEmpty()) {
-      auto* d = dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssCross, QPen(kDivergedColour, 2), Qt::NoBrush, 8));
+      auto* d =
+          dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssCross, QPen(kDivergedColour, 2), Qt::NoBrush, 8));
       d->setData(ddx, ddy);
       d->removeFromLegend();
     }
     if (!result.evaluations.empty() && result.evaluations.front().phase == TunePhase::Start) {
       const TuneEvaluation& own = result.evaluations.front();
-      auto* mark = dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black, 1.5), Qt::NoBrush, 10));
+      auto* mark =
+          dots(plot, box, {}, QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(Qt::black, 1.5), Qt::NoBrush, 10));
       mark->setData(QVector<double>{own.values[0]}, QVector<double>{own.values[1]});
       mark->removeFromLegend();
     }

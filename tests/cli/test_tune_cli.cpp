@@ -19,9 +19,17 @@
 namespace {
 
 // A cheap tune: 1 s runs (1000 cycles), 30 points.
-const QStringList kCheap = {"--headless", "--preset", "paper-L5-noise-adaptive", "--set", "duration_s=1",
-                            "--tune",     "controller.lambda_a=0.1:1",       "--tune", "controller.Lambda_per_s=0.5:20",
-                            "--budget",   "30"};
+const QStringList kCheap = {"--headless",
+                            "--preset",
+                            "paper-L5-noise-adaptive",
+                            "--set",
+                            "duration_s=1",
+                            "--tune",
+                            "controller.lambda_a=0.1:1",
+                            "--tune",
+                            "controller.Lambda_per_s=0.5:20",
+                            "--budget",
+                            "30"};
 
 std::string digits17(double v) {
   char buf[64];
@@ -112,7 +120,8 @@ TEST(CliTune, ARobustTuneNamesTheWorstVariantAndBeatsThePresetsWorst) {
     return worst;
   };
   std::string startWorst, bestWorst;
-  const double atPreset = worstOfSingleRuns({"--preset", "paper-L5-noise-adaptive", "--set", "duration_s=1"}, "p", &startWorst);
+  const double atPreset =
+      worstOfSingleRuns({"--preset", "paper-L5-noise-adaptive", "--set", "duration_s=1"}, "p", &startWorst);
   const double atBest = worstOfSingleRuns({"--scenario", out + "/best.json"}, "b", &bestWorst);
   EXPECT_EQ(tune["start"]["objective"].get<double>(), atPreset);
   EXPECT_EQ(tune["start"]["worst_variant"], startWorst);
@@ -130,8 +139,8 @@ TEST(CliTune, ARobustTuneNamesTheWorstVariantAndBeatsThePresetsWorst) {
 TEST(CliTune, IntegerKeysStayIntegers) {
   QTemporaryDir tmp;
   const QString out = tmp.filePath("tune");
-  ASSERT_EQ(fpisim({"--headless", "--set", "duration_s=0.5", "--tune", "buffer_length=3:9", "--budget", "12", "--formats",
-                    "csv,json", "--out", out})
+  ASSERT_EQ(fpisim({"--headless", "--set", "duration_s=0.5", "--tune", "buffer_length=3:9", "--budget", "12",
+                    "--formats", "csv,json", "--out", out})
                 .exitCode,
             0);
   const QStringList rows = readText(out + "/tune.csv").trimmed().split('\n');
@@ -199,15 +208,21 @@ INSTANTIATE_TEST_SUITE_P(
         BadTune{"not a number LO", {"--tune", "controller.lambda_a=a:1"}, "LO must be a finite number, got 'a'"},
         BadTune{"budget 0", {"--tune", "controller.lambda_a=0.1:1", "--budget", "0"}, "--budget must be an integer"},
         BadTune{"budget text", {"--tune", "controller.lambda_a=0.1:1", "--budget", "many"}, "got 'many'"},
-        BadTune{"unknown objective", {"--tune", "controller.lambda_a=0.1:1", "--objective", "rms"}, "unknown metric 'rms'"},
-        BadTune{"unknown robust", {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=1,2", "--robust", "max"},
+        BadTune{
+            "unknown objective", {"--tune", "controller.lambda_a=0.1:1", "--objective", "rms"}, "unknown metric 'rms'"},
+        BadTune{"unknown robust",
+                {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=1,2", "--robust", "max"},
                 "--robust must be worst or mean, got 'max'"},
-        BadTune{"robust without over", {"--tune", "controller.lambda_a=0.1:1", "--robust", "mean"}, "--robust needs --over"},
+        BadTune{"robust without over",
+                {"--tune", "controller.lambda_a=0.1:1", "--robust", "mean"},
+                "--robust needs --over"},
         BadTune{"over without tune", {"--over", "plant.m=1,2"}, "--over needs --tune"},
         BadTune{"budget without tune", {"--budget", "5"}, "--budget needs --tune"},
-        BadTune{"bad over value", {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=0,2"},
+        BadTune{"bad over value",
+                {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=0,2"},
                 "--over combination plant.m=0"},
-        BadTune{"over twice", {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=1,2", "--over", "plant.m=3"},
+        BadTune{"over twice",
+                {"--tune", "controller.lambda_a=0.1:1", "--over", "plant.m=1,2", "--over", "plant.m=3"},
                 "--over plant.m is given twice"},
         BadTune{"tuned and varied", {"--tune", "plant.m=1:2", "--over", "plant.m=1,2"}, "also varied by --over"},
         BadTune{"tuned twice", {"--tune", "plant.m=1:2", "--tune", "plant.m=2:3"}, "given twice"},

@@ -63,11 +63,15 @@ TEST(Tune, AxesAreKeyLoHi) {
   EXPECT_EQ(parseRefusal("controller.lambda_a"), "--tune expects KEY=LO:HI, got 'controller.lambda_a'");
   EXPECT_EQ(parseRefusal("=1:2"), "--tune expects KEY=LO:HI, got '=1:2'");
   EXPECT_EQ(parseRefusal("controller.lambda_a=0.1"), "--tune controller.lambda_a: a box is LO:HI, got '0.1'");
-  EXPECT_EQ(parseRefusal("controller.lambda_a=0.1:0.5:0.9"), "--tune controller.lambda_a: a box is LO:HI, got '0.1:0.5:0.9'");
+  EXPECT_EQ(parseRefusal("controller.lambda_a=0.1:0.5:0.9"),
+            "--tune controller.lambda_a: a box is LO:HI, got '0.1:0.5:0.9'");
   EXPECT_EQ(parseRefusal("controller.lambda_a=x:1"), "--tune controller.lambda_a: LO must be a finite number, got 'x'");
-  EXPECT_EQ(parseRefusal("controller.lambda_a=0:inf"), "--tune controller.lambda_a: HI must be a finite number, got 'inf'");
-  EXPECT_EQ(parseRefusal("controller.lambda_a=0.5:0.5"), "--tune controller.lambda_a: LO must be less than HI, got 0.5:0.5");
-  EXPECT_EQ(parseRefusal("controller.lambda_a=0.9:0.5"), "--tune controller.lambda_a: LO must be less than HI, got 0.9:0.5");
+  EXPECT_EQ(parseRefusal("controller.lambda_a=0:inf"),
+            "--tune controller.lambda_a: HI must be a finite number, got 'inf'");
+  EXPECT_EQ(parseRefusal("controller.lambda_a=0.5:0.5"),
+            "--tune controller.lambda_a: LO must be less than HI, got 0.5:0.5");
+  EXPECT_EQ(parseRefusal("controller.lambda_a=0.9:0.5"),
+            "--tune controller.lambda_a: LO must be less than HI, got 0.9:0.5");
   EXPECT_NE(parseRefusal("controller.nope=1:2").find("unknown key 'controller.nope'"), std::string::npos);
 }
 
@@ -107,8 +111,10 @@ TEST(Tune, BadSettingsAreRefusedNamingTheValue) {
             "--tune buffer_length: buffer_length must be an integer >= 3, got 2.5");
   EXPECT_EQ(refusal(s, with({"controller.rfpt.K=-10:10"})),
             "--tune controller.rfpt.K: the box -10:10 holds 0, which controller.rfpt.K must not be");
-  EXPECT_EQ(refusal(s, with({"plant.k3=1:2"})).rfind("--tune plant.k3: plant.k3 is not a parameter of van-der-pol", 0), 0u);
-  EXPECT_EQ(refusal(s, with({"controller.R=1:2", "controller.R=3:4"})), "--tune controller.R: given twice: give one box per key");
+  EXPECT_EQ(refusal(s, with({"plant.k3=1:2"})).rfind("--tune plant.k3: plant.k3 is not a parameter of van-der-pol", 0),
+            0u);
+  EXPECT_EQ(refusal(s, with({"controller.R=1:2", "controller.R=3:4"})),
+            "--tune controller.R: given twice: give one box per key");
   EXPECT_EQ(refusal(s, with({"plant.m=1:2"}, {"plant.m=1,2"})),
             "--tune plant.m: also varied by --over: a key is tuned or varied, not both");
   // δt ≤ T is a rule between keys: the corner where it fails is named.
@@ -190,7 +196,8 @@ TEST(Tune, IntegerKeysAreSearchedOnTheIntegers) {
   EXPECT_GT(lengths.size(), 3u) << "the search covers the integers of the box";
   // The CSV writes them as integers.
   const std::string csv = tuneCsv(s, t, r);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "evaluation,phase,buffer_length,controller.lambda_a,objective,rms_error,status");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "evaluation,phase,buffer_length,controller.lambda_a,objective,rms_error,status");
   EXPECT_NE(csv.find("\n1,start,5,0.9,"), std::string::npos) << csv.substr(0, 200);
 }
 
@@ -212,10 +219,10 @@ TEST(Tune, RobustObjectivesAreTheWorstOrMeanOfTheVariantsSingleRuns) {
       const TuneEvaluation& e = r.evaluations[i];
       std::vector<double> single;
       for (double m : masses)
-        single.push_back(objectiveOf(singleRun(s, {{"controller.lambda_a", e.values[0]},
-                                                   {"controller.Lambda_per_s", e.values[1]},
-                                                   {"plant.m", m}}),
-                                     TuneObjective::Iae));
+        single.push_back(objectiveOf(
+            singleRun(s,
+                      {{"controller.lambda_a", e.values[0]}, {"controller.Lambda_per_s", e.values[1]}, {"plant.m", m}}),
+            TuneObjective::Iae));
       const auto worst = std::max_element(single.begin(), single.end());
       EXPECT_EQ(e.worst, static_cast<std::size_t>(worst - single.begin()));
       ASSERT_EQ(e.variants.size(), 3u);
