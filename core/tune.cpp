@@ -259,17 +259,18 @@ class Search {
     const std::size_t n = settings_.axes.size();
     // The scenario's own values first, when they lie in the box: the tune then never
     // reports a point worse than where it began.
-    std::vector<double> own(n);
+    std::vector<double> ownPosition(n), ownValues(n);
     bool inside = true;
     for (std::size_t i = 0; i < n; ++i) {
       const TuneAxis& a = settings_.axes[i];
-      const double v = numberOf(getKey(base_, a.key));
-      inside = inside && v >= a.lo && v <= a.hi;
-      own[i] = positionOf(a, std::clamp(v, a.lo, a.hi));
+      ownValues[i] = numberOf(getKey(base_, a.key));
+      inside = inside && ownValues[i] >= a.lo && ownValues[i] <= a.hi;
+      ownPosition[i] = positionOf(a, std::clamp(ownValues[i], a.lo, a.hi));
     }
     cap_ = std::min(settings_.budget, globalBudget(settings_.budget));
     try {
-      if (inside) evaluate(own, TunePhase::Start);
+      // The values themselves, not LO + x·(HI − LO) of their position, which may round.
+      if (inside) evaluate(ownPosition, TunePhase::Start, ownValues);
       // The global phase: DIRECT-L (deterministic: no random numbers) over the box.
       nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
       optimise(global, std::vector<double>(n, 0.5), TunePhase::Global);
@@ -346,14 +347,17 @@ class Search {
     return static_cast<Search*>(data)->evaluate(x, static_cast<Search*>(data)->phase_);
   }
 
-  double evaluate(const std::vector<double>& x, TunePhase phase) {
+  // The point at position x (its values, unless given), from the cache or run.
+  double evaluate(const std::vector<double>& x, TunePhase phase, std::vector<double> values = {}) {
     if (cancel_ && cancel_->load()) {
       result_.interrupted = true;
       throw nlopt::forced_stop();
     }
     const std::size_t n = settings_.axes.size();
-    std::vector<double> values(n);
-    for (std::size_t i = 0; i < n; ++i) values[i] = valueAt(settings_.axes[i], x[i]);
+    if (values.empty()) {
+      values.resize(n);
+      for (std::size_t i = 0; i < n; ++i) values[i] = valueAt(settings_.axes[i], x[i]);
+    }
     if (const auto seen = cache_.find(values); seen != cache_.end()) {
       ++result_.repeats;
       return forSearch(result_.evaluations[seen->second].objective);

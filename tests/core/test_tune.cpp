@@ -246,13 +246,17 @@ TEST(Tune, AStopRequestEndsTheTuneWithWhatWasFound) {
   ASSERT_TRUE(r.best);
 }
 
+// The scenario's own values exactly: λa = 0.45 in 0.1…1 sits at x = 0.35/0.9, and
+// 0.1 + x·0.9 would be 0.44999999999999996.
 TEST(Tune, ABudgetOfOneIsTheScenarioItself) {
-  const Scenario s = shortScenario();
+  Scenario s = shortScenario();
+  s.controller.lambda_a = 0.45;
   TuneSettings t = twoKeys(1);
   checkTune(s, t);
   const TuneResult r = runTune(s, t);
   ASSERT_EQ(r.evaluations.size(), 1u);
   EXPECT_EQ(r.evaluations[0].phase, TunePhase::Start);
+  EXPECT_EQ(r.evaluations[0].values, (std::vector<double>{0.45, 2.0}));
   EXPECT_EQ(r.evaluations[0].objective, objectiveOf(runScenario(s, [](const Sample&) {}), TuneObjective::RmsError));
 }
 
