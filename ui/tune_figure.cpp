@@ -52,22 +52,29 @@ QString titleOf(const TuneSettings& settings, const TuneResult& result) {
 
 // Log ticks at 1, 2 and 5 times the powers of ten within the range, so that a range of a
 // decade or two is labelled along its whole length (QCPAxisTickerLog labels only the
-// powers of ten there, or falls back to linear steps).
+// powers of ten there, or falls back to linear steps); a range that holds fewer than three
+// of them gets linear steps. Labels have the fewest digits that tell them apart.
 class OneTwoFiveTicker : public QCPAxisTicker {
  protected:
-  QVector<double> createTickVector(double, const QCPRange& range) override {
+  QVector<double> createTickVector(double tickStep, const QCPRange& range) override {
     QVector<double> ticks;
-    if (!(range.lower > 0) || !(range.upper > range.lower)) return ticks;
-    for (int e = static_cast<int>(std::floor(std::log10(range.lower))); e <= std::ceil(std::log10(range.upper)); ++e)
-      for (const double m : {1.0, 2.0, 5.0}) {
-        const double v = m * std::pow(10.0, e);
-        if (v >= range.lower && v <= range.upper) ticks << v;
-      }
-    return ticks;
+    if (range.lower > 0 && range.upper > range.lower)
+      for (int e = static_cast<int>(std::floor(std::log10(range.lower))); e <= std::ceil(std::log10(range.upper)); ++e)
+        for (const double m : {1.0, 2.0, 5.0}) {
+          const double v = m * std::pow(10.0, e);
+          if (v >= range.lower && v <= range.upper) ticks << v;
+        }
+    return ticks.size() >= 3 ? ticks : QCPAxisTicker::createTickVector(tickStep, range);
   }
   QVector<double> createSubTickVector(int, const QVector<double>&) override { return {}; }
-  QString getTickLabel(double tick, const QLocale& locale, QChar, int) override {
-    return locale.toString(tick, 'g', 3);
+  QVector<QString> createLabelVector(const QVector<double>& ticks, const QLocale& locale, QChar, int) override {
+    QVector<QString> labels;
+    for (int digits = 2; digits <= 17; ++digits) {
+      labels.clear();
+      for (double t : ticks) labels << locale.toString(t, 'g', digits);
+      if (QSet<QString>(labels.begin(), labels.end()).size() == labels.size()) break;
+    }
+    return labels;
   }
 };
 

@@ -18,6 +18,14 @@ gtest_discover_tests(fpi_sweep_figure_tests
   TEST_PREFIX ui.figures.
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+add_executable(fpi_tune_figure_tests test_tune_figure.cpp gtest_qt_main.cpp)
+target_link_libraries(fpi_tune_figure_tests PRIVATE fpi_figures fpi_core Qt6::Widgets
+  QCustomPlotQt6::QCustomPlotQt6 GTest::gtest)
+target_compile_options(fpi_tune_figure_tests PRIVATE -Wall -Wextra)
+gtest_discover_tests(fpi_tune_figure_tests
+  TEST_PREFIX ui.figures.
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # The animations (ui/animation.h), read back with giflib and, with FFmpeg, libavformat.
 add_executable(fpi_animation_tests test_animation.cpp gtest_qt_main.cpp)
 target_link_libraries(fpi_animation_tests PRIVATE fpi_animation fpi_figures fpi_core Qt6::Widgets
