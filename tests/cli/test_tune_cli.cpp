@@ -10,6 +10,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <nlohmann/json.hpp>
@@ -160,7 +161,10 @@ TEST(CliTune, CtrlCWritesWhatWasFoundAndExitsOne) {
   Background run({"--headless", "--tune", "controller.lambda_a=0.1:1", "--over", "seed=1:40:1", "--budget", "1000000",
                   "--formats", "csv,json", "--out", out});
   ASSERT_TRUE(run.waitFor("")) << run.err.toStdString();  // the first progress line
-  EXPECT_TRUE(run.err.contains("points")) << run.err.toStdString();
+  // A sweep's progress line, counting points, with the best objective so far.
+  EXPECT_TRUE(run.err.contains(QRegularExpression("^\\d+% \\(\\d+ of 1000000 points\\), .*, best rms_error 0\\.\\d+",
+                                                  QRegularExpression::MultilineOption)))
+      << run.err.toStdString();
   EXPECT_EQ(run.finish(SIGINT), 1) << run.err.toStdString();
   const auto tune = readJson(out + "/tune.json");
   EXPECT_EQ(tune["stop_reason"], "interrupted");
