@@ -306,6 +306,7 @@ class Search {
 
   void localPhase() {
     std::vector<std::vector<double>> visited;  // the starts and ends of the local searches
+    bool globalResumed = false;
     const std::size_t n = settings_.axes.size();
     while (result_.evaluations.size() < settings_.budget) {
       // The best evaluation not near an earlier start or end (the first of equal objectives).
@@ -327,6 +328,14 @@ class Search {
           start = i;
           break;
         }
+      }
+      if (!start && !globalResumed) {
+        // No point left to start from (all diverged, or all near a start or an end) with
+        // budget left: the global phase goes on with the rest of it, once.
+        globalResumed = true;
+        nlopt::opt global(nlopt::GN_DIRECT_L, static_cast<unsigned>(n));
+        optimise(global, std::vector<double>(n, 0.5), TunePhase::Global);
+        continue;
       }
       if (!start) {
         result_.stopReason = "converged";

@@ -5,7 +5,7 @@
 // normalised coordinates [0, 1]ⁿ by NLopt: first the scenario's own values (when inside the
 // box), then a global phase (DIRECT-L) on half the budget, then local derivative-free
 // searches (Subplex) started from the best points found so far, one after another, until
-// the budget is spent. Integer keys are rounded to the nearest integer, and a point asked
+// the budget is spent (when no point is left to start from, DIRECT-L goes on once). Integer keys are rounded to the nearest integer, and a point asked
 // again is answered from what it gave the first time, at no cost.
 //
 // A point is one run of each variant; the variants of a point are a small sweep

@@ -261,3 +261,31 @@ TEST(Tune, ABudgetOfOneIsTheScenarioItself) {
 }
 
 }  // namespace fpi
+
+namespace fpi {
+
+// Every buffer of 25 to 30 diverges at λa = 0.9 (README, Presets): no point to start a local
+// search from, so the global phase goes on until every integer has been run, once.
+TEST(Tune, ABoxThatDivergesEverywhereIsRunThroughAndEndsConverged) {
+  Scenario s = shortScenario();
+  TuneSettings t;
+  t.axes = {parseTuneAxis("buffer_length=25:30")};
+  t.budget = 20;
+  checkTune(s, t);
+  const TuneResult r = runTune(s, t);
+  std::set<double> lengths;
+  for (const TuneEvaluation& e : r.evaluations) {
+    lengths.insert(e.values[0]);
+    EXPECT_TRUE(std::isinf(e.objective));
+    s.bufferLength = static_cast<int>(e.values[0]);
+    EXPECT_EQ(runScenario(s, [](const Sample&) {}).outcome.status, RunStatus::Diverged) << "L = " << e.values[0];
+  }
+  EXPECT_EQ(lengths, (std::set<double>{25, 26, 27, 28, 29, 30}));
+  EXPECT_EQ(r.evaluations.size(), 6u);
+  EXPECT_EQ(r.stopReason, "converged");
+  ASSERT_TRUE(r.best);
+  EXPECT_EQ(*r.best, 0u);
+  EXPECT_EQ(r.localStarts, 0u);
+}
+
+}  // namespace fpi
