@@ -187,6 +187,7 @@ Scenario tunedScenario(const Scenario& base, const TuneSettings& settings, const
 }
 
 void checkTune(const Scenario& base, TuneSettings& settings) {
+  if (settings.axes.empty()) throw ScenarioError("--tune needs at least one KEY=LO:HI");
   if (settings.axes.size() > kMaxTuneKeys)
     throw ScenarioError("at most " + std::to_string(kMaxTuneKeys) + " keys can be tuned at once, got " +
                         std::to_string(settings.axes.size()));
