@@ -113,10 +113,10 @@ QString describeChange(const Scenario& from, const Scenario& to) {
 // One change of the panel; the changes of one key during one slider drag merge.
 class EditStep : public QUndoCommand {
  public:
-  EditStep(ParameterHistory* history, Scenario before, Scenario after, int drag)
+  EditStep(ParameterHistory* history, Scenario before, Scenario after, int drag, const QString& name = {})
       : history_(history), before_(std::move(before)), after_(std::move(after)), drag_(drag),
         key_(drag ? singleKey(before_, after_) : std::string()) {
-    setText(describeChange(before_, after_));
+    setText(name.isEmpty() ? describeChange(before_, after_) : name);
   }
   int id() const override { return 1; }
   bool mergeWith(const QUndoCommand* other) override {
@@ -172,7 +172,7 @@ ParameterHistory::ParameterHistory(ParameterPanel* panel, Hooks hooks, QObject* 
   redo_->setObjectName(QStringLiteral("redoAction"));
   redo_->setIcon(programIcon("redo"));
   redo_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  connect(panel_, &ParameterPanel::edited, this, &ParameterHistory::recordEdit);
+  connect(panel_, &ParameterPanel::edited, this, [this] { recordEdit(); });
   connect(panel_, &ParameterPanel::dragStarted, this, [this] { ++drag_; });
   try {
     last_ = panel_->scenario();
@@ -185,7 +185,7 @@ void ParameterHistory::sync(const Scenario& s, const QString& source) {
   if (!source.isEmpty()) lastSource_ = source;
 }
 
-void ParameterHistory::recordEdit() {
+void ParameterHistory::recordEdit(const QString& name) {
   if (applying_) return;
   Scenario now;
   try {
@@ -198,7 +198,7 @@ void ParameterHistory::recordEdit() {
   for (const QSlider* slider : panel_->findChildren<QSlider*>()) dragging = dragging || slider->isSliderDown();
   Scenario before = last_;
   last_ = now;
-  stack_->push(new EditStep(this, std::move(before), now, dragging ? drag_ : 0));
+  stack_->push(new EditStep(this, std::move(before), now, dragging && name.isEmpty() ? drag_ : 0, name));
 }
 
 void ParameterHistory::recordLoad(const Scenario& s, const QString& source) {

@@ -49,8 +49,9 @@ class ParameterHistory : public QObject {
   void sync(const Scenario& s, const QString& source = {});
   // The user changed the panel (ParameterPanel::edited, or the window set it for them):
   // one step from the last scenario to the panel's, merged into the last step while the
-  // same key's slider is held down.
-  void recordEdit();
+  // same key's slider is held down. `name` names the step instead of what changed
+  // ("Tune: λₐ = 0.2, Λ = 20"); a named step never merges.
+  void recordEdit(const QString& name = {});
   // The window loaded `s` from `source` ("preset paper-L5-adaptive", "run.json"): one step
   // back to the scenario before. Ignored while a step of this history is being applied.
   void recordLoad(const Scenario& s, const QString& source);
