@@ -278,7 +278,64 @@ std::optional<std::pair<double, double>> MapView::operatingPoint(const SweepPlan
 void MapView::redraw() {
   if (!hasMap()) return;
   drawSweep(*plot_, plan_, result_, operatingPoint(plan_));
+  drawOverlay(plan_);
   plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool MapView::hasAxes(const std::string& keyX, const std::string& keyY) const {
+  if (!hasMap()) return false;
+  const std::string& a = plan_.axes[0].key;
+  const std::string& b = plan_.axes[1].key;
+  return (a == keyX && b == keyY) || (a == keyY && b == keyX);
+}
+
+void MapView::setOverlay(std::optional<MapOverlay> overlay) {
+  overlay_ = std::move(overlay);
+  if (computing_) {
+    drawSweep(*plot_, pending_, partial_, operatingPoint(pending_));
+    drawOverlay(pending_);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  } else if (hasMap()) {
+    redraw();
+  } else {
+    overlayShown_ = false;
+  }
+}
+
+// The tune's points in the heat map's index coordinates; those outside the map's ranges are left out.
+void MapView::drawOverlay(const SweepPlan& plan) {
+  overlayShown_ = false;
+  if (!overlay_ || plan.axes.size() != 2) return;
+  const bool same = plan.axes[0].key == overlay_->keyX && plan.axes[1].key == overlay_->keyY;
+  const bool swapped = plan.axes[0].key == overlay_->keyY && plan.axes[1].key == overlay_->keyX;
+  if (!same && !swapped) return;
+  QVector<double> xs, ys, bx, by;
+  for (std::size_t k = 0; k < overlay_->points.size(); ++k) {
+    auto [x, y] = overlay_->points[k];
+    if (swapped) std::swap(x, y);
+    const auto i = sweepIndexOf(plan.axes[0], x), j = sweepIndexOf(plan.axes[1], y);
+    if (!i || !j) continue;
+    xs << *i;
+    ys << *j;
+    if (overlay_->best == k) {
+      bx << *i;
+      by << *j;
+    }
+  }
+  auto* points = plot_->addGraph();
+  points->setName(tr("tuned points (%1)").arg(xs.size()));
+  points->setLineStyle(QCPGraph::lsNone);
+  points->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(20, 20, 20), QColor(255, 255, 255), 5));
+  points->setPen(QPen(QColor(20, 20, 20), 1));
+  points->setData(xs, ys, /*alreadySorted=*/false);
+  auto* best = plot_->addGraph();
+  best->setName(tr("best of the tune"));
+  best->setLineStyle(QCPGraph::lsNone);
+  best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(QColor(255, 255, 255), 2), Qt::NoBrush, 16));
+  best->setPen(QPen(QColor(255, 255, 255), 2));
+  best->setData(bx, by, /*alreadySorted=*/true);
+  if (bx.isEmpty()) best->removeFromLegend();
+  overlayShown_ = true;
 }
 
 void MapView::updateOperatingPoint() {
@@ -302,6 +359,7 @@ void MapView::drawFinishedCells() {
   }
   partial_.cancelled = partial_.completed < partial_.metrics.size();
   drawSweep(*plot_, pending_, partial_, operatingPoint(pending_));
+  drawOverlay(pending_);
   plot_->replot(QCustomPlot::rpQueuedReplot);
   ++progressiveDraws_;
 }

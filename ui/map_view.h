@@ -39,6 +39,14 @@ inline constexpr std::uint64_t kMaxMapCells = 2500;
 // The finished cells of a map being computed are drawn at most this often.
 inline constexpr int kProgressiveDrawMs = 33;
 
+// Points of a tune (ui/tune_dialog.h) over the map: drawn while the map shown has keyX and
+// keyY as its two axes (in either order), the best one marked.
+struct MapOverlay {
+  std::string keyX, keyY;
+  std::vector<std::pair<double, double>> points;  // (value of keyX, value of keyY)
+  std::optional<std::size_t> best;                // an index into points
+};
+
 class MapView : public QWidget {
   Q_OBJECT
  public:
@@ -64,6 +72,14 @@ class MapView : public QWidget {
   const SweepPlan& plan() const { return plan_; }
   const SweepResult& result() const { return result_; }
   bool hasMap() const { return plan_.axes.size() == 2 && !result_.done.empty(); }
+
+  // Draws `overlay` over the map shown (and over later maps of the same two keys); nullopt
+  // removes it.
+  void setOverlay(std::optional<MapOverlay> overlay);
+  // Whether the overlay is drawn on the map shown now (its keys are the map's axes).
+  bool overlayShown() const { return overlayShown_; }
+  // Whether the keys are the two axes of the map shown (in either order).
+  bool hasAxes(const std::string& keyX, const std::string& keyY) const;
 
   QCustomPlot* plot() const { return plot_; }
   QLabel* errorLabel() const { return error_; }
@@ -101,6 +117,7 @@ class MapView : public QWidget {
   void onComputed();
   void redraw();
   void setError(const QString& message);
+  void drawOverlay(const SweepPlan& plan);
   std::optional<std::pair<double, double>> operatingPoint(const SweepPlan& plan) const;
 
   std::function<Scenario()> source_;
@@ -124,6 +141,8 @@ class MapView : public QWidget {
   SweepResult partial_;  // of pending_: the cells drawn so far
   QTimer* drawTimer_ = nullptr;
   int progressiveDraws_ = 0;
+  std::optional<MapOverlay> overlay_;
+  bool overlayShown_ = false;
   BackgroundJob job_;  // last: stopped and joined before the members its work uses go
 };
 

@@ -271,18 +271,7 @@ void drawHeatMap(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& re
     inLegend = true;
   }
   if (operatingPoint && panels == 1) {
-    // Operating point in index coordinates: interpolate between neighbouring values.
-    auto toIndex = [](const SweepAxis& a, double v) -> std::optional<double> {
-      std::vector<double> xs;
-      if (!numericAxis(a, &xs) || xs.empty()) return std::nullopt;
-      if (xs.size() == 1) return 0.0;
-      for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
-        const double a0 = xs[k], a1 = xs[k + 1];
-        if ((v - a0) * (v - a1) <= 0 && a1 != a0) return k + (v - a0) / (a1 - a0);
-      }
-      return std::nullopt;
-    };
-    const auto ix = toIndex(ax, operatingPoint->first), iy = toIndex(ay, operatingPoint->second);
+    const auto ix = sweepIndexOf(ax, operatingPoint->first), iy = sweepIndexOf(ay, operatingPoint->second);
     if (ix && iy) {
       auto* p = plot.addGraph();
       p->setName(QCoreApplication::translate("fpi::ui::SweepFigure", "current scenario"));
@@ -375,6 +364,17 @@ bool saveSweepFigure(const SweepPlan& plan, const SweepResult& result, ImageForm
   plot.resize(width, height);
   drawSweep(plot, plan, result);
   return savePlot(plot, format, path, width, height, error);
+}
+
+std::optional<double> sweepIndexOf(const SweepAxis& axis, double v) {
+  std::vector<double> xs;
+  if (!numericAxis(axis, &xs) || xs.empty()) return std::nullopt;
+  if (xs.size() == 1) return 0.0;
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+    const double a0 = xs[k], a1 = xs[k + 1];
+    if ((v - a0) * (v - a1) <= 0 && a1 != a0) return k + (v - a0) / (a1 - a0);
+  }
+  return std::nullopt;
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> sweepCellAt(const SweepPlan& plan, double x, double y) {

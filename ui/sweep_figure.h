@@ -30,6 +30,10 @@ void drawSweep(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resu
 bool saveSweepFigure(const SweepPlan& plan, const SweepResult& result, ImageFormat format, const QString& path,
                      int width, int height, QString* error);
 
+// A value of a numeric axis in the heat map's index coordinates (interpolated between
+// neighbouring values); nullopt outside the axis's values or for a text axis.
+std::optional<double> sweepIndexOf(const SweepAxis& axis, double v);
+
 // The cell (value index on axis 0, on axis 1) under plot coordinates of a heat map.
 std::optional<std::pair<std::size_t, std::size_t>> sweepCellAt(const SweepPlan& plan, double x, double y);
 
