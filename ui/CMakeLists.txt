@@ -58,6 +58,7 @@ add_library(fpi_gui STATIC
   plot_panel.cpp plot_panel.h
   presentation.cpp presentation.h
   run_strip.cpp run_strip.h
+  tune_dialog.cpp tune_dialog.h
   run_worker.cpp run_worker.h
   screenshot.h
   undo.cpp undo.h

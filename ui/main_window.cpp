@@ -48,6 +48,7 @@
 #include "ui/presentation.h"
 #include "ui/run_text.h"
 #include "ui/run_worker.h"
+#include "ui/tune_dialog.h"
 #include "ui/undo.h"
 
 // Resources of a static library must be registered by hand (outside any namespace).
@@ -398,13 +399,19 @@ void MainWindow::buildMenus() {
   map->setIcon(programIcon("stability-map"));
   map->setText(tr("Stability &map…"));
   map->setStatusTip(tr("Heat map of the rms error over two parameters of the current scenario"));
-  view->addAction(map);
   view->addSeparator();
   view->addMenu(presentation_->windowMenu());
   view->addAction(presentation_->toggleAction());
   view->addMenu(presentation_->menu());
   view->addSeparator();
   addLanguageMenu(view, this);
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(map);
+  tools->addAction(tr("&Tune…"), this, [this] {
+    showTuneDialog(this, [this] { return current_; }, map_, [this](const auto& v, const QString& name) {
+      loadValues(v, name, tr("Not applied from the tune: %1"));
+    });
+  })->setObjectName(QStringLiteral("tuneAction"));
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
@@ -580,8 +587,11 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY) {
-  const std::vector<Override> values = {{keyX.toStdString(), valueX.toStdString()},
-                                        {keyY.toStdString(), valueY.toStdString()}};
+  loadValues({{keyX.toStdString(), valueX.toStdString()}, {keyY.toStdString(), valueY.toStdString()}}, {},
+             tr("Not loaded from the map: %1"));
+}
+
+void MainWindow::loadValues(const std::vector<Override>& values, const QString& stepName, const QString& failure) {
   Scenario s;
   try {
     s = applyOverrides(params_->scenario(), values);
@@ -589,12 +599,12 @@ void MainWindow::loadMapCell(const QString& keyX, const QString& valueX, const Q
     try {  // the panel holds an invalid edit: take the cell over the current run instead
       s = applyOverrides(current_, values);
     } catch (const ScenarioError& e) {
-      showError(tr("Not loaded from the map: %1").arg(QString::fromUtf8(e.what())));
+      showError(failure.arg(QString::fromUtf8(e.what())));
       return;
     }
   }
   params_->setScenario(s);
-  history_->recordEdit();
+  history_->recordEdit(stepName);
   applyParameters();
 }
 

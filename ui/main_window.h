@@ -148,6 +148,9 @@ class MainWindow : public QMainWindow {
   void showError(const QString& message);
   // A click on a cell of the stability map: its two values go into the panel and the run restarts.
   void loadMapCell(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY);
+  // Values put into the panel as one undo step (named `stepName`, or after what changed); the
+  // run restarts. `failure` ("…: %1") says why they could not be.
+  void loadValues(const std::vector<Override>& values, const QString& stepName, const QString& failure);
 
   // validate(); an empty string when `s` can run here.
   static QString whyNotRunnable(const Scenario& s);

@@ -172,7 +172,7 @@ fpi_add_qt_test_cases(fpi_gui_animation_tests ui.window.animation 60
 
 # ---- the stability map in the window, the window against the core, and the stress ---
 # One executable each; each Qt Test function is a CTest test of its own.
-foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view lectern)
+foreach(exe IN ITEMS map_view determinism stress beyond_window presentation undo buffer_view lectern tune_dialog)
   add_executable(fpi_gui_${exe}_tests test_${exe}.cpp)
   set_target_properties(fpi_gui_${exe}_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(fpi_gui_${exe}_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -214,6 +214,15 @@ fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
     aPresetLoadIsOneStepBackToTheWholeScenario
     kindsEventsAndMapCellsAreNamedSteps
     undoDuringAPacedRunIsALiveChange)
+# Tools ▸ Tune… (ui/tune_dialog.h): core's tune off the GUI thread, Cancel, Apply as one undo step.
+fpi_add_qt_test_cases(fpi_gui_tune_dialog_tests ui.window.tune 60
+    theDialogsTuneIsCoresTune
+    cancelStopsAndKeepsThePointsSoFar
+    applyIsOneUndoStep
+    invalidInputIsRefusedInline
+    thePointsAreDrawnOverAMapOfTheSameKeys
+    closingDuringATuneIsClean
+    readableInBothLanguages)
 fpi_add_qt_test_cases(fpi_gui_buffer_view_tests ui.window.buffer 60
     followsTheRunAndPauseChoosesWithTheSlider
     clickOnATimePlotChoosesTheCycle
