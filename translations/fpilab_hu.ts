@@ -814,6 +814,18 @@ X = D, nincs forgatás</translation>
         <source>docs/method.md §7 metrics of each run so far, side by side for twins</source>
         <translation>Az egyes futások eddigi mérőszámai (docs/method.md §7), ikreknél egymás mellett</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Eszközök</translation>
+    </message>
+    <message>
+        <source>&amp;Tune…</source>
+        <translation>&amp;Hangolás…</translation>
+    </message>
+    <message>
+        <source>Not applied from the tune: %1</source>
+        <translation>Nem került át a hangolásból: %1</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -896,6 +908,14 @@ X = D, nincs forgatás</translation>
     <message>
         <source>The scenario key on this axis (docs/method.md §6)</source>
         <translation>A tengelyhez tartozó forgatókönyvkulcs (docs/method.md §6)</translation>
+    </message>
+    <message>
+        <source>tuned points (%1)</source>
+        <translation>hangolt pontok (%1)</translation>
+    </message>
+    <message>
+        <source>best of the tune</source>
+        <translation>a hangolás legjobbja</translation>
     </message>
 </context>
 <context>
@@ -1387,6 +1407,245 @@ X = D, nincs forgatás</translation>
     <message>
         <source>%1: hidden; click to show it again</source>
         <translation>%1: elrejtve; kattintásra újra látható</translation>
+    </message>
+</context>
+<context>
+    <name>TuneDialog</name>
+    <message>
+        <source>rms tracking error (rms_error)</source>
+        <translation>rms követési hiba (rms_error)</translation>
+    </message>
+    <message>
+        <source>largest tracking error (max_abs_error)</source>
+        <translation>legnagyobb követési hiba (max_abs_error)</translation>
+    </message>
+    <message>
+        <source>integral of |error| (iae)</source>
+        <translation>a |hiba| integrálja (iae)</translation>
+    </message>
+    <message>
+        <source>integral of error² (ise)</source>
+        <translation>a hiba² integrálja (ise)</translation>
+    </message>
+    <message>
+        <source>rms control force (rms_u)</source>
+        <translation>rms szabályozó erő (rms_u)</translation>
+    </message>
+    <message>
+        <source>largest control force (max_abs_u)</source>
+        <translation>legnagyobb szabályozó erő (max_abs_u)</translation>
+    </message>
+    <message>
+        <source>control effort (control_effort)</source>
+        <translation>beavatkozási ráfordítás (control_effort)</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation>Hangolás</translation>
+    </message>
+    <message>
+        <source>Parameters to tune and their boxes</source>
+        <translation>Hangolandó paraméterek és tartományaik</translation>
+    </message>
+    <message>
+        <source>Objective and budget</source>
+        <translation>Célfüggvény és keret</translation>
+    </message>
+    <message>
+        <source>The metric of the run (over t ≥ metrics_from_s) that the tune makes as small as it can; a diverged run counts as +∞</source>
+        <translation>A futás mérőszáma (t ≥ metrics_from_s felett), amelyet a hangolás a lehető legkisebbre visz; a divergált futás +∞-nek számít</translation>
+    </message>
+    <message>
+        <source>Minimise</source>
+        <translation>Minimalizálandó</translation>
+    </message>
+    <message>
+        <source> points</source>
+        <translation> pont</translation>
+    </message>
+    <message>
+        <source>At most this many distinct points are evaluated, each one run per variant</source>
+        <translation>Legfeljebb ennyi különböző pont kiértékelése, mindegyik változatonként egy futással</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Keret</translation>
+    </message>
+    <message>
+        <source>Variants (robust tuning)</source>
+        <translation>Változatok (robusztus hangolás)</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(nincs)</translation>
+    </message>
+    <message>
+        <source>V1,V2,… or START:STOP:STEP</source>
+        <translation>É1,É2,… vagy KEZDET:VÉG:LÉPÉS</translation>
+    </message>
+    <message>
+        <source>A key whose values make the variants: every combination of the rows is one variant, and each point is run once per variant</source>
+        <translation>Kulcs, amelynek értékei a változatokat adják: a sorok minden kombinációja egy változat, és minden pont változatonként egyszer fut</translation>
+    </message>
+    <message>
+        <source>the worst variant&apos;s objective</source>
+        <translation>a legrosszabb változat célértéke</translation>
+    </message>
+    <message>
+        <source>the mean of the variants&apos; objectives</source>
+        <translation>a változatok célértékeinek átlaga</translation>
+    </message>
+    <message>
+        <source>A point counts</source>
+        <translation>Egy pont értéke</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>F&amp;uttatás</translation>
+    </message>
+    <message>
+        <source>Search the boxes from the current scenario (off the window&apos;s thread)</source>
+        <translation>A tartományok átkutatása az aktuális forgatókönyvből (az ablak szálán kívül)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Mégse</translation>
+    </message>
+    <message>
+        <source>Stop after the point in hand; the points found so far are kept</source>
+        <translation>Leállítás a folyamatban lévő pont után; az eddig talált pontok megmaradnak</translation>
+    </message>
+    <message>
+        <source>&amp;Apply best</source>
+        <translation>A legjobb &amp;alkalmazása</translation>
+    </message>
+    <message>
+        <source>Put the best point&apos;s values into the parameter panel (one undo step)</source>
+        <translation>A legjobb pont értékeinek beírása a paraméterpanelbe (egy visszavonási lépés)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>&amp;Bezárás</translation>
+    </message>
+    <message>
+        <source>%v of %m points</source>
+        <translation>%v / %m pont</translation>
+    </message>
+    <message>
+        <source>Choose the parameters and their boxes, then run the tune.</source>
+        <translation>Válassza ki a paramétereket és tartományaikat, majd futtassa a hangolást.</translation>
+    </message>
+    <message>
+        <source>The objective of every point and the best so far; for two parameters, the points over the box, coloured by their objective, the best ringed</source>
+        <translation>Minden pont célértéke és az eddigi legjobb; két paraméternél a pontok a tartomány felett, célértékük szerint színezve, a legjobb bekarikázva</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Paraméter</translation>
+    </message>
+    <message>
+        <source>from (LO)</source>
+        <translation>ettől (LO)</translation>
+    </message>
+    <message>
+        <source>to (HI)</source>
+        <translation>eddig (HI)</translation>
+    </message>
+    <message>
+        <source>There is no scenario to tune.</source>
+        <translation>Nincs hangolható forgatókönyv.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside its rule (%3).</source>
+        <translation>%1: a(z) %2 kívül esik a szabályán (%3).</translation>
+    </message>
+    <message>
+        <source>%1: LO %2 must be below HI %3.</source>
+        <translation>%1: a LO %2 legyen kisebb a HI %3 értéknél.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Choose at least one parameter to tune.</source>
+        <translation>Válasszon legalább egy hangolandó paramétert.</translation>
+    </message>
+    <message>
+        <source>At most %1 parameters can be tuned at once; %2 are chosen.</source>
+        <translation>Egyszerre legfeljebb %1 paraméter hangolható; %2 van kiválasztva.</translation>
+    </message>
+    <message>
+        <source>The budget must be at least 1 point, not %1.</source>
+        <translation>A keret legalább 1 pont legyen, nem %1.</translation>
+    </message>
+    <message>
+        <source>Variants of %1: give its values (V1,V2,… or START:STOP:STEP).</source>
+        <translation>%1 változatai: adja meg az értékeit (É1,É2,… vagy KEZDET:VÉG:LÉPÉS).</translation>
+    </message>
+    <message>
+        <source>Variants of %1 are given twice: give all its values in one row.</source>
+        <translation>%1 változatai kétszer szerepelnek: minden értékét egy sorban adja meg.</translation>
+    </message>
+    <message>
+        <source>Variants of %1: &apos;%2&apos; is not a list V1,V2,… or START:STOP:STEP (%3).</source>
+        <translation>%1 változatai: a(z) &apos;%2&apos; nem É1,É2,… lista és nem KEZDET:VÉG:LÉPÉS (%3).</translation>
+    </message>
+    <message>
+        <source>Cannot run: %1</source>
+        <translation>Nem futtatható: %1</translation>
+    </message>
+    <message>
+        <source>Tuning: %1 runs per point…</source>
+        <translation>Hangolás: pontonként %1 futás…</translation>
+    </message>
+    <message>
+        <source>Cancelling after the point in hand…</source>
+        <translation>Megszakítás a folyamatban lévő pont után…</translation>
+    </message>
+    <message>
+        <source>the budget is spent</source>
+        <translation>a keret elfogyott</translation>
+    </message>
+    <message>
+        <source>the search converged</source>
+        <translation>a keresés konvergált</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>megszakítva</translation>
+    </message>
+    <message>
+        <source>The tune failed: %1</source>
+        <translation>A hangolás sikertelen: %1</translation>
+    </message>
+    <message>
+        <source>%1 points, %2 runs: %3.</source>
+        <translation>%1 pont, %2 futás: %3.</translation>
+    </message>
+    <message>
+        <source> The points are drawn over the stability map.</source>
+        <translation> A pontok a stabilitási térképen is látszanak.</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>Tune: %1</source>
+        <translation>Hangolás: %1</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergált</translation>
+    </message>
+    <message>
+        <source>Best %1 so far: &lt;b&gt;%2&lt;/b&gt; at %3 (point %4)</source>
+        <translation>Az eddigi legjobb %1: &lt;b&gt;%2&lt;/b&gt;, itt: %3 (%4. pont)</translation>
     </message>
 </context>
 <context>
