@@ -992,6 +992,14 @@ bool isLegendCompact(const QCustomPlot& plot) {
   return plot.legend && plot.legend->property(ChannelLegendItem::kCompactLegendProp).toBool();
 }
 
+void wrapLegendToWidth(QCPLegend& legend, int width) {
+  for (int wrap = std::max(legend.itemCount(), 1); wrap >= 1; --wrap) {
+    legend.setWrap(wrap);
+    legend.setFillOrder(legend.fillOrder(), /*rearrange=*/true);
+    if (legend.minimumOuterSizeHint().width() <= width) return;
+  }
+}
+
 QString wrapAtWords(const QString& text, const QFont& font, double width, int maxLines) {
   const QFontMetricsF metrics(font);
   if (metrics.horizontalAdvance(text) <= width || maxLines <= 1) return elideAtWord(text, metrics, width);

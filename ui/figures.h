@@ -100,6 +100,9 @@ QString elideAtWord(const QString& text, const QFont& font, double width);
 // `text` broken at spaces into at most `maxLines` lines of at most `width` pixels ('\n'
 // between them), the last line cut after a word when the rest does not fit.
 QString wrapAtWords(const QString& text, const QFont& font, double width, int maxLines = 2);
+// Wraps a legend into as many columns as fit in `width` pixels (at least one), so that no
+// entry is cut; rearranges its items.
+void wrapLegendToWidth(QCPLegend& legend, int width);
 
 // Whether the axes of a figure fit this curve: all curves do, except those of a run that
 // diverged when another run in the same plot did not (its blow-up would flatten its twin

@@ -331,10 +331,12 @@ void MapView::drawOverlay(const SweepPlan& plan) {
   auto* best = plot_->addGraph();
   best->setName(tr("best of the tune"));
   best->setLineStyle(QCPGraph::lsNone);
-  best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(QColor(255, 255, 255), 2), Qt::NoBrush, 16));
-  best->setPen(QPen(QColor(255, 255, 255), 2));
+  const QColor bestColour(230, 25, 75);  // stands out on every colour of the viridis scale and on the legend's white
+  best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssStar, QPen(bestColour, 2.5), Qt::NoBrush, 16));
+  best->setPen(QPen(bestColour, 2.5));
   best->setData(bx, by, /*alreadySorted=*/true);
   if (bx.isEmpty()) best->removeFromLegend();
+  wrapLegendToWidth(*plot_->legend, std::max(100, plot_->width() - 16));  // two more entries: none cut
   overlayShown_ = true;
 }
 

@@ -28,6 +28,7 @@
 #include "ui/language.h"
 #include "ui/map_view.h"
 #include "ui/parameter_panel.h"
+#include "ui/figures.h"
 #include "ui/parameter_widgets.h"
 #include "ui/tune_figure.h"
 
@@ -116,30 +117,11 @@ void fitToWidth(QCustomPlot& plot) {
     QFont font = title->font();
     font.setPointSize(10);
     title->setFont(font);
-    const QFontMetrics metrics(font);
     QStringList lines;
-    for (const QString& line : title->text().split(QLatin1Char('\n'))) {
-      QString current;
-      for (const QString& word : line.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-        const QString longer = current.isEmpty() ? word : current + QLatin1Char(' ') + word;
-        if (!current.isEmpty() && metrics.horizontalAdvance(longer) > width) {
-          lines << current;
-          current = word;
-        } else {
-          current = longer;
-        }
-      }
-      lines << current;
-    }
+    for (const QString& line : title->text().split(QLatin1Char('\n'))) lines << wrapAtWords(line, font, width, 4);
     title->setText(lines.join(QLatin1Char('\n')));
   }
-  if (QCPLegend* legend = plot.legend; legend && legend->itemCount() > 0) {
-    for (int wrap = legend->itemCount(); wrap >= 1; --wrap) {
-      legend->setWrap(wrap);
-      legend->setFillOrder(legend->fillOrder(), /*rearrange=*/true);
-      if (legend->minimumOuterSizeHint().width() <= width) break;
-    }
-  }
+  if (plot.legend && plot.legend->itemCount() > 0) wrapLegendToWidth(*plot.legend, width);
 }
 
 QString ruleDescription(const KeyRow& row) {
@@ -336,6 +318,7 @@ void TuneDialog::buildKeys(const Scenario& s) {
         (*box)->setRange(-INT_MAX, INT_MAX);  // a value outside the key's rule is shown inline, not clamped
         (*box)->setToolTip(tip);
         (*box)->setMinimumWidth(90);
+        (*box)->setAlignment(Qt::AlignRight);  // as the number boxes beside them
         connect(*box, &QSpinBox::valueChanged, this, &TuneDialog::validate);
       }
       e.loInt->setValue(static_cast<int>(lo));

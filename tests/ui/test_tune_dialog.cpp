@@ -338,6 +338,9 @@ void TuneDialogTest::thePointsAreDrawnOverAMapOfTheSameKeys() {
   QCOMPARE(best->data()->begin()->key, b.values[0] - 3);
   QCOMPARE(best->data()->begin()->value, (b.values[1] - 0.5) / 0.5);
   QVERIFY2(d->statusLabel()->text().contains(QStringLiteral("stability map")), qPrintable(d->statusLabel()->text()));
+  map->plot()->replot();
+  QVERIFY(map->plot()->legend->hasItemWithPlottable(points) && map->plot()->legend->hasItemWithPlottable(best));
+  test::saveIfAsked(*map, QStringLiteral("tune-over-map"));
   // A recomputed map of the same keys keeps the points.
   QVERIFY(map->compute());
   QVERIFY(computed.wait(kTimeout_ms));
