@@ -19,6 +19,7 @@
 class QCustomPlot;
 class QCPAbstractItem;
 class QCPAbstractLegendItem;
+class QCPLegend;
 class QCPAbstractPlottable;
 class QFont;
 
