@@ -508,6 +508,7 @@ void TuneDialog::validate() {
 
 bool TuneDialog::run() {
   if (running_) return false;
+  refreshKeys();  // the scenario may have changed its kind since the dialog was shown
   std::optional<TuneSettings> checked = checkedSettings();
   if (!checked) return false;
   settings_ = *checked;
