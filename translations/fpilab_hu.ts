@@ -1647,6 +1647,10 @@ X = D, nincs forgatás</translation>
         <source>Best %1 so far: &lt;b&gt;%2&lt;/b&gt; at %3 (point %4)</source>
         <translation>Az eddigi legjobb %1: &lt;b&gt;%2&lt;/b&gt;, itt: %3 (%4. pont)</translation>
     </message>
+    <message>
+        <source>The points of the tune appear here as it runs.</source>
+        <translation>A hangolás pontjai futás közben itt jelennek meg.</translation>
+    </message>
 </context>
 <context>
     <name>fpi::app</name>

@@ -245,6 +245,7 @@ TuneDialog::TuneDialog(std::function<Scenario()> source, MapView* map, ApplyHand
   progress_->setRange(0, 1);
   progress_->setValue(0);
   progress_->setFormat(tr("%v of %m points"));
+  progress_->setTextVisible(false);  // until a tune runs: not "0 of 1 points"
   left->addWidget(progress_);
   best_ = new QLabel(this);
   best_->setObjectName(QStringLiteral("tune/best"));
@@ -262,6 +263,10 @@ TuneDialog::TuneDialog(std::function<Scenario()> source, MapView* map, ApplyHand
   figure_->setToolTip(
       tr("The objective of every point and the best so far; for two parameters, the points over "
          "the box, coloured by their objective, the best ringed"));
+  figure_->plotLayout()->clear();  // no axes before the first tune
+  figure_->plotLayout()->addElement(0, 0,
+                                    new QCPTextElement(figure_, tr("The points of the tune appear here as it runs."),
+                                                       QFont(QStringLiteral("DejaVu Sans"), 10)));
   columns->addWidget(figure_, 1);
   figure_->installEventFilter(this);
 
@@ -529,7 +534,9 @@ bool TuneDialog::run() {
   best_->clear();
   status_->setText(tr("Tuning: %1 runs per point…").arg(tuneVariants(base, settings_).size()));
   if (map_) map_->setOverlay(std::nullopt);
-  figure_->clearPlottables();
+  progress_->setTextVisible(true);
+  drawTune(*figure_, settings_, result_);  // "no point evaluated" until the first comes
+  fitToWidth(*figure_);
   figure_->replot(QCustomPlot::rpQueuedReplot);
   drawTimer_->start();
   job_.start(

@@ -280,6 +280,7 @@ void TuneDialogTest::invalidInputIsRefusedInline() {
 
   d->setRange("controller.lambda_a", 0.5, 2.0);  // λa is at most 1
   expectRefused(QStringLiteral("λₐ: 2 is outside"));
+  test::saveIfAsked(*d, QStringLiteral("tune-dialog-refused"));
   d->setRange("controller.lambda_a", 0.6, 0.5);
   expectRefused(QStringLiteral("LO 0.6 must be below HI 0.5"));
   d->setRange("controller.lambda_a", 0.5, 0.5);
