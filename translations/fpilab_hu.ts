@@ -814,6 +814,18 @@ X = D, nincs forgatás</translation>
         <source>docs/method.md §7 metrics of each run so far, side by side for twins</source>
         <translation>Az egyes futások eddigi mérőszámai (docs/method.md §7), ikreknél egymás mellett</translation>
     </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Eszközök</translation>
+    </message>
+    <message>
+        <source>&amp;Tune…</source>
+        <translation>&amp;Hangolás…</translation>
+    </message>
+    <message>
+        <source>Not applied from the tune: %1</source>
+        <translation>Nem került át a hangolásból: %1</translation>
+    </message>
 </context>
 <context>
     <name>MapView</name>
@@ -896,6 +908,14 @@ X = D, nincs forgatás</translation>
     <message>
         <source>The scenario key on this axis (docs/method.md §6)</source>
         <translation>A tengelyhez tartozó forgatókönyvkulcs (docs/method.md §6)</translation>
+    </message>
+    <message>
+        <source>tuned points (%1)</source>
+        <translation>hangolt pontok (%1)</translation>
+    </message>
+    <message>
+        <source>best of the tune</source>
+        <translation>a hangolás legjobbja</translation>
     </message>
 </context>
 <context>
@@ -1390,6 +1410,249 @@ X = D, nincs forgatás</translation>
     </message>
 </context>
 <context>
+    <name>TuneDialog</name>
+    <message>
+        <source>rms tracking error (rms_error)</source>
+        <translation>rms követési hiba (rms_error)</translation>
+    </message>
+    <message>
+        <source>largest tracking error (max_abs_error)</source>
+        <translation>legnagyobb követési hiba (max_abs_error)</translation>
+    </message>
+    <message>
+        <source>integral of |error| (iae)</source>
+        <translation>a |hiba| integrálja (iae)</translation>
+    </message>
+    <message>
+        <source>integral of error² (ise)</source>
+        <translation>a hiba² integrálja (ise)</translation>
+    </message>
+    <message>
+        <source>rms control force (rms_u)</source>
+        <translation>rms szabályozó erő (rms_u)</translation>
+    </message>
+    <message>
+        <source>largest control force (max_abs_u)</source>
+        <translation>legnagyobb szabályozó erő (max_abs_u)</translation>
+    </message>
+    <message>
+        <source>control effort (control_effort)</source>
+        <translation>beavatkozási ráfordítás (control_effort)</translation>
+    </message>
+    <message>
+        <source>an integer &gt;= %1</source>
+        <translation>egész szám, &gt;= %1</translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation>Hangolás</translation>
+    </message>
+    <message>
+        <source>Parameters to tune and their boxes</source>
+        <translation>Hangolandó paraméterek és tartományaik</translation>
+    </message>
+    <message>
+        <source>Objective and budget</source>
+        <translation>Célfüggvény és keret</translation>
+    </message>
+    <message>
+        <source>The metric of the run (over t ≥ metrics_from_s) that the tune makes as small as it can; a diverged run counts as +∞</source>
+        <translation>A futás mérőszáma (t ≥ metrics_from_s felett), amelyet a hangolás a lehető legkisebbre visz; a divergált futás +∞-nek számít</translation>
+    </message>
+    <message>
+        <source>Minimise</source>
+        <translation>Minimalizálandó</translation>
+    </message>
+    <message>
+        <source> points</source>
+        <translation> pont</translation>
+    </message>
+    <message>
+        <source>At most this many distinct points are evaluated, each one run per variant</source>
+        <translation>Legfeljebb ennyi különböző pont kiértékelése, mindegyik változatonként egy futással</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Keret</translation>
+    </message>
+    <message>
+        <source>Variants (robust tuning)</source>
+        <translation>Változatok (robusztus hangolás)</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(nincs)</translation>
+    </message>
+    <message>
+        <source>V1,V2,… or START:STOP:STEP</source>
+        <translation>É1,É2,… vagy KEZDET:VÉG:LÉPÉS</translation>
+    </message>
+    <message>
+        <source>A key whose values make the variants: every combination of the rows is one variant, and each point is run once per variant</source>
+        <translation>Kulcs, amelynek értékei a változatokat adják: a sorok minden kombinációja egy változat, és minden pont változatonként egyszer fut</translation>
+    </message>
+    <message>
+        <source>the worst variant&apos;s objective</source>
+        <translation>a legrosszabb változat célértéke</translation>
+    </message>
+    <message>
+        <source>the mean of the variants&apos; objectives</source>
+        <translation>a változatok célértékeinek átlaga</translation>
+    </message>
+    <message>
+        <source>A point counts</source>
+        <translation>Egy pont értéke</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>F&amp;uttatás</translation>
+    </message>
+    <message>
+        <source>Search the boxes from the current scenario (off the window&apos;s thread)</source>
+        <translation>A tartományok átkutatása az aktuális forgatókönyvből (az ablak szálán kívül)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Mégse</translation>
+    </message>
+    <message>
+        <source>Stop after the point in hand; the points found so far are kept</source>
+        <translation>Leállítás a folyamatban lévő pont után; az eddig talált pontok megmaradnak</translation>
+    </message>
+    <message>
+        <source>&amp;Apply best</source>
+        <translation>A legjobb &amp;alkalmazása</translation>
+    </message>
+    <message>
+        <source>Put the best point&apos;s values into the parameter panel (one undo step)</source>
+        <translation>A legjobb pont értékeinek beírása a paraméterpanelbe (egy visszavonási lépés)</translation>
+    </message>
+    <message>
+        <source>C&amp;lose</source>
+        <translation>&amp;Bezárás</translation>
+    </message>
+    <message>
+        <source>%v of %m points</source>
+        <translation>%v / %m pont</translation>
+    </message>
+    <message>
+        <source>Choose the parameters and their boxes, then run the tune.</source>
+        <translation>Válassza ki a paramétereket és tartományaikat, majd futtassa a hangolást.</translation>
+    </message>
+    <message>
+        <source>The objective of every point and the best so far; for two parameters, the points over the box, coloured by their objective, the best ringed</source>
+        <translation>Minden pont célértéke és az eddigi legjobb; két paraméternél a pontok a tartomány felett, célértékük szerint színezve, a legjobb bekarikázva</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Paraméter</translation>
+    </message>
+    <message>
+        <source>from (LO)</source>
+        <translation>ettől (LO)</translation>
+    </message>
+    <message>
+        <source>to (HI)</source>
+        <translation>eddig (HI)</translation>
+    </message>
+    <message>
+        <source>There is no scenario to tune.</source>
+        <translation>Nincs hangolható forgatókönyv.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside its rule (%3).</source>
+        <translation>%1: a(z) %2 kívül esik a szabályán (%3).</translation>
+    </message>
+    <message>
+        <source>%1: LO %2 must be below HI %3.</source>
+        <translation>%1: a LO %2 legyen kisebb a HI %3 értéknél.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Choose at least one parameter to tune.</source>
+        <translation>Válasszon legalább egy hangolandó paramétert.</translation>
+    </message>
+    <message>
+        <source>At most %1 parameters can be tuned at once; %2 are chosen.</source>
+        <translation>Egyszerre legfeljebb %1 paraméter hangolható; %2 van kiválasztva.</translation>
+    </message>
+    <message>
+        <source>The budget must be at least 1 point, not %1.</source>
+        <translation>A keret legalább 1 pont legyen, nem %1.</translation>
+    </message>
+    <message>
+        <source>Variants of %1: give its values (V1,V2,… or START:STOP:STEP).</source>
+        <translation>%1 változatai: adja meg az értékeit (É1,É2,… vagy KEZDET:VÉG:LÉPÉS).</translation>
+    </message>
+    <message>
+        <source>Variants of %1 are given twice: give all its values in one row.</source>
+        <translation>%1 változatai kétszer szerepelnek: minden értékét egy sorban adja meg.</translation>
+    </message>
+    <message>
+        <source>Variants of %1: &apos;%2&apos; is not a list V1,V2,… or START:STOP:STEP (%3).</source>
+        <translation>%1 változatai: a(z) &apos;%2&apos; nem É1,É2,… lista és nem KEZDET:VÉG:LÉPÉS (%3).</translation>
+    </message>
+    <message>
+        <source>Cannot run: %1</source>
+        <translation>Nem futtatható: %1</translation>
+    </message>
+    <message>
+        <source>Tuning: %1 runs per point…</source>
+        <translation>Hangolás: pontonként %1 futás…</translation>
+    </message>
+    <message>
+        <source>Cancelling after the point in hand…</source>
+        <translation>Megszakítás a folyamatban lévő pont után…</translation>
+    </message>
+    <message>
+        <source>the budget is spent</source>
+        <translation>a keret elfogyott</translation>
+    </message>
+    <message>
+        <source>the search converged</source>
+        <translation>a keresés konvergált</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>megszakítva</translation>
+    </message>
+    <message>
+        <source>The tune failed: %1</source>
+        <translation>A hangolás sikertelen: %1</translation>
+    </message>
+    <message>
+        <source>%1 points, %2 runs: %3.</source>
+        <translation>%1 pont, %2 futás: %3.</translation>
+    </message>
+    <message>
+        <source> The points are drawn over the stability map.</source>
+        <translation> A pontok a stabilitási térképen is látszanak.</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>Tune: %1</source>
+        <translation>Hangolás: %1</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergált</translation>
+    </message>
+    <message>
+        <source>Best %1 so far: &lt;b&gt;%2&lt;/b&gt; at %3 (point %4)</source>
+        <translation>Az eddigi legjobb %1: &lt;b&gt;%2&lt;/b&gt;, itt: %3 (%4. pont)</translation>
+    </message>
+    <message>
+        <source>The points of the tune appear here as it runs.</source>
+        <translation>A hangolás pontjai futás közben itt jelennek meg.</translation>
+    </message>
+</context>
+<context>
     <name>fpi::app</name>
     <message>
         <source>The window or --screenshot: start in presentation mode (full screen; F11 in the window) with every font and line of the plots and panels scaled by SCALE, from 1 to 3 (e.g. 1.5 or 2).</source>
@@ -1516,10 +1779,6 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
         <translation>A --headless mellett: paraméterpásztázás KEY=START:STOP:STEP vagy KEY=V1,V2,... alakban (többször is megadható: minden kombináció lefut).</translation>
     </message>
     <message>
-        <source>Threads of --sweep (default: the number of cores).</source>
-        <translation>A --sweep szálainak száma (alapértelmezés: a processzormagok száma).</translation>
-    </message>
-    <message>
         <source>Allow a sweep of more than 10000 combinations, and a trajectory.csv of more than 2 GB.</source>
         <translation>10000-nél több kombinációs pásztázás és 2 GB-nál nagyobb trajectory.csv engedélyezése.</translation>
     </message>
@@ -1644,10 +1903,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>a --csv-window %1 a futás egyetlen ciklusát sem tartalmazza (t = 0 és %2 s között)</translation>
     </message>
     <message>
-        <source>--jobs needs --sweep</source>
-        <translation>a --jobs csak a --sweep mellett adható meg</translation>
-    </message>
-    <message>
         <source>--jobs must be an integer from 1 to 256, got &apos;%1&apos;</source>
         <translation>a --jobs 1 és 256 közötti egész szám legyen, a megadott érték &apos;%1&apos;</translation>
     </message>
@@ -1718,6 +1973,10 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--merge-sweep: no sweep.part-K-of-N.csv in %1</source>
         <translation>--merge-sweep: nincs sweep.part-K-of-N.csv itt: %1</translation>
+    </message>
+    <message>
+        <source>Threads of --sweep, and for the variants of a --tune point (default: the number of cores).</source>
+        <translation>A --sweep szálainak száma, és egy --tune pont változatainak szálai (alapértelmezés: a processzormagok száma).</translation>
     </message>
 </context>
 <context>
@@ -1849,6 +2108,86 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>an object</source>
         <translation>objektum</translation>
+    </message>
+    <message>
+        <source>--over expects KEY=START:STOP:STEP or KEY=V1,V2,..., got &apos;%1&apos;</source>
+        <translation>a --over KULCS=START:STOP:STEP vagy KULCS=É1,É2,... alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--tune expects KEY=LO:HI, got &apos;%1&apos;</source>
+        <translation>a --tune KULCS=LO:HI alakot vár, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a box is LO:HI, got &apos;%1&apos;</source>
+        <translation>a tartomány alakja LO:HI, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>LO must be a finite number, got &apos;%1&apos;</source>
+        <translation>a LO véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>HI must be a finite number, got &apos;%1&apos;</source>
+        <translation>a HI véges szám legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>LO must be less than HI, got %1</source>
+        <translation>a LO kisebb legyen a HI-nál, a megadott érték %1</translation>
+    </message>
+    <message>
+        <source>%1 is not a number: it cannot be tuned</source>
+        <translation>a(z) %1 nem szám: nem hangolható</translation>
+    </message>
+    <message>
+        <source>the seed chooses the noise: it cannot be tuned (vary it with --over)</source>
+        <translation>a seed a zajt választja ki: nem hangolható (a --over változtathatja)</translation>
+    </message>
+    <message>
+        <source>the box %1 holds 0, which %2 must not be</source>
+        <translation>a(z) %1 tartomány tartalmazza a 0-t, a(z) %2 értéke pedig nem lehet 0</translation>
+    </message>
+    <message>
+        <source>given twice: give one box per key</source>
+        <translation>kétszer szerepel: kulcsonként egy tartományt adjon meg</translation>
+    </message>
+    <message>
+        <source>also varied by --over: a key is tuned or varied, not both</source>
+        <translation>a --over is változtatja: egy kulcs vagy hangolható, vagy változtatható, a kettő együtt nem</translation>
+    </message>
+    <message>
+        <source>at most %1 keys can be tuned at once, got %2</source>
+        <translation>egyszerre legfeljebb %1 kulcs hangolható, a megadott szám %2</translation>
+    </message>
+    <message>
+        <source>--over gives %1 variants; at most %2 are supported</source>
+        <translation>a --over %1 változatot ad; legfeljebb %2 támogatott</translation>
+    </message>
+    <message>
+        <source>--objective: unknown metric &apos;%1&apos; (valid: %2)</source>
+        <translation>--objective: ismeretlen mérőszám: &apos;%1&apos; (érvényesek: %2)</translation>
+    </message>
+    <message>
+        <source>--robust must be worst or mean, got &apos;%1&apos;</source>
+        <translation>a --robust értéke worst vagy mean legyen, a megadott érték &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--over combination %1: %2</source>
+        <translation>--over, a(z) %1 kombináció: %2</translation>
+    </message>
+    <message>
+        <source>--tune corner %1, --over %2: %3</source>
+        <translation>--tune, a(z) %1 sarokpont, --over %2: %3</translation>
+    </message>
+    <message>
+        <source>--tune corner %1: %2</source>
+        <translation>--tune, a(z) %1 sarokpont: %2</translation>
+    </message>
+    <message>
+        <source>--over %1: %2</source>
+        <translation>--over %1: %2</translation>
+    </message>
+    <message>
+        <source>--tune %1: %2</source>
+        <translation>--tune %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3295,6 +3634,61 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     </message>
 </context>
 <context>
+    <name>fpi::ui::TuneFigure</name>
+    <message>
+        <source>tune of %1: no point evaluated</source>
+        <translation>%1 hangolása: egyetlen pont sem lett kiértékelve</translation>
+    </message>
+    <message>
+        <source>best %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb %1: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best worst-variant %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb %1 a legrosszabb változatra: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best mean %1 %2 at evaluation %3 of %4</source>
+        <translation>legjobb átlagos %1: %2, a(z) %3. kiértékelésnél (összesen %4)</translation>
+    </message>
+    <message>
+        <source>best so far</source>
+        <translation>eddigi legjobb</translation>
+    </message>
+    <message>
+        <source>global phase</source>
+        <translation>globális szakasz</translation>
+    </message>
+    <message>
+        <source>local phase</source>
+        <translation>lokális szakasz</translation>
+    </message>
+    <message>
+        <source>the scenario&apos;s own values</source>
+        <translation>a forgatókönyv saját értékei</translation>
+    </message>
+    <message>
+        <source>diverged (%1)</source>
+        <translation>divergált (%1)</translation>
+    </message>
+    <message>
+        <source>evaluation</source>
+        <translation>kiértékelés</translation>
+    </message>
+    <message>
+        <source>%1 of the worst variant</source>
+        <translation>a legrosszabb változat %1 értéke</translation>
+    </message>
+    <message>
+        <source>mean %1 of the variants</source>
+        <translation>a változatok átlagos %1 értéke</translation>
+    </message>
+    <message>
+        <source>best point</source>
+        <translation>legjobb pont</translation>
+    </message>
+</context>
+<context>
     <name>fpisim</name>
     <message>
         <source>empty plot name in &apos;%1&apos; (valid: %2)</source>
@@ -3407,6 +3801,50 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>--out &apos;%1&apos;: cannot write in &apos;%2&apos;: %3</source>
         <translation>--out &apos;%1&apos;: a(z) &apos;%2&apos; könyvtárba nem lehet írni: %3</translation>
+    </message>
+    <message>
+        <source>With --headless: tune KEY=LO:HI (repeatable): search the box for the values with the smallest --objective; writes tune.csv, tune.json, best.json and tune.png.</source>
+        <translation>A --headless mellett: hangolás KEY=LO:HI alakban (többször is megadható): a tartományban a legkisebb --objective értéket adó értékek keresése; a tune.csv, tune.json, best.json és tune.png fájlokat írja.</translation>
+    </message>
+    <message>
+        <source>With --tune: vary KEY=V1,V2,... or KEY=START:STOP:STEP (repeatable: every combination is a variant, run at each point).</source>
+        <translation>A --tune mellett: változtatás KEY=V1,V2,... vagy KEY=START:STOP:STEP alakban (többször is megadható: minden kombináció egy változat, amely minden pontban lefut).</translation>
+    </message>
+    <message>
+        <source>With --tune: the metric of metrics.json to minimise: rms_error (default), max_abs_error, iae, ise, rms_u, max_abs_u or control_effort.</source>
+        <translation>A --tune mellett: a metrics.json minimalizálandó mérőszáma: rms_error (alapértelmezés), max_abs_error, iae, ise, rms_u, max_abs_u vagy control_effort.</translation>
+    </message>
+    <message>
+        <source>With --over: a point&apos;s objective is its worst variant&apos;s (worst, the default) or the variants&apos; mean (mean).</source>
+        <translation>A --over mellett: egy pont célértéke a legrosszabb változaté (worst, alapértelmezés) vagy a változatok átlaga (mean).</translation>
+    </message>
+    <message>
+        <source>With --tune: at most N points evaluated, each one run per variant (default 300).</source>
+        <translation>A --tune mellett: legfeljebb N kiértékelt pont, mindegyik változatonként egy futással (alapértelmezés 300).</translation>
+    </message>
+    <message>
+        <source>--%1 needs --tune</source>
+        <translation>a --%1 csak a --tune mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--robust needs --over</source>
+        <translation>a --robust csak a --over mellett adható meg</translation>
+    </message>
+    <message>
+        <source>--tune excludes --%1</source>
+        <translation>a --tune mellé nem adható meg: --%1</translation>
+    </message>
+    <message>
+        <source>--over %1 is given twice: give all its values in one --over</source>
+        <translation>a --over %1 kétszer szerepel: minden értékét egyetlen --over adja meg</translation>
+    </message>
+    <message>
+        <source>--budget must be an integer from 1 to %1, got &apos;%2&apos;</source>
+        <translation>a --budget 1 és %1 közötti egész szám legyen, a megadott érték &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>--jobs needs --sweep or --tune</source>
+        <translation>a --jobs csak a --sweep vagy a --tune mellett adható meg</translation>
     </message>
 </context>
 </TS>

@@ -6,7 +6,7 @@ endif()
 # API draws into a caller's QCustomPlot.
 add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h
   run_text.cpp run_text.h
-  sweep_figure.cpp sweep_figure.h plot_list.cpp plot_list.h)
+  sweep_figure.cpp sweep_figure.h tune_figure.cpp tune_figure.h plot_list.cpp plot_list.h)
 target_link_libraries(fpi_figures
   PUBLIC fpi_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE Qt6::Svg Qt6::PrintSupport)
@@ -63,6 +63,7 @@ add_library(fpi_gui STATIC
   plot_panel.cpp plot_panel.h
   presentation.cpp presentation.h
   run_strip.cpp run_strip.h
+  tune_dialog.cpp tune_dialog.h
   run_worker.cpp run_worker.h
   screenshot.h
   undo.cpp undo.h
