@@ -78,6 +78,8 @@ int runTuneExport(const Options& o, const fs::path& dir, const std::atomic<bool>
     if (!settings.over.empty())
       std::printf("  worst variant there: %s\n", variantName(tuneVariants(o.scenario, settings), best.worst).c_str());
   }
+  if (!result.best && !result.evaluations.empty())
+    std::printf("  no point ran without diverging: no best point, and no best.json\n");
   std::printf("  written to %s\n", fs::absolute(dir).lexically_normal().string().c_str());
   if (result.interrupted) {
     std::fprintf(stderr, "fpisim: tune interrupted after %zu points: what was found is written to %s\n",

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
@@ -61,12 +62,14 @@ double valueAt(const TuneAxis& a, double x) {
     return a.lo + std::min(std::floor(x * n), n - 1);
   }
   if (x >= 1.0) return a.hi;
+  if (!std::isfinite(a.hi - a.lo)) return std::clamp(a.lo * (1.0 - x) + a.hi * x, a.lo, a.hi);  // ±1e308
   return std::clamp(a.lo + x * (a.hi - a.lo), a.lo, a.hi);
 }
 
 // Where a value lies in normalised coordinates (the middle of an integer's part).
 double positionOf(const TuneAxis& a, double v) {
   if (a.integer) return (v - a.lo + 0.5) / (a.hi - a.lo + 1);
+  if (!std::isfinite(a.hi - a.lo)) return (v / 2 - a.lo / 2) / (a.hi / 2 - a.lo / 2);
   return (v - a.lo) / (a.hi - a.lo);
 }
 
@@ -301,6 +304,7 @@ class Search {
       if (result_.interrupted || result_.evaluations.size() >= settings_.budget) throw;
     } catch (const nlopt::roundoff_limited&) {
     } catch (const std::runtime_error&) {  // NLopt's failure: this search ends, the tune goes on
+    } catch (const std::invalid_argument&) {  // NLopt refused a step of its own: the same
     }
     lastEnd_ = x;
   }
@@ -394,7 +398,9 @@ class Search {
     result_.runs += variants.size();
     if (phase == TunePhase::Local) ++result_.localEvaluations;
     else ++result_.globalEvaluations;
-    if (!result_.best || e.objective < result_.evaluations[*result_.best].objective)
+    // A diverged point (objective +inf) is never the best: a tune in which every point
+    // diverged has none, and writes no best.json.
+    if (std::isfinite(e.objective) && (!result_.best || e.objective < result_.evaluations[*result_.best].objective))
       result_.best = result_.evaluations.size();
     result_.evaluations.push_back(std::move(e));
     if (progress_) progress_(result_);

@@ -214,6 +214,7 @@ void MainWindow::buildActions() {
                              tr("Write the run as it unfolds as an animated GIF or a video"),
                              [this] { exportAnimationDialog(); });
   actQuit_ = make(tr("&Quit"), QKeySequence::Quit, tr("Close the window"), [this] { close(); });
+  actQuit_->setObjectName(QStringLiteral("quit"));
   actOpen_->setIcon(programIcon("open"));
   actSave_->setIcon(programIcon("save"));
   actExportData_->setIcon(programIcon("export-data"));

@@ -313,7 +313,11 @@ void ParameterPanel::rebuild() {
   // The previous content goes once control is back in the event loop, not here: a rebuild
   // may come from inside a signal of one of its editors (a kind chosen in its combo box
   // with the keyboard), which goes on using the editor after its slots return.
-  if (QWidget* previous = scroll_->takeWidget()) {
+  // Its editors are cut off from the panel first: hidden, a spin box with a value typed into
+  // it would report that value as an edit of the new editors.
+  if (QWidget* previous = scroll_->widget()) {
+    for (QObject* o : previous->findChildren<QObject*>()) disconnect(o, nullptr, this, nullptr);
+    scroll_->takeWidget();
     previous->hide();
     previous->deleteLater();
   }

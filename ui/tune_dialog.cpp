@@ -587,8 +587,8 @@ void TuneDialog::takeNewPoints() {
   }
   if (fresh.empty()) return;
   for (TuneEvaluation& e : fresh) {
-    if (!result_.best || e.objective < result_.evaluations[*result_.best].objective)
-      result_.best = result_.evaluations.size();
+    if (std::isfinite(e.objective) && (!result_.best || e.objective < result_.evaluations[*result_.best].objective))
+      result_.best = result_.evaluations.size();  // as core's tune: a diverged point is never the best
     result_.evaluations.push_back(std::move(e));
   }
   showResult();

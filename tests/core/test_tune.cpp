@@ -283,8 +283,7 @@ TEST(Tune, ABoxThatDivergesEverywhereIsRunThroughAndEndsConverged) {
   EXPECT_EQ(lengths, (std::set<double>{25, 26, 27, 28, 29, 30}));
   EXPECT_EQ(r.evaluations.size(), 6u);
   EXPECT_EQ(r.stopReason, "converged");
-  ASSERT_TRUE(r.best);
-  EXPECT_EQ(*r.best, 0u);
+  EXPECT_FALSE(r.best);  // a diverged point is never the best
   EXPECT_EQ(r.localStarts, 0u);
 }
 

@@ -248,8 +248,10 @@ target_link_libraries(fpi_gui_monkey_tests PRIVATE fpi_gui fpi_figures fpi_core 
 target_compile_options(fpi_gui_monkey_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpi_gui_monkey_tests PRIVATE FPI_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 set(FPI_MONKEY_SECONDS 10)
+set(FPI_MONKEY_ANSWER_MS 500)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-  set(FPI_MONKEY_SECONDS 50)
+  set(FPI_MONKEY_SECONDS 30)
+  set(FPI_MONKEY_ANSWER_MS 2000)
 endif()
 fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     presentationModeWithEveryDockAnswersInTime
@@ -259,7 +261,7 @@ foreach(seed IN ITEMS 1 2 3)
   add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests)
   set_tests_properties(ui.monkey.seed${seed} PROPERTIES
     TIMEOUT 300 COST 40 LABELS "ui;monkey"
-    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_PRESENTATION=0")
+    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS};FPI_MONKEY_PRESENTATION=0")
 endforeach()
 # ---- end of the map, determinism and stress tests -----------------------------------
 

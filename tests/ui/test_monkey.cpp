@@ -22,6 +22,7 @@
 #include <malloc.h>
 
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -82,13 +83,26 @@ namespace {
 // The bounds. Under a sanitizer every allocation is tracked and freed memory is held in
 // quarantine (ASan's is 256 MB), and the GUI thread's own work runs two to five times
 // slower: the same events are allowed more time and memory there.
+// The answer is timed in the GUI thread's own CPU time, which another program on the
+// machine does not lengthen (the wall-clock time is printed beside it, and bounded at 30 s).
+// FPI_MONKEY_ANSWER_MS sets another bound: CTest's seeds allow twice as much, for machines
+// slower than the one these bounds were chosen on.
 #if defined(FPI_MONKEY_SANITIZED)
-constexpr qint64 kAnswer_ms = 1000;
+constexpr qint64 kDefaultAnswer_ms = 1000;
 constexpr long kMaxResident_kB = 2048L * 1024;
 #else
-constexpr qint64 kAnswer_ms = 250;
+constexpr qint64 kDefaultAnswer_ms = 250;
 constexpr long kMaxResident_kB = 600L * 1024;
 #endif
+const qint64 kAnswer_ms = qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS") > 0
+                              ? qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS")
+                              : kDefaultAnswer_ms;
+
+qint64 threadCpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<qint64>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
+}
 
 long residentKiB() {
   std::ifstream status("/proc/self/status");
@@ -112,7 +126,8 @@ struct Action {
 class Monkey {
  public:
   Monkey(std::uint64_t seed, const QString& workDir, bool withPresentation)
-      : seed_(seed), rng_(seed), work_(workDir), withPresentation_(withPresentation) {}
+      : seed_(seed), rng_(seed), dialogRng_(seed ^ 0x9E3779B97F4A7C15ull), work_(workDir),
+        withPresentation_(withPresentation) {}
 
   // The window the user is looking at: a language switch or a close-and-reopen replaces it.
   MainWindow* window() {
@@ -174,7 +189,7 @@ class Monkey {
     } else if (a.name == "slider") {
       auto sliders = visible<QSlider>(*w);
       if (!sliders.empty()) {
-        QSlider* s = sliders[below(sliders.size())];
+        QPointer<QSlider> s = sliders[below(sliders.size())];  // a step may rebuild the panel
         const int steps = 1 + static_cast<int>(below(6));
         s->setSliderDown(true);  // a drag: pressed, moved a few times, released
         for (int i = 0; i < steps && s; ++i)
@@ -194,20 +209,20 @@ class Monkey {
     } else if (a.name == "type") {
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
-        QLineEdit* e = edits[below(edits.size())];
+        QPointer<QLineEdit> e = edits[below(edits.size())];
         e->setFocus();
         QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
-        QTest::keyClicks(e, QString::fromLatin1(kTyped[below(std::size(kTyped))]));
+        if (e) QTest::keyClicks(e, QString::fromLatin1(kTyped[below(std::size(kTyped))]));
         if (e) QTest::keyClick(e, below(4) == 0 ? Qt::Key_Tab : Qt::Key_Return);
       }
     } else if (a.name == "paste") {  // a megabyte put in at once, as a paste does
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
-        QLineEdit* e = edits[below(edits.size())];
+        QPointer<QLineEdit> e = edits[below(edits.size())];
         QGuiApplication::clipboard()->setText(QString(1 << 20, below(2) ? QLatin1Char('9') : QLatin1Char('x')));
         e->setFocus();
         QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
-        QTest::keyClick(e, Qt::Key_V, Qt::ControlModifier);
+        if (e) QTest::keyClick(e, Qt::Key_V, Qt::ControlModifier);
         if (e) QTest::keyClick(e, Qt::Key_Return);
       }
     } else if (a.name == "combo") {
@@ -338,13 +353,20 @@ class Monkey {
     bool answered = false;
     QElapsedTimer clock;
     clock.start();
+    const qint64 cpu0 = threadCpu_ms();
     QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
     static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
-    const qint64 took = clock.elapsed();
-    if (!modal) maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
+    const qint64 took = threadCpu_ms() - cpu0, wall = clock.elapsed();
+    if (!modal) {
+      maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
+      maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
+    }
     if (!answered) return QStringLiteral("the event loop did not answer within 30 s");
     if (!modal && took > kAnswer_ms)
-      return QStringLiteral("the event loop answered after %1 ms (at most %2 ms)").arg(took).arg(kAnswer_ms);
+      return QStringLiteral("the event loop answered after %1 ms of the GUI thread's time, %2 ms in all (at most %3 ms)")
+          .arg(took)
+          .arg(wall)
+          .arg(kAnswer_ms);
     const long rss = residentKiB();
     maxResident_kB_ = std::max(maxResident_kB_, rss);
     if (rss > kMaxResident_kB) return QStringLiteral("resident memory %1 kB (at most %2 kB)").arg(rss).arg(kMaxResident_kB);
@@ -423,13 +445,13 @@ class Monkey {
     QWidget* modal = QApplication::activeModalWidget();
     if (!modal) return;
     auto* dialog = qobject_cast<QDialog*>(modal);
-    if (!dialog || qobject_cast<QFileDialog*>(modal) || dialogSteps_ > 6 || rng_.next() % 3 == 0) {
+    if (!dialog || qobject_cast<QFileDialog*>(modal) || dialogSteps_ > 6 || dialogRng_.next() % 3 == 0) {
       modal->close();
       dialogSteps_ = 0;
       return;
     }
     ++dialogSteps_;
-    SplitMix64 r(rng_.next());
+    SplitMix64 r(dialogRng_.next());
     auto below = [&r](std::size_t n) { return n == 0 ? std::size_t{0} : static_cast<std::size_t>(r.next() % n); };
     auto edits = visible<QLineEdit>(*dialog);
     auto spins = visible<QAbstractSpinBox>(*dialog);
@@ -467,6 +489,7 @@ class Monkey {
   std::uint64_t seed() const { return seed_; }
   const QString& detail() const { return detail_; }  // what the last action chose (an action's text)
   qint64 maxAnswer_ms() const { return maxAnswer_ms_; }
+  qint64 maxAnswerWall_ms() const { return maxAnswerWall_ms_; }
   long maxResident_kB() const { return maxResident_kB_; }
   int checks() const { return checks_; }
   int restChecks() const { return restChecks_; }
@@ -486,7 +509,7 @@ class Monkey {
   static std::vector<QAction*> usableActions(MainWindow& w, bool withPresentation) {
     std::vector<QAction*> out;
     for (QAction* a : w.findChildren<QAction*>())
-      if (a->isEnabled() && !a->isSeparator() && !a->menu() && a->shortcut() != QKeySequence(QKeySequence::Quit) &&
+      if (a->isEnabled() && !a->isSeparator() && !a->menu() && a->objectName() != QLatin1String("quit") &&
           (withPresentation || !isPresentationAction(w, a)))
         out.push_back(a);
     return out;
@@ -540,13 +563,16 @@ class Monkey {
 
   std::uint64_t seed_;
   SplitMix64 rng_;
+  // The dialogs' choices: a generator of their own, so that the stream of actions is the
+  // seed's whatever the timer that tends them does.
+  SplitMix64 dialogRng_;
   QString work_;
   QPointer<MainWindow> w_;
   QString failure_;
   QString detail_;
   bool withPresentation_ = true;
   int dialogSteps_ = 0;
-  qint64 maxAnswer_ms_ = 0;
+  qint64 maxAnswer_ms_ = 0, maxAnswerWall_ms_ = 0;
   long maxResident_kB_ = 0;
   int checks_ = 0, restChecks_ = 0, comparedSides_ = 0;
 };
@@ -667,14 +693,17 @@ void MonkeyTest::randomActionsKeepTheWindowWhole() {
   const QString end = monkey.finish();
   if (!end.isEmpty()) QFAIL(qPrintable(report(end)));
   std::printf("monkey: seed %llu%s: %zu actions in %lld ms; %d checks after them (%d at rest), the longest answer "
-              "of the event loop %lld ms (at most %lld), the most resident memory %ld kB (at most %ld); at the end the "
-              "saved scenario run headless gave the window's metrics on %d side(s)\n",
+              "of the event loop %lld ms of the GUI thread's time (at most %lld; %lld ms in all), the most resident "
+              "memory %ld kB (at most %ld); at the end the saved scenario run headless gave the window's metrics on "
+              "%d side(s)\n",
               static_cast<unsigned long long>(seed), withPresentation ? "" : " (without presentation mode)",
               done.size(), static_cast<long long>(clock.elapsed()), monkey.checks(), monkey.restChecks(),
               static_cast<long long>(monkey.maxAnswer_ms()), static_cast<long long>(kAnswer_ms),
-              monkey.maxResident_kB(), kMaxResident_kB, monkey.comparedSides());
+              static_cast<long long>(monkey.maxAnswerWall_ms()), monkey.maxResident_kB(), kMaxResident_kB,
+              monkey.comparedSides());
   std::fflush(stdout);
   QVERIFY(monkey.checks() > 0);
+  if (replay.empty() && seconds >= 10) QVERIFY(monkey.restChecks() > 0);  // the window was at rest, and checked
   if (MainWindow* w = monkey.window()) w->close();
   QTest::qWait(10);
 }
