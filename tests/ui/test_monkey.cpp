@@ -601,6 +601,15 @@ std::vector<Action> readReplay(const QString& path) {
 class MonkeyTest : public QObject {
   Q_OBJECT
 
+ public:
+  // Qt Test ends a test function after 5 minutes unless told otherwise: a longer monkey
+  // gets its seconds and 5 minutes more (for the end: the last run, saved and run again).
+  MonkeyTest() {
+    const std::uint64_t seconds = envNumber("FPI_MONKEY_SECONDS", 30);
+    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT") && seconds > 200)
+      qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number(static_cast<qulonglong>((seconds + 300) * 1000)));
+  }
+
  private slots:
   void initTestCase();
   void randomActionsKeepTheWindowWhole();
