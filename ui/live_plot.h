@@ -3,7 +3,8 @@
 // layout resizes it. QCustomPlot's own resizeEvent redraws at once, each time: switching
 // presentation mode on resized every plot about four times while the layout settled, 23
 // redraws of the scaled curves of three controllers, 0.6 s in which the window did not
-// answer. Exports draw with an explicit replot and are not concerned.
+// answer. The layout (where the axis rects lie) still follows each resize at once: only
+// the drawing waits. Exports draw with an explicit replot and are not concerned.
 
 #include <qcustomplot.h>
 
@@ -16,6 +17,7 @@ class LivePlot final : public QCustomPlot {
  protected:
   void resizeEvent(QResizeEvent*) override {
     setViewport(rect());
+    updateLayout();  // the axis rects have their new geometry at once; the drawing waits
     replot(rpQueuedReplot);
   }
 };
