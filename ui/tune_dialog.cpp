@@ -281,7 +281,12 @@ TuneDialog::TuneDialog(std::function<Scenario()> source, MapView* map, ApplyHand
   refreshKeys();
 }
 
-TuneDialog::~TuneDialog() { job_.wait(); }
+TuneDialog::~TuneDialog() {
+  job_.wait();
+  // ~QDialog hides the editors after this dialog's members are gone, and a spin box hidden
+  // with a value typed into it reports that value: it must not reach this dialog's slots.
+  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+}
 
 void TuneDialog::buildKeys(const Scenario& s) {
   // The boxes chosen so far, for the keys that stay.

@@ -256,7 +256,8 @@ endif()
 fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     presentationModeWithEveryDockAnswersInTime
     aPastedMegabyteKeepsTheWindowsWidth
-    aWindowWithAFloatingPanelAndATypedValueGoesCleanly)
+    aWindowWithAFloatingPanelAndATypedValueGoesCleanly
+    aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly)
 foreach(seed IN ITEMS 1 2 3)
   add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests)
   set_tests_properties(ui.monkey.seed${seed} PROPERTIES

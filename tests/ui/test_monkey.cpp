@@ -616,6 +616,7 @@ class MonkeyTest : public QObject {
   void presentationModeWithEveryDockAnswersInTime();
   void aPastedMegabyteKeepsTheWindowsWidth();
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
+  void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
 
  private:
   QTemporaryDir settingsDir_;
@@ -793,6 +794,38 @@ void MonkeyTest::aWindowWithAFloatingPanelAndATypedValueGoesCleanly() {
   QTest::keyClick(edit, Qt::Key_A, Qt::ControlModifier);
   QTest::keyClicks(edit, QStringLiteral("0.7"));  // typed, not entered
   QPointer<QAbstractSpinBox> alive(spin);
+  w.reset();
+  QVERIFY(!alive);
+  QTest::qWait(10);
+}
+
+// Found by the monkey (seed 22, a 10-minute run): the same with Tools ▸ Tune… open and a
+// value typed into one of its boxes: ~QDialog hid the box after the dialog's members were
+// gone, and the box's report reached the dialog (std::bad_alloc there; under UBSan, where
+// .ci/run runs this test, it fails at once without the fix: a member called on a dead object).
+void MonkeyTest::aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly() {
+  auto w = fpi::test::makeWindow();
+  QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  auto* action = w->findChild<QAction*>(QStringLiteral("tuneAction"));
+  QVERIFY(action);
+  action->trigger();
+  QTest::qWait(20);
+  QDialog* dialog = nullptr;
+  for (QDialog* d : w->findChildren<QDialog*>())
+    if (d->isVisible()) dialog = d;
+  QVERIFY(dialog);
+  QLineEdit* edit = nullptr;
+  for (QAbstractSpinBox* spin : dialog->findChildren<QAbstractSpinBox*>())
+    if (spin->isVisible() && spin->isEnabled()) {
+      edit = spin->findChild<QLineEdit*>();
+      break;
+    }
+  QVERIFY(edit);
+  edit->setFocus();
+  QTest::keyClick(edit, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(edit, QStringLiteral("0.75"));  // typed, not entered
+  QPointer<QDialog> alive(dialog);
   w.reset();
   QVERIFY(!alive);
   QTest::qWait(10);
