@@ -186,7 +186,7 @@ MainWindow::~MainWindow() {
   // The widgets are deleted by ~QWidget, after this window's members: what they signal
   // while they go (a floating dock is closed, and a spin box hidden with a value typed
   // into it reports that value) must not reach slots of this window any more.
-  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+  disconnectDescendants(this, this);
 }
 
 // ---- construction --------------------------------------------------------------------

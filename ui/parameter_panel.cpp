@@ -316,7 +316,7 @@ void ParameterPanel::rebuild() {
   // Its editors are cut off from the panel first: hidden, a spin box with a value typed into
   // it would report that value as an edit of the new editors.
   if (QWidget* previous = scroll_->widget()) {
-    for (QObject* o : previous->findChildren<QObject*>()) disconnect(o, nullptr, this, nullptr);
+    disconnectDescendants(previous, this);
     scroll_->takeWidget();
     previous->hide();
     previous->deleteLater();

@@ -208,4 +208,8 @@ void LinkedSlider::syncSlider(double v) {
   slider_->setValue(sliderPosition(v));
 }
 
+void disconnectDescendants(QObject* root, QObject* receiver) {
+  for (QObject* o : root->findChildren<QObject*>()) QObject::disconnect(o, nullptr, receiver, nullptr);
+}
+
 }  // namespace fpi::ui

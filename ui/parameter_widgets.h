@@ -73,4 +73,9 @@ class LinkedSlider : public QWidget {
   SciSpinBox* spin_;
 };
 
+// Cuts every descendant of `root` off from `receiver`'s slots. What they signal while Qt
+// deletes or hides them (a spin box hidden with a value typed into it reports that value)
+// must not reach a receiver whose members are already gone or whose editors were replaced.
+void disconnectDescendants(QObject* root, QObject* receiver);
+
 }  // namespace fpi::ui

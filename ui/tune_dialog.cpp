@@ -285,7 +285,7 @@ TuneDialog::~TuneDialog() {
   job_.wait();
   // ~QDialog hides the editors after this dialog's members are gone, and a spin box hidden
   // with a value typed into it reports that value: it must not reach this dialog's slots.
-  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+  disconnectDescendants(this, this);
 }
 
 void TuneDialog::buildKeys(const Scenario& s) {

@@ -17,6 +17,21 @@
 #include "core/run.h"
 #include "ui/main_window.h"
 
+// FPI_TEST_ASAN or FPI_TEST_TSAN under a sanitizer, whose allocator keeps freed memory
+// and whose checks slow the GUI thread (GCC names the sanitizers by macros, clang by
+// __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define FPI_TEST_ASAN 1
+#elif defined(__SANITIZE_THREAD__)
+#define FPI_TEST_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FPI_TEST_ASAN 1
+#elif __has_feature(thread_sanitizer)
+#define FPI_TEST_TSAN 1
+#endif
+#endif
+
 namespace fpi::test {
 
 // Points QStandardPaths and QSettings at `dir`, so that no test reads or writes the

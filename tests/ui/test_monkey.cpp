@@ -72,13 +72,6 @@ using namespace fpi::ui;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define FPI_MONKEY_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define FPI_MONKEY_SANITIZED 1
-#endif
-#endif
 
 // The bounds. Under a sanitizer every allocation is tracked and freed memory is held in
 // quarantine (ASan's is 256 MB), and the GUI thread's own work runs two to five times
@@ -87,7 +80,7 @@ namespace {
 // machine does not lengthen (the wall-clock time is printed beside it, and bounded at 30 s).
 // FPI_MONKEY_ANSWER_MS sets another bound: CTest's seeds allow twice as much, for machines
 // slower than the one these bounds were chosen on.
-#if defined(FPI_MONKEY_SANITIZED)
+#if defined(FPI_TEST_ASAN) || defined(FPI_TEST_TSAN)
 constexpr qint64 kDefaultAnswer_ms = 1000;
 constexpr long kMaxResident_kB = 2048L * 1024;
 #else

@@ -41,18 +41,6 @@ constexpr std::uint64_t kSeed = 20261214;
 // The sanitizers' allocators keep freed memory (shadow pages; ASan's quarantine of 256 MB)
 // and malloc_trim cannot return it: there only a gross leak is caught (LSan checks leaks
 // exactly under ASan); the plain build holds the real bound.
-// (GCC names the sanitizers by macros, clang by __has_feature.)
-#if defined(__SANITIZE_ADDRESS__)
-#define FPI_TEST_ASAN 1
-#elif defined(__SANITIZE_THREAD__)
-#define FPI_TEST_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define FPI_TEST_ASAN 1
-#elif __has_feature(thread_sanitizer)
-#define FPI_TEST_TSAN 1
-#endif
-#endif
 #if defined(FPI_TEST_ASAN)
 constexpr long kAllowedGrowth_kB = 1536 * 1024;  // ~420 MB seen (GCC), ~480 MB (clang)
 #elif defined(FPI_TEST_TSAN)
