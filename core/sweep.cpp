@@ -169,10 +169,16 @@ SweepAxis parseSweepAxis(const std::string& spec, const std::string& option) {
         axis.values.push_back(formatSweptValue(fromScaled(v, places)));
       }
     } else {  // more than 17 digits at that precision: binary arithmetic, which is exact enough there
+      // A STEP below the values' precision (1e19:1e19:5e-324) leaves start + k·STEP where it
+      // was: such a range would never pass STOP, and its values would not be distinct.
+      double previous = 0;
       for (std::int64_t k = 0;; ++k) {
         const double v = start + static_cast<double>(k) * step;
         if (step > 0 ? v > stop + tolerance : v < stop - tolerance) break;
+        if (k > 0 && v == previous)
+          throw sweepError(option, axis.key, "the range " + rest + " has a STEP below the precision of its values");
         axis.values.push_back(formatSweptValue(v));
+        previous = v;
       }
     }
   } else {

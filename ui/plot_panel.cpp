@@ -119,6 +119,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
       resetView(s.figure);
     });
     connect(plot, &QWidget::customContextMenuRequested, this, [this, &s](const QPoint& pos) { showContextMenu(s, pos); });
+    connect(plot, &QCustomPlot::afterLayout, this, [this, &s] { fitPens(s); });
   }
   relayout();
 }
@@ -173,6 +174,7 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
     s.shown.assign(labels.size(), 0);
     s.shownRows.assign(labels.size(), 0);
     s.extents.clear();
+    s.strokes.clear();
     s.nextUpdateAt_ms = 0;
     s.haveAuto = false;
     applyHidden(s);
@@ -239,6 +241,7 @@ void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, 
       setFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r]);
       s.shownRows[r] = generation;
       s.extents.clear();
+      s.strokes.clear();
     } else {
       if (rows == s.shown[r] && !final) continue;
       appendFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r], s.shown[r]);  // also the status
@@ -564,6 +567,44 @@ void PlotPanel::applyScale(PlotState& s) {
     p->setPen(pen);
   }
   scaleItems(s);
+}
+
+// Qt strokes a pen wider than one pixel as the outline of the whole polyline: for a noisy
+// curve (thousands of segments that each cross the plot) that takes seconds per figure, and
+// a window in presentation mode (pens scaled 1.5 or 2 times) stopped answering for as long.
+// As the figures' export does (thinNoisyLines), a curve whose drawn length exceeds 40 plot
+// sizes keeps a one-pixel pen; the others take the scaled width. Run after each layout, when
+// the axis rect has its size; the length is followed as the data grow.
+void PlotPanel::fitPens(PlotState& s) {
+  QCustomPlot& plot = *s.plot;
+  s.strokes.resize(static_cast<std::size_t>(plot.plottableCount()));
+  for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    const double wide = s.penWidths[static_cast<std::size_t>(i)] * scale_;
+    double width = wide;
+    if (wide > 1.0 && p->interface1D()) {
+      QCPPlottableInterface1D* data = p->interface1D();
+      PlotState::Stroke& st = s.strokes[static_cast<std::size_t>(i)];
+      const QRect rect = p->keyAxis()->axisRect()->rect();
+      const QCPRange keys = p->keyAxis()->range(), values = p->valueAxis()->range();
+      const int count = data->dataCount();
+      if (count < st.seen || rect != st.rect || keys != st.keys || values != st.values) st = {0, 0, 0, 0, rect, keys, values};
+      const double limit = 40.0 * std::max(1, rect.width() + rect.height()) / 2.0;
+      for (int j = st.seen; j < count && st.length <= limit; ++j) {
+        const double x = p->keyAxis()->coordToPixel(data->dataMainKey(j));
+        const double y = p->valueAxis()->coordToPixel(data->dataMainValue(j));
+        if (!std::isfinite(x) || !std::isfinite(y)) continue;
+        if (j > 0 && st.seen > 0) st.length += std::abs(x - st.x) + std::abs(y - st.y);
+        st.x = x, st.y = y, st.seen = j + 1;
+      }
+      if (st.length > limit) width = 1.0;
+    }
+    if (p->pen().widthF() != width) {
+      QPen pen = p->pen();
+      pen.setWidthF(width);
+      p->setPen(pen);
+    }
+  }
 }
 
 // The marks of events and divergences (lines; their notes take the legend's font, which

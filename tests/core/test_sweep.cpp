@@ -102,6 +102,19 @@ TEST(Sweep, BadSpecificationsNameTheProblem) {
   EXPECT_EQ(refusal("seed=0:1e9:1"), "--sweep seed: the range 0:1e9:1 has more than 1000000 values");
 }
 
+// A STEP that does not move the values (the spacing of doubles near 1.2e19 is 2048) made
+// START + k·STEP stay at START for ever: the range grew until memory ran out (found by the
+// window's monkey test, typing into the stability map's fields).
+TEST(Sweep, AStepBelowThePrecisionOfTheValuesIsRefused) {
+  EXPECT_EQ(refusal("controller.R=12345678901234567890:12345678901234567890:5e-324"),
+            "--sweep controller.R: the range 12345678901234567890:12345678901234567890:5e-324 has a STEP below the "
+            "precision of its values");
+  EXPECT_EQ(refusal("controller.R=1e19:1.0000000000000001e19:1"),
+            "--sweep controller.R: the range 1e19:1.0000000000000001e19:1 has a STEP below the precision of its values");
+  // A step that does move them is taken: 2048 is the spacing there.
+  EXPECT_EQ(parseSweepAxis("controller.R=9223372036854775808:9223372036854779904:2048").values.size(), 3u);
+}
+
 TEST(Sweep, PlanIsTheProductWithTheLastKeyFastest) {
   const auto plan = planSweep(shortScenario(), {parseSweepAxis("buffer_length=3,4"), parseSweepAxis("seed=1:3:1")});
   ASSERT_EQ(plan.size(), 6u);

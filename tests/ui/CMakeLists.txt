@@ -238,9 +238,8 @@ set_tests_properties(ui.window.stress PROPERTIES COST 60)
 set_tests_properties(ui.screenshot.fiftyScreenshotsInARowShowTheBufferViewsLastCycle PROPERTIES COST 50)
 set_tests_properties(ui.window.longRunIsDecimatedKeepsPeaksAndExportsEveryRow PROPERTIES COST 15)
 # The monkey (test_monkey.cpp): three seeds, each for a bounded time; under a sanitizer
-# longer (its runs are slower there, and what they look for is found there). Presentation
-# mode is left out until its redraws after an action are back under the bound (the test's
-# comment says why); the regression tests of what the monkey found run as ui.monkey.*.
+# longer (its runs are slower there, and what they look for is found there). The regression
+# tests of what the monkey found run as ui.monkey.*.
 add_executable(fpi_gui_monkey_tests test_monkey.cpp)
 set_target_properties(fpi_gui_monkey_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(fpi_gui_monkey_tests PRIVATE fpi_gui fpi_figures fpi_core Qt6::Widgets Qt6::Test
@@ -257,12 +256,18 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     presentationModeWithEveryDockAnswersInTime
     aPastedMegabyteKeepsTheWindowsWidth
     aWindowWithAFloatingPanelAndATypedValueGoesCleanly
-    aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly)
+    aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly
+    everyFieldTakesEveryTypedValueWithoutThrowing
+    presentationModeAnswersAtEverySizeScaleAndLayout)
+# Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
+# GUI thread's CPU time, and machines differ in speed).
+set_tests_properties(ui.monkey.presentationModeAnswersAtEverySizeScaleAndLayout PROPERTIES
+  TIMEOUT 300 COST 30 ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
 foreach(seed IN ITEMS 1 2 3)
-  add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests)
+  add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests randomActionsKeepTheWindowWhole)
   set_tests_properties(ui.monkey.seed${seed} PROPERTIES
     TIMEOUT 300 COST 40 LABELS "ui;monkey"
-    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS};FPI_MONKEY_PRESENTATION=0")
+    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
 endforeach()
 # ---- end of the map, determinism and stress tests -----------------------------------
 

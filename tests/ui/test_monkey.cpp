@@ -108,6 +108,14 @@ long residentKiB() {
 QString text(const std::string& s) { return QString::fromStdString(s); }
 
 // What a user types: valid values, the extremes of a double, and junk.
+// A widget by the names of it and its parents ("parameters/plant.m/…"), for the action list.
+QString nameOf(const QObject* o) {
+  QStringList names;
+  for (; o && names.size() < 4; o = o->parent())
+    names.prepend(o->objectName().isEmpty() ? QString::fromLatin1(o->metaObject()->className()) : o->objectName());
+  return names.join(QLatin1Char('/'));
+}
+
 const char* const kTyped[] = {"0.5", "3", "1e-3", "20", "1e308", "-0", "5e-324", "abc", "", "1e999", "-1", "nan",
                               "0,5", "  7 ", "1e-320", "inf", "12345678901234567890"};
 
@@ -203,15 +211,18 @@ class Monkey {
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
         QPointer<QLineEdit> e = edits[below(edits.size())];
+        const char* typed = kTyped[below(std::size(kTyped))];
+        detail_ = QStringLiteral("\"%1\" into %2").arg(QString::fromLatin1(typed), nameOf(e));
         e->setFocus();
         QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
-        if (e) QTest::keyClicks(e, QString::fromLatin1(kTyped[below(std::size(kTyped))]));
+        if (e) QTest::keyClicks(e, QString::fromLatin1(typed));
         if (e) QTest::keyClick(e, below(4) == 0 ? Qt::Key_Tab : Qt::Key_Return);
       }
     } else if (a.name == "paste") {  // a megabyte put in at once, as a paste does
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
         QPointer<QLineEdit> e = edits[below(edits.size())];
+        detail_ = QStringLiteral("into %1").arg(nameOf(e));
         QGuiApplication::clipboard()->setText(QString(1 << 20, below(2) ? QLatin1Char('9') : QLatin1Char('x')));
         e->setFocus();
         QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
@@ -607,6 +618,8 @@ class MonkeyTest : public QObject {
   void initTestCase();
   void randomActionsKeepTheWindowWhole();
   void presentationModeWithEveryDockAnswersInTime();
+  void presentationModeAnswersAtEverySizeScaleAndLayout();
+  void everyFieldTakesEveryTypedValueWithoutThrowing();
   void aPastedMegabyteKeepsTheWindowsWidth();
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
   void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
@@ -631,9 +644,7 @@ void MonkeyTest::randomActionsKeepTheWindowWhole() {
   if (!replayPath.isEmpty()) QVERIFY2(!replay.empty(), qPrintable(QStringLiteral("nothing to replay in ") + replayPath));
 
   setLanguage(QStringLiteral("en"));
-  // FPI_MONKEY_PRESENTATION=0 leaves presentation mode alone: with three controllers the
-  // window there still redraws for 1–15 s after an action at some sizes and layouts (found
-  // by this test, seeds 1–3; open), so CTest's seeds run without it until that is fixed.
+  // FPI_MONKEY_PRESENTATION=0 leaves presentation mode alone (to look for something else).
   const bool withPresentation = envNumber("FPI_MONKEY_PRESENTATION", 1) != 0;
   Monkey monkey(seed, workDir_.path(), withPresentation);
   monkey.open();
@@ -728,20 +739,113 @@ void MonkeyTest::presentationModeWithEveryDockAnswersInTime() {
     connect(p, &QCustomPlot::afterReplot, this, [&redraws] { ++redraws; });
   for (int round = 0; round < 4; ++round) {
     redraws = 0;
-    QElapsedTimer clock;
-    clock.start();
+    const qint64 cpu0 = threadCpu_ms();  // the GUI thread's time, as the monkey's checks count it
     w->presentation()->setOn(!w->presentation()->isOn(), /*fullScreen=*/false);
-    const qint64 switched = clock.elapsed();
+    const qint64 switched = threadCpu_ms() - cpu0;
     bool answered = false;
     QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
     QVERIFY(QTest::qWaitFor([&answered] { return answered; }, 30000));
-    const qint64 answer = clock.elapsed() - switched;
+    const qint64 answer = threadCpu_ms() - cpu0 - switched;
     std::printf("presentation %s: %lld ms to switch, then %lld ms to answer, %d redraws of the plots\n",
                 w->presentation()->isOn() ? "on" : "off", static_cast<long long>(switched),
                 static_cast<long long>(answer), redraws);
     QVERIFY2(answer <= kAnswer_ms, qPrintable(QStringLiteral("%1 ms").arg(answer)));
     QVERIFY2(redraws <= 12, qPrintable(QStringLiteral("%1 redraws of 6 plots").arg(redraws)));  // 23 before
   }
+}
+
+// Found by the monkey (seed 3): presentation mode switched on with three controllers and a
+// finished run of 10 000 rows, in a window of 1280 × 800, left the GUI thread busy for about
+// a second. Every size the monkey uses, every scale and every number of plots to a page.
+void MonkeyTest::presentationModeAnswersAtEverySizeScaleAndLayout() {
+  auto w = fpi::test::makeWindow();
+  w->setControllers(kThreeControllers);
+  QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  auto answer = [] {
+    bool answered = false;
+    const qint64 cpu0 = threadCpu_ms();
+    QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
+    static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
+    return answered ? threadCpu_ms() - cpu0 : qint64{30000};
+  };
+  qint64 worst = 0;
+  QString worstAt;
+  const QSize sizes[] = {{1280, 800}, {894, 800}, {1920, 1080}, {400, 300}, {3812, 1047}, {3840, 2160}};
+  for (const QSize& size : sizes) {
+    w->resize(size);
+    static_cast<void>(answer());
+    for (double scale : fpi::ui::kPresentationScales) {
+      for (int n : fpi::ui::kPlotsPerScreen) {
+        w->presentation()->setScale(scale);
+        w->presentation()->setPlotsPerScreen(n);
+        const qint64 cpu0 = threadCpu_ms();
+        w->presentation()->setOn(true, /*fullScreen=*/false);
+        const qint64 on = threadCpu_ms() - cpu0 + answer();
+        const qint64 cpu1 = threadCpu_ms();
+        w->presentation()->setOn(false);
+        const qint64 off = threadCpu_ms() - cpu1 + answer();
+        const QString at = QStringLiteral("%1 x %2, scale %3, %4 plot(s)").arg(size.width()).arg(size.height()).arg(scale).arg(n);
+        std::printf("presentation at %s: on %lld ms, off %lld ms of the GUI thread\n", qPrintable(at),
+                    static_cast<long long>(on), static_cast<long long>(off));
+        if (std::max(on, off) > worst) {
+          worst = std::max(on, off);
+          worstAt = at;
+        }
+      }
+    }
+  }
+  std::fflush(stdout);
+  QVERIFY2(worst <= kAnswer_ms, qPrintable(QStringLiteral("%1 ms at %2").arg(worst).arg(worstAt)));
+}
+
+// Found by the monkey (seeds 3 and 21): a value typed into one of the window's fields threw
+// std::bad_alloc out of the window's code. Every field the monkey reaches (the panel, the
+// map, the buffer view, the help) takes every value it types, and no exception leaves.
+void MonkeyTest::everyFieldTakesEveryTypedValueWithoutThrowing() {
+  auto w = fpi::test::makeWindow();
+  QVERIFY(w->setScenario(presetScenario("beyond-mass-jump")));  // with an event: its editor has a row
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  w->mapDock()->show();
+  w->bufferDock()->show();
+  w->helpDock()->show();
+  QAction* tune = w->findChild<QAction*>(QStringLiteral("tuneAction"));
+  QVERIFY(tune);
+  tune->trigger();  // Tools ▸ Tune…: its boxes as well
+  QTest::qWait(20);
+  auto fields = [&w] {
+    QStringList names;
+    for (QLineEdit* e : w->findChildren<QLineEdit*>())
+      if (e->isVisible() && e->isEnabled()) names.push_back(nameOf(e));
+    names.removeDuplicates();
+    return names;
+  };
+  const QStringList names = fields();
+  QVERIFY(names.size() >= 10);
+  int typed = 0;
+  for (const QString& name : names) {
+    for (const char* value : kTyped) {
+      QLineEdit* edit = nullptr;
+      for (QLineEdit* e : w->findChildren<QLineEdit*>())
+        if (e->isVisible() && e->isEnabled() && nameOf(e) == name) edit = e;
+      if (!edit) continue;  // gone with a rebuilt panel: the next value finds the new one
+      QPointer<QLineEdit> e = edit;
+      if (qEnvironmentVariableIsSet("FPI_MONKEY_TRACE")) std::fprintf(stderr, "typing \"%s\" into %s\n", value, qPrintable(name));
+      try {
+        e->setFocus();
+        QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
+        if (e) QTest::keyClicks(e, QString::fromLatin1(value));
+        if (e) QTest::keyClick(e, Qt::Key_Return);
+        QTest::qWait(1);
+      } catch (const std::exception& x) {
+        QFAIL(qPrintable(QStringLiteral("\"%1\" typed into %2 threw %3").arg(QString::fromLatin1(value), name,
+                                                                              QString::fromUtf8(x.what()))));
+      }
+      ++typed;
+    }
+  }
+  std::printf("%d values typed into %lld fields\n", typed, static_cast<long long>(names.size()));
+  QVERIFY(typed >= 10 * static_cast<int>(std::size(kTyped)));
 }
 
 // Found by the monkey (seed 2): a megabyte pasted into a field of the stability map was
