@@ -964,6 +964,31 @@ QByteArray pngBytes(QCustomPlot& plot, int width, int height) {
 
 // ---------------------------------------------------------------------------------------
 
+bool isDrawnTooLong(const QCPAbstractPlottable& p, DrawnLength& walk) {
+  QCPPlottableInterface1D* data = const_cast<QCPAbstractPlottable&>(p).interface1D();
+  if (!data || !p.keyAxis() || !p.valueAxis()) return false;
+  const QRect r = p.keyAxis()->axisRect()->rect();
+  const QCPRange keys = p.keyAxis()->range(), values = p.valueAxis()->range();
+  const int rect[4] = {r.x(), r.y(), r.width(), r.height()};
+  const double ranges[4] = {keys.lower, keys.upper, values.lower, values.upper};
+  const int count = data->dataCount();
+  if (count < walk.seen || !std::equal(rect, rect + 4, walk.rect) || !std::equal(ranges, ranges + 4, walk.ranges)) {
+    walk = {};
+    std::copy(rect, rect + 4, walk.rect);
+    std::copy(ranges, ranges + 4, walk.ranges);
+  }
+  const double limit = 40.0 * std::max(1, r.width() + r.height()) / 2.0;
+  for (int j = walk.seen; j < count && walk.length <= limit; ++j) {
+    const double x = p.keyAxis()->coordToPixel(data->dataMainKey(j));
+    const double y = p.valueAxis()->coordToPixel(data->dataMainValue(j));
+    walk.seen = j + 1;
+    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (walk.started) walk.length += std::abs(x - walk.x) + std::abs(y - walk.y);
+    walk.x = x, walk.y = y, walk.started = true;
+  }
+  return walk.length > limit;
+}
+
 std::string_view figureName(Figure f) { return spec(f).name; }
 
 int plottableRun(const QCPAbstractPlottable* p) { return p ? runOf(p) : -1; }
@@ -1237,32 +1262,12 @@ void appendFigureData(QCustomPlot& plot, Figure f, int index, const RunRecord& r
   fill(plot, f, index, run, fromRow, /*replace=*/false);
 }
 
-// Qt strokes pens wider than one pixel as outlines of the whole polyline; for a noisy
-// curve (thousands of segments that each cross the plot, as u and q̈ of a noisy adaptive
-// run, or its phase portrait) that takes seconds per figure, while a one-pixel pen takes
-// milliseconds. Lines whose drawn length exceeds 40 plot sizes get a one-pixel pen.
-template <typename Data>
-double drawnLength(const QCPAbstractPlottable& p, const Data& data, double limit) {
-  double length = 0, px = 0, py = 0;
-  bool first = true;
-  for (auto it = data.constBegin(); it != data.constEnd() && length <= limit; ++it) {
-    const double x = p.keyAxis()->coordToPixel(it->mainKey()), y = p.valueAxis()->coordToPixel(it->mainValue());
-    if (!first) length += std::abs(x - px) + std::abs(y - py);
-    px = x, py = y, first = false;
-  }
-  return length;
-}
-
 void thinNoisyLines(QCustomPlot& plot) {
   for (int i = 0; i < plot.plottableCount(); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
     if (p->pen().widthF() <= 1.0) continue;
-    const QRect r = p->keyAxis()->axisRect()->rect();
-    const double limit = 40.0 * std::max(1, r.width() + r.height()) / 2.0;
-    double length = 0;
-    if (auto* g = qobject_cast<QCPGraph*>(p)) length = drawnLength(*p, *g->data(), limit);
-    else if (auto* c = qobject_cast<QCPCurve*>(p)) length = drawnLength(*p, *c->data(), limit);
-    if (length > limit) {
+    DrawnLength walk;
+    if (isDrawnTooLong(*p, walk)) {
       QPen pen = p->pen();
       pen.setWidthF(1.0);
       p->setPen(pen);

@@ -48,6 +48,22 @@ struct RunView {
 inline constexpr double kLivePenWidth = 1.0;
 inline constexpr double kExportPenWidth = 1.5;
 
+// Qt strokes a pen wider than one pixel as the outline of the whole polyline: for a noisy
+// curve (thousands of segments that each cross the plot, as u and q̈ of a noisy adaptive
+// run, or its phase portrait) that takes seconds per figure, while a one-pixel pen takes
+// milliseconds. A curve drawn longer than 40 plot sizes therefore keeps a one-pixel pen, in
+// the exports (thinNoisyLines) and in the window's scaled plots. DrawnLength follows the
+// length as the data grow (O(new points)); it starts again when the data were replaced or
+// the plot's size or ranges changed.
+struct DrawnLength {
+  int seen = 0;
+  bool started = false;  // a finite point was seen: x, y are the last one
+  double length = 0, x = 0, y = 0;
+  int rect[4] = {0, 0, 0, 0};
+  double ranges[4] = {0, 0, 0, 0};
+};
+bool isDrawnTooLong(const QCPAbstractPlottable& p, DrawnLength& walk);
+
 // Colours (Okabe–Ito, colour-blind safe). Quantities of the nominal trajectory are black
 // and dashed. Alone, a run draws its quantities in blue, green and sky blue; overlaid, each
 // run has one hue (blue, vermillion, bluish green, reddish purple, in shades) and its

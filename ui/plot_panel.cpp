@@ -569,36 +569,17 @@ void PlotPanel::applyScale(PlotState& s) {
   scaleItems(s);
 }
 
-// Qt strokes a pen wider than one pixel as the outline of the whole polyline: for a noisy
-// curve (thousands of segments that each cross the plot) that takes seconds per figure, and
-// a window in presentation mode (pens scaled 1.5 or 2 times) stopped answering for as long.
-// As the figures' export does (thinNoisyLines), a curve whose drawn length exceeds 40 plot
-// sizes keeps a one-pixel pen; the others take the scaled width. Run after each layout, when
-// the axis rect has its size; the length is followed as the data grow.
+// A curve drawn long (a noisy one) keeps a one-pixel pen when the plot is scaled up
+// (ui/figures.h, DrawnLength): Qt took seconds to stroke the scaled pens of three noisy
+// controllers, and the window in presentation mode stopped answering for as long. Run after
+// each layout, when the axis rect has its size.
 void PlotPanel::fitPens(PlotState& s) {
   QCustomPlot& plot = *s.plot;
   s.strokes.resize(static_cast<std::size_t>(plot.plottableCount()));
   for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
     QCPAbstractPlottable* p = plot.plottable(i);
-    const double wide = s.penWidths[static_cast<std::size_t>(i)] * scale_;
-    double width = wide;
-    if (wide > 1.0 && p->interface1D()) {
-      QCPPlottableInterface1D* data = p->interface1D();
-      PlotState::Stroke& st = s.strokes[static_cast<std::size_t>(i)];
-      const QRect rect = p->keyAxis()->axisRect()->rect();
-      const QCPRange keys = p->keyAxis()->range(), values = p->valueAxis()->range();
-      const int count = data->dataCount();
-      if (count < st.seen || rect != st.rect || keys != st.keys || values != st.values) st = {0, 0, 0, 0, rect, keys, values};
-      const double limit = 40.0 * std::max(1, rect.width() + rect.height()) / 2.0;
-      for (int j = st.seen; j < count && st.length <= limit; ++j) {
-        const double x = p->keyAxis()->coordToPixel(data->dataMainKey(j));
-        const double y = p->valueAxis()->coordToPixel(data->dataMainValue(j));
-        if (!std::isfinite(x) || !std::isfinite(y)) continue;
-        if (j > 0 && st.seen > 0) st.length += std::abs(x - st.x) + std::abs(y - st.y);
-        st.x = x, st.y = y, st.seen = j + 1;
-      }
-      if (st.length > limit) width = 1.0;
-    }
+    double width = s.penWidths[static_cast<std::size_t>(i)] * scale_;
+    if (width > 1.0 && isDrawnTooLong(*p, s.strokes[static_cast<std::size_t>(i)])) width = 1.0;
     if (p->pen().widthF() != width) {
       QPen pen = p->pen();
       pen.setWidthF(width);

@@ -144,15 +144,7 @@ class PlotPanel : public QWidget {
     };
     std::vector<AxisLook> axes;
     std::vector<double> penWidths;  // per plottable
-    // How long each curve is on the screen, followed as its data grow (O(new points)), in
-    // pixels along the plot's axes: a long one is drawn with a one-pixel pen (fitPens).
-    struct Stroke {
-      int seen = 0;
-      double length = 0, x = 0, y = 0;
-      QRect rect;
-      QCPRange keys, values;
-    };
-    std::vector<Stroke> strokes;  // per plottable
+    std::vector<DrawnLength> strokes;  // per plottable: how long it is drawn (fitPens)
   };
   struct Cell {
     QString name, title;
