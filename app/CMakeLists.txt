@@ -6,10 +6,13 @@ add_library(fpi_app STATIC
   animate.cpp
   cli.cpp
   core_messages.cpp
+  compare_export.cpp
   headless.cpp
   output_size.cpp
   paper_report.cpp
   report_beyond.cpp
+  run_export.cpp
+  sweep_export.cpp
   sweep_shards.cpp
   tune_export.cpp
   progress.cpp

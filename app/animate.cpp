@@ -9,8 +9,8 @@
 #include <QDir>
 #include <QFileInfo>
 
-#include "app/headless.h"
 #include "app/progress.h"
+#include "app/run_export.h"
 #include "core/decimated_recording.h"
 #include "core/output_file.h"
 #include "core/run.h"

@@ -9,9 +9,9 @@
 #include <QCoreApplication>
 #include <QString>
 
-#include "app/headless.h"
 #include "app/progress.h"
 #include "app/report_beyond.h"
+#include "app/run_export.h"
 #include "core/output_file.h"
 #include "core/plant_kinds.h"
 #include "core/presets.h"

@@ -5,8 +5,9 @@
 
 #include <QCoreApplication>
 
-#include "app/headless.h"
+#include "app/compare_export.h"
 #include "app/progress.h"
+#include "app/run_export.h"
 #include "core/comparison.h"
 #include "core/output_file.h"
 #include "core/plant_kinds.h"
@@ -138,9 +139,8 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
                                       Progress* progress) {
   const RunHooks hooks{stop, nullptr, 0};
   std::size_t runsDone = 0;
-  auto ran = [&](const ExportedRun& r) {
+  auto ran = [&](const ExportedRun&) {
     if (progress) progress->update(++runsDone);
-    return !r.stopped;
   };
   Options perRun = report;
   perRun.formats = OutputFormats{true, true, false, false, false};  // the page shows the overlays
@@ -152,20 +152,18 @@ std::optional<QString> beyondThePaper(const fs::path& dir, const Options& report
     const fs::path d = dir / "beyond-reference";
     makeDirectory(d);
     rotation = exportRun(presetScenario("paper-L5-adaptive"), d, perRun, "abstract rotation", hooks);
-    if (!ran(rotation)) return std::nullopt;
+    ran(rotation);
+    if (rotation.stopped) return std::nullopt;
   }
   for (const Preset& p : presets()) {
     if (!p.figures.empty()) continue;  // the paper's own
+    // The twins as --compare runs them (without its overlays and ratios: the page draws its own).
     const Comparison c = twinComparison(presetScenario(p.name));
     const fs::path d = dir / p.name;
-    makeDirectory(d / c.variants[0].tag);
-    makeDirectory(d / c.variants[1].tag);
-    const ExportedRun a = exportRun(c.variants[0].scenario, d / c.variants[0].tag, perRun,
-                                    QString::fromStdString(c.variants[0].label), hooks);
-    if (!ran(a)) return std::nullopt;
-    const ExportedRun b = exportRun(c.variants[1].scenario, d / c.variants[1].tag, perRun,
-                                    QString::fromStdString(c.variants[1].label), hooks);
-    if (!ran(b)) return std::nullopt;
+    const std::vector<ExportedRun> twins = exportVariants(c, d, perRun, hooks, ran);
+    if (twins.size() < 2 || twins.back().stopped) return std::nullopt;
+    const ExportedRun& a = twins[0];
+    const ExportedRun& b = twins[1];
     for (ui::Figure figure : {ui::Figure::Trajectory, ui::Figure::Error}) {
       const QString path = QString::fromStdString((d / ("compare-" + std::string(ui::figureName(figure)) + ".png")).string());
       QString error;

@@ -9,7 +9,8 @@
 #include <QRegularExpression>
 
 #include "app/core_messages.h"
-#include "app/headless.h"
+#include "app/run_export.h"
+#include "app/sweep_export.h"
 #include "core/output_file.h"
 #include "core/sweep_parts.h"
 

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "app/progress.h"
+#include "app/run_export.h"
 #include "core/output_file.h"
 #include "core/rules.h"
 #include "core/tune.h"
@@ -20,14 +21,6 @@ std::string shortNumber(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
-}
-
-std::vector<ui::ImageFormat> imageFormatsOf(const OutputFormats& f) {
-  std::vector<ui::ImageFormat> out;
-  if (f.png) out.push_back(ui::ImageFormat::Png);
-  if (f.svg) out.push_back(ui::ImageFormat::Svg);
-  if (f.pdf) out.push_back(ui::ImageFormat::Pdf);
-  return out;
 }
 
 }  // namespace
@@ -54,7 +47,7 @@ int runTuneExport(const Options& o, const fs::path& dir, const std::atomic<bool>
                         scenarioToJson(tunedScenario(o.scenario, settings, result.evaluations[*result.best].values)));
   if (o.formats.json) writeFileAtomically(dir / "tune.json", tuneJson(o.scenario, settings, result));
   if (o.formats.csv) writeFileAtomically(dir / "tune.csv", tuneCsv(o.scenario, settings, result));
-  for (auto format : imageFormatsOf(o.formats)) {
+  for (auto format : imageFormats(o.formats)) {
     const QString path = QString::fromStdString((dir / ("tune." + std::string(ui::formatExtension(format)))).string());
     QString error;
     if (!ui::saveTuneFigure(settings, result, format, path, o.imageWidth, o.imageHeight, &error))

@@ -22,7 +22,7 @@
 #include <qcustomplot.h>
 
 #include "app/cli.h"
-#include "app/headless.h"
+#include "app/run_export.h"
 #include "core/presets.h"
 #include "core/recording.h"
 #include "core/run.h"
