@@ -246,14 +246,14 @@ QImage AnimationRenderer::compose() {
 
 // ---------------------------------------------------------------------------------------
 
-AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const AnimationSettings& s, const QString& path,
-                                 const AnimationProgress& progress, const std::atomic<bool>* stop) {
-  AnimationOutcome out;
+std::variant<AnimationPlan, AnimationOutcome> planAnimation(const std::vector<RunView>& runs,
+                                                            const AnimationSettings& s, const QString& path) {
+  AnimationOutcome refused;
   const QString shown = QDir::toNativeSeparators(path);
   auto fail = [&](const QString& why) {
-    out.ok = false;
-    out.error = Animation::tr("cannot write '%1': %2").arg(shown, why);
-    return out;
+    refused.ok = false;
+    refused.error = Animation::tr("cannot write '%1': %2").arg(shown, why);
+    return refused;
   };
   const auto format = animationFormatOf(path);
   if (!format) return fail(Animation::tr("an animation is a .gif or an .mp4 file"));
@@ -268,48 +268,82 @@ AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const Animati
         Animation::tr("the directory '%1' does not exist").arg(QDir::toNativeSeparators(target.absolutePath())));
   if (target.isDir()) return fail(Animation::tr("it is a directory"));
 
-  const std::filesystem::path finalPath(QFile::encodeName(target.absoluteFilePath()).toStdString());
-  const std::filesystem::path partPath = temporaryNameFor(finalPath);
-  out.fps = effectiveFps(s, *format);
+  AnimationPlan plan;
+  plan.format = *format;
+  plan.fps = effectiveFps(s, *format);
+  plan.duration_s = duration;
+  plan.shownPath = shown;
+  plan.target = std::filesystem::path(QFile::encodeName(target.absoluteFilePath()).toStdString());
+  plan.part = temporaryNameFor(plan.target);
+  return plan;
+}
+
+AnimationFile::AnimationFile(const AnimationPlan& plan, QSize frameSize, const QImage& wholeRun, std::size_t runs)
+    : target_(plan.target), part_(plan.part) {
+  try {
+    encoder_ = plan.format == AnimationFormat::Gif
+                   ? openGifEncoder(part_, frameSize, plan.fps, wholeRun, exactColours(runs))
+                   : openMp4Encoder(part_, frameSize, plan.fps);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(part_, ec);
+    throw;
+  }
+}
+
+AnimationFile::~AnimationFile() {
+  encoder_.reset();
+  if (committed_) return;
+  std::error_code ec;
+  std::filesystem::remove(part_, ec);
+}
+
+void AnimationFile::add(const QImage& frame) { encoder_->add(frame); }
+
+void AnimationFile::commit() {
+  encoder_->finish();
+  encoder_.reset();
+  std::error_code ec;
+  std::filesystem::rename(part_, target_, ec);
+  if (ec) throw OutputError("cannot write '" + part_.string() + "': " + ec.message());
+  committed_ = true;
+}
+
+QString animationErrorText(const AnimationPlan& plan, const std::exception& e) {
+  // The encoders name the file they write, the hidden temporary: name the one asked for.
+  QString why = QString::fromStdString(e.what());
+  const QString prefix = QStringLiteral("cannot write '%1': ").arg(QString::fromStdString(plan.part.string()));
+  if (why.startsWith(prefix)) return Animation::tr("cannot write '%1': %2").arg(plan.shownPath, why.mid(prefix.size()));
+  return why.replace(QString::fromStdString(plan.part.string()), plan.shownPath);
+}
+
+AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const AnimationSettings& s, const QString& path,
+                                 const AnimationProgress& progress, const std::atomic<bool>* stop) {
+  auto planned = planAnimation(runs, s, path);
+  if (auto* refused = std::get_if<AnimationOutcome>(&planned)) return *refused;
+  const AnimationPlan& plan = std::get<AnimationPlan>(planned);
+  AnimationOutcome out;
+  out.fps = plan.fps;
   try {
     AnimationRenderer renderer(runs, s, out.fps);
     out.total = renderer.frameCount();
     out.size = renderer.frameSize();
-    {
-      std::unique_ptr<FrameEncoder> encoder = *format == AnimationFormat::Gif
-                                                  ? openGifEncoder(partPath, out.size, out.fps, renderer.wholeRun(), exactColours(runs.size()))
-                                                  : openMp4Encoder(partPath, out.size, out.fps);
-      for (std::int64_t k = 0; k < out.total; ++k) {
-        if (stop && stop->load()) {
-          out.stopped = true;
-          break;
-        }
-        encoder->add(renderer.nextFrame());
-        out.frames = k + 1;
-        out.shownUpTo_s = animationFrameTime(k, duration, s.speed, out.fps);
-        if (progress) progress(out.frames, out.total);
+    AnimationFile file(plan, out.size, renderer.wholeRun(), runs.size());
+    for (std::int64_t k = 0; k < out.total; ++k) {
+      if (stop && stop->load()) {
+        out.stopped = true;
+        break;
       }
-      if (out.frames > 0) encoder->finish();
+      file.add(renderer.nextFrame());
+      out.frames = k + 1;
+      out.shownUpTo_s = animationFrameTime(k, plan.duration_s, s.speed, out.fps);
+      if (progress) progress(out.frames, out.total);
     }
-    std::error_code ec;
-    if (out.frames == 0) {  // stopped before the first frame: no file
-      std::filesystem::remove(partPath, ec);
-      return out;
-    }
-    std::filesystem::rename(partPath, finalPath, ec);
-    if (ec) {
-      std::filesystem::remove(partPath, ec);
-      return fail(QString::fromStdString(ec.message()));
-    }
+    if (out.frames == 0) return out;  // stopped before the first frame: no file
+    file.commit();
   } catch (const OutputError& e) {
-    std::error_code ec;
-    std::filesystem::remove(partPath, ec);
-    // The encoders name the file they write, the hidden temporary: name the one asked for.
-    QString why = QString::fromStdString(e.what());
-    const QString prefix = QStringLiteral("cannot write '%1': ").arg(QString::fromStdString(partPath.string()));
-    if (why.startsWith(prefix)) return fail(why.mid(prefix.size()));
     out.ok = false;
-    out.error = why.replace(QString::fromStdString(partPath.string()), shown);
+    out.error = animationErrorText(plan, e);
     return out;
   }
   out.ok = true;

@@ -12,13 +12,17 @@
 // A stop request ends the export after the frame in hand: the frames so far are then
 // written as a shorter, valid animation (no file at all when no frame was made).
 //
-// Everything here draws widgets: call it from the GUI thread with a QApplication alive.
+// The drawing here draws widgets: call it from the GUI thread with a QApplication alive.
+// Only AnimationFile, which encodes and writes, may be used on another thread.
 
 #include <atomic>
 #include <cstdint>
+#include <exception>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include <QImage>
@@ -30,6 +34,8 @@
 class QCustomPlot;
 
 namespace fpi::ui {
+
+class FrameEncoder;
 
 enum class AnimationFormat { Gif, Mp4 };
 
@@ -130,8 +136,51 @@ struct AnimationOutcome {
 // Called after each frame with the frames done and the total.
 using AnimationProgress = std::function<void(std::int64_t done, std::int64_t total)>;
 
+// What an export checks before it draws anything, and then knows: the format, the frame
+// rate, the duration and the file, written under a temporary name beside it.
+struct AnimationPlan {
+  AnimationFormat format = AnimationFormat::Gif;
+  int fps = 0;
+  double duration_s = 0;
+  QString shownPath;                     // the path asked for, as the messages name it
+  std::filesystem::path target, part;    // that file, and the temporary written first
+};
+
+// The plan of an animation of `runs` to `path`, or the outcome of its refusal (error set;
+// nothing is written).
+std::variant<AnimationPlan, AnimationOutcome> planAnimation(const std::vector<RunView>& runs,
+                                                            const AnimationSettings& s, const QString& path);
+
+// The file of an animation while its frames come: the encoder writes the plan's temporary;
+// commit() ends it and renames it into place; without a commit the temporary is removed.
+// It draws nothing, so it may live on another thread than the GUI's. The constructor, add
+// and commit throw OutputError (animationErrorText makes the message).
+class AnimationFile {
+ public:
+  // `frameSize` is AnimationRenderer::frameSize(); `wholeRun` (AnimationRenderer::wholeRun)
+  // gives a GIF its palette, in which the colours of the first `runs` runs stay exact.
+  AnimationFile(const AnimationPlan& plan, QSize frameSize, const QImage& wholeRun, std::size_t runs);
+  ~AnimationFile();
+  AnimationFile(const AnimationFile&) = delete;
+  AnimationFile& operator=(const AnimationFile&) = delete;
+
+  void add(const QImage& frame);
+  // Ends the file and renames it into place.
+  void commit();
+
+ private:
+  std::filesystem::path target_, part_;
+  std::unique_ptr<FrameEncoder> encoder_;
+  bool committed_ = false;
+};
+
+// The message of an OutputError thrown while writing the plan's file, naming the path asked
+// for rather than the temporary.
+QString animationErrorText(const AnimationPlan& plan, const std::exception& e);
+
 // Writes the animation of `runs` (overlaid as the figures overlay them) to `path`, in
-// the format of its extension.
+// the format of its extension, drawing and encoding each frame in turn on the calling
+// (GUI) thread. The window's export (ui/animation_job.h) gives the same bytes.
 AnimationOutcome exportAnimation(const std::vector<RunView>& runs, const AnimationSettings& s, const QString& path,
                                  const AnimationProgress& progress = {}, const std::atomic<bool>* stop = nullptr);
 
