@@ -42,6 +42,7 @@ endif()
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
   animation_dialog.cpp animation_dialog.h
+  animation_job.cpp animation_job.h
   background_job.h
   buffer_view.cpp buffer_view.h
   data_export.cpp data_export.h

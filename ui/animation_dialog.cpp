@@ -1,21 +1,27 @@
 #include "ui/animation_dialog.h"
-#include "ui/run_text.h"
 
-#include <atomic>
+#include <algorithm>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QProgressDialog>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "ui/animation_job.h"
+#include "ui/run_text.h"
 
 namespace fpi::ui {
 
@@ -116,21 +122,49 @@ bool AnimationDialog::save() {
 
 AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<RunView>& runs,
                                              const AnimationSettings& s, const QString& path) {
-  std::atomic<bool> stop{false};
-  QProgressDialog progress(QCoreApplication::translate("AnimationDialog", "Drawing the animation…"),
-                           QCoreApplication::translate("AnimationDialog", "Stop"), 0, 1, parent);
+  // A dialog of its own rather than a QProgressDialog, whose setValue runs the event loop
+  // itself when the dialog is modal.
+  QDialog progress(parent);
+  progress.setObjectName(QStringLiteral("animationProgress"));
+  progress.setWindowTitle(QCoreApplication::translate("AnimationDialog", "Export animation"));
   progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(500);
-  progress.setAutoClose(false);
-  progress.setAutoReset(false);
-  const AnimationOutcome outcome = exportAnimation(
-      runs, s, path,
-      [&](std::int64_t done, std::int64_t total) {
-        progress.setMaximum(static_cast<int>(total));
-        progress.setValue(static_cast<int>(done));  // a modal progress dialog processes events here
-        if (progress.wasCanceled()) stop = true;
-      },
-      &stop);
+  auto* layout = new QVBoxLayout(&progress);
+  layout->addWidget(new QLabel(QCoreApplication::translate("AnimationDialog", "Drawing the animation…"), &progress));
+  auto* bar = new QProgressBar(&progress);
+  bar->setRange(0, 1);
+  bar->setValue(0);
+  layout->addWidget(bar);
+  auto* buttons = new QDialogButtonBox(&progress);
+  QPushButton* stopButton = buttons->addButton(QCoreApplication::translate("AnimationDialog", "Stop"),
+                                               QDialogButtonBox::RejectRole);
+  stopButton->setObjectName(QStringLiteral("stop"));
+  layout->addWidget(buttons);
+
+  AnimationOutcome outcome;
+  QEventLoop loop;
+  QTimer shown;  // shown only when the export takes a while
+  shown.setSingleShot(true);
+  shown.setInterval(500);
+  QTimer poll;  // the frames written, as the job counts them
+  poll.setInterval(50);
+  AnimationJob job;  // after the dialog and the loop: abandoned before they go
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &job, &AnimationJob::stop);
+  QObject::connect(&progress, &QDialog::rejected, &job, &AnimationJob::stop);  // Escape, the close button
+  QObject::connect(&shown, &QTimer::timeout, &progress, [&progress] { progress.show(); });
+  QObject::connect(&poll, &QTimer::timeout, bar, [&job, bar] {
+    bar->setMaximum(static_cast<int>(std::max<std::int64_t>(job.frameCount(), 1)));
+    bar->setValue(static_cast<int>(job.framesWritten()));
+  });
+  QObject::connect(&job, &AnimationJob::finished, &loop, [&](const AnimationOutcome& made) {
+    outcome = made;
+    loop.quit();
+  });
+  job.start(runs, s, path);
+  shown.start();
+  poll.start();
+  QApplication::setOverrideCursor(Qt::BusyCursor);
+  loop.exec();
+  QApplication::restoreOverrideCursor();
   return outcome;
 }
 

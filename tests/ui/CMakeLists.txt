@@ -167,7 +167,12 @@ target_link_libraries(fpi_gui_animation_tests PRIVATE fpi_gui fpi_figures fpi_co
 target_compile_options(fpi_gui_animation_tests PRIVATE -Wall -Wextra)
 fpi_add_qt_test_cases(fpi_gui_animation_tests ui.window.animation 60
     exportAnimationWritesTheTwinRunAsItUnfolds
-    badValuesAreShownInTheDialog)
+    badValuesAreShownInTheDialog
+    theWindowAnswersWhileAnAnimationIsExported
+    stopEndsTheExportWithTheFramesSoFar
+    theJobWritesTheBytesOfExportAnimation
+    aJobStoppedBeforeItsFirstFrameLeavesTheEarlierFile
+    aJobDestroyedWhileItRunsLeavesNoFile)
 # ---- end of the interactive window --------------------------------------------------
 
 # ---- the stability map in the window, the window against the core, and the stress ---
