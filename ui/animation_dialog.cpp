@@ -127,7 +127,10 @@ AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<
   QDialog progress(parent);
   progress.setObjectName(QStringLiteral("animationProgress"));
   progress.setWindowTitle(QCoreApplication::translate("AnimationDialog", "Export animation"));
-  progress.setWindowModality(Qt::WindowModal);
+  // Modal to the whole application from the start: the event loop runs while the frames are
+  // drawn, and neither the window nor the Export animation dialog (which stays open, and whose
+  // Save would start a second export) may take input meanwhile.
+  progress.setWindowModality(Qt::ApplicationModal);
   auto* layout = new QVBoxLayout(&progress);
   layout->addWidget(new QLabel(QCoreApplication::translate("AnimationDialog", "Drawing the animation…"), &progress));
   auto* bar = new QProgressBar(&progress);
@@ -142,15 +145,11 @@ AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<
 
   AnimationOutcome outcome;
   QEventLoop loop;
-  QTimer shown;  // shown only when the export takes a while
-  shown.setSingleShot(true);
-  shown.setInterval(500);
   QTimer poll;  // the frames written, as the job counts them
   poll.setInterval(50);
   AnimationJob job;  // after the dialog and the loop: abandoned before they go
   QObject::connect(buttons, &QDialogButtonBox::rejected, &job, &AnimationJob::stop);
   QObject::connect(&progress, &QDialog::rejected, &job, &AnimationJob::stop);  // Escape, the close button
-  QObject::connect(&shown, &QTimer::timeout, &progress, [&progress] { progress.show(); });
   QObject::connect(&poll, &QTimer::timeout, bar, [&job, bar] {
     bar->setMaximum(static_cast<int>(std::max<std::int64_t>(job.frameCount(), 1)));
     bar->setValue(static_cast<int>(job.framesWritten()));
@@ -160,7 +159,7 @@ AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<
     loop.quit();
   });
   job.start(runs, s, path);
-  shown.start();
+  progress.show();
   poll.start();
   QApplication::setOverrideCursor(Qt::BusyCursor);
   loop.exec();

@@ -50,7 +50,7 @@ class AnimationDialog : public QDialog {
 };
 
 // Exports `runs` as exportAnimation does, with an AnimationJob (ui/animation_job.h): the
-// window goes on answering while a window-modal progress dialog counts the frames written,
+// window goes on answering while a modal progress dialog counts the frames written,
 // and its Stop button ends the export after the frame in hand. Returns when the file is
 // written (waiting in an event loop of its own, which the job's end quits).
 AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<RunView>& runs,

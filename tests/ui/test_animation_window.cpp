@@ -209,7 +209,8 @@ void AnimationWindowTest::badValuesAreShownInTheDialog() {
 }
 
 // While the frames are drawn and encoded, queued calls and timers are delivered: a call
-// posted to the event loop runs within kAnswerWithin_ms all through the export.
+// posted to the event loop runs within kAnswerWithin_ms all through the export, while the
+// progress dialog keeps input from the other windows.
 void AnimationWindowTest::theWindowAnswersWhileAnAnimationIsExported() {
   auto w = twinWindow(1.0);
   QVERIFY(w);
@@ -218,6 +219,7 @@ void AnimationWindowTest::theWindowAnswersWhileAnAnimationIsExported() {
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("answering.gif"));
   int answeredDuring = 0;  // queued calls delivered while the progress dialog was there
+  int modal = 0;           // of them, while the progress dialog blocked the other windows
   qint64 longest = 0;      // the longest wait of one of them
   QElapsedTimer posted;
   std::function<void()> ask = [&] {
@@ -227,6 +229,7 @@ void AnimationWindowTest::theWindowAnswersWhileAnAnimationIsExported() {
         [&] {
           if (!progressDialogOf(*w)) return;  // the export is over
           ++answeredDuring;
+          modal += QApplication::activeModalWidget() == progressDialogOf(*w);
           longest = std::max(longest, posted.elapsed());
           QTimer::singleShot(5, w.get(), ask);
         },
@@ -244,6 +247,7 @@ void AnimationWindowTest::theWindowAnswersWhileAnAnimationIsExported() {
   qInfo("%d queued calls answered during the export, the longest after %lld ms", answeredDuring,
         static_cast<long long>(longest));
   QVERIFY2(answeredDuring >= 10, qPrintable(QString::number(answeredDuring)));
+  QCOMPARE(modal, answeredDuring);  // the Export animation dialog takes no second Save meanwhile
   QVERIFY2(longest < kAnswerWithin_ms, qPrintable(QStringLiteral("a queued call waited %1 ms").arg(longest)));
   const auto gif = test::readGif(path.toStdString());
   QVERIFY2(gif.ok, gif.error.c_str());
