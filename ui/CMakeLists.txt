@@ -57,12 +57,18 @@ add_library(fpi_gui STATIC
   live_plot.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
+  main_window_data_export.cpp
+  main_window_figure_export.cpp
+  main_window_files.cpp
+  main_window_settings.cpp
+  main_window_toolbar.cpp
   map_view.cpp map_view.h
   metrics_panel.cpp metrics_panel.h
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h
   plot_panel.cpp plot_panel.h
   presentation.cpp presentation.h
+  preset_match.cpp preset_match.h
   run_strip.cpp run_strip.h
   tune_dialog.cpp tune_dialog.h
   run_worker.cpp run_worker.h

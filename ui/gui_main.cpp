@@ -1,4 +1,5 @@
-// The window's entry point (ui/gui_main.h) and screenshot mode (ui/screenshot.h).
+// The window's entry point (ui/gui_main.h), its language switch and screenshot mode
+// (ui/screenshot.h).
 #include "ui/gui_main.h"
 
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <QTimer>
 
 #include "ui/buffer_view.h"
+#include "ui/language.h"
 #include "ui/main_window.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
@@ -94,6 +96,27 @@ int runScreenshot(QApplication& app, const Scenario& scenario, const QString& so
     return 1;
   }
   return status;
+}
+
+MainWindow* switchLanguage(MainWindow* window, const QString& code) {
+  if (!isLanguage(code)) return nullptr;
+  if (code == currentLanguage()) return window;
+  if (!setLanguage(code)) return nullptr;
+  if (window->options().useSettings) saveLanguage(code);
+
+  auto* fresh = new MainWindow(window->options());
+  fresh->setAttribute(Qt::WA_DeleteOnClose);
+  fresh->setAttribute(Qt::WA_DontShowOnScreen, window->testAttribute(Qt::WA_DontShowOnScreen));
+  fresh->restoreGeometry(window->saveGeometry());
+  fresh->restoreState(window->saveState());
+  fresh->setSpeed(window->speed());
+  fresh->setControllers(window->controllers());
+  const Scenario scenario = window->scenario();
+  const QString source = window->sourceDescription();
+  if (window->isVisible()) fresh->show();
+  fresh->setScenario(scenario, source);
+  window->close();
+  return fresh;
 }
 
 int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options) {

@@ -15,6 +15,8 @@ class QApplication;
 
 namespace fpi::ui {
 
+class MainWindow;
+
 struct GuiOptions {
   // Empty: interactive. Otherwise: let the run finish, grab the whole window into this
   // PNG file, and exit (README, "The command line": --screenshot).
@@ -36,5 +38,12 @@ struct GuiOptions {
 
 // Opens the main window on `initial` and runs the event loop. Returns the exit status.
 int runGui(QApplication& app, const Scenario& initial, const GuiOptions& options);
+
+// View → Language (ui/language_menu.h): installs `code` and replaces `window` by a new one
+// in that language, which it returns. The scenario, controllers, speed, docks and geometry
+// carry over; the run restarts from t = 0; the choice is remembered for the next start.
+// `window` is closed (deleted if it has Qt::WA_DeleteOnClose). Returns `window` itself when
+// `code` is already the language, nullptr for an unknown code.
+MainWindow* switchLanguage(MainWindow* window, const QString& code);
 
 }  // namespace fpi::ui

@@ -1,22 +1,19 @@
 #pragma once
-// The window's Language menu: English or Magyar, switched at once. The window is built
-// anew in the chosen language (its scenario, controllers, speed, docks and geometry carry
-// over; the run restarts from t = 0), and the choice is remembered for the next start.
+// The window's Language menu: English or Magyar, each named in itself. Choosing one calls
+// back to whoever built the menu; the window asks ui/gui_main.h's switchLanguage to build it
+// anew in that language.
+
+#include <functional>
 
 #include <QString>
 
 class QMenu;
+class QObject;
 
 namespace fpi::ui {
 
-class MainWindow;
-
-// Adds the submenu "Language" to `menu`; its entries switch `window`'s language.
-QMenu* addLanguageMenu(QMenu* menu, MainWindow* window);
-
-// Installs `code` and replaces `window` by a new one in that language, which it returns
-// (`window` is closed; deleted if it has Qt::WA_DeleteOnClose). Returns `window` itself
-// when `code` is already the language, nullptr for an unknown code.
-MainWindow* switchLanguage(MainWindow* window, const QString& code);
+// Adds the submenu "Language" to `menu`; choosing an entry calls `choose` with its code
+// ("en", "hu") while `context` lives.
+QMenu* addLanguageMenu(QMenu* menu, QObject* context, const std::function<void(const QString& code)>& choose);
 
 }  // namespace fpi::ui

@@ -2,23 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <filesystem>
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QGroupBox>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
-#include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
@@ -27,14 +22,10 @@
 
 #include <qcustomplot.h>
 
-#include "core/output_file.h"
 #include "core/presets.h"
 #include "core/simulation.h"
-#include "core/trajectory_csv.h"
-#include "ui/animation_dialog.h"
 #include "ui/buffer_view.h"
-#include "ui/data_export.h"
-#include "ui/figure_export_dialog.h"
+#include "ui/gui_main.h"
 #include "ui/help_panel.h"
 #include "ui/icons.h"
 #include "ui/kick_control.h"
@@ -46,6 +37,7 @@
 #include "ui/parameter_widgets.h"
 #include "ui/plot_panel.h"
 #include "ui/presentation.h"
+#include "ui/preset_match.h"
 #include "ui/run_text.h"
 #include "ui/run_worker.h"
 #include "ui/tune_dialog.h"
@@ -66,8 +58,6 @@ constexpr auto kAppendBudget = std::chrono::milliseconds(8);
 // Early looks at the worker after a start: a short run (the default one takes ~3 ms)
 // is shown without waiting for the first frame.
 constexpr int kEarlyFrames_ms[] = {3, 8, 16};
-const char* const kOrganization = "FPI Lab";
-const char* const kApplication = "fpisim";
 
 QString utf8(const std::string& s) { return QString::fromStdString(s); }
 
@@ -77,21 +67,6 @@ QString capitalised(QString s) {
 }
 
 QString seconds(double t) { return QString::number(t, 'g', 6); }
-
-struct SpeedChoice {
-  const char* text;
-  double speed;
-};
-constexpr SpeedChoice kSpeeds[] = {
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.1× real time"), 0.1},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.2× real time"), 0.2},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "0.5× real time"), 0.5},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "1× real time"), 1.0},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "2× real time"), 2.0},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "5× real time"), 5.0},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "10× real time"), 10.0},
-    {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "As fast as possible"), 0.0},
-};
 
 }  // namespace
 
@@ -254,65 +229,6 @@ void MainWindow::buildActions() {
   actAbout_->setIcon(programIcon("about"));
 }
 
-void MainWindow::buildToolBar() {
-  QToolBar* bar = addToolBar(tr("Run"));
-  bar->setObjectName(QStringLiteral("runToolBar"));
-  bar->setMovable(false);
-  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  bar->addAction(actRun_);
-  bar->addAction(actPause_);
-  bar->addAction(actStop_);
-  bar->addAction(actReset_);
-  bar->addSeparator();
-
-  auto* speedLabel = new QLabel(tr(" Speed "), bar);
-  bar->addWidget(speedLabel);
-  speedCombo_ = new QComboBox(bar);
-  speedCombo_->setObjectName(QStringLiteral("speedCombo"));
-  for (const SpeedChoice& s : kSpeeds) speedCombo_->addItem(tr(s.text), s.speed);
-  speedCombo_->setCurrentIndex(speedCombo_->count() - 1);
-  const QString speedTip =
-      tr("<b>Speed</b><br>Simulated time per wall-clock time. \"As fast as possible\" computes a whole run at once "
-         "(a default run of 10 000 cycles takes milliseconds), so a parameter change shows its effect immediately; "
-         "the real-time speeds let you watch a run unfold. Changing the speed does not restart the run.");
-  speedCombo_->setToolTip(speedTip);
-  speedLabel->setToolTip(speedTip);
-  connect(speedCombo_, &QComboBox::activated, this,
-          [this](int index) { setSpeed(speedCombo_->itemData(index).toDouble()); });
-  bar->addWidget(speedCombo_);
-
-  auto* modeLabel = new QLabel(tr("  Controller "), bar);
-  bar->addWidget(modeLabel);
-  modeCombo_ = new QComboBox(bar);
-  modeCombo_->setObjectName(QStringLiteral("modeCombo"));
-  using CC = ControllerChoice;
-  modeCombo_->addItem(tr("Adaptive"), utf8(choiceNames({CC::Adaptive})));
-  modeCombo_->addItem(tr("Non-adaptive"), utf8(choiceNames({CC::NonAdaptive})));
-  modeCombo_->addItem(tr("Both (twins, same noise)"), utf8(choiceNames({CC::Adaptive, CC::NonAdaptive})));
-  modeCombo_->addItem(tr("Three: non-adaptive, rotation, RFPT"),
-                      utf8(choiceNames({CC::NonAdaptive, CC::AbstractRotation, CC::Rfpt})));
-  const QString modeTip = tr(
-      "<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the deformation (the abstract "
-      "rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. "
-      "Both: the two run side by side with the same measurement noise and are overlaid in every plot. Three: the "
-      "non-adaptive controller, the abstract rotation and RFPT on the same noise and events, with their metrics "
-      "divided by the non-adaptive ones.");
-  modeCombo_->setToolTip(withMathFont(modeTip));
-  modeLabel->setToolTip(withMathFont(modeTip));
-  connect(modeCombo_, &QComboBox::activated, this,
-          [this](int index) {
-            setControllers(parseControllerList(modeCombo_->itemData(index).toString().toStdString()));
-          });
-  bar->addWidget(modeCombo_);
-
-  bar->addSeparator();
-  kick_ = new KickControl(bar);
-  connect(kick_, &KickControl::kick, this, [this](double amplitude, double width) {
-    if (!kick(amplitude, width)) statusBar()->showMessage(tr("A kick needs a run in progress (Run at a real-time speed)"), 5000);
-  });
-  bar->addWidget(kick_);
-}
-
 void MainWindow::buildDocks() {
   paramDock_ = new QDockWidget(tr("Parameters"), this);
   paramDock_->setObjectName(QStringLiteral("parameterDock"));
@@ -409,7 +325,7 @@ void MainWindow::buildMenus() {
   view->addAction(presentation_->toggleAction());
   view->addMenu(presentation_->menu());
   view->addSeparator();
-  addLanguageMenu(view, this);
+  addLanguageMenu(view, this, [this](const QString& code) { switchLanguage(this, code); });
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addAction(map);
   tools->addAction(tr("&Tune…"), this, [this] {
@@ -420,46 +336,6 @@ void MainWindow::buildMenus() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(actHelp_);
   help->addAction(actAbout_);
-}
-
-// ---- settings ------------------------------------------------------------------------
-
-void MainWindow::restoreSettings() {
-  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
-  if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray())) resize(1280, 800);
-  stateRestored_ = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  try {
-    const QString mode = settings.value(QStringLiteral("run/controllers")).toString();
-    if (!mode.isEmpty()) controllers_ = parseControllerList(mode.toStdString());
-  } catch (const ScenarioError&) {  // a setting of another version: the default
-  }
-  modeCombo_->setCurrentIndex(std::max(0, modeCombo_->findData(utf8(choiceNames(controllers_)))));
-  lastDir_ = settings.value(QStringLiteral("files/lastDirectory")).toString();
-  presentation_->restoreSettings(settings);
-}
-
-std::optional<Scenario> MainWindow::savedSessionScenario() const {
-  if (!options_.useSettings) return std::nullopt;
-  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
-  const QString json = settings.value(QStringLiteral("session/scenario")).toString();
-  if (json.isEmpty()) return std::nullopt;
-  try {
-    Scenario s = scenarioFromJson(json.toStdString());
-    if (whyNotRunnable(s).isEmpty()) return s;
-  } catch (const ScenarioError&) {
-  }
-  return std::nullopt;
-}
-
-void MainWindow::saveSettings() {
-  if (!options_.useSettings) return;
-  QSettings settings(QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication));
-  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
-  settings.setValue(QStringLiteral("run/controllers"), utf8(choiceNames(controllers_)));
-  settings.setValue(QStringLiteral("files/lastDirectory"), lastDir_);
-  presentation_->saveSettings(settings);
-  if (haveRun_) settings.setValue(QStringLiteral("session/scenario"), utf8(scenarioToJson(current_)));
 }
 
 // ---- parameters ----------------------------------------------------------------------
@@ -562,26 +438,8 @@ void MainWindow::onPresetChosen(const QString& name) {
 }
 
 void MainWindow::updatePresetSelection() {
-  // The preset equal to the current scenario; in the twin mode also one that differs only
-  // in the controller it names. The selected preset wins a tie.
-  auto matches = [this](const std::string& name, bool anyController) {
-    try {
-      const Scenario preset = presetScenario(name);
-      return (anyController ? withMode(preset) : preset) == current_;
-    } catch (const ScenarioError&) {
-      return false;
-    }
-  };
-  const QString selected = params_->presetName();
-  QString name;
-  for (bool anyController : {false, true}) {
-    if (anyController && controllers_.size() == 1) break;
-    if (!selected.isEmpty() && matches(selected.toStdString(), anyController)) name = selected;
-    for (const Preset& p : presets())
-      if (name.isEmpty() && matches(p.name, anyController)) name = QString::fromStdString(p.name);
-    if (!name.isEmpty()) break;
-  }
-  params_->setPresetName(name);
+  params_->setPresetName(matchingPreset(current_, params_->presetName(), controllers_.size() == 1,
+                                        [this](Scenario s) { return withMode(std::move(s)); }));
 }
 
 void MainWindow::updateTitle() {
@@ -783,186 +641,6 @@ void MainWindow::updateActions() {
   kick_->button()->setEnabled(active);
   actRun_->setText(isPaused() ? tr("Resume") : tr("Run"));
   actRun_->setEnabled(!active || isPaused());
-}
-
-// ---- files ---------------------------------------------------------------------------
-
-bool MainWindow::openScenarioFile(const QString& path, QString* error) {
-  Scenario s;
-  QString why;
-  try {
-    s = loadScenarioFile(QFile::encodeName(path).toStdString());
-    why = whyNotRunnable(s);
-  } catch (const ScenarioError& e) {
-    why = QString::fromUtf8(e.what());
-  }
-  if (!why.isEmpty()) {
-    const QString message = tr("Not loaded: %1. The previous scenario is kept.").arg(why);
-    showError(message);
-    if (error) *error = message;
-    return false;
-  }
-  lastDir_ = QFileInfo(path).absolutePath();
-  return setScenario(s, QFileInfo(path).fileName());
-}
-
-bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
-  try {
-    writeFileAtomically(QFile::encodeName(path).toStdString(), scenarioToJson(current_));
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  lastDir_ = QFileInfo(path).absolutePath();
-  statusBar()->showMessage(tr("Scenario saved to %1").arg(QDir::toNativeSeparators(path)), 5000);
-  return true;
-}
-
-bool MainWindow::exportData(const QString& path, QString* error) {
-  if (live_.sideCount() == 0) {
-    if (error) *error = tr("there is no run to export yet");
-    return false;
-  }
-  const QFileInfo info(path);
-  QStringList written;
-  std::vector<Recompute> recompute;  // the decimated sides: computed again below
-  try {
-    for (int i = 0; i < live_.sideCount(); ++i) {
-      QString target = path;
-      if (live_.sideCount() > 1) {
-        const QString suffix = info.suffix().isEmpty() ? QStringLiteral("csv") : info.suffix();
-        const QString tag = utf8(comparison_.variants[static_cast<std::size_t>(i)].tag);
-        target = info.dir().filePath(QStringLiteral("%1-%2.%3").arg(info.completeBaseName(), tag, suffix));
-      }
-      written << QDir::toNativeSeparators(target);
-      if (live_.decimated(i)) {
-        recompute.push_back({live_.record(i).scenario, live_.cycles(i), QFile::encodeName(target).toStdString()});
-        continue;
-      }
-      TrajectoryCsvWriter writer(QFile::encodeName(target).toStdString());
-      const Recording& rec = live_.record(i).recording;
-      for (std::size_t r = 0; r < rec.size(); ++r) writer.append(rec.row(r));
-      writer.commit();
-    }
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  if (!recompute.empty()) {
-    // The progress dialog runs a nested event loop: no frame may take rows and no edit
-    // may restart the run while it exports (both resume afterwards).
-    const bool framing = frameTimer_.isActive();
-    frameTimer_.stop();
-    exporting_ = true;
-    const QString why = writeRecomputed(this, recompute);
-    exporting_ = false;
-    if (framing) frameTimer_.start();
-    if (debounce_.isActive() || pendingEdit_) debounce_.start();
-    pendingEdit_ = false;
-    if (!why.isEmpty()) {
-      if (error) *error = why;
-      return false;
-    }
-  }
-  lastDir_ = info.absolutePath();
-  statusBar()->showMessage(tr("Data written to %1").arg(written.join(QStringLiteral(", "))), 8000);
-  return true;
-}
-
-bool MainWindow::exportFigures(std::optional<Figure> figure, ImageFormat format, const QString& path, int width,
-                               int height, QString* error) {
-  if (live_.sideCount() == 0) {
-    if (error) *error = tr("there is no run to export yet");
-    return false;
-  }
-  std::vector<RunView> runs;
-  for (int i = 0; i < live_.sideCount(); ++i) runs.push_back({&live_.record(i), live_.label(i)});
-  const QString ext = QString::fromLatin1(formatExtension(format).data());
-  if (figure) {
-    if (!saveFigure(*figure, runs, format, path, width, height, error)) return false;
-    lastDir_ = QFileInfo(path).absolutePath();
-    statusBar()->showMessage(tr("Figure written to %1").arg(QDir::toNativeSeparators(path)), 8000);
-    return true;
-  }
-  const QDir dir(path);
-  if (!dir.exists()) {
-    if (error) *error = tr("cannot write figures into '%1': the directory does not exist").arg(QDir::toNativeSeparators(path));
-    return false;
-  }
-  for (Figure f : kFigures) {
-    const QString file = dir.filePath(QString::fromLatin1(figureName(f).data()) + QLatin1Char('.') + ext);
-    if (!saveFigure(f, runs, format, file, width, height, error)) return false;
-  }
-  lastDir_ = dir.absolutePath();
-  statusBar()->showMessage(tr("Six figures written to %1").arg(QDir::toNativeSeparators(dir.absolutePath())), 8000);
-  return true;
-}
-
-bool MainWindow::exportAnimation(const AnimationSettings& settings, const QString& path, QString* error) {
-  if (live_.sideCount() == 0) {
-    if (error) *error = tr("there is no run to export yet");
-    return false;
-  }
-  if (isRunActive() && !isPaused()) {
-    if (error) *error = tr("the run is still going: wait until it ends, or pause or stop it");
-    return false;
-  }
-  // Copies: the window's records may grow while the progress dialog lets events through.
-  std::vector<RunRecord> records;
-  for (int i = 0; i < live_.sideCount(); ++i) records.push_back(live_.record(i));
-  std::vector<RunView> runs;
-  for (int i = 0; i < live_.sideCount(); ++i) runs.push_back({&records[static_cast<std::size_t>(i)], live_.label(i)});
-  const AnimationOutcome made = exportAnimationWithProgress(this, runs, settings, path);
-  if (!made.ok) {
-    if (error) *error = made.stopped ? tr("stopped before the first frame: no animation written") : made.error;
-    return false;
-  }
-  lastDir_ = QFileInfo(path).absolutePath();
-  statusBar()->showMessage(made.stopped ? tr("Stopped: the first %1 of %2 frames written to %3")
-                                              .arg(made.frames)
-                                              .arg(made.total)
-                                              .arg(QDir::toNativeSeparators(path))
-                                        : tr("Animation of %1 frames written to %2").arg(made.frames).arg(QDir::toNativeSeparators(path)),
-                           8000);
-  return true;
-}
-
-void MainWindow::exportAnimationDialog() {
-  const QString dir = lastDir_.isEmpty() ? QDir::homePath() : lastDir_;
-  AnimationDialog dialog([this](const AnimationSettings& s, const QString& path,
-                                QString* error) { return exportAnimation(s, path, error); },
-                         QDir(dir).filePath(QStringLiteral("animation.gif")), this);
-  dialog.exec();
-}
-
-void MainWindow::openScenarioDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), lastDir_,
-                                                    tr("Scenario (*.json);;All files (*)"));
-  if (!path.isEmpty()) openScenarioFile(path);
-}
-
-void MainWindow::saveScenarioDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), QDir(lastDir_).filePath(QStringLiteral("scenario.json")),
-                                                    tr("Scenario (*.json)"));
-  if (path.isEmpty()) return;
-  QString error;
-  if (!saveScenarioFile(path, &error)) QMessageBox::warning(this, tr("Save scenario"), error);
-}
-
-void MainWindow::exportDataDialog() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export data"), QDir(lastDir_).filePath(QStringLiteral("trajectory.csv")),
-                                                    tr("CSV (*.csv)"));
-  if (path.isEmpty()) return;
-  QString error;
-  if (!exportData(path, &error)) QMessageBox::warning(this, tr("Export data"), error);
-}
-
-void MainWindow::exportFiguresDialog(std::optional<Figure> preselected) {
-  runFigureExportDialog(this, lastDir_.isEmpty() ? QDir::homePath() : lastDir_, preselected,
-                        [this](std::optional<Figure> figure, ImageFormat format, const QString& path, int width,
-                               int height, QString* error) {
-                          return exportFigures(figure, format, path, width, height, error);
-                        });
 }
 
 // ---- window events -------------------------------------------------------------------
