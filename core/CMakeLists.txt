@@ -13,7 +13,9 @@ add_library(fpi_core STATIC
   channels.cpp
   comparison.cpp
   decimated_recording.cpp
+  json_values.cpp
   keys.cpp
+  list_keys.cpp
   lockstep.cpp
   lockstep_sse2.cpp
   metrics.cpp
@@ -23,12 +25,14 @@ add_library(fpi_core STATIC
   presets.cpp
   rules.cpp
   scenario.cpp
+  scenario_json.cpp
   simulation.cpp
   stop_cause.cpp
   sweep.cpp
   sweep_parts.cpp
   trajectory_csv.cpp
   tune.cpp
+  validate.cpp
   window_filter.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
 )
@@ -58,7 +62,8 @@ endif()
 # nominals, lockstep, sweeps, recordings) keeps -O1.
 if(FPI_O0_OUTSIDE_THE_CYCLE)
   set_source_files_properties(channels.cpp keys.cpp metrics.cpp output_file.cpp presets.cpp rules.cpp
-    scenario.cpp stop_cause.cpp sweep_parts.cpp "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
+    scenario.cpp scenario_json.cpp json_values.cpp list_keys.cpp validate.cpp stop_cause.cpp sweep_parts.cpp
+    "${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp"
     PROPERTIES COMPILE_OPTIONS -O0)
 endif()
 # The fuzz targets (tests/fuzz) need the core's coverage: with FPI_BUILD_FUZZERS it is

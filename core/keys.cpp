@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 
+#include "core/list_keys.h"
 #include "core/plant_kinds.h"
 
 namespace fpi {
@@ -150,10 +151,11 @@ KeyRow kindRow(bool model) {
   return r;
 }
 
-KeyRow listRow(std::string key, KeyGroup group) {
+KeyRow listRow(std::string key, KeyGroup group, const ListCodec& list) {
   KeyRow r;
   r.key = std::move(key);
   r.type = ValueType::List;
+  r.list = &list;
   r.group = group;
   r.editor = Editor::Hidden;
   return r;
@@ -357,7 +359,7 @@ std::vector<KeyRow> buildTable() {
       .applies = sineOrMulti;
   t.back().nominalKinds = "sine, multisine";
   {
-    KeyRow& r = describeRow(add(listRow("nominal.terms", G::Nominal)), "", "", "Terms",
+    KeyRow& r = describeRow(add(listRow("nominal.terms", G::Nominal, kNominalTermsList)), "", "", "Terms",
                             "The multisine's terms, each {\"amplitude\": A, \"omega_rad_per_s\": ω, \"phase_rad\": φ} "
                             "(A and ω required, φ defaults to 0): 1 to 8 of them.");
     r.applies = nominalOf(NominalKind::Multisine);
@@ -385,11 +387,11 @@ std::vector<KeyRow> buildTable() {
   t.back().nominalKinds = "smooth-step";
 
   // ---- disturbances and events (docs/method.md §9.3) -----------------------------------------
-  describeRow(add(listRow("disturbance", G::Disturbance)), "", "d", "Disturbance forces",
+  describeRow(add(listRow("disturbance", G::Disturbance, kDisturbanceList)), "", "d", "Disturbance forces",
               "Force terms d(t) acting on the exact plant, unknown to the model: {\"kind\": \"step\", \"t_s\", "
               "\"amplitude\"}, {\"kind\": \"pulse\", \"t_s\", \"width_s\", \"amplitude\"}, {\"kind\": \"sine\", "
               "\"amplitude\", \"omega_rad_per_s\", \"phase_rad\", \"t_s\"}.");
-  describeRow(add(listRow("events", G::Events)), "", "", "Events",
+  describeRow(add(listRow("events", G::Events, kEventsList)), "", "", "Events",
               "Changes of parameters during the run: {\"t_s\": T, \"set\": {KEY: VALUE, …}} takes effect at the start "
               "of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), "
               "noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, or controller.rfpt.K, B, A.");

@@ -21,6 +21,8 @@
 
 namespace fpi {
 
+struct ListCodec;  // core/list_keys.h
+
 enum class ValueType {
   Number,   // a finite double under `rule`
   Integer,  // a whole number in [minimum, maximum]
@@ -60,6 +62,7 @@ struct KeyRow {
   std::function<KeyValue(const Scenario&)> get;   // not for lists
   std::function<void(Scenario&, const KeyValue&)> assign;  // stores a checked value (kinds: resets defaults)
   std::function<KeyValue(const Scenario&)> defaultValue;    // under the scenario's kinds
+  const ListCodec* list = nullptr;  // List: how it is read, written and checked (core/list_keys.h)
 
   bool appliesTo(const Scenario& s) const { return !applies || applies(s); }
 };
