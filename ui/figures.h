@@ -5,6 +5,11 @@
 //
 // Everything here touches widgets: call it from the GUI thread, with a QApplication alive
 // (headless: QT_QPA_PLATFORM=offscreen).
+//
+// The code: figures.cpp sets a figure up, figure_data.cpp fills it with runs,
+// figure_export.cpp writes it to a file; figure_specs.h (what each figure draws, its
+// colours and pens) and figure_text.h (text that fits, the legends, the status line) are
+// their shared parts.
 
 #include <array>
 #include <cstddef>
