@@ -11,6 +11,7 @@
 
 #include "app/core_messages.h"
 #include "app/sweep_shards.h"
+#include "core/comparison.h"
 #include "core/keys.h"
 #include "core/presets.h"
 #include "ui/plot_choice.h"
@@ -166,9 +167,10 @@ ParseOutcome parseCommandLine(const QStringList& args) {
                                         "overlaid (same noise)."));
   const QCommandLineOption compare(
       "compare", tr("Run several controllers on the same noise and events: adaptive and non-adaptive, or the list "
-                    "given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, "
-                    "adaptive, abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; "
-                    "in the window, the controllers overlaid."));
+                    "given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: %1). With "
+                    "--headless one subdirectory each, overlays and ratios; in the window, the controllers "
+                    "overlaid.")
+                     .arg(QString::fromStdString(choiceNames(kControllerChoices)).replace(',', QStringLiteral(", "))));
   QCommandLineOption compareList("compare-list", "", "LIST");
   compareList.setFlags(QCommandLineOption::HiddenFromHelp);
   const QCommandLineOption sweep("sweep", tr("With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... "

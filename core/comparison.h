@@ -29,6 +29,9 @@ std::string_view choiceLabel(ControllerChoice c);  // "non-adaptive", "abstract 
 std::vector<ControllerChoice> parseControllerList(std::string_view list);
 
 // The adaptive controller with its non-adaptive twin; the three controllers of docs/method.md §9.
+// Every choice, in the order --compare's help lists them.
+inline const std::vector<ControllerChoice> kControllerChoices = {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive,
+                                                                 ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
 inline const std::vector<ControllerChoice> kTwinChoices = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
 inline const std::vector<ControllerChoice> kThreeControllers = {
     ControllerChoice::NonAdaptive, ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};

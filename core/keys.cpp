@@ -161,6 +161,32 @@ KeyRow listRow(std::string key, KeyGroup group, const ListCodec& list) {
   return r;
 }
 
+// Keys as a sentence names them: each section's first key in full, the next ones of that
+// section by their last part, "or" before the last section ("a, controller.b, c, or
+// controller.rfpt.K, B").
+std::string keyEnumeration(const std::vector<std::string>& keys) {
+  auto sectionOf = [](const std::string& k) {
+    const auto dot = k.rfind('.');
+    return dot == std::string::npos ? std::string() : k.substr(0, dot);
+  };
+  std::vector<std::vector<std::string>> groups;
+  std::string section;
+  for (const std::string& k : keys) {
+    if (groups.empty() || sectionOf(k) != section) {
+      section = sectionOf(k);
+      groups.push_back({k});
+    } else {
+      groups.back().push_back(k.substr(section.size() + 1));
+    }
+  }
+  std::string out;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    if (g > 0) out += groups.size() > 1 && g + 1 == groups.size() ? ", or " : ", ";
+    for (std::size_t i = 0; i < groups[g].size(); ++i) out += (i > 0 ? ", " : "") + groups[g][i];
+  }
+  return out;
+}
+
 std::vector<KeyRow> buildTable() {
   std::vector<KeyRow> t;
   auto add = [&t](KeyRow r) -> KeyRow& {
@@ -391,10 +417,14 @@ std::vector<KeyRow> buildTable() {
               "Force terms d(t) acting on the exact plant, unknown to the model: {\"kind\": \"step\", \"t_s\", "
               "\"amplitude\"}, {\"kind\": \"pulse\", \"t_s\", \"width_s\", \"amplitude\"}, {\"kind\": \"sine\", "
               "\"amplitude\", \"omega_rad_per_s\", \"phase_rad\", \"t_s\"}.");
+  // The keys an event may set outside the plant and the model, from the rows' flags.
+  std::vector<std::string> others;
+  for (const KeyRow& r : t)
+    if (r.eventable && r.key.rfind("plant.", 0) != 0 && r.key.rfind("model.", 0) != 0) others.push_back(r.key);
   describeRow(add(listRow("events", G::Events, kEventsList)), "", "", "Events",
               "Changes of parameters during the run: {\"t_s\": T, \"set\": {KEY: VALUE, …}} takes effect at the start "
-              "of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), "
-              "noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, or controller.rfpt.K, B, A.");
+              "of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), " +
+                  keyEnumeration(others) + ".");
   return t;
 }
 

@@ -62,8 +62,7 @@ int main(int argc, char** argv) {
     }
   for (DisturbanceKind k : {DisturbanceKind::Step, DisturbanceKind::Pulse, DisturbanceKind::Sine})
     add(std::string(toString(k)), "a kind of disturbance");
-  for (ControllerChoice c : {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive,
-                             ControllerChoice::AbstractRotation, ControllerChoice::Rfpt}) {
+  for (ControllerChoice c : kControllerChoices) {
     add(std::string(choiceLabel(c)), "a controller, as legends and the metrics table name it");
     add(controllerLabel(withController(Scenario{}, c)), "a controller, as legends and the metrics table name it");
   }

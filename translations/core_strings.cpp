@@ -261,7 +261,7 @@
     //: label of events
     QT_TRANSLATE_NOOP("fpi::keys", "Events"),
     //: help of events
-    QT_TRANSLATE_NOOP("fpi::keys", "Changes of parameters during the run: {\"t_s\": T, \"set\": {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, or controller.rfpt.K, B, A."),
+    QT_TRANSLATE_NOOP("fpi::keys", "Changes of parameters during the run: {\"t_s\": T, \"set\": {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, Lambda_per_s, R, lambda_a, or controller.rfpt.K, B, A."),
     //: label of the field t_s
     QT_TRANSLATE_NOOP("fpi::keys", "Onset t_s"),
     //: help of the field t_s

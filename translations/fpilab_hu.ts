@@ -1771,10 +1771,6 @@ Az ablakban: a Ctrl+Z és a Ctrl+Shift+Z minden paraméterváltozást visszavon,
         <translation>Az ablak: indulás az adaptív szabályozóval és nem adaptív ikerpárjával egymásra rajzolva (azonos zaj).</translation>
     </message>
     <message>
-        <source>Run several controllers on the same noise and events: adaptive and non-adaptive, or the list given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: nonadaptive, adaptive, abstract-rotation, rfpt). With --headless one subdirectory each, overlays and ratios; in the window, the controllers overlaid.</source>
-        <translation>Több szabályozó futtatása azonos zajjal és eseményekkel: adaptív és nem adaptív, vagy az utána megadott lista, pl. --compare nonadaptive,abstract-rotation,rfpt (választható: nonadaptive, adaptive, abstract-rotation, rfpt). A --headless mellett mindegyiknek saját alkönyvtár, egymásra rajzolt ábrák és arányok; az ablakban a szabályozók egymásra rajzolva.</translation>
-    </message>
-    <message>
         <source>With --headless: sweep KEY=START:STOP:STEP or KEY=V1,V2,... (repeatable: every combination).</source>
         <translation>A --headless mellett: paraméterpásztázás KEY=START:STOP:STEP vagy KEY=V1,V2,... alakban (többször is megadható: minden kombináció lefut).</translation>
     </message>
@@ -1977,6 +1973,10 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
     <message>
         <source>Threads of --sweep, and for the variants of a --tune point (default: the number of cores).</source>
         <translation>A --sweep szálainak száma, és egy --tune pont változatainak szálai (alapértelmezés: a processzormagok száma).</translation>
+    </message>
+    <message>
+        <source>Run several controllers on the same noise and events: adaptive and non-adaptive, or the list given after it, e.g. --compare nonadaptive,abstract-rotation,rfpt (choices: %1). With --headless one subdirectory each, overlays and ratios; in the window, the controllers overlaid.</source>
+        <translation>Több szabályozó futtatása azonos zajjal és eseményekkel: adaptív és nem adaptív, vagy az utána megadott lista, pl. --compare nonadaptive,abstract-rotation,rfpt (választható: %1). A --headless mellett mindegyiknek saját alkönyvtár, egymásra rajzolt ábrák és arányok; az ablakban a szabályozók egymásra rajzolva.</translation>
     </message>
 </context>
 <context>
@@ -2950,11 +2950,6 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>Események</translation>
     </message>
     <message>
-        <source>Changes of parameters during the run: {&quot;t_s&quot;: T, &quot;set&quot;: {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, or controller.rfpt.K, B, A.</source>
-        <extracomment>help of events</extracomment>
-        <translation>Paraméterváltozások futás közben: {&quot;t_s&quot;: T, &quot;set&quot;: {KULCS: ÉRTÉK, …}} az első olyan ciklus elején lép életbe, amelyre t ≥ T. A KULCS a szakasz vagy a modell egy paramétere (a tau_s kivételével), noise_amplitude, controller.adaptive, lambda_a, R, Lambda_per_s, vagy controller.rfpt.K, B, A.</translation>
-    </message>
-    <message>
         <source>Onset t_s</source>
         <extracomment>label of the field t_s</extracomment>
         <translation>Kezdet t_s</translation>
@@ -3313,6 +3308,11 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself (docs/method.md §9.2).</source>
         <extracomment>help of controller.deformation</extracomment>
         <translation>abstract-rotation: a kiinduló cikk többkomponensű iterációja, amely pozíciók pufferét forgatja. rfpt: az általa általánosított egyváltozós robusztus fixpont-transzformáció, amely magát a gyorsulást deformálja (docs/method.md §9.2).</translation>
+    </message>
+    <message>
+        <source>Changes of parameters during the run: {&quot;t_s&quot;: T, &quot;set&quot;: {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, Lambda_per_s, R, lambda_a, or controller.rfpt.K, B, A.</source>
+        <extracomment>help of events</extracomment>
+        <translation>Paraméterváltozások futás közben: {&quot;t_s&quot;: T, &quot;set&quot;: {KULCS: ÉRTÉK, …}} az első olyan ciklus elején lép életbe, amelyre t ≥ T. A KULCS a szakasz vagy a modell egy paramétere (a tau_s kivételével), noise_amplitude, controller.adaptive, Lambda_per_s, R, lambda_a, vagy controller.rfpt.K, B, A.</translation>
     </message>
 </context>
 <context>
