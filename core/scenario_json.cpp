@@ -29,22 +29,31 @@ bool isSection(const std::string& key) {
   return false;
 }
 
-// The kinds decide which keys exist and what the others default to: they are read first,
-// whatever their place in the file. The model's kind follows the plant's unless given.
+// The kinds (the rows marked isKind) decide which keys exist and what the others default
+// to: they are read first, whatever their place in the file. The model's kind follows the
+// plant's unless given.
 void readKinds(Scenario& s, const Json& root) {
-  for (const char* section : {"plant", "model", "nominal"}) {
-    if (!root.contains(section) || !root.at(section).is_object() || !root.at(section).contains("kind")) continue;
-    const std::string key = std::string(section) + ".kind";
-    const KeyRow& row = *findKey(key, s);
-    row.assign(s, valueFromJson(row, root.at(section).at("kind"), key));
+  std::set<std::string> read;
+  for (const KeyRow& kindRow : keyTable()) {  // the rows marked as kinds, in the table's order (plant before model)
+    if (!kindRow.isKind || !read.insert(kindRow.key).second) continue;
+    const Json* node = &root;
+    std::string_view rest = kindRow.key;
+    for (std::size_t dot; node && (dot = rest.find('.')) != std::string_view::npos; rest.remove_prefix(dot + 1)) {
+      const std::string part(rest.substr(0, dot));
+      node = node->is_object() && node->contains(part) ? &node->at(part) : nullptr;
+    }
+    const std::string leaf(rest);
+    if (!node || !node->is_object() || !node->contains(leaf)) continue;
+    const KeyRow& row = *findKey(kindRow.key, s);
+    row.assign(s, valueFromJson(row, node->at(leaf), kindRow.key));
   }
 }
 
 void readObject(Scenario& s, const Json& obj, const std::string& prefix) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string key = prefix + it.key();
-    if (key == "plant.kind" || key == "model.kind" || key == "nominal.kind") continue;  // readKinds
     if (const KeyRow* row = findKey(key, s)) {
+      if (row->isKind) continue;  // readKinds
       if (row->list) row->list->read(s, it.value(), row->key);
       else row->assign(s, valueFromJson(*row, it.value(), key));
       continue;
