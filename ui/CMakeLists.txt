@@ -72,6 +72,8 @@ add_library(fpi_gui STATIC
   preset_match.cpp preset_match.h
   run_strip.cpp run_strip.h
   tune_dialog.cpp tune_dialog.h
+  tune_names.cpp tune_names.h
+  tune_run.cpp
   run_worker.cpp run_worker.h
   screenshot.h
   undo.cpp undo.h
