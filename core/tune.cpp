@@ -191,6 +191,9 @@ Scenario tunedScenario(const Scenario& base, const TuneSettings& settings, const
 
 void checkTune(const Scenario& base, TuneSettings& settings) {
   if (settings.axes.empty()) throw ScenarioError("--tune needs at least one KEY=LO:HI");
+  if (settings.budget < 1 || settings.budget > kMaxTuneBudget)  // as --budget and fpilab.tune refuse it
+    throw ScenarioError("--budget must be an integer from 1 to " + std::to_string(kMaxTuneBudget) + ", got " +
+                        std::to_string(settings.budget));
   if (settings.axes.size() > kMaxTuneKeys)
     throw ScenarioError("at most " + std::to_string(kMaxTuneKeys) + " keys can be tuned at once, got " +
                         std::to_string(settings.axes.size()));

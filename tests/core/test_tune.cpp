@@ -125,6 +125,12 @@ TEST(Tune, BadSettingsAreRefusedNamingTheValue) {
   EXPECT_EQ(refusal(s, with({"controller.R=1:2"}, {"seed=0:2000:1"})),
             "--over gives 2001 variants; at most 1000 are supported");
   EXPECT_EQ(refusal(s, with({"controller.lambda_a=0.1:1", "buffer_length=3:9"})), "");
+  // The budget, as --budget and fpilab.tune refuse it (a caller of core that skips them).
+  TuneSettings none = with({"controller.R=1:2"});
+  none.budget = 0;
+  EXPECT_EQ(refusal(s, none), "--budget must be an integer from 1 to 1000000, got 0");
+  none.budget = kMaxTuneBudget + 1;
+  EXPECT_EQ(refusal(s, none), "--budget must be an integer from 1 to 1000000, got 1000001");
 }
 
 // Every point the tune reports is the run of its values: the same metrics as a single run
