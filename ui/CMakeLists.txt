@@ -68,6 +68,8 @@ add_library(fpi_gui STATIC
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h
   plot_panel.cpp plot_panel.h
+  plot_panel_cells.cpp
+  plot_panel_scale.cpp
   presentation.cpp presentation.h
   preset_match.cpp preset_match.h
   run_strip.cpp run_strip.h
