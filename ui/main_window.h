@@ -7,6 +7,11 @@
 // takes its batches on a ~30 Hz timer, keeps them in a LiveRun and appends them to the
 // plots. Every parameter change (debounced) validates the scenario, shows an error
 // inline or restarts the run from t = 0.
+//
+// main_window.cpp builds the window and runs it; each feature's members are in a file of
+// their own: main_window_toolbar.cpp (the run toolbar), main_window_settings.cpp (what is
+// kept between starts), main_window_files.cpp (scenario open and save),
+// main_window_data_export.cpp and main_window_figure_export.cpp (the exports).
 
 #include <cstdint>
 #include <memory>
