@@ -104,11 +104,26 @@ MainWindow* switchLanguage(MainWindow* window, const QString& code) {
   if (!setLanguage(code)) return nullptr;
   if (window->options().useSettings) saveLanguage(code);
 
+  // A window with settings writes them, and the new one reads them as a window opened again
+  // does (geometry, docks, presentation mode). Without settings, the new window takes the old
+  // one's geometry and docks as they are out of presentation mode, and enters it itself.
+  // Restoring a full-screen presentation window's geometry and state on top of the settings
+  // crashed Qt's layout when the new window was shown (found by the monkey test, seeds 13, 21).
+  Presentation* presentation = window->presentation();
+  const bool presenting = presentation->isOn(), fullScreen = presentation->isFullScreen();
+  if (window->options().useSettings) {
+    window->saveSettings();
+  } else if (presenting) {
+    presentation->setOn(false);
+  }
   auto* fresh = new MainWindow(window->options());
   fresh->setAttribute(Qt::WA_DeleteOnClose);
   fresh->setAttribute(Qt::WA_DontShowOnScreen, window->testAttribute(Qt::WA_DontShowOnScreen));
-  fresh->restoreGeometry(window->saveGeometry());
-  fresh->restoreState(window->saveState());
+  if (!window->options().useSettings) {
+    fresh->restoreGeometry(window->saveGeometry());
+    fresh->restoreState(window->saveState());
+    if (presenting) fresh->presentation()->setOn(true, fullScreen);
+  }
   fresh->setSpeed(window->speed());
   fresh->setControllers(window->controllers());
   const Scenario scenario = window->scenario();

@@ -50,6 +50,11 @@ class RunWorker;
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  // Writes the window's settings when it has them (geometry, docks, controllers, presentation
+  // mode, the session's scenario): on close, and before a language switch opens the window
+  // again in the other language.
+  void saveSettings();
+
   struct Options {
     bool useSettings = true;  // read and write QSettings ("FPI Lab", "fpisim")
   };
@@ -137,7 +142,6 @@ class MainWindow : public QMainWindow {
   void buildMenus();
   void buildDocks();
   void restoreSettings();
-  void saveSettings();
 
   void onParametersEdited();
   void applyParameters();

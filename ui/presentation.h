@@ -56,6 +56,7 @@ class Presentation : public QObject {
   Presentation(QMainWindow* window, PlotPanel* plots);
 
   bool isOn() const { return on_; }
+  bool isFullScreen() const { return on_ && fullScreen_; }  // on, and full screen
   // On: the choices take effect, full screen when `fullScreen` (a screenshot keeps the
   // window's size, which stands for the screen). Off: the window as it was (`fullScreen`
   // is not looked at).

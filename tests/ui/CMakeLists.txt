@@ -263,6 +263,7 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     aWindowWithAFloatingPanelAndATypedValueGoesCleanly
     aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly
     everyFieldTakesEveryTypedValueWithoutThrowing
+    aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
     presentationModeAnswersAtEverySizeScaleAndLayout)
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).

@@ -64,6 +64,7 @@
 #include "ui/map_view.h"
 #include "ui/parameter_panel.h"
 #include "ui/plot_panel.h"
+#include "ui/gui_main.h"
 #include "ui/presentation.h"
 #include "ui/undo.h"
 
@@ -620,6 +621,7 @@ class MonkeyTest : public QObject {
   void presentationModeWithEveryDockAnswersInTime();
   void presentationModeAnswersAtEverySizeScaleAndLayout();
   void everyFieldTakesEveryTypedValueWithoutThrowing();
+  void aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow();
   void aPastedMegabyteKeepsTheWindowsWidth();
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
   void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
@@ -694,8 +696,8 @@ void MonkeyTest::randomActionsKeepTheWindowWhole() {
     const QString why = monkey.check();
     if (trace) {
       MainWindow* w = monkey.window();
-      std::fprintf(stderr, "monkey: %zu %s %lld ms, then %lld ms; %s %dx%d, presentation %d, %zu controllers, %zu rows\n",
-                   i, a.name.c_str(), static_cast<long long>(perform_ms),
+      std::fprintf(stderr, "monkey: %zu %s %llu %lld ms, then %lld ms; %s %dx%d, presentation %d, %zu controllers, %zu rows\n",
+                   i, a.name.c_str(), static_cast<unsigned long long>(a.arg), static_cast<long long>(perform_ms),
                    static_cast<long long>(took.elapsed() - perform_ms), qPrintable(monkey.detail()), w ? w->width() : 0,
                    w ? w->height() : 0, w && w->presentation()->isOn() ? 1 : 0, w ? w->controllers().size() : 0,
                    w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0);
@@ -846,6 +848,64 @@ void MonkeyTest::everyFieldTakesEveryTypedValueWithoutThrowing() {
   }
   std::printf("%d values typed into %lld fields\n", typed, static_cast<long long>(names.size()));
   QVERIFY(typed >= 10 * static_cast<int>(std::size(kTyped)));
+}
+
+// Found by the monkey (seeds 13 and 21, five-minute runs; the same under ASan): a window
+// opened again in full-screen presentation mode with floating docks, then switched to the
+// other language, crashed in Qt's layout when the new window was shown (it took the old
+// window's geometry and state on top of its settings). The crash needs more of the monkey's
+// history than this test replays; the test walks the path, with and without settings.
+void MonkeyTest::aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow() {
+  {
+    auto w = fpi::test::makeWindow();  // without settings: the state is carried over
+    QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
+    QVERIFY(fpi::test::waitForFinishedRun(*w));
+    for (QDockWidget* d : w->findChildren<QDockWidget*>()) d->setFloating(true);
+    w->presentation()->setOn(true, /*fullScreen=*/true);
+    QTest::qWait(20);
+    MainWindow* fresh = fpi::ui::switchLanguage(w.get(), QStringLiteral("hu"));  // closes w (not deleted: no WA_DeleteOnClose)
+    QVERIFY(fresh && fresh != w.get());
+    QVERIFY(fresh->presentation()->isOn());
+    QVERIFY(fresh->presentation()->isFullScreen());
+    QTest::qWait(20);
+    delete fresh;
+    w.reset();
+    setLanguage(QStringLiteral("en"));
+  }
+  setLanguage(QStringLiteral("en"));
+  auto open = [] {
+    auto* w = new MainWindow(MainWindow::Options{/*useSettings=*/true});
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    w->resize(1280, 800);
+    w->show();
+    if (auto s = w->savedSessionScenario()) w->setScenario(*s);
+    else w->setScenario(presetScenario("paper-L5-noise-adaptive"));
+    return w;
+  };
+  QPointer<MainWindow> w = open();
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  w->mapDock()->show();
+  for (QDockWidget* d : w->findChildren<QDockWidget*>()) d->setFloating(true);
+  w->presentation()->setOn(true, /*fullScreen=*/true);
+  QTest::qWait(50);
+  w->close();  // saves the session, presentation mode on
+  QTest::qWait(10);
+  QVERIFY(!w);
+  w = open();
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  QTest::qWait(50);
+  QAction* hungarian = w->findChild<QAction*>(QStringLiteral("language-hu"));
+  QVERIFY(hungarian);
+  hungarian->trigger();
+  QTest::qWait(50);
+  MainWindow* fresh = nullptr;
+  for (QWidget* top : QApplication::topLevelWidgets())
+    if (auto* m = qobject_cast<MainWindow*>(top); m && m->isVisible()) fresh = m;
+  QVERIFY(fresh);
+  QVERIFY(fresh->width() > 0);
+  fresh->close();
+  QTest::qWait(10);
+  setLanguage(QStringLiteral("en"));
 }
 
 // Found by the monkey (seed 2): a megabyte pasted into a field of the stability map was
