@@ -41,6 +41,24 @@ bool isLegendCompact(const QCustomPlot& plot) {
   return plot.legend && plot.legend->property(ChannelLegendItem::kCompactLegendProp).toBool();
 }
 
+QCPTextElement* addTitleAndLegendRows(QCustomPlot& plot, const QString& title, int columns) {
+  auto* element = new QCPTextElement(&plot, title, QFont("DejaVu Sans", 12, QFont::Bold));
+  plot.plotLayout()->addElement(0, 0, element);
+  plot.plotLayout()->setRowStretchFactor(0, 0.01);
+  plot.legend = new QCPLegend;
+  auto* legendRow = new QCPLayoutGrid;
+  plot.plotLayout()->addElement(1, 0, legendRow);
+  legendRow->addElement(0, 0, plot.legend);
+  legendRow->setMargins(QMargins(0, 0, 0, 4));
+  plot.legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot.legend->setWrap(columns);
+  plot.legend->setBorderPen(Qt::NoPen);
+  plot.legend->setLayer("legend");
+  plot.legend->setFont(QFont("DejaVu Sans", 9));
+  plot.plotLayout()->setRowStretchFactor(1, 0.01);
+  return element;
+}
+
 void wrapLegendToWidth(QCPLegend& legend, int width) {
   for (int wrap = std::max(legend.itemCount(), 1); wrap >= 1; --wrap) {
     legend.setWrap(wrap);

@@ -25,6 +25,7 @@ class QCustomPlot;
 class QCPAbstractItem;
 class QCPAbstractLegendItem;
 class QCPLegend;
+class QCPTextElement;
 class QCPAbstractPlottable;
 class QFont;
 
@@ -115,6 +116,11 @@ void setLegendCompact(QCustomPlot& plot, bool compact);
 bool isLegendCompact(const QCustomPlot& plot);
 // The run an item of the figure belongs to (a divergence mark), or -1.
 int itemRun(const QCPAbstractItem* item);
+
+// The head of a figure of many runs (a sweep's, a tune's): its title in the plot layout's
+// first row and its legend in a row of its own under it, `columns` entries to a line, so that
+// the legend never hides the data. The rows after them are the caller's. Returns the title.
+QCPTextElement* addTitleAndLegendRows(QCustomPlot& plot, const QString& title, int columns);
 
 // `text` cut after its last word that fits in `width` pixels, with an ellipsis ("…"); the
 // text itself when it fits. Never cuts at the start.

@@ -7,6 +7,8 @@
 
 #include <qcustomplot.h>
 
+#include "ui/figures.h"
+
 namespace fpi::ui {
 namespace {
 
@@ -311,21 +313,8 @@ void drawSweep(QCustomPlot& plot, const SweepPlan& plan, const SweepResult& resu
   plot.yAxis = rect->axis(QCPAxis::atLeft);
   plot.xAxis2 = rect->axis(QCPAxis::atTop);
   plot.yAxis2 = rect->axis(QCPAxis::atRight);
-  auto* title = new QCPTextElement(&plot, titleOf(plan, result), QFont("DejaVu Sans", 12, QFont::Bold));
-  plot.plotLayout()->addElement(0, 0, title);
-  plot.plotLayout()->setRowStretchFactor(0, 0.01);
-  // The legend sits in a row of its own under the title, so it never hides a cell.
-  plot.legend = new QCPLegend;
-  auto* legendRow = new QCPLayoutGrid;
-  plot.plotLayout()->addElement(1, 0, legendRow);
-  legendRow->addElement(0, 0, plot.legend);
-  legendRow->setMargins(QMargins(0, 0, 0, 4));
-  plot.legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-  plot.legend->setWrap(4);
-  plot.legend->setBorderPen(Qt::NoPen);
-  plot.legend->setLayer("legend");
-  plot.plotLayout()->setRowStretchFactor(1, 0.01);
-  plot.legend->setFont(QFont("DejaVu Sans", 9));
+  // The legend in a row of its own under the title, so that it never hides the data.
+  QCPTextElement* title = addTitleAndLegendRows(plot, titleOf(plan, result), 4);
   plot.setAntialiasedElements(QCP::aeAll);
   if (plan.axes.size() == 1) {
     drawLine(plot, plan, result);

@@ -8,6 +8,8 @@
 
 #include <qcustomplot.h>
 
+#include "ui/figures.h"
+
 namespace fpi::ui {
 namespace {
 
@@ -100,21 +102,8 @@ void drawTune(QCustomPlot& plot, const TuneSettings& settings, const TuneResult&
   plot.clearItems();
   plot.plotLayout()->clear();
   plot.setAntialiasedElements(QCP::aeAll);
-  auto* title = new QCPTextElement(&plot, titleOf(settings, result), QFont("DejaVu Sans", 12, QFont::Bold));
-  plot.plotLayout()->addElement(0, 0, title);
-  plot.plotLayout()->setRowStretchFactor(0, 0.01);
-  // The legend in a row of its own under the title, as the sweep's.
-  plot.legend = new QCPLegend;
-  auto* legendRow = new QCPLayoutGrid;
-  plot.plotLayout()->addElement(1, 0, legendRow);
-  legendRow->addElement(0, 0, plot.legend);
-  legendRow->setMargins(QMargins(0, 0, 0, 4));
-  plot.legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-  plot.legend->setWrap(6);
-  plot.legend->setBorderPen(Qt::NoPen);
-  plot.legend->setLayer("legend");
-  plot.legend->setFont(QFont("DejaVu Sans", 9));
-  plot.plotLayout()->setRowStretchFactor(1, 0.01);
+  // The legend in a row of its own under the title, so that it never hides the data.
+  addTitleAndLegendRows(plot, titleOf(settings, result), 6);
   auto* panels = new QCPLayoutGrid;
   plot.plotLayout()->addElement(2, 0, panels);
 
