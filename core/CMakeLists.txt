@@ -13,6 +13,7 @@ add_library(fpi_core STATIC
   channels.cpp
   comparison.cpp
   decimated_recording.cpp
+  disturbance.cpp
   keys.cpp
   lockstep.cpp
   lockstep_sse2.cpp

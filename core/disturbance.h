@@ -19,11 +19,14 @@ inline double disturbanceTerm(const Disturbance& d, double t) {
   return 0.0;
 }
 
-// d(t), the terms added in the order of the list.
+// d(t), the terms added in the order of the list (disturbanceSum: the same, compiled once
+// for the baseline instruction set, for the lockstep kernels' lanes).
 inline double disturbanceAt(const std::vector<Disturbance>& terms, double t) {
   double d = 0.0;
   for (const Disturbance& term : terms) d += disturbanceTerm(term, t);
   return d;
 }
+
+double disturbanceSum(const std::vector<Disturbance>& terms, double t);
 
 }  // namespace fpi

@@ -6,11 +6,15 @@
 // of events and the window's panel all read these rows.
 //
 // A kind is a struct with
-//   static constexpr PlantKindInfo kInfo;                      name, rows
-//   static double g(const double* v, double q, double qDot);   the kind's values v by slot
+//   static constexpr PlantKindInfo kInfo;                 name, rows
+//   template <class N = ScalarNumbers, class T = typename N::T>
+//   static T g(const T* v, T q, T qDot);                  the kind's values v by slot
 // and, only where the order of the arithmetic is part of a contract (van der Pol, §1–§8),
-//   static double negativeG(const double* v, double q, double qDot);           −g as (P) writes it
-//   static double modelForce(const double* v, double m, double qdd, double q, double qDot);  m·q̈ + g
+//   static T negativeG(const T* v, T q, T qDot);                  −g as (P) writes it
+//   static T modelForce(const T* v, T m, T qdd, T q, T qDot);     m·q̈ + g
+// (templates of the same form). T is a number of the cycle (core/numbers.h): a double for
+// one run, a pack of lanes for the lockstep sweep; the library's functions of q are N's
+// (N::sin), which call the library per lane.
 
 #include <array>
 #include <span>
@@ -18,6 +22,8 @@
 #include "core/rules.h"
 
 namespace fpi {
+
+struct ScalarNumbers;  // core/numbers.h
 
 // Where a parameter lives in PhysicalParams: m and τ are common to every kind, the rest
 // are the kind's own values in slots 0, 1, …

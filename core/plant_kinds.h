@@ -34,18 +34,18 @@ std::string_view plantKindNames();
 std::string channelUnit(std::string_view channelUnit, int kind);
 
 // −g(q, q̇) of kind K, as the kind writes it where its order of operations matters.
-template <class K>
-inline double negativeG(const double* v, double q, double qDot) {
-  if constexpr (requires { K::negativeG(v, q, qDot); }) return K::negativeG(v, q, qDot);
-  else return -K::g(v, q, qDot);
+template <class K, class N = ScalarNumbers, class T = typename N::T>
+inline T negativeG(const T* v, T q, T qDot) {
+  if constexpr (requires { K::template negativeG<N>(v, q, qDot); }) return K::template negativeG<N>(v, q, qDot);
+  else return -K::template g<N>(v, q, qDot);
 }
 
 // The approximate model's force m̂·q̈ᴰᵉᶠ + ĝ(q̄, q̄̇) of §9.1 with kind K.
-template <class K>
-inline double modelForce(const double* v, double m, double qddDeformed, double q, double qDot) {
-  if constexpr (requires { K::modelForce(v, m, qddDeformed, q, qDot); })
-    return K::modelForce(v, m, qddDeformed, q, qDot);
-  else return m * qddDeformed + K::g(v, q, qDot);
+template <class K, class N = ScalarNumbers, class T = typename N::T>
+inline T modelForce(const T* v, T m, T qddDeformed, T q, T qDot) {
+  if constexpr (requires { K::template modelForce<N>(v, m, qddDeformed, q, qDot); })
+    return K::template modelForce<N>(v, m, qddDeformed, q, qDot);
+  else return m * qddDeformed + K::template g<N>(v, q, qDot);
 }
 
 // Calls f.template operator()<Kind>() for the kind at `index` and returns its result (a

@@ -4,72 +4,89 @@
 // buffer O = F and the desired buffer D in the space augmented by the buffer dimension.
 
 #include <cstdint>
-
-#include <Eigen/Core>
+#include <vector>
 
 #include "core/abstract_rotation.h"
 #include "core/deformation.h"
+#include "core/numbers.h"
 #include "core/scenario.h"
 
 namespace fpi {
 
+template <class N = ScalarNumbers>
 class RotationDeformation {
+  using T = typename N::T;
+  using Index = typename N::Index;
+
  public:
+  static constexpr bool kRotation = true;
+
   // `keepDesired`: non-adaptive cycles keep X = D because an event may switch the
   // adaptation on (otherwise they need no buffers at all).
   RotationDeformation(int length, const ControllerParams& c, double cycleTime_s, bool keepDesired)
       : L_(length),
-        dt2_(cycleTime_s * cycleTime_s),
-        invDt2_(1.0 / (cycleTime_s * cycleTime_s)),
+        dt2_(N::splat(cycleTime_s * cycleTime_s)),
+        invDt2_(N::splat(1.0 / (cycleTime_s * cycleTime_s))),
         keepDesired_(keepDesired),
-        rotation_(length),
-        desired_(length),
-        deformed_(length) {
+        w_(static_cast<std::size_t>(length) + 1),
+        desired_(static_cast<std::size_t>(length)),
+        deformed_(static_cast<std::size_t>(length)) {
     setParameters(c);
   }
 
-  void setParameters(const ControllerParams& c) {
-    R_ = c.R;
-    lambdaA_ = c.lambda_a;
+  void setParameters(const ControllerParams& c, int lane = 0) {
+    N::set(R_, lane, c.R);
+    N::set(lambdaA_, lane, c.lambda_a);
+  }
+  // A new run in `lane` (the lockstep sweep).
+  void enter(int lane, const ControllerParams& c, double cycleTime_s) {
+    N::set(dt2_, lane, cycleTime_s * cycleTime_s);
+    N::set(invDt2_, lane, 1.0 / (cycleTime_s * cycleTime_s));
+    setParameters(c, lane);
   }
 
-  double* shiftedTarget(bool adaptive) { return adaptive || keepDesired_ ? desired_.data() : nullptr; }
+  T* shiftedTarget(bool adaptive) { return adaptive || keepDesired_ ? desired_.data() : nullptr; }
 
-  Deformed adapt(std::int64_t i, const Eigen::VectorXd& fitted, double qddDesired, double /*qddObserved*/) {
+  DeformedOf<N> adapt(Index i, const T* fitted, T qddDesired, T /*qddObserved*/) {
     const int L = L_;
+    T* const D = desired_.data();
+    T* const X = deformed_.data();
     // D_i = [F_i[2 … L], qᴺᵉˣᵗᴰᵉˢ_{i+1}] (seed eq. 4); the filter wrote the shifted F_i already.
-    desired_[L - 1] = qddDesired * dt2_ + 2.0 * fitted[L - 1] - fitted[L - 2];
-    double phi = 0.0;
-    if (i < L - 1) {
-      deformed_ = desired_;  // the buffer does not hold L real samples yet
+    D[L - 1] = qddDesired * dt2_ + 2.0 * fitted[L - 1] - fitted[L - 2];
+    const typename N::Mask early = N::less(i, L - 1);  // the buffer does not hold L real samples yet
+    T phi = N::splat(0.0);
+    typename N::Mask failed = N::noLanes();
+    if (N::all(early)) {
+      for (int k = 0; k < L; ++k) X[k] = D[k];
     } else {
-      const auto r = rotation_.apply(fitted, desired_, deformed_, R_, lambdaA_);
-      if (!r.exists) return {0.0, 0.0, StopCause::BufferNorm};
+      const RotationOf<N> r = rotate<N>(fitted, D, X, w_.data(), L, R_, lambdaA_, early);
+      if (N::all(r.failed)) return {N::splat(0.0), N::splat(0.0), r.failed};
       phi = r.phi;
+      failed = r.failed;
     }
     // q̈ᴰᵉᶠ from the last three entries of X (seed eq. 5).
-    return {(deformed_[L - 1] - 2.0 * deformed_[L - 2] + deformed_[L - 3]) * invDt2_, phi, StopCause::None};
+    return {(X[L - 1] - 2.0 * X[L - 2] + X[L - 3]) * invDt2_, phi, failed};
   }
 
-  void follow(std::int64_t /*i*/, const Eigen::VectorXd& fitted, double qddDesired) {
+  void follow(Index /*i*/, const T* fitted, T qddDesired) {
     if (!keepDesired_) return;
     const int L = L_;
     desired_[L - 1] = qddDesired * dt2_ + 2.0 * fitted[L - 1] - fitted[L - 2];
-    deformed_ = desired_;
+    for (int k = 0; k < L; ++k) deformed_[k] = desired_[k];
   }
 
   bool keepsDesired() const { return keepDesired_; }
-  const Eigen::VectorXd& desiredBuffer() const { return desired_; }
-  const Eigen::VectorXd& deformedBuffer() const { return deformed_; }
+  const std::vector<T>& desiredBuffer() const { return desired_; }
+  const std::vector<T>& deformedBuffer() const { return deformed_; }
 
  private:
   int L_;
-  double dt2_, invDt2_;  // δt², 1/δt²
+  T dt2_, invDt2_;  // δt², 1/δt²
   bool keepDesired_;
-  double R_ = 0.0, lambdaA_ = 0.0;
-  AbstractRotation rotation_;
-  Eigen::VectorXd desired_;   // D_i
-  Eigen::VectorXd deformed_;  // X_i
+  T R_ = N::splat(0.0), lambdaA_ = N::splat(0.0);
+  std::vector<T> w_;         // the rotation's w = â − c·e1 (L + 1)
+  std::vector<T> desired_;   // D_i
+  std::vector<T> deformed_;  // X_i
 };
 
 }  // namespace fpi

@@ -14,6 +14,7 @@
 #include "core/plant_kinds.h"
 #include "core/rfpt_deformation.h"
 #include "core/rotation_deformation.h"
+#include "core/numbers.h"
 #include "core/splitmix64.h"
 
 namespace fpi {
@@ -147,7 +148,7 @@ bool mayStartAdapting(const Scenario& s) {
   return false;
 }
 
-template <class PlantKind, class ModelKind, class Deformation>
+template <class PlantKind, class ModelKind, template <class> class Deformation>
 class EngineFor final : public Engine {
  public:
   explicit EngineFor(const Scenario& s)
@@ -173,7 +174,7 @@ class EngineFor final : public Engine {
     b.deformation = live_.controller.deformation;
     b.R = live_.controller.R;
     b.lambdaA = live_.controller.lambda_a;
-    if constexpr (std::is_same_v<Deformation, RotationDeformation>) {
+    if constexpr (Deformation<ScalarNumbers>::kRotation) {
       const auto& d = controller_.deformation();
       if (!b.adaptive && !d.keepsDesired()) return b;  // D and X are not kept: no rotation can follow
       b.desired.assign(d.desiredBuffer().data(), d.desiredBuffer().data() + L);
@@ -216,10 +217,19 @@ class EngineFor final : public Engine {
     row.qN_ddot() = nominal.qDdot;
     row.q() = q;
     row.q_dot() = qDot;
-    if (const Deformed d = controller_.cycle(i, qMeasured, nominal, row); d.failure != StopCause::None) {
-      stop(RunStatus::Diverged, d.failure);
+    const ControllerOutput<ScalarNumbers> c = controller_.cycle(i, qMeasured, nominal.q, nominal.qDot, nominal.qDdot);
+    if (c.failed) {
+      stop(RunStatus::Diverged, StopCause::BufferNorm);
       return false;
     }
+    row.q_meas() = qMeasured;
+    row.q_filt() = c.qFilt;
+    row.q_filt_dot() = c.qFiltDot;
+    row.qdd_des() = c.qddDesired;
+    row.qdd_def() = c.qddDeformed;
+    row.qdd_obs() = c.qddObserved;
+    row.u() = c.u;
+    row.phi() = c.phi;
 
     // 9. Plant over [t_i, t_{i+1}] with u_i held.
     plant_.advanceCycle(row.u(), i);

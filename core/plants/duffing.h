@@ -17,7 +17,8 @@ struct Duffing {
   };
   static constexpr PlantKindInfo kInfo{"duffing", "Duffing oscillator", "g(q, q̇) = k·q + k₃·q³ + b·q̇", kParameters};
 
-  static double g(const double* v, double q, double qDot) { return v[K] * q + v[K3] * q * q * q + v[B] * qDot; }
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T g(const T* v, T q, T qDot) { return v[K] * q + v[K3] * q * q * q + v[B] * qDot; }
 };
 
 }  // namespace fpi

@@ -16,7 +16,8 @@ struct MassSpringDamper {
   static constexpr PlantKindInfo kInfo{"mass-spring-damper", "mass–spring–damper", "g(q, q̇) = k·q + b·q̇",
                                        kParameters};
 
-  static double g(const double* v, double q, double qDot) { return v[K] * q + v[B] * qDot; }
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T g(const T* v, T q, T qDot) { return v[K] * q + v[B] * qDot; }
 };
 
 }  // namespace fpi

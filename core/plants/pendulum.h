@@ -19,7 +19,8 @@ struct Pendulum {
   };
   static constexpr PlantKindInfo kInfo{"pendulum", "pendulum", "g(q, q̇) = G·sin q + b·q̇", kParameters, "rad", "N·m"};
 
-  static double g(const double* v, double q, double qDot) { return v[G] * std::sin(q) + v[B] * qDot; }
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T g(const T* v, T q, T qDot) { return v[G] * N::sin(q) + v[B] * qDot; }
 };
 
 }  // namespace fpi

@@ -21,15 +21,18 @@ struct VanDerPol {
   static constexpr PlantKindInfo kInfo{"van-der-pol", "van der Pol oscillator",
                                        "g(q, q̇) = k·q − b₁·(a² − q²)·q̇ + b₂·q̇", kParameters};
 
-  static double g(const double* v, double q, double qDot) {
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T g(const T* v, T q, T qDot) {
     return v[K] * q - v[B1] * (v[A] * v[A] - q * q) * qDot + v[B2] * qDot;
   }
   // (P) of §1 and step 8 of §2, in the order of their operations: every run of §1–§8
   // computes what it computed before kinds existed, to the bit.
-  static double negativeG(const double* v, double q, double qDot) {
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T negativeG(const T* v, T q, T qDot) {
     return -v[K] * q + v[B1] * (v[A] * v[A] - q * q) * qDot - v[B2] * qDot;
   }
-  static double modelForce(const double* v, double m, double qdd, double q, double qDot) {
+  template <class N = ScalarNumbers, class T = typename N::T>
+  static T modelForce(const T* v, T m, T qdd, T q, T qDot) {
     return m * qdd + v[K] * q - v[B1] * (v[A] * v[A] - q * q) * qDot + v[B2] * qDot;
   }
 };
