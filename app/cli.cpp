@@ -310,8 +310,8 @@ ParseOutcome parseCommandLine(const QStringList& args) {
   // The sweeps' kernel (core/lockstep.h): a misspelt choice would silently be the default.
   if (qEnvironmentVariableIsSet("FPI_LOCKSTEP")) {
     const QString kernel = qEnvironmentVariable("FPI_LOCKSTEP");
-    if (kernel != "off" && kernel != "sse2" && kernel != "avx2")
-      return usageError(Cli::tr("the environment variable FPI_LOCKSTEP must be off, sse2 or avx2, got '%1'").arg(kernel));
+    if (kernel != "off" && kernel != "sse2" && kernel != "avx2" && kernel != "avx512")
+      return usageError(Cli::tr("the environment variable FPI_LOCKSTEP must be off, sse2, avx2 or avx512, got '%1'").arg(kernel));
   }
   if (parser.isSet(lang)) {
     o.language = parser.value(lang);

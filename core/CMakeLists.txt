@@ -45,13 +45,17 @@ target_link_libraries(fpi_core PRIVATE PkgConfig::FPI_NLOPT)
 # sqrt and friends need not set errno (the results are the same, the checks go away).
 target_compile_options(fpi_core PRIVATE -Wall -Wextra -Wpedantic -fno-math-errno)
 set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The lockstep sweep's kernels (core/lockstep.h): the same cycle for SSE2 (the x86-64
-# baseline) and AVX2 (chosen at run time where the processor has it). No fused multiply-add
-# in either (no -mfma, no contraction): each lane computes the single run's operations.
+# The lockstep sweep's kernels (core/lockstep_cycle.h): the cycle's templates on a pack of
+# lanes, for SSE2 (the x86-64 baseline), AVX2 and AVX-512 F/DQ/VL (chosen at run time
+# where the processor has them). No fused multiply-add in any (no contraction): each lane
+# computes the single run's operations.
 set_source_files_properties(lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(fpi_core PRIVATE lockstep_avx2.cpp)
-  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  target_sources(fpi_core PRIVATE lockstep_avx2.cpp lockstep_avx512.cpp)
+  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off;-Wno-psabi")
+  # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused.
+  set_source_files_properties(lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
+    "-mavx512f;-mavx512dq;-mavx512vl;-mfma;-ffp-contract=off;-Wno-psabi")
   set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS FPI_LOCKSTEP_AVX2)
 endif()
 # Sanitizer builds (FPI_O0_OUTSIDE_THE_CYCLE): what reads and writes scenario files, presets,

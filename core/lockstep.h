@@ -1,11 +1,13 @@
 #pragma once
-// Sweeps in lockstep: kLanes runs of a sweep advanced together, their state laid out so
-// that one vector instruction advances all of them (core/lockstep_batch.h), each row equal
-// to the single run's bit for bit. The kernel covers the paper's combination: van der Pol
-// plant and model with the abstract rotation, without events or disturbances (any nominal,
-// kinematic block, integrator, noise); other runs of a sweep run singly. The runs of a
-// batch share the shape of their loops (L, substeps, the delay lines, the integrator, PID
-// or PD, adaptive or not); a run that stops leaves its lane to the next run of that shape.
+// Sweeps in lockstep: the runs of a sweep advanced together, one run per lane of a pack of
+// numbers (core/lane_numbers.h), so that one vector instruction advances all of them, each
+// row equal to the single run's bit for bit: the kernel is the single run's cycle
+// (controller.h, delayed_plant.h, the plant kinds, the deformations) instantiated for the
+// pack (core/lockstep_cycle.h). It covers the paper's combination: van der Pol plant and
+// model with the abstract rotation, without events or disturbances (any nominal, kinematic
+// block, integrator, noise); other runs of a sweep run singly. The runs of a batch share the shape of their loops (L, substeps, the delay lines,
+// the integrator, PID or PD, adaptive or not, the kinds, the deformation and its sigmoid);
+// a run that stops leaves its lane to the next run of that shape.
 
 #include <cstddef>
 #include <functional>
@@ -16,20 +18,22 @@
 
 namespace fpi::lockstep {
 
-enum class Path { Off, Sse2, Avx2 };
+enum class Path { Off, Sse2, Avx2, Avx512 };
 
-// Whether the processor runs the AVX2 kernel.
+// Whether the processor runs the AVX2 kernel, the AVX-512 kernel (F, DQ and VL).
 bool avx2Available();
-// The kernel sweeps use: FPI_LOCKSTEP=off, sse2 or avx2 when set (avx2 where the
-// processor has it, else sse2), otherwise AVX2 where the processor has it and SSE2
-// otherwise; off on processors other than x86-64.
+bool avx512Available();
+// The kernel sweeps use: FPI_LOCKSTEP=off, sse2, avx2 or avx512 when set (each where the
+// processor has it, else the widest below it that it has), otherwise AVX-512 (8 lanes)
+// where the processor has it, else AVX2 (4 lanes), else SSE2 (2 lanes); off on processors
+// other than x86-64.
 Path chosenPath();
 const char* name(Path p);
 
-// Whether `s` runs in lockstep (the kernel's combination of kinds, no events or disturbances).
+// Whether `s` runs in lockstep (the paper's combination of kinds, no events or disturbances).
 bool eligible(const Scenario& s);
 
-// One batch of kLanes lanes: runs enter while a lane is free and the shape matches.
+// One batch of the kernel's lanes: runs enter while a lane is free and the shape matches.
 class Runner {
  public:
   explicit Runner(Path path);  // path must not be Off

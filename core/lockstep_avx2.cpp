@@ -1,11 +1,17 @@
-// The lockstep kernel for AVX2 (core/CMakeLists.txt gives this file its instruction set).
-#include <cmath>
-#include <cstdint>
+// The lockstep kernel for AVX2: four lanes in one 256-bit register (core/CMakeLists.txt
+// gives this file its instruction set; lockstep.cpp calls it where the processor has it).
+#include "core/lane_numbers.h"
+#include "core/lockstep_cycle.h"
 
-#include "core/lockstep_batch.h"
+namespace fpi::lockstep {
+namespace {
+struct Avx2 {};
+typedef double V __attribute__((vector_size(32)));
+typedef long long M __attribute__((vector_size(32)));
+}  // namespace
 
-namespace fpi::lockstep::avx2 {
-#include "core/lockstep_kernel.inc"
-}  // namespace fpi::lockstep::avx2
+std::unique_ptr<Kernel> makeAvx2Kernel(const Scenario& shape, const FilterBasis& basis) {
+  return makeKernel<LaneNumbers<V, M, 4, Avx2>>(shape, basis);
+}
 
-int fpi::lockstep::advanceAvx2(Batch& b, int cycles) { return avx2::advance(b, cycles); }
+}  // namespace fpi::lockstep

@@ -1,12 +1,17 @@
-// The lockstep kernel for SSE2 (core/CMakeLists.txt gives this file its instruction set).
-#include <cmath>
-#include <cstdint>
+// The lockstep kernel for SSE2, the x86-64 baseline: two lanes in one 128-bit register
+// (core/CMakeLists.txt gives this file its instruction set).
+#include "core/lane_numbers.h"
+#include "core/lockstep_cycle.h"
 
-#include "core/lockstep_batch.h"
+namespace fpi::lockstep {
+namespace {
+struct Sse2 {};
+typedef double V __attribute__((vector_size(16)));
+typedef long long M __attribute__((vector_size(16)));
+}  // namespace
 
-#define FPI_LOCKSTEP_PAIRS 1  // two registers of two lanes
-namespace fpi::lockstep::sse2 {
-#include "core/lockstep_kernel.inc"
-}  // namespace fpi::lockstep::sse2
+std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis& basis) {
+  return makeKernel<LaneNumbers<V, M, 2, Sse2>>(shape, basis);
+}
 
-int fpi::lockstep::advanceSse2(Batch& b, int cycles) { return sse2::advance(b, cycles); }
+}  // namespace fpi::lockstep

@@ -3775,8 +3775,8 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <translation>--animate: a(z) &apos;%1&apos; nem írható: %2</translation>
     </message>
     <message>
-        <source>the environment variable FPI_LOCKSTEP must be off, sse2 or avx2, got &apos;%1&apos;</source>
-        <translation>az FPI_LOCKSTEP környezeti változó értéke off, sse2 vagy avx2 legyen, a megadott érték &apos;%1&apos;</translation>
+        <source>the environment variable FPI_LOCKSTEP must be off, sse2, avx2 or avx512, got &apos;%1&apos;</source>
+        <translation>az FPI_LOCKSTEP környezeti változó értéke off, sse2, avx2 vagy avx512 legyen, a megadott érték &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--sweep %1 is given twice: give all its values in one --sweep</source>

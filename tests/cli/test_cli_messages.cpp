@@ -243,7 +243,7 @@ TEST(CliMessages, UnknownLockstepKernelIsRefused) {
     EXPECT_EQ(r.exitCode, 2) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("FPI_LOCKSTEP")) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("'bogus'")) << r.err.toStdString();
-    EXPECT_EQ(QString(lang) == "en", r.err.contains("must be off, sse2 or avx2")) << r.err.toStdString();
+    EXPECT_EQ(QString(lang) == "en", r.err.contains("must be off, sse2, avx2 or avx512")) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(tmp.filePath("out")));
   }
   for (const char* kernel : {"off", "sse2", "avx2"}) {

@@ -74,6 +74,7 @@ void expectLockstepEqualsSingle(lockstep::Path path, const SweepPlan& plan) {
 std::vector<lockstep::Path> paths() {
   std::vector<lockstep::Path> p{lockstep::Path::Sse2};
   if (lockstep::avx2Available()) p.push_back(lockstep::Path::Avx2);
+  if (lockstep::avx512Available()) p.push_back(lockstep::Path::Avx512);
   return p;
 }
 
@@ -147,10 +148,14 @@ TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
     ASSERT_EQ(lockstep::chosenPath(), lockstep::Path::Off);
     off = sweepCsv(plan, runSweep(plan, 2, {}));
   }
-  for (const char* name : {"sse2", "avx2"}) {
+  for (const char* name : {"sse2", "avx2", "avx512"}) {
     ForcedPath p(name);
     if (std::string(name) == "avx2" && !lockstep::avx2Available()) {
       EXPECT_EQ(lockstep::chosenPath(), lockstep::Path::Sse2);
+      continue;
+    }
+    if (std::string(name) == "avx512" && !lockstep::avx512Available()) {
+      EXPECT_NE(lockstep::chosenPath(), lockstep::Path::Avx512);
       continue;
     }
     EXPECT_STREQ(lockstep::name(lockstep::chosenPath()), name);

@@ -1,0 +1,183 @@
+#pragma once
+// The lockstep kernel (lockstep_batch.h): the cycle of simulation.cpp — the plant, the
+// controller, the noise, the stop rules and the metrics — on a pack of lanes N
+// (core/lane_numbers.h), one run per lane. The plant and the controller are the single
+// run's templates (delayed_plant.h, controller.h) instantiated for N; what this file adds
+// is what one run does by stopping: a lane whose run stops leaves the others running,
+// and a run that enters a free lane starts at its own cycle 0.
+//
+// Included by the kernels of one instruction set each (lockstep_sse2.cpp, …) only.
+
+#include <cstdint>
+#include <memory>
+
+#include "core/controller.h"
+#include "core/delayed_plant.h"
+#include "core/lockstep_batch.h"
+#include "core/plant_kinds.h"
+#include "core/rfpt_deformation.h"
+#include "core/rotation_deformation.h"
+
+namespace fpi::lockstep {
+
+template <class N, class PlantKind, class ModelKind, template <class> class Deformation>
+class LaneKernel final : public Kernel {
+  using T = typename N::T;
+  using Mask = typename N::Mask;
+
+ public:
+  LaneKernel(const Scenario& shape, const FilterBasis& basis)
+      : plant_(shape.plant, shape.cycleTime_s), controller_(shape, false, &basis) {
+    lanes = N::kLanes;
+    algebraic_ = shape.controller.rfpt.sigmoid == Sigmoid::Algebraic;
+  }
+
+  void enter(int lane, const LaneRun& run) override {
+    const Scenario& s = *run.scenario;
+    plant_.enter(lane, s.plant, s.cycleTime_s, run.disturbance);
+    controller_.enter(lane, s);
+    if constexpr (!Deformation<N>::kRotation) controller_.deformation().setSigmoids(algebraic_, algebraic_);
+    N::set(i_, lane, 0.0);
+    N::set(dt_, lane, s.cycleTime_s);
+    N::set(invDt_, lane, 1.0 / s.cycleTime_s);
+    N::set(noise_, lane, s.noiseAmplitude);
+    N::set(metricsFrom_, lane, s.metricsFrom_s);
+    N::set(total_, lane, static_cast<double>(run.totalCycles));
+    for (T* sum : {&count_, &sumE2_, &sumAbsE_, &maxAbsE_, &sumU2_, &maxAbsU_}) N::set(*sum, lane, 0.0);
+    rng[lane] = s.seed;
+    nominalNext[lane] = kNominalBlock;  // filled at the first cycle
+    steps[lane] = 0;
+    status[lane] = kRunning;
+    reason[lane] = kNone;
+  }
+
+  [[gnu::flatten]] int advance(int cycles) override {
+    int done = 0;
+    while (done < cycles) {
+      T running = N::splat(0.0);
+      for (int k = 0; k < N::kLanes; ++k)
+        if (status[k] == kRunning) N::set(running, k, 1.0);
+      Mask active = running != 0.0;
+      if (!N::any(active)) break;
+      bool stopped = false;
+      const auto stop = [&](Mask m, int why) {
+        for (int k = 0; k < N::kLanes; ++k)
+          if (m[k]) {
+            status[k] = kDiverged;
+            reason[k] = why;
+          }
+        active &= ~m;
+        stopped = true;
+      };
+
+      const T i = i_;
+      const T t = i * dt_;
+      const T q = plant_.q(), qDot = plant_.qDot();
+      if (const Mask big = (N::abs(q) > 1e6) & active; N::any(big)) stop(big, kBigQ);
+
+      // 1. Measurement: one draw per cycle, also without noise.
+      T r = N::splat(0.0), qN = r, qNDot = r, qNDdot = r;
+      for (int k = 0; k < N::kLanes; ++k) {
+        if (!active[k]) continue;
+        N::set(r, k, uniform(rng[k]));
+        if (nominalNext[k] == kNominalBlock) {
+          refillNominal(context, k, steps[k]);
+          nominalNext[k] = 0;
+        }
+        const double* n = nominal[k] + 3 * nominalNext[k]++;
+        N::set(qN, k, n[0]);
+        N::set(qNDot, k, n[1]);
+        N::set(qNDdot, k, n[2]);
+      }
+      const T qMeasured = q + noise_ * 2.0 * (0.5 - r);
+
+      const ControllerOutput<N> c = controller_.cycle(i, qMeasured, qN, qNDot, qNDdot);
+      if (const Mask fails = c.failed & active; N::any(fails)) stop(fails, kNorm);
+
+      // 9. Plant over [t_i, t_{i+1}] with u_i held.
+      plant_.advanceCycle(c.u, i);
+      const T qddRealised = (plant_.qDot() - qDot) * invDt_;
+
+      // A row with a non-finite value stops its run (x·0 is 0 exactly for finite x).
+      const T zero = t * 0.0 + qN * 0.0 + qNDot * 0.0 + qNDdot * 0.0 + q * 0.0 + qDot * 0.0 + qMeasured * 0.0 +
+                     c.qFilt * 0.0 + c.qFiltDot * 0.0 + c.qddDesired * 0.0 + c.qddDeformed * 0.0 +
+                     c.qddObserved * 0.0 + qddRealised * 0.0 + c.u * 0.0 + c.phi * 0.0;
+      if (const Mask nonFinite = (zero != 0.0) & active; N::any(nonFinite)) {
+        for (int k = 0; k < N::kLanes; ++k) {
+          if (!nonFinite[k]) continue;
+          const T values[15] = {t, qN, qNDot, qNDdot, q, qDot, qMeasured, c.qFilt, c.qFiltDot, c.qddDesired,
+                                c.qddDeformed, c.qddObserved, qddRealised, c.u, c.phi};
+          for (int j = 0; j < 15; ++j) row[k][j] = N::get(values[j], k);
+        }
+        stop(nonFinite, kNonFinite);
+      }
+
+      // The cycle counts: the metrics (metrics.h) over t ≥ metrics_from_s, in the order of
+      // MetricsAccumulator::add.
+      const Mask counted = ~(t < metricsFrom_) & active;
+      const T err = qN - q;
+      const T absErr = N::abs(err), absU = N::abs(c.u);
+      count_ = N::select(counted, count_ + 1.0, count_);
+      sumE2_ = N::select(counted, sumE2_ + err * err, sumE2_);
+      sumAbsE_ = N::select(counted, sumAbsE_ + absErr, sumAbsE_);
+      maxAbsE_ = N::select(counted & (maxAbsE_ < absErr), absErr, maxAbsE_);
+      sumU2_ = N::select(counted, sumU2_ + c.u * c.u, sumU2_);
+      maxAbsU_ = N::select(counted & (maxAbsU_ < absU), absU, maxAbsU_);
+      const T next = i + 1.0;
+      i_ = N::select(active, next, i);
+      const Mask finished = (next == total_) & active;
+      for (int k = 0; k < N::kLanes; ++k)
+        if (active[k]) {
+          ++steps[k];
+          if (finished[k]) {
+            status[k] = kOk;
+            reason[k] = kNone;
+            stopped = true;
+          }
+        }
+      ++done;
+      if (stopped) break;
+    }
+    for (int k = 0; k < N::kLanes; ++k) {
+      count[k] = N::get(count_, k);
+      sumE2[k] = N::get(sumE2_, k);
+      sumAbsE[k] = N::get(sumAbsE_, k);
+      maxAbsE[k] = N::get(maxAbsE_, k);
+      sumU2[k] = N::get(sumU2_, k);
+      maxAbsU[k] = N::get(maxAbsU_, k);
+    }
+    return done;
+  }
+
+ private:
+  // SplitMix64 (docs/method.md §4), as core/splitmix64.h.
+  static double uniform(std::uint64_t& state) {
+    state += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z = z ^ (z >> 31);
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+
+  DelayedPlant<PlantKind, N> plant_;
+  FpiController<ModelKind, Deformation, N> controller_;
+  bool algebraic_ = false;
+  T i_ = N::splat(0.0), dt_ = N::splat(0.0), invDt_ = N::splat(0.0), noise_ = N::splat(0.0),
+    metricsFrom_ = N::splat(0.0), total_ = N::splat(0.0);
+  T count_ = N::splat(0.0), sumE2_ = count_, sumAbsE_ = count_, maxAbsE_ = count_, sumU2_ = count_, maxAbsU_ = count_;
+};
+
+// The kernel for the kinds of `shape`.
+template <class N>
+std::unique_ptr<Kernel> makeKernel(const Scenario& shape, const FilterBasis& basis) {
+  return withPlantKind(shape.plant.kind, PlantKinds{}, [&]<class Plant>() {
+    return withPlantKind(shape.model.kind, PlantKinds{}, [&]<class Model>() -> std::unique_ptr<Kernel> {
+      if (shape.controller.deformation == DeformationKind::Rfpt)
+        return std::make_unique<LaneKernel<N, Plant, Model, RfptDeformation>>(shape, basis);
+      return std::make_unique<LaneKernel<N, Plant, Model, RotationDeformation>>(shape, basis);
+    });
+  });
+}
+
+}  // namespace fpi::lockstep
