@@ -63,10 +63,7 @@ const char* name(Path p) {
   return "";
 }
 
-bool eligible(const Scenario& s) {
-  return s.plant.kind == 0 && s.model.kind == 0 && s.controller.deformation == DeformationKind::AbstractRotation &&
-         s.events.empty() && s.disturbance.empty();
-}
+bool eligible(const Scenario& s) { return s.events.empty(); }
 
 namespace {
 

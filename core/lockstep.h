@@ -3,9 +3,9 @@
 // numbers (core/lane_numbers.h), so that one vector instruction advances all of them, each
 // row equal to the single run's bit for bit: the kernel is the single run's cycle
 // (controller.h, delayed_plant.h, the plant kinds, the deformations) instantiated for the
-// pack (core/lockstep_cycle.h). It covers the paper's combination: van der Pol plant and
-// model with the abstract rotation, without events or disturbances (any nominal, kinematic
-// block, integrator, noise); other runs of a sweep run singly. The runs of a batch share the shape of their loops (L, substeps, the delay lines,
+// pack (core/lockstep_cycle.h). It covers every plant and model kind, both deformations,
+// disturbances, every nominal, kinematic block, integrator and noise; runs with events run
+// singly. The runs of a batch share the shape of their loops (L, substeps, the delay lines,
 // the integrator, PID or PD, adaptive or not, the kinds, the deformation and its sigmoid);
 // a run that stops leaves its lane to the next run of that shape.
 
@@ -30,7 +30,7 @@ bool avx512Available();
 Path chosenPath();
 const char* name(Path p);
 
-// Whether `s` runs in lockstep (the paper's combination of kinds, no events or disturbances).
+// Whether `s` runs in lockstep (no events).
 bool eligible(const Scenario& s);
 
 // One batch of the kernel's lanes: runs enter while a lane is free and the shape matches.

@@ -88,9 +88,9 @@ struct SweepShard {
 // `finished(c, metrics)`, when given, is called (serialised, before progress) for each
 // combination as it finishes: a view can draw the cells as they come.
 //
-// Runs of van der Pol plant and model with the abstract rotation (no events, no
-// disturbances) run kLanes at a time in lockstep (core/lockstep.h), the others singly;
-// every row is the single run's, bit for bit. FPI_LOCKSTEP=off|sse2|avx2 chooses the kernel.
+// Runs without events run a kernel's lanes at a time in lockstep (core/lockstep.h), the
+// others singly; every row is the single run's, bit for bit. FPI_LOCKSTEP=off|sse2|avx2|avx512
+// chooses the kernel.
 SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<void(std::size_t, std::size_t)>& progress,
                      const std::atomic<bool>* cancel = nullptr, SweepShard shard = {},
                      const std::function<void(std::size_t, const Metrics&)>& finished = {});

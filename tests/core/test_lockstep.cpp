@@ -163,17 +163,42 @@ TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
   }
 }
 
-// Runs the kernel does not cover (another kind, RFPT, events, disturbances) run singly
-// in the same sweep as the ones it does.
+// Every plant and model kind, both deformations (and both sigmoids of RFPT), disturbances
+// of each kind: every row equals the single run's on each kernel.
+TEST(Lockstep, EveryKindDeformationAndDisturbanceEqualsTheSingleRun) {
+  Scenario base = shortScenario();
+  base.noiseAmplitude = 0.01;
+  const std::vector<SweepAxis> axes{parseSweepAxis("plant.kind=van-der-pol,duffing,pendulum,mass-spring-damper"),
+                                    parseSweepAxis("buffer_length=4,7"), parseSweepAxis("seed=1:3:1")};
+  for (int variant = 0; variant < 8; ++variant) {
+    Scenario s = base;
+    s.model.kind = variant % 4;
+    resetToKind(s.model, s.model.kind, true);
+    if (variant >= 4) {
+      s.controller.deformation = DeformationKind::Rfpt;
+      s.controller.rfpt.K = 1e5;
+      if (variant >= 6) s.controller.rfpt.sigmoid = Sigmoid::Algebraic;
+    }
+    if (variant % 2 == 1) {
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Step, 0.05, 3.0});
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Pulse, 0.1, 20.0, 0.01});
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Sine, 0.02, 2.0, 0.0, 30.0, 0.3});
+    }
+    const SweepPlan plan = planSweep(s, axes);
+    for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+  }
+}
+
+// Runs with events run singly in the same sweep as the ones in lockstep.
 TEST(Lockstep, RunsOutsideTheKernelRunSinglyInTheSameSweep) {
   Scenario rfpt = shortScenario();
   rfpt.controller.deformation = DeformationKind::Rfpt;
-  EXPECT_FALSE(lockstep::eligible(rfpt));
+  EXPECT_TRUE(lockstep::eligible(rfpt));
   Scenario event = shortScenario();
   event.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.5}}});
   EXPECT_FALSE(lockstep::eligible(event));
   EXPECT_TRUE(lockstep::eligible(shortScenario()));
-  const SweepPlan plan = planSweep(shortScenario(), {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
+  const SweepPlan plan = planSweep(event, {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
   const SweepResult r = runSweep(plan, 2, {});
   ASSERT_EQ(r.completed, plan.size());
   for (std::size_t c = 0; c < plan.size(); ++c)
