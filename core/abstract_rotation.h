@@ -50,7 +50,7 @@ inline RotationOf<N> rotate(const typename N::T* b, const typename N::T* a, type
     abSum += a[k] * b[k];
     bxSum += b[k] * x[k];
   });
-  const Mask failed = !early & !((bbSum < R2) & (aaSum < R2) & (xxSum < R2));
+  const Mask failed = (!early) & !((bbSum < R2) & (aaSum < R2) & (xxSum < R2));
   if (N::all(failed)) return {failed, N::splat(0.0), N::splat(0.0)};
   const T invR = 1.0 / R;
   const T BL = N::sqrt(R2 - bbSum), AL = N::sqrt(R2 - aaSum), XL = N::sqrt(R2 - xxSum);
@@ -73,7 +73,7 @@ inline RotationOf<N> rotate(const typename N::T* b, const typename N::T* a, type
   });
   w[L] = AL * invR - c * (BL * invR);
   const T s = N::sqrt(wwSum + w[L] * w[L]);
-  const Mask rotates = !early & (s != 0.0);
+  const Mask rotates = (!early) & (s != 0.0);
   if (!N::any(rotates)) {
     if constexpr (N::kLanes > 1)
       if (N::any(early))

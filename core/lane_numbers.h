@@ -45,10 +45,11 @@ inline LanePair<V> operator*(BasisPair p, LanePair<V> a) { return {p.e * a.e, p.
 template <class V>
 inline LanePair<V> operator*(V x, BasisPair p) { return {x * p.e, x * p.o}; }
 
-template <class V, class M, int Lanes, class Isa>
+template <class V, class M, class U, int Lanes, class Isa>
 struct LaneNumbers {
   using T = V;
   using Mask = M;
+  using Bits = U;  // 64 bits per lane
   using Index = V;  // the cycle index as a double per lane (exact below 2⁵³)
   static constexpr int kLanes = Lanes;
 
@@ -95,6 +96,25 @@ struct LaneNumbers {
         sinH[k] = std::sin(h[k]);
         cosH[k] = std::cos(h[k]);
       }
+  }
+  // a[0 … Lanes−1] as a pack.
+  static T load(const double* a) {
+    T t;
+    __builtin_memcpy(&t, a, sizeof t);
+    return t;
+  }
+  // SplitMix64 (docs/method.md §4), as core/splitmix64.h, in every lane of `active`: the
+  // next number in [0, 1) from the top 53 bits (exactly representable: the conversion and
+  // the scaling are exact). Drawn in the pack also where 64-bit products take several
+  // instructions (SSE2, AVX2): still faster than lane by lane.
+  static T uniform(U& state, Mask active) {
+    const U advanced = state + 0x9E3779B97F4A7C15ULL;
+    state = (advanced & (U)active) | (state & ~(U)active);
+    U z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z = z ^ (z >> 31);
+    return __builtin_convertvector(z >> 11, T) * 0x1.0p-53;
   }
   static Mask isZero(Index i) { return i == 0.0; }
   static Mask less(Index i, std::int64_t n) { return i < static_cast<double>(n); }

@@ -1,6 +1,8 @@
 #include "core/lockstep.h"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -9,9 +11,11 @@
 #include <vector>
 
 #include "core/channels.h"
+#include "core/keys.h"
 #include "core/lanes.h"
 #include "core/lockstep_batch.h"
 #include "core/nominal.h"
+#include "core/simulation.h"
 #include "core/window_filter.h"
 
 namespace fpi::lockstep {
@@ -63,7 +67,13 @@ const char* name(Path p) {
   return "";
 }
 
-bool eligible(const Scenario& s) { return s.events.empty(); }
+bool eligible(const Scenario& s) {
+  // An event that switches the adaptation would change the batch's shape.
+  for (const Event& e : s.events)
+    for (const Assignment& a : e.set)
+      if (a.key == "controller.adaptive") return false;
+  return true;
+}
 
 namespace {
 
@@ -100,6 +110,41 @@ Shape shapeOf(const Scenario& s) {
   return sh;
 }
 
+// A lane's events (docs/method.md §9.3), as the single run schedules and applies them:
+// at the first cycle i with i·δt ≥ t_s, before its measurement; the events of one cycle
+// in the order of the list.
+struct LaneEvents {
+  Scenario live;  // the parameters in force
+  struct Scheduled {
+    std::int64_t cycle;
+    const Event* event;  // in live.events
+  };
+  std::vector<Scheduled> schedule;  // by cycle, then list order
+  std::size_t next = 0;
+
+  void start(const Scenario& s, std::int64_t total) {
+    live = s;
+    schedule.clear();
+    next = 0;
+    for (const Event& e : live.events) {
+      const std::int64_t cycle = firstCycleAtOrAfter(e.t_s, s.cycleTime_s, total);
+      if (cycle < total) schedule.push_back({cycle, &e});
+    }
+    std::stable_sort(schedule.begin(), schedule.end(),
+                     [](const Scheduled& a, const Scheduled& b) { return a.cycle < b.cycle; });
+  }
+  std::int64_t nextCycle() const {
+    return next < schedule.size() ? schedule[next].cycle : std::numeric_limits<std::int64_t>::max();
+  }
+  // Applies the events due at cycle i (== nextCycle()).
+  void apply(std::int64_t i) {
+    while (next < schedule.size() && schedule[next].cycle == i) {
+      for (const Assignment& a : schedule[next].event->set) findKey(a.key, live)->assign(live, a.value);
+      ++next;
+    }
+  }
+};
+
 }  // namespace
 
 struct Runner::Impl {
@@ -111,6 +156,7 @@ struct Runner::Impl {
   std::array<double, kMaxLanes> cycleTime{}, metricsFrom{};
   std::array<std::optional<NominalSource>, kMaxLanes> nominal;
   std::array<std::vector<Disturbance>, kMaxLanes> disturbance;
+  std::array<LaneEvents, kMaxLanes> events;
   std::array<std::array<double, 3 * kNominalBlock>, kMaxLanes> nominalBlock{};
   std::size_t running = 0;
 
@@ -175,7 +221,15 @@ void Runner::add(std::size_t id, const Scenario& s) {
   m.metricsFrom[lane] = s.metricsFrom_s;
   m.nominal[lane].emplace(s.nominal, s.cycleTime_s);
   m.disturbance[lane] = s.disturbance;
-  b.enter(k, LaneRun{&s, s.cycleCount(), m.disturbance[lane].empty() ? nullptr : &m.disturbance[lane]});
+  const std::int64_t total = s.cycleCount();
+  std::int64_t nextEvent = std::numeric_limits<std::int64_t>::max();
+  if (!s.events.empty()) {
+    m.events[lane].start(s, total);
+    nextEvent = m.events[lane].nextCycle();
+  } else {
+    m.events[lane].schedule.clear();
+  }
+  b.enter(k, LaneRun{&s, total, m.disturbance[lane].empty() ? nullptr : &m.disturbance[lane], nextEvent});
   ++m.running;
 }
 
@@ -183,6 +237,13 @@ void Runner::advance(int cycles, const std::function<void(std::size_t, Metrics)>
   Impl& m = *impl_;
   if (m.running == 0) return;
   Kernel& b = *m.kernel;
+  for (int k = 0; k < b.lanes; ++k)
+    if (b.status[k] == kRunning && b.steps[k] == b.nextEvent[k]) {
+      LaneEvents& e = m.events[static_cast<std::size_t>(k)];
+      e.apply(b.steps[k]);
+      b.setParameters(k, e.live);
+      b.nextEvent[k] = e.nextCycle();
+    }
   b.advance(cycles);
   for (int k = 0; k < b.lanes; ++k) {
     if (b.status[k] == kRunning || b.status[k] == kEmpty) continue;

@@ -4,8 +4,8 @@
 // row equal to the single run's bit for bit: the kernel is the single run's cycle
 // (controller.h, delayed_plant.h, the plant kinds, the deformations) instantiated for the
 // pack (core/lockstep_cycle.h). It covers every plant and model kind, both deformations,
-// disturbances, every nominal, kinematic block, integrator and noise; runs with events run
-// singly. The runs of a batch share the shape of their loops (L, substeps, the delay lines,
+// disturbances and events (each lane its own), every nominal, kinematic block, integrator
+// and noise; runs with an event that switches the adaptation run singly. The runs of a batch share the shape of their loops (L, substeps, the delay lines,
 // the integrator, PID or PD, adaptive or not, the kinds, the deformation and its sigmoid);
 // a run that stops leaves its lane to the next run of that shape.
 
@@ -30,7 +30,7 @@ bool avx512Available();
 Path chosenPath();
 const char* name(Path p);
 
-// Whether `s` runs in lockstep (no events).
+// Whether `s` runs in lockstep (no event sets controller.adaptive).
 bool eligible(const Scenario& s);
 
 // One batch of the kernel's lanes: runs enter while a lane is free and the shape matches.

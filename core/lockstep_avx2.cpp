@@ -8,10 +8,11 @@ namespace {
 struct Avx2 {};
 typedef double V __attribute__((vector_size(32)));
 typedef long long M __attribute__((vector_size(32)));
+typedef unsigned long long U __attribute__((vector_size(32)));
 }  // namespace
 
 std::unique_ptr<Kernel> makeAvx2Kernel(const Scenario& shape, const FilterBasis& basis) {
-  return makeKernel<LaneNumbers<V, M, 4, Avx2>>(shape, basis);
+  return makeKernel<LaneNumbers<V, M, U, 4, Avx2>>(shape, basis);
 }
 
 }  // namespace fpi::lockstep

@@ -9,10 +9,11 @@ namespace {
 struct Avx512 {};
 typedef double V __attribute__((vector_size(64)));
 typedef long long M __attribute__((vector_size(64)));
+typedef unsigned long long U __attribute__((vector_size(64)));
 }  // namespace
 
 std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasis& basis) {
-  return makeKernel<LaneNumbers<V, M, 8, Avx512>>(shape, basis);
+  return makeKernel<LaneNumbers<V, M, U, 8, Avx512>>(shape, basis);
 }
 
 }  // namespace fpi::lockstep

@@ -28,6 +28,7 @@ struct LaneRun {
   const Scenario* scenario;
   std::int64_t totalCycles;
   const std::vector<Disturbance>* disturbance;  // null for none; outlives the run
+  std::int64_t nextEvent;                       // the cycle of its first events; never: INT64_MAX
 };
 
 class Kernel {
@@ -36,20 +37,23 @@ class Kernel {
   virtual ~Kernel();
   // Starts `run` in `lane` (empty).
   virtual void enter(int lane, const LaneRun& run) = 0;
+  // The parameters in force in `lane` changed (its events): from its next cycle on.
+  virtual void setParameters(int lane, const Scenario& live) = 0;
   // Advances the running lanes by up to `cycles` cycles; returns early, after the cycle in
-  // which a lane stopped (its status says why).
+  // which a lane stopped (its status says why), or before a cycle in which a lane's events
+  // are due (steps == nextEvent: the caller applies them first).
   virtual int advance(int cycles) = 0;
 
   int lanes = 0;
   int status[kMaxLanes] = {kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty, kEmpty};
   int reason[kMaxLanes] = {};
   std::int64_t steps[kMaxLanes] = {};
+  std::int64_t nextEvent[kMaxLanes] = {};  // the cycle of the lane's next events; never: INT64_MAX
   double row[kMaxLanes][15] = {};  // the row of a cycle with a non-finite value, in channel order
   // The sums of the metrics (metrics.h), in the order of MetricsAccumulator::add.
   double count[kMaxLanes] = {}, sumE2[kMaxLanes] = {}, sumAbsE[kMaxLanes] = {}, maxAbsE[kMaxLanes] = {},
          sumU2[kMaxLanes] = {}, maxAbsU[kMaxLanes] = {};
 
-  std::uint64_t rng[kMaxLanes] = {};      // SplitMix64 states (docs/method.md §4)
   const double* nominal[kMaxLanes] = {};  // kNominalBlock points (q, q̇, q̈)
   int nominalNext[kMaxLanes] = {};        // the next point of the block to use
   // Fills lane's block with the nominal at cycles i … i + kNominalBlock − 1.

@@ -43,23 +43,35 @@ class LaneKernel final : public Kernel {
     N::set(noise_, lane, s.noiseAmplitude);
     N::set(metricsFrom_, lane, s.metricsFrom_s);
     N::set(total_, lane, static_cast<double>(run.totalCycles));
+    nextEvent[lane] = run.nextEvent;
     for (T* sum : {&count_, &sumE2_, &sumAbsE_, &maxAbsE_, &sumU2_, &maxAbsU_}) N::set(*sum, lane, 0.0);
-    rng[lane] = s.seed;
+    rng_[lane] = s.seed;
     nominalNext[lane] = kNominalBlock;  // filled at the first cycle
     steps[lane] = 0;
     status[lane] = kRunning;
     reason[lane] = kNone;
   }
 
+  void setParameters(int lane, const Scenario& live) override {
+    plant_.setParameters(live.plant, lane);
+    controller_.setParameters(live, lane);
+    N::set(noise_, lane, live.noiseAmplitude);
+  }
+
   [[gnu::flatten]] int advance(int cycles) override {
+    // The lanes that run, and how many cycles they may run before a lane's events are due
+    // (the caller applies them before that cycle's measurement, as the single run does).
+    T running = N::splat(0.0);
+    std::int64_t limit = cycles;
+    for (int k = 0; k < N::kLanes; ++k)
+      if (status[k] == kRunning) {
+        N::set(running, k, 1.0);
+        if (nextEvent[k] - steps[k] < limit) limit = nextEvent[k] - steps[k];
+      }
+    Mask active = running != 0.0;
     int done = 0;
-    while (done < cycles) {
-      T running = N::splat(0.0);
-      for (int k = 0; k < N::kLanes; ++k)
-        if (status[k] == kRunning) N::set(running, k, 1.0);
-      Mask active = running != 0.0;
-      if (!N::any(active)) break;
-      bool stopped = false;
+    bool stopped = !N::any(active);
+    while (!stopped && done < limit) {
       const auto stop = [&](Mask m, int why) {
         for (int k = 0; k < N::kLanes; ++k)
           if (m[k]) {
@@ -76,19 +88,20 @@ class LaneKernel final : public Kernel {
       if (const Mask big = (N::abs(q) > 1e6) & active; N::any(big)) stop(big, kBigQ);
 
       // 1. Measurement: one draw per cycle, also without noise.
-      T r = N::splat(0.0), qN = r, qNDot = r, qNDdot = r;
+      const T r = N::uniform(rng_, active);
+      alignas(64) double nominalAt[3][N::kLanes] = {};
       for (int k = 0; k < N::kLanes; ++k) {
         if (!active[k]) continue;
-        N::set(r, k, uniform(rng[k]));
         if (nominalNext[k] == kNominalBlock) {
-          refillNominal(context, k, steps[k]);
+          refillNominal(context, k, static_cast<std::int64_t>(N::get(i, k)));
           nominalNext[k] = 0;
         }
         const double* n = nominal[k] + 3 * nominalNext[k]++;
-        N::set(qN, k, n[0]);
-        N::set(qNDot, k, n[1]);
-        N::set(qNDdot, k, n[2]);
+        nominalAt[0][k] = n[0];
+        nominalAt[1][k] = n[1];
+        nominalAt[2][k] = n[2];
       }
+      const T qN = N::load(nominalAt[0]), qNDot = N::load(nominalAt[1]), qNDdot = N::load(nominalAt[2]);
       const T qMeasured = q + noise_ * 2.0 * (0.5 - r);
 
       const ControllerOutput<N> c = controller_.cycle(i, qMeasured, qN, qNDot, qNDdot);
@@ -125,20 +138,19 @@ class LaneKernel final : public Kernel {
       maxAbsU_ = N::select(counted & (maxAbsU_ < absU), absU, maxAbsU_);
       const T next = i + 1.0;
       i_ = N::select(active, next, i);
-      const Mask finished = (next == total_) & active;
-      for (int k = 0; k < N::kLanes; ++k)
-        if (active[k]) {
-          ++steps[k];
+      if (const Mask finished = (next == total_) & active; N::any(finished)) {
+        for (int k = 0; k < N::kLanes; ++k)
           if (finished[k]) {
             status[k] = kOk;
             reason[k] = kNone;
-            stopped = true;
           }
-        }
+        stopped = true;
+      }
       ++done;
-      if (stopped) break;
     }
     for (int k = 0; k < N::kLanes; ++k) {
+      if (status[k] == kEmpty) continue;
+      steps[k] = static_cast<std::int64_t>(N::get(i_, k));
       count[k] = N::get(count_, k);
       sumE2[k] = N::get(sumE2_, k);
       sumAbsE[k] = N::get(sumAbsE_, k);
@@ -150,19 +162,10 @@ class LaneKernel final : public Kernel {
   }
 
  private:
-  // SplitMix64 (docs/method.md §4), as core/splitmix64.h.
-  static double uniform(std::uint64_t& state) {
-    state += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z = z ^ (z >> 31);
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-
   DelayedPlant<PlantKind, N> plant_;
   FpiController<ModelKind, Deformation, N> controller_;
   bool algebraic_ = false;
+  typename N::Bits rng_{};  // SplitMix64 states (docs/method.md §4), one per lane
   T i_ = N::splat(0.0), dt_ = N::splat(0.0), invDt_ = N::splat(0.0), noise_ = N::splat(0.0),
     metricsFrom_ = N::splat(0.0), total_ = N::splat(0.0);
   T count_ = N::splat(0.0), sumE2_ = count_, sumAbsE_ = count_, maxAbsE_ = count_, sumU2_ = count_, maxAbsU_ = count_;

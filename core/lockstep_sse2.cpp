@@ -8,10 +8,11 @@ namespace {
 struct Sse2 {};
 typedef double V __attribute__((vector_size(16)));
 typedef long long M __attribute__((vector_size(16)));
+typedef unsigned long long U __attribute__((vector_size(16)));
 }  // namespace
 
 std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis& basis) {
-  return makeKernel<LaneNumbers<V, M, 2, Sse2>>(shape, basis);
+  return makeKernel<LaneNumbers<V, M, U, 2, Sse2>>(shape, basis);
 }
 
 }  // namespace fpi::lockstep

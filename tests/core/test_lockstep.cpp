@@ -189,16 +189,43 @@ TEST(Lockstep, EveryKindDeformationAndDisturbanceEqualsTheSingleRun) {
   }
 }
 
-// Runs with events run singly in the same sweep as the ones in lockstep.
+// Events in lockstep, each lane its own schedule: runs of different δt meet their events at
+// different cycles, the events of one cycle apply in the order of the list, and a run
+// whose event is at t = 0 has it before its first cycle.
+TEST(Lockstep, EventsEqualTheSingleRun) {
+  Scenario s = shortScenario();
+  s.noiseAmplitude = 0.01;
+  s.events.push_back(Event{0.1, {Assignment{"plant.m", 2.5}, Assignment{"controller.lambda_a", 0.4}}});
+  s.events.push_back(Event{0.05, {Assignment{"noise_amplitude", 0.03}, Assignment{"model.k", 120.0}}});
+  s.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.6}, Assignment{"controller.R", 2e4}}});
+  s.events.push_back(Event{0.0, {Assignment{"controller.Lambda_per_s", 3.0}}});
+  const SweepPlan plan = planSweep(s, {parseSweepAxis("cycle_time_s=0.001,0.0007,0.0013"), parseSweepAxis("buffer_length=4,6"),
+                                      parseSweepAxis("seed=1:3:1")});
+  ASSERT_TRUE(lockstep::eligible(plan.scenario(0)));
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+  Scenario rfpt = s;
+  rfpt.controller.deformation = DeformationKind::Rfpt;
+  rfpt.events.push_back(Event{0.12, {Assignment{"controller.rfpt.K", 2e5}, Assignment{"controller.rfpt.B", -0.5}}});
+  const SweepPlan rfptPlan = planSweep(rfpt, {parseSweepAxis("seed=1:5:1")});
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, rfptPlan);
+}
+
+// Runs with an event that switches the adaptation run singly in the same sweep as the
+// ones in lockstep.
 TEST(Lockstep, RunsOutsideTheKernelRunSinglyInTheSameSweep) {
   Scenario rfpt = shortScenario();
   rfpt.controller.deformation = DeformationKind::Rfpt;
   EXPECT_TRUE(lockstep::eligible(rfpt));
   Scenario event = shortScenario();
   event.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.5}}});
-  EXPECT_FALSE(lockstep::eligible(event));
+  EXPECT_TRUE(lockstep::eligible(event));
+  Scenario switching = shortScenario();
+  switching.controller.adaptive = false;
+  switching.events.push_back(Event{0.1, {Assignment{"controller.adaptive", true}}});
+  EXPECT_FALSE(lockstep::eligible(switching));
   EXPECT_TRUE(lockstep::eligible(shortScenario()));
-  const SweepPlan plan = planSweep(event, {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
+  const SweepPlan plan =
+      planSweep(switching, {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
   const SweepResult r = runSweep(plan, 2, {});
   ASSERT_EQ(r.completed, plan.size());
   for (std::size_t c = 0; c < plan.size(); ++c)
