@@ -168,11 +168,8 @@ double threadCpuSeconds() {
 // with FPI_LOCKSTEP=sse2 for the SSE2 kernel; AVX2 by default where the processor has it). Counters, in
 // CPU time of the one core: ns per cycle of each, the cycles per second of each, and
 // "ratio" = lockstep cycles per second / single-run cycles per second.
-void BM_LockstepSweepRate(benchmark::State& state) {
-  fpi::Scenario base;
-  base.bufferLength = static_cast<int>(state.range(0));
-  base.controller.lambda_a = 0.2;  // converges for the three L, as in BM_ControlCycle
-  base.noiseAmplitude = 1e-3;
+// The sweep of 16 seeds of `base` (2 s each) alone and in lockstep, as described above.
+void lockstepSweepRate(benchmark::State& state, fpi::Scenario base) {
   base.duration_s = 2.0;
   const auto plan = fpi::planSweep(base, {fpi::parseSweepAxis("seed=1:16:1")});
   const double cycles = 16.0 * static_cast<double>(base.cycleCount());
@@ -204,7 +201,34 @@ void BM_LockstepSweepRate(benchmark::State& state) {
   state.counters["ratio"] = single / lockstep;
   state.SetLabel(std::string("per core, lockstep ") + fpi::lockstep::name(path));
 }
+
+void BM_LockstepSweepRate(benchmark::State& state) {
+  fpi::Scenario base;
+  base.bufferLength = static_cast<int>(state.range(0));
+  base.controller.lambda_a = 0.2;  // converges for the three L, as in BM_ControlCycle
+  base.noiseAmplitude = 1e-3;
+  lockstepSweepRate(state, base);
+}
 BENCHMARK(BM_LockstepSweepRate)->ArgName("L")->Arg(5)->Arg(10)->Arg(25)->Iterations(5)->Unit(benchmark::kMillisecond);
+
+// The same for presets beyond the paper (docs/method.md §9): other plant and model kinds,
+// RFPT, an event, a disturbance, another nominal; 16 seeds of each, 2 s.
+void BM_LockstepSweepRateBeyond(benchmark::State& state, const char* preset) {
+  lockstepSweepRate(state, fpi::presetScenario(preset));
+}
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, duffing, "beyond-duffing")->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, duffing_linear_model, "beyond-duffing-linear-model")
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, rfpt_noise_K1e7, "beyond-rfpt-L5-noise-K1e7")
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, mass_jump_event, "beyond-mass-jump")->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, kick_disturbance, "beyond-kick")->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, multisine, "beyond-multisine")->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LockstepSweepRateBeyond, pendulum_smooth_step, "beyond-pendulum-step")
+    ->Iterations(5)
+    ->Unit(benchmark::kMillisecond);
 
 // The window's stability map at 50 × 50 cells of the default 10 s run (L = 3…52 × λa =
 // 0.02…1), on 2 jobs, wall clock: in lockstep (lockstep:1) and each run alone (lockstep:0).
