@@ -11,6 +11,9 @@
 //   void follow(i, F, q̈ᴰᵉˢ)                 a non-adaptive cycle (q̈ᴰᵉᶠ = q̈ᴰᵉˢ): keeps what
 //                                           an adaptive cycle continues from (docs/method.md §9.3)
 //   void setParameters(const ControllerParams&, lane)   an event changed R, λa, K, B or A
+//   void enter(lane, const ControllerParams&, δt)        a run enters a lane (the lockstep sweep)
+//   static constexpr bool kRotation                     whether it keeps the buffers D and X
+//   static constexpr DeformationKind kKind              its kind in the list (deformation_kinds.h)
 
 #include "core/numbers.h"
 #include "core/stop_cause.h"

@@ -15,8 +15,7 @@
 #include "core/delayed_plant.h"
 #include "core/lockstep_batch.h"
 #include "core/plant_kinds.h"
-#include "core/rfpt_deformation.h"
-#include "core/rotation_deformation.h"
+#include "core/deformation_kinds.h"
 
 namespace fpi::lockstep {
 
@@ -175,10 +174,11 @@ class LaneKernel final : public Kernel {
 template <class N>
 std::unique_ptr<Kernel> makeKernel(const Scenario& shape, const FilterBasis& basis) {
   return withPlantKind(shape.plant.kind, PlantKinds{}, [&]<class Plant>() {
-    return withPlantKind(shape.model.kind, PlantKinds{}, [&]<class Model>() -> std::unique_ptr<Kernel> {
-      if (shape.controller.deformation == DeformationKind::Rfpt)
-        return std::make_unique<LaneKernel<N, Plant, Model, RfptDeformation>>(shape, basis);
-      return std::make_unique<LaneKernel<N, Plant, Model, RotationDeformation>>(shape, basis);
+    return withPlantKind(shape.model.kind, PlantKinds{}, [&]<class Model>() {
+      return withDeformation(shape.controller.deformation, DeformationKinds{},
+                             [&]<template <class> class Deformation>() -> std::unique_ptr<Kernel> {
+                               return std::make_unique<LaneKernel<N, Plant, Model, Deformation>>(shape, basis);
+                             });
     });
   });
 }

@@ -19,6 +19,7 @@ class RfptDeformation {
 
  public:
   static constexpr bool kRotation = false;
+  static constexpr DeformationKind kKind = DeformationKind::Rfpt;
 
   RfptDeformation(int length, const ControllerParams& c, double /*cycleTime_s*/, bool /*keepDesired*/)
       : L_(length) {

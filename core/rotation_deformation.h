@@ -20,6 +20,7 @@ class RotationDeformation {
 
  public:
   static constexpr bool kRotation = true;
+  static constexpr DeformationKind kKind = DeformationKind::AbstractRotation;
 
   // `keepDesired`: non-adaptive cycles keep X = D because an event may switch the
   // adaptation on (otherwise they need no buffers at all).

@@ -61,6 +61,8 @@ class Engine;
 class Simulation {
  public:
   explicit Simulation(const Scenario& s);  // s must be valid (fpi::validate)
+  // A run of an engine made elsewhere (core/engine.h: a test's own deformation).
+  explicit Simulation(std::unique_ptr<detail::Engine> engine);
   ~Simulation();
   Simulation(Simulation&&) noexcept;
   Simulation& operator=(Simulation&&) noexcept;

@@ -18,6 +18,7 @@ add_executable(fpi_core_tests
   core/test_beyond.cpp
   core/test_conformance.cpp
   core/test_decimated_recording.cpp
+  core/test_deformation_kinds.cpp
   core/test_delayed_plant.cpp
   core/test_lockstep.cpp
   core/test_metrics.cpp
