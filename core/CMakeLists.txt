@@ -49,13 +49,17 @@ set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # lanes, for SSE2 (the x86-64 baseline), AVX2 and AVX-512 F/DQ/VL (chosen at run time
 # where the processor has them). No fused multiply-add in any (no contraction): each lane
 # computes the single run's operations.
-set_source_files_properties(lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
+# The kernels' functions and loops start on 64-byte boundaries: where they fell by chance,
+# choosing the deformation from a list (no change to the cycle) made the AVX2 kernel of
+# van der Pol 20 % slower (28.5 → 35 ns per run-cycle); aligned it is as fast either way.
+set(FPI_KERNEL_OPTIONS "-ffp-contract=off;-Wno-psabi;-falign-functions=64;-falign-loops=64")
+set_source_files_properties(lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "${FPI_KERNEL_OPTIONS}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(fpi_core PRIVATE lockstep_avx2.cpp lockstep_avx512.cpp)
-  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off;-Wno-psabi")
+  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${FPI_KERNEL_OPTIONS}")
   # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused.
   set_source_files_properties(lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-mavx512dq;-mavx512vl;-mfma;-ffp-contract=off;-Wno-psabi")
+    "-mavx512f;-mavx512dq;-mavx512vl;-mfma;${FPI_KERNEL_OPTIONS}")
   set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS FPI_LOCKSTEP_AVX2)
 endif()
 # Sanitizer builds (FPI_O0_OUTSIDE_THE_CYCLE): what reads and writes scenario files, presets,
