@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace fpi::lockstep {
 
@@ -45,6 +46,75 @@ inline LanePair<V> operator*(BasisPair p, LanePair<V> a) { return {p.e * a.e, p.
 template <class V>
 inline LanePair<V> operator*(V x, BasisPair p) { return {x * p.e, x * p.o}; }
 
+// What a pack does lane by lane, for a vector of the compiler and (below) for two of them.
+template <class V, class X>
+inline void setLane(V& v, int k, X x) { v[k] = x; }
+template <class M, class V>
+inline V selectLanes(M m, V a, V b) { return m ? a : b; }
+template <class M, class V>
+inline V clearSign(V x) { return (V)((M)x & 0x7fffffffffffffffLL); }
+template <class U, class M>
+inline U bitsOf(M m) { return (U)m; }
+template <class V, class U>
+inline V toDouble(U u) { return __builtin_convertvector(u, V); }
+
+// Two vectors of the compiler as one pack (SSE2: four lanes in two 128-bit registers; one
+// vector of 256 bits would be lowered through memory at every operation). Each operator is
+// the vectors' own, on each half.
+template <class E>
+struct Two {
+  E lo, hi;
+  static constexpr int kHalf = static_cast<int>(sizeof(E) / 8);
+  auto operator[](int k) const { return k < kHalf ? lo[k] : hi[k - kHalf]; }
+};
+#define FPI_TWO_BINARY(op)                                                                            \
+  template <class E>                                                                                  \
+  inline Two<E> operator op(Two<E> a, Two<E> b) { return {a.lo op b.lo, a.hi op b.hi}; }             \
+  template <class E, class X, class = std::enable_if_t<std::is_arithmetic_v<X>>>                      \
+  inline Two<E> operator op(Two<E> a, X x) { return {a.lo op x, a.hi op x}; }                       \
+  template <class E, class X, class = std::enable_if_t<std::is_arithmetic_v<X>>>                      \
+  inline Two<E> operator op(X x, Two<E> a) { return {x op a.lo, x op a.hi}; }                       \
+  template <class E, class X>                                                                         \
+  inline Two<E>& operator op##=(Two<E>& a, X b) { return a = a op b; }
+FPI_TWO_BINARY(+)
+FPI_TWO_BINARY(-)
+FPI_TWO_BINARY(*)
+FPI_TWO_BINARY(/)
+FPI_TWO_BINARY(&)
+FPI_TWO_BINARY(|)
+FPI_TWO_BINARY(^)
+FPI_TWO_BINARY(>>)
+#undef FPI_TWO_BINARY
+#define FPI_TWO_COMPARE(op)                                                                           \
+  template <class E>                                                                                  \
+  inline auto operator op(Two<E> a, Two<E> b) -> Two<decltype(a.lo op b.lo)> { return {a.lo op b.lo, a.hi op b.hi}; } \
+  template <class E>                                                                                  \
+  inline auto operator op(Two<E> a, double x) -> Two<decltype(a.lo op x)> { return {a.lo op x, a.hi op x}; }
+FPI_TWO_COMPARE(<)
+FPI_TWO_COMPARE(>)
+FPI_TWO_COMPARE(==)
+FPI_TWO_COMPARE(!=)
+#undef FPI_TWO_COMPARE
+template <class E>
+inline Two<E> operator-(Two<E> a) { return {-a.lo, -a.hi}; }
+template <class E>
+inline Two<E> operator~(Two<E> a) { return {~a.lo, ~a.hi}; }
+template <class E>
+inline auto operator!(Two<E> a) -> Two<decltype(!a.lo)> { return {!a.lo, !a.hi}; }
+template <class E, class X>
+inline void setLane(Two<E>& v, int k, X x) {
+  if (k < Two<E>::kHalf) v.lo[k] = x;
+  else v.hi[k - Two<E>::kHalf] = x;
+}
+template <class MH, class VH>
+inline Two<VH> selectLanes(Two<MH> m, Two<VH> a, Two<VH> b) { return {m.lo ? a.lo : b.lo, m.hi ? a.hi : b.hi}; }
+template <class M, class VH>
+inline Two<VH> clearSign(Two<VH> x) { return {clearSign<decltype(M{}.lo)>(x.lo), clearSign<decltype(M{}.lo)>(x.hi)}; }
+template <class U, class MH>
+inline U bitsOf(Two<MH> m) { return {bitsOf<decltype(U{}.lo)>(m.lo), bitsOf<decltype(U{}.lo)>(m.hi)}; }
+template <class V, class UH>
+inline V toDouble(Two<UH> u) { return {toDouble<decltype(V{}.lo)>(u.lo), toDouble<decltype(V{}.lo)>(u.hi)}; }
+
 template <class V, class M, class U, int Lanes, class Isa>
 struct LaneNumbers {
   using T = V;
@@ -55,10 +125,11 @@ struct LaneNumbers {
 
   static T splat(double x) {
     T t;
-    for (int k = 0; k < Lanes; ++k) t[k] = x;
+    for (int k = 0; k < Lanes; ++k) setLane(t, k, x);
     return t;
   }
-  static void set(T& t, int lane, double x) { t[lane] = x; }
+  static void set(T& t, int lane, double x) { setLane(t, lane, x); }
+  static void setBits(U& u, int lane, std::uint64_t x) { setLane(u, lane, x); }
   static double get(const T& t, int lane) { return t[lane]; }
   static Mask noLanes() { return splat(0.0) != 0.0; }
   static bool any(Mask m) {
@@ -71,30 +142,30 @@ struct LaneNumbers {
     for (int k = 0; k < Lanes; ++k) r &= m[k];
     return r != 0;
   }
-  static T select(Mask m, T a, T b) { return m ? a : b; }
+  static T select(Mask m, T a, T b) { return selectLanes(m, a, b); }
   static T sqrt(T x) {
-    for (int k = 0; k < Lanes; ++k) x[k] = __builtin_sqrt(x[k]);  // sqrtpd: exact, as sqrtsd
+    for (int k = 0; k < Lanes; ++k) setLane(x, k, __builtin_sqrt(x[k]));  // sqrtpd: exact, as sqrtsd
     return x;
   }
-  static T abs(T x) { return (T)((Mask)x & 0x7fffffffffffffffLL); }
+  static T abs(T x) { return clearSign<Mask>(x); }
   static T sin(T x) {
-    for (int k = 0; k < Lanes; ++k) x[k] = std::sin(x[k]);
+    for (int k = 0; k < Lanes; ++k) setLane(x, k, std::sin(x[k]));
     return x;
   }
   static T tanh(T x) {
-    for (int k = 0; k < Lanes; ++k) x[k] = std::tanh(x[k]);
+    for (int k = 0; k < Lanes; ++k) setLane(x, k, std::tanh(x[k]));
     return x;
   }
   static T atan2Where(Mask m, T s, T c, T otherwise) {
     for (int k = 0; k < Lanes; ++k)
-      if (m[k]) otherwise[k] = std::atan2(s[k], c[k]);
+      if (m[k]) setLane(otherwise, k, std::atan2(s[k], c[k]));
     return otherwise;
   }
   static void sinCosWhere(Mask m, T h, T& sinH, T& cosH) {
     for (int k = 0; k < Lanes; ++k)
       if (m[k]) {
-        sinH[k] = std::sin(h[k]);
-        cosH[k] = std::cos(h[k]);
+        setLane(sinH, k, std::sin(h[k]));
+        setLane(cosH, k, std::cos(h[k]));
       }
   }
   // a[0 … Lanes−1] as a pack.
@@ -109,12 +180,13 @@ struct LaneNumbers {
   // instructions (SSE2, AVX2): still faster than lane by lane.
   static T uniform(U& state, Mask active) {
     const U advanced = state + 0x9E3779B97F4A7C15ULL;
-    state = (advanced & (U)active) | (state & ~(U)active);
+    const U lanes = bitsOf<U>(active);
+    state = (advanced & lanes) | (state & ~lanes);
     U z = state;
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
     z = z ^ (z >> 31);
-    return __builtin_convertvector(z >> 11, T) * 0x1.0p-53;
+    return toDouble<T>(z >> 11) * 0x1.0p-53;
   }
   static Mask isZero(Index i) { return i == 0.0; }
   static Mask less(Index i, std::int64_t n) { return i < static_cast<double>(n); }

@@ -163,8 +163,7 @@ struct Runner::Impl {
   int lanes() const {
     switch (path) {
       case Path::Avx512: return 8;
-      case Path::Avx2: return 4;
-      default: return 2;
+      default: return 4;
     }
   }
 

@@ -25,8 +25,8 @@ bool avx2Available();
 bool avx512Available();
 // The kernel sweeps use: FPI_LOCKSTEP=off, sse2, avx2 or avx512 when set (each where the
 // processor has it, else the widest below it that it has), otherwise AVX-512 (8 lanes)
-// where the processor has it, else AVX2 (4 lanes), else SSE2 (2 lanes); off on processors
-// other than x86-64.
+// where the processor has it, else AVX2 (4 lanes), else SSE2 (4 lanes in two registers);
+// off on processors other than x86-64.
 Path chosenPath();
 const char* name(Path p);
 

@@ -44,7 +44,7 @@ class LaneKernel final : public Kernel {
     N::set(total_, lane, static_cast<double>(run.totalCycles));
     nextEvent[lane] = run.nextEvent;
     for (T* sum : {&count_, &sumE2_, &sumAbsE_, &maxAbsE_, &sumU2_, &maxAbsU_}) N::set(*sum, lane, 0.0);
-    rng_[lane] = s.seed;
+    N::setBits(rng_, lane, s.seed);
     nominalNext[lane] = kNominalBlock;  // filled at the first cycle
     steps[lane] = 0;
     status[lane] = kRunning;

@@ -1,4 +1,4 @@
-// The lockstep kernel for SSE2, the x86-64 baseline: two lanes in one 128-bit register
+// The lockstep kernel for SSE2, the x86-64 baseline: four lanes in two 128-bit registers
 // (core/CMakeLists.txt gives this file its instruction set).
 #include "core/lane_numbers.h"
 #include "core/lockstep_cycle.h"
@@ -6,13 +6,16 @@
 namespace fpi::lockstep {
 namespace {
 struct Sse2 {};
-typedef double V __attribute__((vector_size(16)));
-typedef long long M __attribute__((vector_size(16)));
-typedef unsigned long long U __attribute__((vector_size(16)));
+typedef double D2 __attribute__((vector_size(16)));
+using M2 = decltype(D2{} < D2{});  // the vectors' comparison (GCC: of long, Clang: of long long)
+typedef unsigned long long U2 __attribute__((vector_size(16)));
+using V = Two<D2>;
+using M = Two<M2>;
+using U = Two<U2>;
 }  // namespace
 
 std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis& basis) {
-  return makeKernel<LaneNumbers<V, M, U, 2, Sse2>>(shape, basis);
+  return makeKernel<LaneNumbers<V, M, U, 4, Sse2>>(shape, basis);
 }
 
 }  // namespace fpi::lockstep
