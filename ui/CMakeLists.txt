@@ -5,6 +5,7 @@ endif()
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
 add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h
+  figure_data.cpp figure_data.h figure_export.cpp figure_specs.cpp figure_specs.h figure_text.cpp figure_text.h
   run_text.cpp run_text.h
   sweep_figure.cpp sweep_figure.h tune_figure.cpp tune_figure.h plot_list.cpp plot_list.h)
 target_link_libraries(fpi_figures
@@ -42,6 +43,7 @@ endif()
 add_library(fpi_gui STATIC
   gui_main.cpp gui_main.h
   animation_dialog.cpp animation_dialog.h
+  animation_job.cpp animation_job.h
   background_job.h
   buffer_view.cpp buffer_view.h
   data_export.cpp data_export.h
@@ -56,14 +58,24 @@ add_library(fpi_gui STATIC
   live_plot.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
+  main_window_data_export.cpp
+  main_window_figure_export.cpp
+  main_window_files.cpp
+  main_window_settings.cpp
+  main_window_toolbar.cpp
   map_view.cpp map_view.h
   metrics_panel.cpp metrics_panel.h
   parameter_panel.cpp parameter_panel.h
   parameter_widgets.cpp parameter_widgets.h
   plot_panel.cpp plot_panel.h
+  plot_panel_cells.cpp
+  plot_panel_scale.cpp
   presentation.cpp presentation.h
+  preset_match.cpp preset_match.h
   run_strip.cpp run_strip.h
   tune_dialog.cpp tune_dialog.h
+  tune_names.cpp tune_names.h
+  tune_run.cpp
   run_worker.cpp run_worker.h
   screenshot.h
   undo.cpp undo.h

@@ -119,6 +119,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
       resetView(s.figure);
     });
     connect(plot, &QWidget::customContextMenuRequested, this, [this, &s](const QPoint& pos) { showContextMenu(s, pos); });
+    connect(plot, &QCustomPlot::afterLayout, this, [this, &s] { fitPens(s); });
   }
   relayout();
 }
@@ -173,6 +174,7 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
     s.shown.assign(labels.size(), 0);
     s.shownRows.assign(labels.size(), 0);
     s.extents.clear();
+    s.strokes.clear();
     s.nextUpdateAt_ms = 0;
     s.haveAuto = false;
     applyHidden(s);
@@ -239,6 +241,7 @@ void PlotPanel::update(PlotState& s, const std::vector<const RunRecord*>& runs, 
       setFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r]);
       s.shownRows[r] = generation;
       s.extents.clear();
+      s.strokes.clear();
     } else {
       if (rows == s.shown[r] && !final) continue;
       appendFigureData(*s.plot, s.figure, static_cast<int>(r), *runs[r], s.shown[r]);  // also the status
@@ -490,272 +493,6 @@ void PlotPanel::fitText(PlotState& s, QSize size) {
     }
     a->ticker()->setTickCount(count);
   }
-}
-
-// ---- cells, pages and scale ----------------------------------------------------------
-
-namespace {
-
-// A pen `scale` times as wide; a cosmetic pen (width 0, one pixel) counts as 1.
-QPen scaledPen(QPen pen, double scale) {
-  if (scale == 1.0) return pen;
-  pen.setWidthF((pen.widthF() > 0 ? pen.widthF() : 1.0) * scale);
-  return pen;
-}
-
-QFont scaledFont(QFont font, double scale) {
-  if (font.pointSizeF() > 0) font.setPointSizeF(font.pointSizeF() * scale);
-  else if (font.pixelSize() > 0) font.setPixelSize(static_cast<int>(std::lround(font.pixelSize() * scale)));
-  return font;
-}
-
-int scaled(int v, double scale) { return static_cast<int>(std::lround(v * scale)); }
-
-// Rows × columns of a page of `perScreen` plots, for a wide screen.
-QSize pageGrid(int perScreen) {
-  switch (perScreen) {
-    case 1: return {1, 1};
-    case 2: return {2, 1};
-    case 4: return {2, 2};
-    default: return {3, 2};
-  }
-}
-
-const char* const kBasePenProp = "fpiBasePenWidth";
-
-}  // namespace
-
-void PlotPanel::captureLook(PlotState& s) {
-  QCustomPlot& plot = *s.plot;
-  s.axes.clear();
-  for (QCPAxis* a : plot.axisRect()->axes())
-    s.axes.push_back({a->tickLabelFont(), a->labelFont(), a->basePen(), a->tickPen(), a->subTickPen(), a->grid()->pen(),
-                      a->grid()->zeroLinePen(), a->tickLengthIn(), a->tickLengthOut(), a->subTickLengthIn(),
-                      a->subTickLengthOut(), a->labelPadding(), a->tickLabelPadding(),
-                      a->ticker() ? a->ticker()->tickCount() : 5});
-  s.penWidths.clear();
-  for (int i = 0; i < plot.plottableCount(); ++i) s.penWidths.push_back(plot.plottable(i)->pen().widthF());
-}
-
-void PlotPanel::applyScale(PlotState& s) {
-  QCustomPlot& plot = *s.plot;
-  const double k = scale_;
-  const QList<QCPAxis*> axes = plot.axisRect()->axes();
-  for (qsizetype i = 0; i < axes.size() && i < static_cast<qsizetype>(s.axes.size()); ++i) {
-    QCPAxis* a = axes[i];
-    const PlotState::AxisLook& look = s.axes[static_cast<std::size_t>(i)];
-    a->setTickLabelFont(scaledFont(look.tickFont, k));
-    a->setLabelFont(scaledFont(look.labelFont, k));  // the value axis label is fitted after this
-    a->setBasePen(scaledPen(look.basePen, k));
-    a->setTickPen(scaledPen(look.tickPen, k));
-    a->setSubTickPen(scaledPen(look.subTickPen, k));
-    a->grid()->setPen(scaledPen(look.gridPen, k));
-    a->grid()->setZeroLinePen(scaledPen(look.zeroPen, k));
-    a->setTickLength(scaled(look.tickIn, k), scaled(look.tickOut, k));
-    a->setSubTickLength(scaled(look.subTickIn, k), scaled(look.subTickOut, k));
-    // Gaps grow less than the text: the data keep the room (√k).
-    a->setLabelPadding(scaled(look.labelPadding, std::sqrt(k)));
-    a->setTickLabelPadding(scaled(look.tickLabelPadding, std::sqrt(k)));
-  }
-  for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
-    QCPAbstractPlottable* p = plot.plottable(i);
-    QPen pen = p->pen();
-    pen.setWidthF(s.penWidths[static_cast<std::size_t>(i)] * k);
-    p->setPen(pen);
-  }
-  scaleItems(s);
-}
-
-// The marks of events and divergences (lines; their notes take the legend's font, which
-// is scaled already).
-void PlotPanel::scaleItems(PlotState& s) {
-  QCustomPlot& plot = *s.plot;
-  for (int i = 0; i < plot.itemCount(); ++i) {
-    auto* line = qobject_cast<QCPItemStraightLine*>(plot.item(i));
-    if (!line) continue;
-    if (!line->property(kBasePenProp).isValid()) line->setProperty(kBasePenProp, line->pen().widthF());
-    QPen pen = line->pen();
-    pen.setWidthF(line->property(kBasePenProp).toDouble() * scale_);
-    line->setPen(pen);
-  }
-}
-
-void PlotPanel::setScale(double scale) {
-  if (!(scale > 0)) return;
-  scale_ = scale;
-  for (PlotState& s : plots_) {
-    applyScale(s);
-    fitText(s);
-    s.plot->replot(QCustomPlot::rpQueuedReplot);
-  }
-  for (const Cell& c : cells_)
-    if (c.setScale) c.setScale(scale_);
-  if (perScreen_ == kAutoPerScreen) decideAuto();
-}
-
-QStringList PlotPanel::cellNames() const {
-  QStringList names;
-  for (const Cell& c : cells_) names << c.name;
-  return names;
-}
-
-QString PlotPanel::cellTitle(const QString& name) const {
-  for (const Cell& c : cells_)
-    if (c.name == name) return c.title;
-  return {};
-}
-
-QWidget* PlotPanel::cell(const QString& name) const {
-  for (const Cell& c : cells_)
-    if (c.name == name) return c.widget;
-  return nullptr;
-}
-
-void PlotPanel::addCell(const QString& name, const QString& title, QWidget* widget, std::function<void(double)> setScale,
-                        bool presentationOnly) {
-  widget->setParent(grid_);
-  if (setScale) setScale(scale_);
-  cells_.push_back({name, title, widget, std::move(setScale), presentationOnly});
-  relayout();
-}
-
-void PlotPanel::arrange(const QStringList& names, int perScreen, int page, bool presentation) {
-  chosen_ = names;
-  perScreen_ = perScreen;
-  page_ = page;
-  presentation_ = presentation;
-  if (perScreen_ == kAutoPerScreen) decideAuto();
-  else shownPerScreen_ = perScreen_;
-  relayout();
-}
-
-namespace {
-
-// The grids Auto tries for a page of n cells, as columns × rows: every row used.
-std::vector<QSize> gridsFor(int n) {
-  std::vector<QSize> grids;
-  for (int rows = 1; rows <= std::min(n, 3); ++rows) {
-    const int columns = (n + rows - 1) / rows;
-    if (columns <= 3 && (rows - 1) * columns < n) grids.emplace_back(columns, rows);
-  }
-  return grids;
-}
-
-}  // namespace
-
-// The smallest data area of the figures chosen, each laid out at the size of a cell of
-// that grid on the panel's current size (the layout of a plot is computed, not drawn).
-QSize PlotPanel::smallestDataArea(int rows, int columns) {
-  const int spacing = 4;
-  const QSize room = grid_->size();
-  const QSize cell((room.width() - (columns - 1) * spacing) / std::max(1, columns),
-                   (room.height() - (rows - 1) * spacing) / std::max(1, rows));
-  QSize smallest(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
-  for (PlotState& s : plots_) {
-    const QString name = QString::fromUtf8(figureName(s.figure).data());
-    if (!chosen_.isEmpty() && !chosen_.contains(name)) continue;
-    fitText(s, cell);
-    const QSize area = s.plot->axisRect()->rect().size();
-    smallest = smallest.boundedTo(area);
-  }
-  for (PlotState& s : plots_) fitText(s);  // back to the plot's own size
-  return smallest.width() == QWIDGETSIZE_MAX ? cell : smallest;
-}
-
-// The largest count to a page (6, 4, 2, 1) that some grid gives every figure a data area
-// of at least the minimum; `grid` gets the grid with the most room to spare.
-int PlotPanel::autoChoice(QSize* grid) {
-  int chosen = 0;
-  for (const Cell& c : cells_)
-    if ((presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name))) ++chosen;
-  chosen = std::max(chosen, 1);
-  const QSize need = kAutoMinDataSize * scale_;
-  if (grid_->width() < 10 || grid_->height() < 10) {  // not laid out yet: as many as chosen, two to a row
-    *grid = QSize(std::min(chosen, 2), (std::min(chosen, 6) + 1) / 2);
-    return std::min(chosen, 6);
-  }
-  int tried = 0;
-  for (int n : {6, 4, 2, 1}) {
-    const int onPage = std::min(n, chosen);
-    if (onPage == tried) continue;  // the same page as the larger count
-    tried = onPage;
-    double bestSpare = -1;
-    for (const QSize& g : gridsFor(onPage)) {
-      const QSize area = smallestDataArea(g.height(), g.width());
-      const double spare = std::min(area.width() / double(need.width()), area.height() / double(need.height()));
-      if (spare >= 1.0 && spare > bestSpare) bestSpare = spare, *grid = g;
-    }
-    if (bestSpare >= 1.0) return onPage;
-    if (n == 1) {
-      *grid = QSize(1, 1);
-      return 1;
-    }
-  }
-  *grid = QSize(1, 1);
-  return 1;
-}
-
-void PlotPanel::decideAuto() {
-  QSize grid;
-  const int n = autoChoice(&grid);
-  if (n == shownPerScreen_ && grid == autoGrid_) return;
-  // The first plot of the page shown stays on screen.
-  page_ = shownPerScreen_ > 0 ? page_ * shownPerScreen_ / std::max(1, n) : 0;
-  shownPerScreen_ = n;
-  autoGrid_ = grid;
-  relayout();
-  emit arrangementChanged();
-}
-
-// The cells arrange() chose, in the panel's order.
-QStringList PlotPanel::shownCells() const {
-  QStringList shown;
-  for (const Cell& c : cells_)
-    if (c.widget->isVisibleTo(const_cast<PlotPanel*>(this))) shown << c.name;
-  return shown;
-}
-
-int PlotPanel::pageCount() const {
-  int chosen = 0;
-  for (const Cell& c : cells_)
-    chosen += (presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name)) ? 1 : 0;
-  return std::max(1, (chosen + shownPerScreen_ - 1) / std::max(1, shownPerScreen_));
-}
-
-void PlotPanel::relayout() {
-  std::vector<const Cell*> chosen;
-  for (const Cell& c : cells_)
-    if ((presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name))) chosen.push_back(&c);
-  const int perPage = std::max(1, shownPerScreen_);
-  page_ = std::clamp(page_, 0, pageCount() - 1);
-  const QSize shape = perScreen_ == kAutoPerScreen ? autoGrid_ : pageGrid(perPage);
-  const int columns = shape.width(), rows = shape.height();
-  const std::size_t first = static_cast<std::size_t>(page_ * perPage);
-  std::vector<const Cell*> shown(
-      chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first, chosen.size())),
-      chosen.begin() + static_cast<std::ptrdiff_t>(std::min(first + static_cast<std::size_t>(perPage), chosen.size())));
-  const bool paged = chosen.size() > static_cast<std::size_t>(perPage);
-  for (const Cell& c : cells_)
-    if (std::find(shown.begin(), shown.end(), &c) == shown.end()) c.widget->hide();
-  delete grid_->layout();  // the widgets stay, children of the grid
-  for (QWidget* f : fillers_) delete f;
-  fillers_.clear();
-  auto* grid = new QGridLayout(grid_);
-  grid->setContentsMargins(0, 0, 0, 0);
-  grid->setSpacing(4);
-  for (int i = 0; i < rows * columns; ++i) {
-    const int r = i / columns, c = i % columns;
-    if (i < static_cast<int>(shown.size())) {
-      grid->addWidget(shown[static_cast<std::size_t>(i)]->widget, r, c);
-      shown[static_cast<std::size_t>(i)]->widget->show();
-    } else if (paged) {  // the last page keeps the size of the plots
-      auto* filler = new QWidget(grid_);
-      fillers_.push_back(filler);
-      grid->addWidget(filler, r, c);
-    }
-  }
-  for (int r = 0; r < rows; ++r) grid->setRowStretch(r, 1);
-  for (int c = 0; c < columns; ++c) grid->setColumnStretch(c, 1);
 }
 
 // A curve shows when neither its channel (the legend) nor its run (the strip) is hidden;

@@ -144,6 +144,7 @@ class PlotPanel : public QWidget {
     };
     std::vector<AxisLook> axes;
     std::vector<double> penWidths;  // per plottable
+    std::vector<DrawnLength> strokes;  // per plottable: how long it is drawn (fitPens)
   };
   struct Cell {
     QString name, title;
@@ -165,6 +166,7 @@ class PlotPanel : public QWidget {
   int autoChoice(QSize* grid);
   void captureLook(PlotState& s);
   void applyScale(PlotState& s);
+  void fitPens(PlotState& s);
   void scaleItems(PlotState& s);
   void relayout();
   void applyRunVisibility();
