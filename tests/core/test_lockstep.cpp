@@ -74,6 +74,7 @@ void expectLockstepEqualsSingle(lockstep::Path path, const SweepPlan& plan) {
 std::vector<lockstep::Path> paths() {
   std::vector<lockstep::Path> p{lockstep::Path::Sse2};
   if (lockstep::avx2Available()) p.push_back(lockstep::Path::Avx2);
+  if (lockstep::avx512Available()) p.push_back(lockstep::Path::Avx512);
   return p;
 }
 
@@ -147,10 +148,14 @@ TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
     ASSERT_EQ(lockstep::chosenPath(), lockstep::Path::Off);
     off = sweepCsv(plan, runSweep(plan, 2, {}));
   }
-  for (const char* name : {"sse2", "avx2"}) {
+  for (const char* name : {"sse2", "avx2", "avx512"}) {
     ForcedPath p(name);
     if (std::string(name) == "avx2" && !lockstep::avx2Available()) {
       EXPECT_EQ(lockstep::chosenPath(), lockstep::Path::Sse2);
+      continue;
+    }
+    if (std::string(name) == "avx512" && !lockstep::avx512Available()) {
+      EXPECT_NE(lockstep::chosenPath(), lockstep::Path::Avx512);
       continue;
     }
     EXPECT_STREQ(lockstep::name(lockstep::chosenPath()), name);
@@ -158,17 +163,69 @@ TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
   }
 }
 
-// Runs the kernel does not cover (another kind, RFPT, events, disturbances) run singly
-// in the same sweep as the ones it does.
+// Every plant and model kind, both deformations (and both sigmoids of RFPT), disturbances
+// of each kind: every row equals the single run's on each kernel.
+TEST(Lockstep, EveryKindDeformationAndDisturbanceEqualsTheSingleRun) {
+  Scenario base = shortScenario();
+  base.noiseAmplitude = 0.01;
+  const std::vector<SweepAxis> axes{parseSweepAxis("plant.kind=van-der-pol,duffing,pendulum,mass-spring-damper"),
+                                    parseSweepAxis("buffer_length=4,7"), parseSweepAxis("seed=1:3:1")};
+  for (int variant = 0; variant < 8; ++variant) {
+    Scenario s = base;
+    s.model.kind = variant % 4;
+    resetToKind(s.model, s.model.kind, true);
+    if (variant >= 4) {
+      s.controller.deformation = DeformationKind::Rfpt;
+      s.controller.rfpt.K = 1e5;
+      if (variant >= 6) s.controller.rfpt.sigmoid = Sigmoid::Algebraic;
+    }
+    if (variant % 2 == 1) {
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Step, 0.05, 3.0});
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Pulse, 0.1, 20.0, 0.01});
+      s.disturbance.push_back(Disturbance{DisturbanceKind::Sine, 0.02, 2.0, 0.0, 30.0, 0.3});
+    }
+    const SweepPlan plan = planSweep(s, axes);
+    for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+  }
+}
+
+// Events in lockstep, each lane its own schedule: runs of different δt meet their events at
+// different cycles, the events of one cycle apply in the order of the list, and a run
+// whose event is at t = 0 has it before its first cycle.
+TEST(Lockstep, EventsEqualTheSingleRun) {
+  Scenario s = shortScenario();
+  s.noiseAmplitude = 0.01;
+  s.events.push_back(Event{0.1, {Assignment{"plant.m", 2.5}, Assignment{"controller.lambda_a", 0.4}}});
+  s.events.push_back(Event{0.05, {Assignment{"noise_amplitude", 0.03}, Assignment{"model.k", 120.0}}});
+  s.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.6}, Assignment{"controller.R", 2e4}}});
+  s.events.push_back(Event{0.0, {Assignment{"controller.Lambda_per_s", 3.0}}});
+  const SweepPlan plan = planSweep(s, {parseSweepAxis("cycle_time_s=0.001,0.0007,0.0013"), parseSweepAxis("buffer_length=4,6"),
+                                      parseSweepAxis("seed=1:3:1")});
+  ASSERT_TRUE(lockstep::eligible(plan.scenario(0)));
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);
+  Scenario rfpt = s;
+  rfpt.controller.deformation = DeformationKind::Rfpt;
+  rfpt.events.push_back(Event{0.12, {Assignment{"controller.rfpt.K", 2e5}, Assignment{"controller.rfpt.B", -0.5}}});
+  const SweepPlan rfptPlan = planSweep(rfpt, {parseSweepAxis("seed=1:5:1")});
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, rfptPlan);
+}
+
+// Runs with an event that switches the adaptation run singly in the same sweep as the
+// ones in lockstep.
 TEST(Lockstep, RunsOutsideTheKernelRunSinglyInTheSameSweep) {
   Scenario rfpt = shortScenario();
   rfpt.controller.deformation = DeformationKind::Rfpt;
-  EXPECT_FALSE(lockstep::eligible(rfpt));
+  EXPECT_TRUE(lockstep::eligible(rfpt));
   Scenario event = shortScenario();
   event.events.push_back(Event{0.1, {Assignment{"controller.lambda_a", 0.5}}});
-  EXPECT_FALSE(lockstep::eligible(event));
+  EXPECT_TRUE(lockstep::eligible(event));
+  Scenario switching = shortScenario();
+  switching.controller.adaptive = false;
+  switching.events.push_back(Event{0.1, {Assignment{"controller.adaptive", true}}});
+  EXPECT_FALSE(lockstep::eligible(switching));
   EXPECT_TRUE(lockstep::eligible(shortScenario()));
-  const SweepPlan plan = planSweep(shortScenario(), {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
+  const SweepPlan plan =
+      planSweep(switching, {parseSweepAxis("plant.kind=van-der-pol,duffing"), parseSweepAxis("seed=1:5:1")});
   const SweepResult r = runSweep(plan, 2, {});
   ASSERT_EQ(r.completed, plan.size());
   for (std::size_t c = 0; c < plan.size(); ++c)
