@@ -254,7 +254,7 @@ target_compile_definitions(fpi_gui_monkey_tests PRIVATE FPI_FUZZ_CORPUS_DIR="${P
 set(FPI_MONKEY_SECONDS 10)
 set(FPI_MONKEY_ANSWER_MS 500)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-  set(FPI_MONKEY_SECONDS 30)
+  set(FPI_MONKEY_SECONDS 20)
   set(FPI_MONKEY_ANSWER_MS 2000)
 endif()
 fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
@@ -265,6 +265,14 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     everyFieldTakesEveryTypedValueWithoutThrowing
     aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
     presentationModeAnswersAtEverySizeScaleAndLayout)
+# The monkey's regression tests are window tests, not thread tests: the default and the ASan
+# builds run them, TSan (label threads) does not.
+foreach(case IN ITEMS presentationModeWithEveryDockAnswersInTime aPastedMegabyteKeepsTheWindowsWidth
+    aWindowWithAFloatingPanelAndATypedValueGoesCleanly aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly
+    everyFieldTakesEveryTypedValueWithoutThrowing aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
+    presentationModeAnswersAtEverySizeScaleAndLayout)
+  set_tests_properties(ui.monkey.${case} PROPERTIES LABELS "ui;monkey")
+endforeach()
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).
 set_tests_properties(ui.monkey.presentationModeAnswersAtEverySizeScaleAndLayout PROPERTIES

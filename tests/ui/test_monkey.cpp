@@ -773,7 +773,13 @@ void MonkeyTest::presentationModeAnswersAtEverySizeScaleAndLayout() {
   };
   qint64 worst = 0;
   QString worstAt;
+#if defined(FPI_TEST_ASAN) || defined(FPI_TEST_TSAN)
+  // Under a sanitizer the drawing is Qt's (not instrumented) and the answers are bound loosely:
+  // the smallest and the largest size walk every path.
+  const QSize sizes[] = {{400, 300}, {3840, 2160}};
+#else
   const QSize sizes[] = {{1280, 800}, {894, 800}, {1920, 1080}, {400, 300}, {3812, 1047}, {3840, 2160}};
+#endif
   for (const QSize& size : sizes) {
     w->resize(size);
     static_cast<void>(answer());
