@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDialog>
+#include <QPointer>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -129,7 +130,12 @@ void EventsEditor::refresh() {
 }
 
 bool EventsEditor::editInDialog(Event& e) {
-  QDialog dialog(this);
+  // On the heap, a child of the editor: the dialog's event loop may delete the editor (a
+  // panel rebuilt meanwhile goes with deleteLater), and the editor then deletes the dialog;
+  // a dialog on the stack would be deleted twice (found by the monkey test, seed 51).
+  QPointer<EventsEditor> self(this);
+  auto* owned = new QDialog(this);
+  QDialog& dialog = *owned;
   dialog.setWindowTitle(tr("Event"));
   auto* form = new QFormLayout(&dialog);
   auto* time = new QLineEdit(utf8(formatNumber(e.t_s)), &dialog);
@@ -207,7 +213,10 @@ bool EventsEditor::editInDialog(Event& e) {
     }
   });
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  if (dialog.exec() != QDialog::Accepted) return false;
+  const int answer = dialog.exec();
+  if (!self) return false;  // the editor went while the dialog was open, and the dialog with it
+  delete owned;
+  if (answer != QDialog::Accepted) return false;
   e = result;
   return true;
 }

@@ -622,6 +622,7 @@ class MonkeyTest : public QObject {
   void presentationModeAnswersAtEverySizeScaleAndLayout();
   void everyFieldTakesEveryTypedValueWithoutThrowing();
   void aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow();
+  void anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly();
   void aPastedMegabyteKeepsTheWindowsWidth();
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
   void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
@@ -912,6 +913,33 @@ void MonkeyTest::aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow()
   fresh->close();
   QTest::qWait(10);
   setLanguage(QStringLiteral("en"));
+}
+
+// Found by the monkey (seed 51): the event editor's dialog ran its own event loop, the
+// parameter panel was rebuilt meanwhile (another kind of plant) and went with deleteLater,
+// which that loop carried out; the editor deleted its dialog, which lived on the stack of
+// editInDialog and was deleted again there (free(): invalid pointer).
+void MonkeyTest::anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly() {
+  auto w = fpi::test::makeWindow();
+  QVERIFY(w->setScenario(presetScenario("beyond-mass-jump")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  auto* add = w->findChild<QToolButton*>(QStringLiteral("addEvent"));
+  QVERIFY(add && add->isVisible());
+  QPointer<QWidget> editor = add->parentWidget();
+  bool rebuilt = false;
+  QTimer::singleShot(50, w.get(), [&] {  // inside the dialog's event loop
+    QVERIFY(QApplication::activeModalWidget() != nullptr);
+    rebuilt = w->setScenario(presetScenario("beyond-duffing"));  // another plant kind: a new panel
+    QTimer::singleShot(100, [] {
+      if (QWidget* modal = QApplication::activeModalWidget()) modal->close();
+    });
+  });
+  add->click();  // returns when the dialog's loop ends
+  QVERIFY(rebuilt);
+  QTest::qWait(20);
+  QVERIFY(!editor);  // the old panel, and the editor in it, went
+  QVERIFY(w->findChild<QToolButton*>(QStringLiteral("addEvent")) == nullptr ||
+          w->findChild<QToolButton*>(QStringLiteral("addEvent")) != add);
 }
 
 // Found by the monkey (seed 2): a megabyte pasted into a field of the stability map was
