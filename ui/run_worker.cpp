@@ -13,6 +13,16 @@ using Clock = std::chrono::steady_clock;
 // as-fast-as-possible mode: small enough to hand over often, large enough that the lock
 // costs nothing next to the simulation.
 constexpr std::int64_t kChunkCycles = 4096;
+// A cycle costs O(L), and a cancel (a new run, a close) waits for the chunk under way: the
+// chunk's work is bounded, not only its cycles. With L = 100 000, 4096 cycles took seconds
+// (20 s under ASan, the monkey's seed 1, whose window then closed that late).
+constexpr std::int64_t kChunkWork = kChunkCycles * 128;
+
+std::int64_t chunkCycles(const std::vector<Scenario>& variants) {
+  std::int64_t perCycle = 0;
+  for (const Scenario& s : variants) perCycle += s.bufferLength + 32;
+  return std::clamp<std::int64_t>(kChunkWork / std::max<std::int64_t>(perCycle, 1), 1, kChunkCycles);
+}
 // Longest single sleep of a throttled run, so that a speed change is felt at once.
 constexpr auto kMaxSleep = std::chrono::milliseconds(20);
 }  // namespace
@@ -188,6 +198,7 @@ void RunWorker::compute(const Request& request) {
   sims.reserve(count);
   for (const Scenario& s : request.variants) sims.emplace_back(s);
   const double dt = request.variants[0].cycleTime_s;
+  const std::int64_t chunkLength = chunkCycles(request.variants);
 
   std::vector<std::vector<Sample>> chunk(count);
   std::vector<std::optional<RunOutcome>> endedNow(count);
@@ -247,7 +258,7 @@ void RunWorker::compute(const Request& request) {
       refCycles = cycles;
     }
 
-    std::int64_t budget = kChunkCycles;
+    std::int64_t budget = chunkLength;
     if (const double speed = speed_.load(); speed > 0.0) {
       const double elapsed_s = std::chrono::duration<double>(Clock::now() - refWall).count();
       const auto allowed = refCycles + static_cast<std::int64_t>(std::floor(elapsed_s * speed / dt)) + 1;

@@ -22,12 +22,14 @@
 #include <malloc.h>
 
 #include <cstdio>
+#include <chrono>
 #include <ctime>
 #include <fstream>
 #include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <QAbstractButton>
@@ -66,6 +68,7 @@
 #include "ui/plot_panel.h"
 #include "ui/gui_main.h"
 #include "ui/presentation.h"
+#include "ui/run_worker.h"
 #include "ui/undo.h"
 
 using namespace fpi;
@@ -419,9 +422,9 @@ class Monkey {
     if (w->presentation()->isOn()) w->presentation()->setOn(false);
     w->setSpeed(0.0);
     w->setPaused(false);
-    if (w->scenario().duration_s > 5.0 || !w->isRunShown()) {  // a short run the window keeps whole
+    if (w->scenario().duration_s > 5.0 || costly(w->scenario()) || !w->isRunShown()) {  // a short run the window keeps whole
       Scenario s = w->scenario();
-      if (s.duration_s > 5.0) s = shortened(s);
+      if (s.duration_s > 5.0 || costly(s)) s = shortened(s);
       if (!w->setScenario(s, QStringLiteral("the monkey's last scenario"))) return QStringLiteral("the last scenario was refused");
     }
     if (!fpi::test::waitForFinishedRun(*w, 0, 120000)) return QStringLiteral("the last run did not finish");
@@ -532,8 +535,15 @@ class Monkey {
     return false;
   }
 
+  // A run whose cycles × L is large (L up to 100 000 can be typed in): under ASan 5 s of
+  // them take a minute, twice (in the window and headless).
+  static constexpr double kEndWork = 2e6;
+  static bool costly(const Scenario& s) {
+    return static_cast<double>(s.cycleCount()) * (s.bufferLength + 32) > kEndWork;
+  }
   static Scenario shortened(Scenario s) {
     s.duration_s = std::min(s.duration_s, 1.0);
+    if (costly(s)) s.duration_s = std::max(20.0, kEndWork / (s.bufferLength + 32)) * s.cycleTime_s;
     s.metricsFrom_s = std::min(s.metricsFrom_s, 0.5 * s.duration_s);
     return s;
   }
@@ -626,6 +636,7 @@ class MonkeyTest : public QObject {
   void aPastedMegabyteKeepsTheWindowsWidth();
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
   void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
+  void aRunOfTheLongestBufferHandsOverAfterAFewCycles();
 
  private:
   QTemporaryDir settingsDir_;
@@ -1020,6 +1031,29 @@ void MonkeyTest::aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly() {
   w.reset();
   QVERIFY(!alive);
   QTest::qWait(10);
+}
+
+// Found by the monkey (seed 1, under ASan + UBSan): the largest buffer length typed in
+// (L = 100 000), then a close, which waited 23 s for the worker's chunk of 4096 cycles to
+// end. A chunk's work is now bounded: its rows are handed over after a few cycles, and a
+// cancel or a close is answered as soon. (Without the fix the first hand-over holds 4096 rows.)
+void MonkeyTest::aRunOfTheLongestBufferHandsOverAfterAFewCycles() {
+  Scenario s = presetScenario("paper-L5-adaptive");
+  s.bufferLength = kMaxBufferLength;
+  RunWorker worker;
+  const std::uint64_t generation = worker.start({s}, 0.0);
+  std::size_t first = 0;
+  QElapsedTimer clock;
+  clock.start();
+  while (first == 0 && clock.elapsed() < 120000) {
+    const RunBatch batch = worker.take();
+    if (batch.generation == generation && !batch.rows.empty()) first = batch.rows[0].size();
+    if (first == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  worker.cancel();
+  std::printf("the first hand-over of a run with L = %d: %zu rows\n", s.bufferLength, first);
+  QVERIFY(first > 0);
+  QVERIFY2(first < 4096, qPrintable(QStringLiteral("%1 rows in the first hand-over").arg(first)));
 }
 
 QTEST_MAIN(MonkeyTest)
