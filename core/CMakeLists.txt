@@ -58,13 +58,26 @@ set_target_properties(fpi_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # van der Pol 20 % slower (28.5 → 35 ns per run-cycle); aligned it is as fast either way.
 set(FPI_KERNEL_OPTIONS "-ffp-contract=off;-Wno-psabi;-falign-functions=64;-falign-loops=64")
 set_source_files_properties(lockstep_sse2.cpp PROPERTIES COMPILE_OPTIONS "${FPI_KERNEL_OPTIONS}")
+# FPI_LOCKSTEP_KERNELS: the wider kernels built beside SSE2. Each is the same template on
+# another pack, and each takes 40-50 s to compile under a sanitizer: the ASan preset builds
+# AVX-512 only (eight lanes, every lane index), the TSan preset none (its tests are about
+# threads, not lanes); the default build has all three and checks each one's bits.
+set(FPI_LOCKSTEP_KERNELS "avx2;avx512" CACHE STRING "Lockstep kernels built beside SSE2 (avx2, avx512; x86-64)")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(fpi_core PRIVATE lockstep_avx2.cpp lockstep_avx512.cpp)
-  set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${FPI_KERNEL_OPTIONS}")
-  # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused.
-  set_source_files_properties(lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
-    "-mavx512f;-mavx512dq;-mavx512vl;-mfma;${FPI_KERNEL_OPTIONS}")
-  set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS FPI_LOCKSTEP_AVX2)
+  set(kernel_definitions "")
+  if("avx2" IN_LIST FPI_LOCKSTEP_KERNELS)
+    target_sources(fpi_core PRIVATE lockstep_avx2.cpp)
+    set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${FPI_KERNEL_OPTIONS}")
+    list(APPEND kernel_definitions FPI_LOCKSTEP_AVX2)
+  endif()
+  if("avx512" IN_LIST FPI_LOCKSTEP_KERNELS)
+    target_sources(fpi_core PRIVATE lockstep_avx512.cpp)
+    # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused.
+    set_source_files_properties(lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
+      "-mavx512f;-mavx512dq;-mavx512vl;-mfma;${FPI_KERNEL_OPTIONS}")
+    list(APPEND kernel_definitions FPI_LOCKSTEP_AVX512)
+  endif()
+  set_source_files_properties(lockstep.cpp PROPERTIES COMPILE_DEFINITIONS "${kernel_definitions}")
 endif()
 # Sanitizer builds (FPI_O0_OUTSIDE_THE_CYCLE): what reads and writes scenario files, presets,
 # metrics and sweep parts compiles at -O0; the cycle (simulation, filter, rotation, plants,

@@ -36,7 +36,7 @@ bool avx2Available() {
 }
 
 bool avx512Available() {
-#if defined(__x86_64__) && defined(FPI_LOCKSTEP_AVX2)
+#if defined(__x86_64__) && defined(FPI_LOCKSTEP_AVX512)
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
 #else
   return false;
@@ -184,8 +184,10 @@ struct Runner::Impl {
     filter.emplace(s.bufferLength);
     const FilterBasis basis = filter->basis();
     switch (path) {
-#if defined(FPI_LOCKSTEP_AVX2)
+#if defined(FPI_LOCKSTEP_AVX512)
       case Path::Avx512: kernel = makeAvx512Kernel(s, basis); break;
+#endif
+#if defined(FPI_LOCKSTEP_AVX2)
       case Path::Avx2: kernel = makeAvx2Kernel(s, basis); break;
 #endif
       default: kernel = makeSse2Kernel(s, basis); break;

@@ -97,7 +97,13 @@ void ScreenshotTest::takeAndCheck(const Scenario& s, const std::vector<Controlle
 }
 
 void ScreenshotTest::fiftyScreenshotsInARowShowTheBufferViewsLastCycle() {
+#if defined(FPI_TEST_ASAN) || defined(FPI_TEST_TSAN)
+  // Under a sanitizer, 20 (a screenshot takes 0.5-0.8 s there): the sanitizer sees a race
+  // when it happens, the plain build's fifty look for a rare ordering.
+  takeAndCheck(shortPreset("paper-L5-adaptive", 0.3), {}, 20);
+#else
   takeAndCheck(shortPreset("paper-L5-adaptive", 0.3), {}, 50);
+#endif
 }
 
 void ScreenshotTest::twinScreenshotShowsTheBufferView() {

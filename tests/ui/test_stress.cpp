@@ -36,7 +36,13 @@ using namespace fpi::ui;
 
 namespace {
 
+// Under a sanitizer 400 (an operation takes 40-75 ms there, 9 in the plain build): the
+// monkey (test_monkey.cpp) walks every action under ASan + UBSan as well.
+#if defined(FPI_TEST_ASAN) || defined(FPI_TEST_TSAN)
+constexpr int kOperations = 400;
+#else
 constexpr int kOperations = 1000;
+#endif
 constexpr std::uint64_t kSeed = 20261214;
 // The sanitizers' allocators keep freed memory (shadow pages; ASan's quarantine of 256 MB)
 // and malloc_trim cannot return it: there only a gross leak is caught (LSan checks leaks
@@ -227,7 +233,7 @@ void StressTest::thousandRandomOperations() {
               kAllowedGrowth_kB);
   std::fflush(stdout);
   QCOMPARE(done, operations);
-  QVERIFY(runsStarted > 50);  // the operations did restart runs (~180 here)
+  QVERIFY(runsStarted > operations / 20);  // the operations did restart runs (~180 in 1000)
   QVERIFY(mapsDrawn > 0);
   QVERIFY(before_kB > 0 && after_kB > 0);
   QVERIFY2(after_kB - before_kB < kAllowedGrowth_kB,
