@@ -47,6 +47,7 @@ add_library(fpi_gui STATIC
   background_job.h
   buffer_view.cpp buffer_view.h
   data_export.cpp data_export.h
+  job_progress.cpp job_progress.h
   events_editor.cpp events_editor.h
   field_table.cpp field_table.h
   figure_export_dialog.cpp figure_export_dialog.h

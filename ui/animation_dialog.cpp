@@ -7,20 +7,18 @@
 #include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QEventLoop>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include "ui/animation_job.h"
+#include "ui/job_progress.h"
 #include "ui/run_text.h"
 
 namespace fpi::ui {
@@ -122,48 +120,22 @@ bool AnimationDialog::save() {
 
 AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<RunView>& runs,
                                              const AnimationSettings& s, const QString& path) {
-  // A dialog of its own rather than a QProgressDialog, whose setValue runs the event loop
-  // itself when the dialog is modal.
-  QDialog progress(parent);
-  progress.setObjectName(QStringLiteral("animationProgress"));
-  progress.setWindowTitle(QCoreApplication::translate("AnimationDialog", "Export animation"));
   // Modal to the whole application from the start: the event loop runs while the frames are
   // drawn, and neither the window nor the Export animation dialog (which stays open, and whose
   // Save would start a second export) may take input meanwhile.
-  progress.setWindowModality(Qt::ApplicationModal);
-  auto* layout = new QVBoxLayout(&progress);
-  layout->addWidget(new QLabel(QCoreApplication::translate("AnimationDialog", "Drawing the animation…"), &progress));
-  auto* bar = new QProgressBar(&progress);
-  bar->setRange(0, 1);
-  bar->setValue(0);
-  layout->addWidget(bar);
-  auto* buttons = new QDialogButtonBox(&progress);
-  QPushButton* stopButton = buttons->addButton(QCoreApplication::translate("AnimationDialog", "Stop"),
-                                               QDialogButtonBox::RejectRole);
-  stopButton->setObjectName(QStringLiteral("stop"));
-  layout->addWidget(buttons);
-
+  JobProgress progress(parent, QCoreApplication::translate("AnimationDialog", "Export animation"),
+                       QCoreApplication::translate("AnimationDialog", "Drawing the animation…"),
+                       QCoreApplication::translate("AnimationDialog", "Stop"), Qt::ApplicationModal);
+  progress.setObjectName(QStringLiteral("animationProgress"));
   AnimationOutcome outcome;
-  QEventLoop loop;
-  QTimer poll;  // the frames written, as the job counts them
-  poll.setInterval(50);
-  AnimationJob job;  // after the dialog and the loop: abandoned before they go
-  QObject::connect(buttons, &QDialogButtonBox::rejected, &job, &AnimationJob::stop);
-  QObject::connect(&progress, &QDialog::rejected, &job, &AnimationJob::stop);  // Escape, the close button
-  QObject::connect(&poll, &QTimer::timeout, bar, [&job, bar] {
-    bar->setMaximum(static_cast<int>(std::max<std::int64_t>(job.frameCount(), 1)));
-    bar->setValue(static_cast<int>(job.framesWritten()));
-  });
-  QObject::connect(&job, &AnimationJob::finished, &loop, [&](const AnimationOutcome& made) {
+  AnimationJob job;  // after the progress window: abandoned before it goes
+  QObject::connect(&progress, &JobProgress::stopRequested, &job, &AnimationJob::stop);
+  QObject::connect(&job, &AnimationJob::finished, &progress, [&](const AnimationOutcome& made) {
     outcome = made;
-    loop.quit();
+    progress.finish();
   });
   job.start(runs, s, path);
-  progress.show();
-  poll.start();
-  QApplication::setOverrideCursor(Qt::BusyCursor);
-  loop.exec();
-  QApplication::restoreOverrideCursor();
+  progress.wait([&job] { return std::pair<std::int64_t, std::int64_t>(job.framesWritten(), job.frameCount()); });
   return outcome;
 }
 

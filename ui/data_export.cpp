@@ -1,17 +1,15 @@
 #include "ui/data_export.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
-#include <QApplication>
 #include <QCoreApplication>
-#include <QEventLoop>
-#include <QProgressDialog>
-#include <QTimer>
 
 #include "core/simulation.h"
 #include "core/trajectory_csv.h"
 #include "ui/background_job.h"
+#include "ui/job_progress.h"
 
 namespace fpi::ui {
 
@@ -21,22 +19,12 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
   std::string error;
   bool stopped = false;  // Cancel came before the last file was committed
   // The window's texts (their translations are the main window's).
-  QProgressDialog progress(
-      QCoreApplication::translate("fpi::ui::MainWindow", "Computing the run again for its full trajectory…"),
-      QCoreApplication::translate("fpi::ui::MainWindow", "Cancel"), 0, 1000, parent);
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(300);
-  progress.setAutoReset(false);
-  progress.setAutoClose(false);
-  QEventLoop loop;
-  QTimer poll;  // the progress as the job counts it
-  poll.setInterval(50);
-  BackgroundJob job;  // after the dialog and the loop: stopped and joined before they go
-  QObject::connect(&poll, &QTimer::timeout, &progress, [&] {
-    if (progress.wasCanceled()) job.requestStop();  // also a cancel() that emitted nothing
-    else progress.setValue(static_cast<int>(1000.0 * job.fraction()));
-  });
-  QObject::connect(&progress, &QProgressDialog::canceled, &progress, [&] { job.requestStop(); });
+  JobProgress progress(parent, QCoreApplication::translate("fpi::ui::MainWindow", "Export data"),
+                       QCoreApplication::translate("fpi::ui::MainWindow", "Computing the run again for its full trajectory…"),
+                       QCoreApplication::translate("fpi::ui::MainWindow", "Cancel"), Qt::WindowModal);
+  progress.setObjectName(QStringLiteral("dataExportProgress"));
+  BackgroundJob job;  // after the progress window: stopped and joined before it goes
+  QObject::connect(&progress, &JobProgress::stopRequested, &progress, [&job] { job.requestStop(); });
   job.start(
       &progress,
       [&sides, &error, &stopped, total](std::stop_token stop, BackgroundJob::Progress& p) {
@@ -62,13 +50,9 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
           error = e.what();
         }
       },
-      [&loop] { loop.quit(); });
-  poll.start();
-  QApplication::setOverrideCursor(Qt::BusyCursor);
-  loop.exec();
-  QApplication::restoreOverrideCursor();
-  poll.stop();
-  progress.reset();
+      [&progress] { progress.finish(); });
+  // Shown only for an export that takes longer than 0.3 s.
+  progress.wait([&job] { return std::pair<std::int64_t, std::int64_t>(std::llround(1000.0 * job.fraction()), 1000); }, 300);
   if (stopped)
     return QCoreApplication::translate("fpi::ui::MainWindow", "the export was cancelled");
   return QString::fromStdString(error);

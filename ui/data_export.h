@@ -1,7 +1,7 @@
 #pragma once
 // The window's data export: a run whose rows the window decimated is computed again from its
 // scenario (runs are deterministic, so these are the rows it had) and streamed to its CSV
-// file, off the GUI thread, while a progress dialog with Cancel waits.
+// file, off the GUI thread, while a progress window with Cancel waits (ui/job_progress.h).
 
 #include <cstdint>
 #include <filesystem>
@@ -23,7 +23,7 @@ struct Recompute {
 };
 
 // Computes the sides on a background job and writes their CSV files (~1 s per 3 million
-// cycles, plus the formatting) while a window-modal progress dialog waits in its own event
+// cycles, plus the formatting) while a window-modal progress window waits in its own event
 // loop. Returns the error, empty when every file was written; Cancel leaves no file behind.
 QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides);
 

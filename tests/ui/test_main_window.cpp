@@ -16,7 +16,6 @@
 #include <QImage>
 #include <QLabel>
 #include <QProgressBar>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSet>
 #include <QSettings>
@@ -595,8 +594,8 @@ void MainWindowTest::longRunIsDecimatedKeepsPeaksAndExportsEveryRow() {
   // so. (The click comes with the dialog's first event, long before a million rows are done.)
   bool clicked = false;
   QTimer::singleShot(0, w.get(), [&] {
-    if (auto* progress = w->findChild<QProgressDialog*>())
-      if (auto* button = progress->findChild<QPushButton*>()) {
+    if (auto* progress = w->findChild<QDialog*>(QStringLiteral("dataExportProgress")))
+      if (auto* button = progress->findChild<QPushButton*>(QStringLiteral("stop"))) {
         button->click();
         clicked = true;
       }
