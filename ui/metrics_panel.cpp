@@ -62,13 +62,27 @@ bool hasRatio(int row) {
   return row >= 0 && row < static_cast<int>(kRatioRows) && ratioOperands(all)[static_cast<std::size_t>(row)].has_value();
 }
 
-// A value with four significant digits, or three in a narrow table (three or more variants).
+// "1.45e5" for "1.45e+05", "3.2e-6" for "3.2e-06": two characters fewer, which a narrow
+// column of three controllers needs (there "×1.45e+05" was elided to "×1.45e…").
+QString shortExponent(QString text) {
+  const qsizetype e = text.indexOf(QLatin1Char('e'));
+  if (e < 0 || e + 2 >= text.size()) return text;
+  const QChar sign = text[e + 1];
+  qsizetype digits = e + 2;
+  while (digits + 1 < text.size() && text[digits] == QLatin1Char('0')) ++digits;
+  return text.left(e + 1) + (sign == QLatin1Char('-') ? QStringLiteral("-") : QString()) + text.mid(digits);
+}
+
+// A value with four significant digits, or three in a narrow table (three or more variants,
+// whose exponents are written short).
 QString value(const std::optional<double>& v, int digits = 4) {
-  return v ? QString::number(*v, 'g', digits) : QStringLiteral("—");
+  if (!v) return QStringLiteral("—");
+  const QString text = QString::number(*v, 'g', digits);
+  return digits < 4 ? shortExponent(text) : text;
 }
 // A ratio under its value: "×0.123" (three digits say enough of a ratio).
 QString ratioLine(const std::optional<double>& r) {
-  return r ? QStringLiteral("×") + QString::number(*r, 'g', 3) : QStringLiteral("×—");
+  return r ? QStringLiteral("×") + shortExponent(QString::number(*r, 'g', 3)) : QStringLiteral("×—");
 }
 
 // `text` broken at spaces, and after the hyphen of a compound ("non-" over "adaptive"),

@@ -213,7 +213,8 @@ fpi_add_qt_test_cases(fpi_gui_lectern_tests ui.window.lectern 120
     legendsListChannelsAndTheStripNamesControllersOnce
     autoFitsTheWindowAgainOnResizeWithPages
     presentationAtTwiceTheScaleGivesEveryPlot300px
-    anExportOfThreeControllersKeepsItsTextInside)
+    anExportOfThreeControllersKeepsItsTextInside
+    theMetricsOfThreeControllersAreWrittenWhole)
 fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
     aSliderDragIsOneStepThatNamesTheChange
     aPresetLoadIsOneStepBackToTheWholeScenario

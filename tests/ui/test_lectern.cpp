@@ -10,6 +10,10 @@
 #include "gui_test_support.h"
 
 #include <QApplication>
+#include <QHeaderView>
+#include <QRegularExpression>
+#include <QStyle>
+#include <QTableWidget>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
@@ -21,6 +25,7 @@
 #include "core/presets.h"
 #include "ui/figures.h"
 #include "ui/language.h"
+#include "ui/metrics_panel.h"
 #include "ui/plot_panel.h"
 #include "ui/presentation.h"
 #include "ui/run_strip.h"
@@ -110,6 +115,8 @@ class LecternTest : public QObject {
   void presentationAtTwiceTheScaleGivesEveryPlot300px();
   void anExportOfThreeControllersKeepsItsTextInside_data();
   void anExportOfThreeControllersKeepsItsTextInside();
+  void theMetricsOfThreeControllersAreWrittenWhole_data();
+  void theMetricsOfThreeControllersAreWrittenWhole();
 
  private:
   QTemporaryDir settingsDir_;
@@ -331,6 +338,43 @@ void LecternTest::anExportOfThreeControllersKeepsItsTextInside() {
         status = t->text();
     for (const auto& v : views) QVERIFY2(status.contains(v.label + QStringLiteral(" — ")), qPrintable(status));
   }
+}
+
+void LecternTest::theMetricsOfThreeControllersAreWrittenWhole_data() {
+  QTest::addColumn<QString>("language");
+  QTest::newRow("en") << QStringLiteral("en");
+  QTest::newRow("hu") << QStringLiteral("hu");
+}
+
+// Seen at 1280 × 800: RFPT diverges in paper-L5-noise-adaptive, its metrics reach 1e15 and
+// its ratios 1e5, and the narrow columns of three controllers elided "×1.45e+05" to
+// "×1.45e…". Every line of every cell fits its column (the exponents are written short).
+void LecternTest::theMetricsOfThreeControllersAreWrittenWhole() {
+  QFETCH(QString, language);
+  QVERIFY(fpi::ui::setLanguage(language));
+  auto w = finishedWindow(3, QSize(1280, 800), "paper-L5-noise-adaptive");
+  QVERIFY(w);
+  QTableWidget* table = w->metricsPanel()->table();
+  QVERIFY(table->isVisible());
+  const int margin = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
+  int exponents = 0;
+  for (int r = 0; r < table->rowCount(); ++r)
+    for (int c = 0; c < table->columnCount(); ++c) {
+      const QTableWidgetItem* item = table->item(r, c);
+      if (!item) continue;
+      const QFontMetrics fm(item->font());
+      for (const QString& line : item->text().split(QLatin1Char('\n'))) {
+        exponents += line.contains(QLatin1Char('e')) && line.contains(QRegularExpression(QStringLiteral("\\de")));
+        QVERIFY2(fm.horizontalAdvance(line) <= table->columnWidth(c) - margin,
+                 qPrintable(QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
+                                .arg(r)
+                                .arg(c)
+                                .arg(line)
+                                .arg(fm.horizontalAdvance(line))
+                                .arg(table->columnWidth(c))));
+      }
+    }
+  QVERIFY2(exponents > 5, qPrintable(QStringLiteral("%1 values with an exponent").arg(exponents)));  // the case of the finding
 }
 
 QTEST_MAIN(LecternTest)

@@ -16,6 +16,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <qcustomplot.h>
@@ -328,10 +329,17 @@ void MapViewTest::twinMetricsShowTheirRatio() {
     const double expected = *(a.*fields[k]) / *(n.*fields[k]);
     QVERIFY(m->ratio(row).has_value());
     QCOMPARE(*m->ratio(row), expected);
-    // Three columns in a side dock: three significant digits.
-    QCOMPARE(m->text(row, 2), QString::number(expected, 'g', 3));
-    QCOMPARE(m->text(row, 0), QString::number(*(a.*fields[k]), 'g', 3));
-    QCOMPARE(m->text(row, 1), QString::number(*(n.*fields[k]), 'g', 3));
+    // Three columns in a side dock: three significant digits, the exponent without its +
+    // and leading zeros ("7.13e3", "2.5e-6").
+    const auto narrow = [](double v) {
+      QString t = QString::number(v, 'g', 3);
+      t.replace(QRegularExpression(QStringLiteral("e\\+0*(\\d)")), QStringLiteral("e\\1"));
+      t.replace(QRegularExpression(QStringLiteral("e-0*(\\d)")), QStringLiteral("e-\\1"));
+      return t;
+    };
+    QCOMPARE(m->text(row, 2), narrow(expected));
+    QCOMPARE(m->text(row, 0), narrow(*(a.*fields[k])));
+    QCOMPARE(m->text(row, 1), narrow(*(n.*fields[k])));
   }
   QCOMPARE(m->text(0, 2), QStringLiteral("—"));  // no ratio of a status
   QCOMPARE(m->text(9, 0), QStringLiteral("—"));  // diverged at: neither diverged
