@@ -12,7 +12,14 @@ namespace fpi::ui {
 
 class LivePlot final : public QCustomPlot {
  public:
-  using QCustomPlot::QCustomPlot;
+  // One paint buffer, not two: QCustomPlot gives its overlay layer a buffer of its own (to
+  // redraw it alone), which these plots never do; each resize reallocated and each redraw
+  // filled both, a cost that grows with the window: a resize to 3149 × 1774 took 233 ms of
+  // the GUI thread, 160-173 ms with one buffer; presentation mode at 3840 × 2160 at most
+  // 245 ms, now 189 ms.
+  explicit LivePlot(QWidget* parent = nullptr) : QCustomPlot(parent) {
+    if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
+  }
 
  protected:
   void resizeEvent(QResizeEvent*) override {
