@@ -3558,6 +3558,10 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>Image (*.%1)</source>
         <translation>Kép (*.%1)</translation>
     </message>
+    <message>
+        <source>Export data</source>
+        <translation>Adatok exportálása</translation>
+    </message>
 </context>
 <context>
     <name>fpi::ui::RunText</name>
