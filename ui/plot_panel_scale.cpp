@@ -89,11 +89,21 @@ void PlotPanel::fitPens(PlotState& s) {
   }
 }
 
-// The marks of events and divergences (lines; their notes take the legend's font, which
-// is scaled already).
+// The marks of events and divergences: their lines, and their notes at the legend's size
+// scaled. (The notes took the legend's font as it was fitted: where a plot lists nothing,
+// as the control force with three controllers, that font stayed unscaled and its note
+// read half as large as the others in presentation mode.)
 void PlotPanel::scaleItems(PlotState& s) {
   QCustomPlot& plot = *s.plot;
   for (int i = 0; i < plot.itemCount(); ++i) {
+    if (auto* note = qobject_cast<QCPItemText*>(plot.item(i))) {
+      QFont font = note->font();
+      if (font.pointSizeF() != s.legendPt * scale_) {
+        font.setPointSizeF(s.legendPt * scale_);
+        note->setFont(font);
+      }
+      continue;
+    }
     auto* line = qobject_cast<QCPItemStraightLine*>(plot.item(i));
     if (!line) continue;
     if (!line->property(kBasePenProp).isValid()) line->setProperty(kBasePenProp, line->pen().widthF());
