@@ -19,14 +19,24 @@ class LivePlot final : public QCustomPlot {
   // 245 ms, now 189 ms.
   explicit LivePlot(QWidget* parent = nullptr) : QCustomPlot(parent) {
     if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
+    connect(this, &QCustomPlot::afterReplot, this, [this] { resized_ = false; });
   }
+
+  // Whether a resize's redraw is still queued: a frame that brings new rows then leaves the
+  // drawing to it rather than drawing the plot twice in one pass of the event loop (at
+  // 3840 × 2160 each drawing of the plots costs 100-190 ms of the GUI thread).
+  bool redrawQueued() const { return resized_; }
 
  protected:
   void resizeEvent(QResizeEvent*) override {
     setViewport(rect());
     updateLayout();  // the axis rects have their new geometry at once; the drawing waits
+    resized_ = true;
     replot(rpQueuedReplot);
   }
+
+ private:
+  bool resized_ = false;
 };
 
 }  // namespace fpi::ui

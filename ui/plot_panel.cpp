@@ -214,7 +214,7 @@ bool PlotPanel::showRuns(const std::vector<const RunRecord*>& runs, bool final,
     QElapsedTimer cost;
     cost.start();
     update(s, runs, final, rowsGenerations);
-    if (!final) s.plot->replot(QCustomPlot::rpImmediateRefresh);
+    if (!final && !static_cast<LivePlot*>(s.plot)->redrawQueued()) s.plot->replot(QCustomPlot::rpImmediateRefresh);
     s.nextUpdateAt_ms = clock_.elapsed() + 2 * cost.elapsed();
     nextPlot_ = (i + 1) % plots_.size();
   }
