@@ -95,6 +95,17 @@ const qint64 kAnswer_ms = qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS") >
                               ? qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS")
                               : kDefaultAnswer_ms;
 
+// A click as QTest::mouseClick makes it, but the release goes only to a widget the press
+// left alive. A press may run an event loop (a tool button's menu pops up on press) in
+// which the window deletes the button; a user's release then goes to whatever is under
+// the pointer, QTest's to the deleted widget (found by seed 63: a crash in the test, in
+// QWidget::mapToGlobal of the release).
+void click(QWidget* widget, QPoint at = QPoint()) {
+  QPointer<QWidget> alive(widget);
+  QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, at);
+  if (alive) QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, at);
+}
+
 qint64 threadCpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
@@ -245,7 +256,7 @@ class Monkey {
       std::vector<QAbstractButton*> buttons;
       for (QAbstractButton* b : visible<QAbstractButton>(*w))
         if (b->isCheckable() == (a.name == "check")) buttons.push_back(b);
-      if (!buttons.empty()) QTest::mouseClick(buttons[below(buttons.size())], Qt::LeftButton);
+      if (!buttons.empty()) click(buttons[below(buttons.size())]);
     } else if (a.name == "undoStorm") {
       ParameterHistory* h = w->history();
       const int n = 1 + static_cast<int>(below(25));
@@ -303,7 +314,7 @@ class Monkey {
         const QPoint at(static_cast<int>(below(static_cast<std::size_t>(std::max(1, p->width())))),
                         static_cast<int>(below(static_cast<std::size_t>(std::max(1, p->height())))));
         switch (below(3)) {
-          case 0: QTest::mouseClick(p, Qt::LeftButton, Qt::NoModifier, at); break;
+          case 0: click(p, at); break;
           case 1: QTest::mouseDClick(p, Qt::LeftButton, Qt::NoModifier, at); break;
           default: {
             QWheelEvent wheel(at, p->mapToGlobal(at), QPoint(), QPoint(0, below(2) ? 120 : -120), Qt::NoButton,
@@ -370,11 +381,19 @@ class Monkey {
       maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
     }
     if (!answered) return QStringLiteral("the event loop did not answer within 30 s");
-    if (!modal && took > kAnswer_ms)
-      return QStringLiteral("the event loop answered after %1 ms of the GUI thread's time, %2 ms in all (at most %3 ms)")
+    if (!modal && took > kAnswer_ms) {
+      const MainWindow* w = window();
+      return QStringLiteral("the event loop answered after %1 ms of the GUI thread's time, %2 ms in all (at most %3 ms); "
+                            "the window %4 × %5, presentation %6, %7 controller(s), %8 rows")
           .arg(took)
           .arg(wall)
-          .arg(kAnswer_ms);
+          .arg(kAnswer_ms)
+          .arg(w ? w->width() : 0)
+          .arg(w ? w->height() : 0)
+          .arg(w && w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
+          .arg(w ? w->controllers().size() : 0)
+          .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0);
+    }
     const long rss = residentKiB();
     maxResident_kB_ = std::max(maxResident_kB_, rss);
     if (rss > kMaxResident_kB) return QStringLiteral("resident memory %1 kB (at most %2 kB)").arg(rss).arg(kMaxResident_kB);
