@@ -19,24 +19,33 @@ class LivePlot final : public QCustomPlot {
   // 245 ms, now 189 ms.
   explicit LivePlot(QWidget* parent = nullptr) : QCustomPlot(parent) {
     if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
-    connect(this, &QCustomPlot::afterReplot, this, [this] { resized_ = false; });
   }
 
-  // Whether a resize's redraw is still queued: a frame that brings new rows then leaves the
-  // drawing to it rather than drawing the plot twice in one pass of the event loop (at
-  // 3840 × 2160 each drawing of the plots costs 100-190 ms of the GUI thread).
-  bool redrawQueued() const { return resized_; }
+  // A redraw in the next pass of the event loop, however often asked for in this one.
+  // QCustomPlot's queued replot is a zero timer that redraws whatever happened meanwhile:
+  // an immediate replot in between (a frame with new rows) did not spare it, and the plot
+  // was drawn twice in one pass (at 3840 × 2160 each drawing of the plots costs 100-190 ms
+  // of the GUI thread). Its zero timer fires before the one that ends redrawQueued().
+  void queueRedraw() {
+    replot(rpQueuedReplot);
+    if (!queued_) {
+      queued_ = true;
+      QTimer::singleShot(0, this, [this] { queued_ = false; });
+    }
+  }
+  // Whether a queued redraw will draw the plot: a frame that brings new rows then leaves
+  // the drawing to it.
+  bool redrawQueued() const { return queued_; }
 
  protected:
   void resizeEvent(QResizeEvent*) override {
     setViewport(rect());
     updateLayout();  // the axis rects have their new geometry at once; the drawing waits
-    resized_ = true;
-    replot(rpQueuedReplot);
+    queueRedraw();
   }
 
  private:
-  bool resized_ = false;
+  bool queued_ = false;
 };
 
 }  // namespace fpi::ui

@@ -136,7 +136,7 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
       if (s.plot == watched)  // after QCustomPlot has taken the new size
         QMetaObject::invokeMethod(this, [this, &s] {
           fitText(s);
-          s.plot->replot(QCustomPlot::rpQueuedReplot);
+          static_cast<LivePlot*>(s.plot)->queueRedraw();
         }, Qt::QueuedConnection);
   if (event->type() == QEvent::Wheel)
     for (PlotState& s : plots_)
@@ -327,11 +327,13 @@ void PlotPanel::resetView(Figure f) {
   s.userView = false;
   s.haveAuto = false;
   applyRanges(s, final_);
-  s.plot->replot(QCustomPlot::rpQueuedReplot);
+  static_cast<LivePlot*>(s.plot)->queueRedraw();
 }
 
 void PlotPanel::replot(bool immediately) {
-  for (PlotState& s : plots_) s.plot->replot(immediately ? QCustomPlot::rpImmediateRefresh : QCustomPlot::rpQueuedReplot);
+  for (PlotState& s : plots_)
+    if (immediately) s.plot->replot(QCustomPlot::rpImmediateRefresh);
+    else static_cast<LivePlot*>(s.plot)->queueRedraw();
 }
 
 // The figure's status line ("adaptive — running: t = 1.2 s of 10 s", per run) is left out
@@ -516,7 +518,7 @@ void PlotPanel::applyRunVisibility() {
       s.haveAuto = false;  // fit the curves that remain
       applyRanges(s, final_);
     }
-    s.plot->replot(QCustomPlot::rpQueuedReplot);
+    static_cast<LivePlot*>(s.plot)->queueRedraw();
   }
 }
 
@@ -531,7 +533,7 @@ void PlotPanel::onLegendClick(PlotState& s, QCPAbstractLegendItem* item) {
     s.haveAuto = false;  // fit the curves that remain
     applyRanges(s, final_);
   }
-  s.plot->replot(QCustomPlot::rpQueuedReplot);
+  static_cast<LivePlot*>(s.plot)->queueRedraw();
 }
 
 void PlotPanel::onMouseMove(PlotState& s, QMouseEvent* event) {
@@ -583,7 +585,7 @@ void PlotPanel::showContextMenu(PlotState& s, const QPoint& pos) {
       s.haveAuto = false;
       applyRanges(s, final_);
     }
-    s.plot->replot(QCustomPlot::rpQueuedReplot);
+    static_cast<LivePlot*>(s.plot)->queueRedraw();
   });
   showAll->setEnabled(!s.hidden.isEmpty());
   menu.addSeparator();

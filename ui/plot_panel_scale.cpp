@@ -2,6 +2,8 @@
 // the fonts, pens, ticks and marks of every plot by its scale.
 #include "ui/plot_panel.h"
 
+#include "ui/live_plot.h"
+
 #include <cmath>
 
 #include <qcustomplot.h>
@@ -119,7 +121,7 @@ void PlotPanel::setScale(double scale) {
   for (PlotState& s : plots_) {
     applyScale(s);
     fitText(s);
-    s.plot->replot(QCustomPlot::rpQueuedReplot);
+    static_cast<LivePlot*>(s.plot)->queueRedraw();
   }
   for (const Cell& c : cells_)
     if (c.setScale) c.setScale(scale_);
