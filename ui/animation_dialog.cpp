@@ -135,7 +135,9 @@ AnimationOutcome exportAnimationWithProgress(QWidget* parent, const std::vector<
     progress.finish();
   });
   job.start(runs, s, path);
-  progress.wait([&job] { return std::pair<std::int64_t, std::int64_t>(job.framesWritten(), job.frameCount()); });
+  progress.wait([&job] {
+    return job.frameCount() > 0 ? static_cast<double>(job.framesWritten()) / static_cast<double>(job.frameCount()) : 0.0;
+  });
   return outcome;
 }
 

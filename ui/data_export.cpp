@@ -1,7 +1,6 @@
 #include "ui/data_export.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include <QCoreApplication>
@@ -52,7 +51,7 @@ QString writeRecomputed(QWidget* parent, const std::vector<Recompute>& sides) {
       },
       [&progress] { progress.finish(); });
   // Shown only for an export that takes longer than 0.3 s.
-  progress.wait([&job] { return std::pair<std::int64_t, std::int64_t>(std::llround(1000.0 * job.fraction()), 1000); }, 300);
+  progress.wait([&job] { return job.fraction(); }, 300);
   if (stopped)
     return QCoreApplication::translate("fpi::ui::MainWindow", "the export was cancelled");
   return QString::fromStdString(error);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <QCoreApplication>
 #include <QPainter>
@@ -166,23 +167,17 @@ void markDivergence(QCustomPlot& plot, int index, const RunRecord& run, const QS
   note->setClipToAxisRect(true);
 }
 
-void store(QCPAbstractPlottable* p, const QVector<QCPGraphData>& points, bool replace) {
-  auto* graph = qobject_cast<QCPGraph*>(p);
-  if (!graph) return;
+// The rows of a graph (QCPGraphData) or a curve (QCPCurveData, whose sort key is the row
+// number, so appended rows always come after).
+template <class Data>
+void store(QCPAbstractPlottable* p, const QVector<Data>& points, bool replace) {
+  using Plottable = std::conditional_t<std::is_same_v<Data, QCPCurveData>, QCPCurve, QCPGraph>;
+  auto* plottable = qobject_cast<Plottable*>(p);
+  if (!plottable) return;
   if (replace)
-    graph->data()->set(points, /*alreadySorted=*/true);
+    plottable->data()->set(points, /*alreadySorted=*/true);
   else
-    graph->data()->add(points, /*alreadySorted=*/true);
-}
-
-// The curve's sort key is the row number, so appended rows always come after.
-void store(QCPAbstractPlottable* p, const QVector<QCPCurveData>& points, bool replace) {
-  auto* curve = qobject_cast<QCPCurve*>(p);
-  if (!curve) return;
-  if (replace)
-    curve->data()->set(points, /*alreadySorted=*/true);
-  else
-    curve->data()->add(points, /*alreadySorted=*/true);
+    plottable->data()->add(points, /*alreadySorted=*/true);
 }
 
 // A dot of the curve's colour, drawn once into a pixmap: tens of thousands of them are

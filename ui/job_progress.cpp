@@ -1,6 +1,7 @@
 #include "ui/job_progress.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <QApplication>
 #include <QDialogButtonBox>
@@ -37,8 +38,7 @@ JobProgress::JobProgress(QWidget* parent, const QString& title, const QString& t
 
 void JobProgress::wait(Read read, int delay_ms) {
   connect(&poll_, &QTimer::timeout, this, [this, read = std::move(read)] {
-    const auto [done, total] = read();
-    bar_->setValue(total > 0 ? static_cast<int>(std::clamp<std::int64_t>(1000 * done / total, 0, 1000)) : 0);
+    bar_->setValue(static_cast<int>(std::lround(1000.0 * std::clamp(read(), 0.0, 1.0))));
   });
   if (finished_) return;
   poll_.start();

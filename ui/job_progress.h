@@ -4,9 +4,7 @@
 // busy cursor. Unlike QProgressDialog, whose setValue runs the event loop itself when the
 // dialog is modal, the bar is read from the job by a timer and only repaints.
 
-#include <cstdint>
 #include <functional>
-#include <utility>
 
 #include <QDialog>
 #include <QEventLoop>
@@ -22,8 +20,8 @@ class JobProgress : public QDialog {
   Q_OBJECT
 
  public:
-  // What the job has done, of how much (a total of 0 or less: not known yet).
-  using Read = std::function<std::pair<std::int64_t, std::int64_t>()>;
+  // The fraction of the job done, in [0, 1].
+  using Read = std::function<double()>;
 
   JobProgress(QWidget* parent, const QString& title, const QString& text, const QString& stopText,
               Qt::WindowModality modality);

@@ -73,12 +73,11 @@ QString shortExponent(QString text) {
   return text.left(e + 1) + (sign == QLatin1Char('-') ? QStringLiteral("-") : QString()) + text.mid(digits);
 }
 
-// A value with four significant digits, or three in a narrow table (three or more variants,
-// whose exponents are written short).
-QString value(const std::optional<double>& v, int digits = 4) {
+// A value with four significant digits, or in a narrow table (three or more columns) three,
+// its exponent written short.
+QString value(const std::optional<double>& v, bool narrow) {
   if (!v) return QStringLiteral("—");
-  const QString text = QString::number(*v, 'g', digits);
-  return digits < 4 ? shortExponent(text) : text;
+  return narrow ? shortExponent(QString::number(*v, 'g', 3)) : QString::number(*v, 'g', 4);
 }
 // A ratio under its value: "×0.123" (three digits say enough of a ratio).
 QString ratioLine(const std::optional<double>& r) {
@@ -259,17 +258,17 @@ void MetricsPanel::setMetrics(int side, const Metrics& m, bool running, bool sto
     case RunStatus::Ok: status = tr("ok"); break;
     case RunStatus::Diverged: status = tr("diverged"); break;
   }
-  const int d = compact_ ? 3 : 4;
+  const bool narrow = compact_;
   const QString values[] = {status,
                             QString::number(m.outcome.steps),
-                            value(m.rmsError, d),
-                            value(m.maxAbsError, d),
-                            value(m.iae, d),
-                            value(m.ise, d),
-                            value(m.rmsU, d),
-                            value(m.maxAbsU, d),
-                            value(m.controlEffort, d),
-                            value(m.outcome.divergedAt_s, d)};
+                            value(m.rmsError, narrow),
+                            value(m.maxAbsError, narrow),
+                            value(m.iae, narrow),
+                            value(m.ise, narrow),
+                            value(m.rmsU, narrow),
+                            value(m.maxAbsU, narrow),
+                            value(m.controlEffort, narrow),
+                            value(m.outcome.divergedAt_s, narrow)};
   for (int r = 0; r < table_->rowCount() && r < static_cast<int>(std::size(values)); ++r) {
     QTableWidgetItem* item = table_->item(r, side);
     item->setText(values[r]);
@@ -289,10 +288,10 @@ void MetricsPanel::updateRatios() {
     const int v = ratioOf_[k];
     for (int r = 0; r < table_->rowCount(); ++r) {
       if (!ratiosUnder_) {
-        table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, v), compact_ ? 3 : 4));
+        table_->item(r, sides_ + static_cast<int>(k))->setText(value(ratio(r, v), compact_));
       } else if (hasRatio(r)) {
         const std::optional<double> own = ratioOperands(shown_[static_cast<std::size_t>(v)])[static_cast<std::size_t>(r)];
-        table_->item(r, v)->setText(value(own, 3) + QLatin1Char('\n') + ratioLine(ratio(r, v)));  // (ratiosUnder_: compact)
+        table_->item(r, v)->setText(value(own, true) + QLatin1Char('\n') + ratioLine(ratio(r, v)));  // (ratiosUnder_: compact)
       }
     }
   }

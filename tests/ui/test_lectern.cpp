@@ -364,7 +364,7 @@ void LecternTest::theMetricsOfThreeControllersAreWrittenWhole() {
       if (!item) continue;
       const QFontMetrics fm(item->font());
       for (const QString& line : item->text().split(QLatin1Char('\n'))) {
-        exponents += line.contains(QLatin1Char('e')) && line.contains(QRegularExpression(QStringLiteral("\\de")));
+        exponents += line.contains(QRegularExpression(QStringLiteral("\\de")));
         QVERIFY2(fm.horizontalAdvance(line) <= table->columnWidth(c) - margin,
                  qPrintable(QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
                                 .arg(r)
