@@ -20,7 +20,7 @@ add_library(fpi_core STATIC
   lockstep.cpp
   lockstep_sse2.cpp
   metrics.cpp
-  nominal.cpp
+  nominal_kinds.cpp
   output_file.cpp
   plant_kinds.cpp
   presets.cpp

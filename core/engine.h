@@ -30,14 +30,14 @@ namespace fpi::detail {
 // the outcome. The kinds live in EngineFor below.
 class Engine {
  public:
-  explicit Engine(const Scenario& s)
+  Engine(const Scenario& s, NominalSource nominal)
       : scenario_(s),
         live_(s),
         totalCycles_(s.cycleCount()),
         cycleTime_s_(s.cycleTime_s),
         invDt_(1.0 / s.cycleTime_s),
         noiseAmplitude_(s.noiseAmplitude),
-        nominal_(s.nominal, s.cycleTime_s),
+        nominal_(std::move(nominal)),
         noise_(s.seed) {
     for (const Event& e : s.events) schedule(e);
   }
@@ -145,8 +145,12 @@ inline bool mayStartAdapting(const Scenario& s) {
 template <class PlantKind, class ModelKind, template <class> class Deformation>
 class EngineFor final : public Engine {
  public:
-  explicit EngineFor(const Scenario& s)
-      : Engine(s), plant_(s.plant, s.cycleTime_s, &scenario_.disturbance), controller_(s, mayStartAdapting(s)) {}
+  explicit EngineFor(const Scenario& s) : EngineFor(s, NominalSource(s.nominal, s.cycleTime_s)) {}
+  // With a nominal of the caller's (a test's kind, core/nominal_kinds.h).
+  EngineFor(const Scenario& s, NominalSource nominal)
+      : Engine(s, std::move(nominal)),
+        plant_(s.plant, s.cycleTime_s, &scenario_.disturbance),
+        controller_(s, mayStartAdapting(s)) {}
 
   bool step(Sample& row) override { return cycle(row); }
 

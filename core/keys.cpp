@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/list_keys.h"
+#include "core/nominal_kinds.h"
 #include "core/plant_kinds.h"
 
 namespace fpi {
@@ -160,6 +161,60 @@ KeyRow listRow(std::string key, KeyGroup group, const ListCodec& list) {
   r.editor = Editor::Hidden;
   return r;
 }
+
+KeyRow nominalKindRow() {
+  KeyRow r;
+  r.key = "nominal.kind";
+  r.type = ValueType::Choice;
+  r.isKind = true;
+  r.group = KeyGroup::Nominal;
+  std::string kinds;
+  for (int k = 0; k < nominalKindCount(); ++k) {
+    r.choices.emplace_back(nominalKind(k).name);
+    kinds += std::string(kinds.empty() ? "" : "; ") + nominalKind(k).name + ": " + nominalKind(k).description;
+  }
+  r.get = [](const Scenario& s) { return KeyValue(std::string(nominalKind(s.nominal.kind).name)); };
+  r.assign = [](Scenario& s, const KeyValue& v) {
+    const int kind = findNominalKind(std::get<std::string>(v));
+    if (kind != s.nominal.kind) resetToNominalKind(s.nominal, kind);  // another kind's keys take its defaults
+  };
+  r.defaultValue = [](const Scenario&) { return KeyValue(std::string(nominalKind(0).name)); };
+  describeRow(r, "", "", "Nominal kind", kinds + ".");
+  return r;
+}
+
+}  // namespace
+
+std::vector<KeyRow> nominalKeyRows(const NominalKindInfo& info, int k) {
+  std::vector<KeyRow> t;
+  auto applies = [k](const Scenario& s) { return s.nominal.kind == k; };
+  for (const NominalParameter& p : info.parameters) {
+    KeyRow r;
+    r.key = std::string("nominal.") + p.name;
+    r.type = ValueType::Number;
+    r.rule = p.rule;
+    r.group = KeyGroup::Nominal;
+    r.nominalKind = info.name;
+    describeRow(r, p.unit, p.symbol, p.label, p.help);
+    const auto slot = static_cast<std::size_t>(p.slot);
+    r.applies = applies;
+    r.get = [slot](const Scenario& s) { return KeyValue(s.nominal.values[slot]); };
+    r.assign = [slot](Scenario& s, const KeyValue& v) { s.nominal.values[slot] = std::get<double>(v); };
+    const double def = p.defaultValue;
+    r.defaultValue = [def](const Scenario&) { return KeyValue(def); };
+    t.push_back(std::move(r));
+  }
+  if (info.termsHelp) {
+    KeyRow r = listRow("nominal.terms", KeyGroup::Nominal, kNominalTermsList);
+    describeRow(r, "", "", "Terms", info.termsHelp);
+    r.applies = applies;
+    r.nominalKind = info.name;
+    t.push_back(std::move(r));
+  }
+  return t;
+}
+
+namespace {
 
 // Keys as a sentence names them: each section's first key in full, the next ones of that
 // section by their last part, "or" before the last section ("a, controller.b, c, or
@@ -350,67 +405,9 @@ std::vector<KeyRow> buildTable() {
   addKindRows(t, true);
 
   // ---- the nominal trajectory (docs/method.md §2, §9.4) --------------------------------------
-  {
-    KeyRow r = choiceRow<NominalKind>("nominal.kind", [](Scenario& s) -> NominalKind& { return s.nominal.kind; },
-                                      {NominalKind::Sine, NominalKind::Multisine, NominalKind::SmoothStep}, G::Nominal);
-    r.isKind = true;
-    r.assign = [](Scenario& s, const KeyValue& v) {
-      for (NominalKind k : {NominalKind::Sine, NominalKind::Multisine, NominalKind::SmoothStep})
-        if (toString(k) == std::get<std::string>(v) && k != s.nominal.kind) {
-          s.nominal = NominalParams{};  // another kind's keys take its defaults
-          s.nominal.kind = k;
-        }
-    };
-    describeRow(add(std::move(r)), "", "", "Nominal kind",
-                "sine: c + A·sin(ωt); multisine: c + Σ A·sin(ωt + φ) over 1 to 8 terms; smooth-step: a quintic "
-                "rise from one position to another with zero velocity and acceleration at both ends.");
-  }
-  auto nominalOf = [](NominalKind k) { return [k](const Scenario& s) { return s.nominal.kind == k; }; };
-  auto sineOrMulti = [](const Scenario& s) { return s.nominal.kind != NominalKind::SmoothStep; };
-  describeRow(add(numberRow("nominal.amplitude", [](Scenario& s) -> double& { return s.nominal.amplitude; },
-                            Rule::Finite, G::Nominal, 1.0)),
-              "m", "A", "Amplitude A", "Amplitude of the nominal sine. Larger amplitudes ask for larger accelerations.")
-      .applies = nominalOf(NominalKind::Sine);
-  t.back().nominalKinds = "sine";
-  describeRow(add(numberRow("nominal.omega_rad_per_s", [](Scenario& s) -> double& { return s.nominal.omega_rad_per_s; },
-                            Rule::Finite, G::Nominal, 2.0)),
-              "rad/s", "ω", "Frequency ω",
-              "Angular frequency of the nominal sine. Faster motions ask for accelerations growing like ω² and make "
-              "the buffer's lag more visible.")
-      .applies = nominalOf(NominalKind::Sine);
-  t.back().nominalKinds = "sine";
-  describeRow(add(numberRow("nominal.offset", [](Scenario& s) -> double& { return s.nominal.offset; }, Rule::Finite,
-                            G::Nominal, 0.0)),
-              "m", "c", "Offset c", "Shifts the whole nominal trajectory.")
-      .applies = sineOrMulti;
-  t.back().nominalKinds = "sine, multisine";
-  {
-    KeyRow& r = describeRow(add(listRow("nominal.terms", G::Nominal, kNominalTermsList)), "", "", "Terms",
-                            "The multisine's terms, each {\"amplitude\": A, \"omega_rad_per_s\": ω, \"phase_rad\": φ} "
-                            "(A and ω required, φ defaults to 0): 1 to 8 of them.");
-    r.applies = nominalOf(NominalKind::Multisine);
-    r.nominalKinds = "multisine";
-  }
-  describeRow(add(numberRow("nominal.from", [](Scenario& s) -> double& { return s.nominal.from; }, Rule::Finite,
-                            G::Nominal, 0.0)),
-              "m", "q₀", "From", "Where the smooth step starts (qᴺ before t_s).")
-      .applies = nominalOf(NominalKind::SmoothStep);
-  t.back().nominalKinds = "smooth-step";
-  describeRow(add(numberRow("nominal.to", [](Scenario& s) -> double& { return s.nominal.to; }, Rule::Finite,
-                            G::Nominal, 1.0)),
-              "m", "q₁", "To", "Where the smooth step ends (qᴺ after t_s + rise_s).")
-      .applies = nominalOf(NominalKind::SmoothStep);
-  t.back().nominalKinds = "smooth-step";
-  describeRow(add(numberRow("nominal.t_s", [](Scenario& s) -> double& { return s.nominal.t_s; }, Rule::Finite,
-                            G::Nominal, 1.0)),
-              "s", "T₀", "Start", "When the smooth step starts.")
-      .applies = nominalOf(NominalKind::SmoothStep);
-  t.back().nominalKinds = "smooth-step";
-  describeRow(add(numberRow("nominal.rise_s", [](Scenario& s) -> double& { return s.nominal.rise_s; }, Rule::Positive,
-                            G::Nominal, 1.0)),
-              "s", "T_r", "Rise time", "How long the smooth step takes; shorter rises ask for larger accelerations.")
-      .applies = nominalOf(NominalKind::SmoothStep);
-  t.back().nominalKinds = "smooth-step";
+  add(nominalKindRow());
+  for (int k = 0; k < nominalKindCount(); ++k)
+    for (KeyRow& r : nominalKeyRows(nominalKind(k), k)) t.push_back(std::move(r));
 
   // ---- disturbances and events (docs/method.md §9.3) -----------------------------------------
   describeRow(add(listRow("disturbance", G::Disturbance, kDisturbanceList)), "", "d", "Disturbance forces",
@@ -499,7 +496,7 @@ ScenarioError unknownKeyError(std::string_view key, const Scenario& s) {
   for (const KeyRow& r : keyTable())
     if (r.key == key && section == "nominal") ofAnotherNominal = true;
   if (ofAnotherNominal)
-    return ScenarioError::about(k, k + " is not a key of the " + std::string(toString(s.nominal.kind)) +
+    return ScenarioError::about(k, k + " is not a key of the " + std::string(nominalKind(s.nominal.kind).name) +
                                        " nominal (its keys: " + keysIn("nominal.") + ")");
   std::string prefix = section.empty() ? "" : section + ".";
   std::string valid = keysIn(prefix);
@@ -697,7 +694,7 @@ std::string keyListing() {
     }
     std::string line = "  " + r.key;
     if (!r.kindName.empty()) line += " (" + r.kindName + ")";
-    if (!r.nominalKinds.empty()) line += " (" + r.nominalKinds + ")";
+    if (!r.nominalKind.empty()) line += " (" + r.nominalKind + ")";
     if (!r.unit.empty()) line += " [" + r.unit + "]";
     line += ": " + what;
     if (r.defaultValue) {

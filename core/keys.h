@@ -56,7 +56,7 @@ struct KeyRow {
   Editor editor = Editor::Spin;
   double sliderMin = 0.0, sliderMax = 0.0;  // the slider's usual range
   std::string kindName;              // the plant kind this row belongs to ("duffing"); empty: every kind
-  std::string nominalKinds;          // the nominal kinds that have this key ("sine, multisine"); empty: all
+  std::string nominalKind;           // the nominal kind this row belongs to ("smooth-step"); empty: every kind
 
   std::function<bool(const Scenario&)> applies;  // empty: always
   std::function<KeyValue(const Scenario&)> get;   // not for lists
@@ -69,6 +69,10 @@ struct KeyRow {
 
 // Every row, in the order of the JSON file.
 const std::vector<KeyRow>& keyTable();
+// The rows of the nominal kind at `index` of its list, as keyTable holds them for each kind
+// of NominalKinds (core/nominal_kinds.h): one per parameter, then nominal.terms where the
+// kind takes terms.
+std::vector<KeyRow> nominalKeyRows(const NominalKindInfo& info, int index);
 // The rows that apply to `s` (its kinds), in order.
 std::vector<const KeyRow*> keysOf(const Scenario& s);
 // The row of `key` that applies to `s`; nullptr when there is none.

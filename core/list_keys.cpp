@@ -3,6 +3,7 @@
 #include <set>
 
 #include "core/json_values.h"
+#include "core/nominal_kinds.h"
 
 namespace fpi {
 
@@ -169,7 +170,7 @@ Json writeTerms(const Scenario& s) {
 }
 
 void checkTerms(const Scenario& s) {
-  if (s.nominal.kind == NominalKind::Multisine) {
+  if (nominalKind(s.nominal.kind).termsHelp) {
     if (s.nominal.terms.empty() || s.nominal.terms.size() > kMaxMultisineTerms)
       throw ScenarioError::about("nominal.terms", "nominal.terms must have 1 to " + std::to_string(kMaxMultisineTerms) +
                                                       " terms, got " + std::to_string(s.nominal.terms.size()));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/nominal_kinds.h"
 #include "core/plant_kinds.h"
 
 namespace fpi {
@@ -46,20 +47,22 @@ void resetToKind(PhysicalParams& p, int kind, bool model) {
 PlantParams::PlantParams() { resetToKind(*this, 0, false); }
 ModelParams::ModelParams() { resetToKind(*this, 0, true); }
 
+void resetToNominalKind(NominalParams& n, int kind) {
+  n.kind = kind;
+  n.values = {};
+  n.terms.clear();
+  for (const NominalParameter& row : nominalKind(kind).parameters)
+    n.values[static_cast<std::size_t>(row.slot)] = row.defaultValue;
+}
+
+NominalParams::NominalParams() { resetToNominalKind(*this, 0); }
+
 std::string_view toString(Integrator i) {
   return i == Integrator::ExplicitEuler ? "explicit-euler" : "semi-implicit-euler";
 }
 std::string_view toString(Kinematic k) { return k == Kinematic::PD ? "PD" : "PID"; }
 std::string_view toString(DeformationKind d) { return d == DeformationKind::Rfpt ? "rfpt" : "abstract-rotation"; }
 std::string_view toString(Sigmoid s) { return s == Sigmoid::Algebraic ? "algebraic" : "tanh"; }
-std::string_view toString(NominalKind n) {
-  switch (n) {
-    case NominalKind::Sine: return "sine";
-    case NominalKind::Multisine: return "multisine";
-    case NominalKind::SmoothStep: return "smooth-step";
-  }
-  return {};
-}
 std::string_view toString(DisturbanceKind d) {
   switch (d) {
     case DisturbanceKind::Step: return "step";

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/nominal_kind.h"
 #include "core/plant_kind.h"
 
 namespace fpi {
@@ -20,7 +21,6 @@ enum class Integrator { SemiImplicitEuler, ExplicitEuler };
 enum class Kinematic { PID, PD };
 enum class DeformationKind { AbstractRotation, Rfpt };
 enum class Sigmoid { Tanh, Algebraic };
-enum class NominalKind { Sine, Multisine, SmoothStep };
 enum class DisturbanceKind { Step, Pulse, Sine };
 
 // The value of one key: true/false, a number, an integer (buffer_length, substeps, seed:
@@ -89,21 +89,19 @@ struct MultisineTerm {
   bool operator==(const MultisineTerm&) const = default;
 };
 
-// The nominal trajectory (docs/method.md §2, §9.4). Keys of the kinds not chosen keep their
-// defaults, so that two scenarios with the same nominal compare equal.
+// The nominal trajectory (docs/method.md §2, §9.4): its kind and the kind's values by slot
+// (core/nominal_kind.h). Slots the kind does not use hold 0, and the terms are empty unless
+// the kind takes them, so that two scenarios with the same nominal compare equal.
 struct NominalParams {
-  NominalKind kind = NominalKind::Sine;
-  double amplitude = 1.0;        // sine
-  double omega_rad_per_s = 2.0;  // sine
-  double offset = 0.0;           // sine, multisine
-  std::vector<MultisineTerm> terms;  // multisine: 1 to 8
-  double from = 0.0;             // smooth-step
-  double to = 1.0;
-  double t_s = 1.0;
-  double rise_s = 1.0;
+  NominalParams();  // the first kind's defaults
+  int kind = 0;     // index into NominalKinds (core/nominal_kinds.h); 0 is the sine
+  std::array<double, kMaxNominalValues> values{};
+  std::vector<MultisineTerm> terms;  // a kind that takes terms (the multisine): 1 to 8
 
   bool operator==(const NominalParams&) const = default;
 };
+// Gives `n` kind `kind` with that kind's defaults (and no terms).
+void resetToNominalKind(NominalParams& n, int kind);
 inline constexpr std::size_t kMaxMultisineTerms = 8;
 
 // One force term of d(t) (docs/method.md §9.3). Fields a kind does not use stay 0.
@@ -227,7 +225,6 @@ std::string_view toString(Integrator i);
 std::string_view toString(Kinematic k);
 std::string_view toString(DeformationKind d);
 std::string_view toString(Sigmoid s);
-std::string_view toString(NominalKind n);
 std::string_view toString(DisturbanceKind d);
 
 }  // namespace fpi

@@ -23,6 +23,7 @@ add_executable(fpi_core_tests
   core/test_lockstep.cpp
   core/test_metrics.cpp
   core/test_nominal.cpp
+  core/test_nominal_kinds.cpp
   core/test_numerical_edges.cpp
   core/test_presets.cpp
   core/test_scenario.cpp

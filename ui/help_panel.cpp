@@ -57,8 +57,8 @@ QString keyTableHtml() {
     }
     QString key = QStringLiteral("<code>%1</code>").arg(QString::fromStdString(row.key).toHtmlEscaped());
     if (!row.kindName.empty()) key += QStringLiteral("<br><small>%1</small>").arg(QString::fromStdString(row.kindName));
-    if (!row.nominalKinds.empty())
-      key += QStringLiteral("<br><small>%1</small>").arg(QString::fromStdString(row.nominalKinds));
+    if (!row.nominalKind.empty())
+      key += QStringLiteral("<br><small>%1</small>").arg(QString::fromStdString(row.nominalKind));
     QString meaning = coreText(row.help).toHtmlEscaped();
     if (row.eventable) meaning += QStringLiteral(" <i>%1</i>").arg(HelpPanel::tr("An event may change it."));
     t += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")

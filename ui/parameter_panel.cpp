@@ -17,6 +17,7 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
+#include "core/nominal_kinds.h"
 #include "core/presets.h"
 #include "ui/events_editor.h"
 #include "ui/field_table.h"
@@ -401,7 +402,7 @@ void ParameterPanel::onKindChosen(const KeyRow& row, const QString& value) {
   } catch (const ScenarioError&) {
   }
   row.assign(s, value.toStdString());
-  if (row.key == "nominal.kind" && s.nominal.kind == NominalKind::Multisine && s.nominal.terms.empty())
+  if (row.key == "nominal.kind" && nominalKind(s.nominal.kind).termsHelp && s.nominal.terms.empty())
     s.nominal.terms = {MultisineTerm{1.0, 2.0, 0.0}};
   setScenario(s);
   emit edited();

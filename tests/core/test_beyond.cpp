@@ -173,18 +173,18 @@ TEST(Rfpt, WithoutNoiseItTracksAsTheRotationDoes) {
 
 TEST(Nominal, KindsHaveConsistentExactDerivatives) {
   NominalParams multi;
-  multi.kind = NominalKind::Multisine;
-  multi.offset = 0.1;
+  resetToNominalKind(multi, findNominalKind("multisine"));
+  multi.values[MultisineNominal::Offset] = 0.1;
   multi.terms = {{0.7, 2.0, 0.0}, {0.3, 5.0, 0.5}};
   NominalParams step;
-  step.kind = NominalKind::SmoothStep;
-  step.from = 0.1, step.to = -0.6, step.t_s = 0.2, step.rise_s = 0.8;
+  resetToNominalKind(step, findNominalKind("smooth-step"));
+  step.values = {0.1, -0.6, 0.2, 0.8};  // from, to, t_s, rise_s
   const double h = 1e-6;
   for (const NominalParams& n : {multi, step}) {
     for (double t : {0.0, 0.1, 0.25, 0.5, 0.73, 0.99, 1.3, 2.0}) {
       const NominalPoint p = nominalAt(n, t), a = nominalAt(n, t - h), b = nominalAt(n, t + h);
-      EXPECT_NEAR(p.qDot, (b.q - a.q) / (2 * h), 1e-6) << toString(n.kind) << " t=" << t;
-      EXPECT_NEAR(p.qDdot, (b.qDot - a.qDot) / (2 * h), 1e-5) << toString(n.kind) << " t=" << t;
+      EXPECT_NEAR(p.qDot, (b.q - a.q) / (2 * h), 1e-6) << nominalKind(n.kind).name << " t=" << t;
+      EXPECT_NEAR(p.qDdot, (b.qDot - a.qDot) / (2 * h), 1e-5) << nominalKind(n.kind).name << " t=" << t;
     }
   }
   // Closed forms: the multisine at t = 0 and the step's midpoint.

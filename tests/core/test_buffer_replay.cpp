@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/buffer_replay.h"
+#include "core/keys.h"
 #include "core/presets.h"
 #include "core/simulation.h"
 #include "test_support.h"
@@ -111,7 +112,7 @@ TEST(BufferReplay, NoRotationWithoutTheRotation) {
 TEST(BufferReplay, DivergedRunEndsAtTheCycleBeforeIt) {
   Scenario s = presetScenario("paper-L5-adaptive");
   s.controller.R = 2.0;  // ‖buffers‖ reaches R soon: "buffer norm ≥ R"
-  s.nominal.offset = 1.5;
+  setKey(s, "nominal.offset", 1.5);
   const auto truth = test::runAll(s);
   ASSERT_EQ(truth.metrics.outcome.status, RunStatus::Diverged);
   const std::int64_t steps = truth.metrics.outcome.steps;

@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "core/keys.h"
 #include "core/lockstep.h"
 #include "core/run.h"
 #include "core/sweep.h"
@@ -132,7 +133,7 @@ TEST(Lockstep, OtherShapesAndNominalsEqualTheSingleRun) {
     if (variant == 2) s.controller.adaptive = false;
     if (variant == 3) {
       s.plant.integrator = Integrator::ExplicitEuler;
-      s.nominal.kind = NominalKind::SmoothStep;
+      setKey(s, "nominal.kind", std::string("smooth-step"));
     }
     const SweepPlan plan = planSweep(s, axes);
     for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, plan);

@@ -13,18 +13,19 @@ namespace fpi {
 TEST(NominalSource, AgreesWithTheLibraryAtEveryCycle) {
   for (double dt : {1e-3, 1e-4, 3.7e-3}) {
     NominalParams n;
-    n.amplitude = 1.3;
-    n.omega_rad_per_s = 2.0;
-    n.offset = -0.2;
+    n.values[SineNominal::Amplitude] = 1.3;
+    n.values[SineNominal::Omega] = 2.0;
+    n.values[SineNominal::Offset] = -0.2;
+    const double amplitude = 1.3, omega = 2.0;
     NominalSource source(n, dt);
     auto check = [&](std::int64_t i) {
       const double t = static_cast<double>(i) * dt;
       const NominalPoint got = source.at(i), want = nominalAt(n, t);
-      const double phase = n.omega_rad_per_s * t;
+      const double phase = omega * t;
       const double tol = 8e-16 + 4e-16 * phase;  // per unit of amplitude·ω^k
-      EXPECT_NEAR(got.q, want.q, tol * n.amplitude) << "dt=" << dt << " i=" << i;
-      EXPECT_NEAR(got.qDot, want.qDot, tol * n.amplitude * n.omega_rad_per_s) << "dt=" << dt << " i=" << i;
-      EXPECT_NEAR(got.qDdot, want.qDdot, tol * n.amplitude * n.omega_rad_per_s * n.omega_rad_per_s)
+      EXPECT_NEAR(got.q, want.q, tol * amplitude) << "dt=" << dt << " i=" << i;
+      EXPECT_NEAR(got.qDot, want.qDot, tol * amplitude * omega) << "dt=" << dt << " i=" << i;
+      EXPECT_NEAR(got.qDdot, want.qDdot, tol * amplitude * omega * omega)
           << "dt=" << dt << " i=" << i;
     };
     for (std::int64_t i = 0; i < 20000; ++i) check(i);

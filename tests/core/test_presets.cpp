@@ -84,7 +84,9 @@ TEST(Presets, TheTwelveBeyondThePaperChangeOnlyWhatTheSpecLists) {
   expected.emplace_back("beyond-duffing-linear-model", with({{"plant.kind", std::string("duffing")},
                                                               {"model.kind", std::string("mass-spring-damper")}}));
   s = with({{"plant.kind", std::string("pendulum")}, {"nominal.kind", std::string("smooth-step")}});
-  s.nominal.from = 0.0, s.nominal.to = 1.0, s.nominal.t_s = 1.0, s.nominal.rise_s = 1.0;
+  for (const auto& [key, value] :
+       {std::pair{"nominal.from", 0.0}, {"nominal.to", 1.0}, {"nominal.t_s", 1.0}, {"nominal.rise_s", 1.0}})
+    setKey(s, key, value);
   expected.emplace_back("beyond-pendulum-step", s);
   s = with({{"nominal.kind", std::string("multisine")}, {"nominal.offset", 0.1}});
   s.nominal.terms = {{0.7, 2.0, 0.0}, {0.3, 5.0, 0.5}};

@@ -59,9 +59,9 @@ TEST(Scenario, EmptyObjectGivesTheDefaultsOfTheSpec) {
   EXPECT_EQ(valueOf(s, "model.a"), 1.0);
   EXPECT_EQ(valueOf(s, "model.b1"), 1.0);
   EXPECT_EQ(valueOf(s, "model.b2"), 2.0);
-  EXPECT_EQ(s.nominal.amplitude, 1.0);
-  EXPECT_EQ(s.nominal.omega_rad_per_s, 2.0);
-  EXPECT_EQ(s.nominal.offset, 0.0);
+  EXPECT_EQ(valueOf(s, "nominal.amplitude"), 1.0);
+  EXPECT_EQ(valueOf(s, "nominal.omega_rad_per_s"), 2.0);
+  EXPECT_EQ(valueOf(s, "nominal.offset"), 0.0);
   EXPECT_EQ(s.cycleCount(), 10000);
 }
 
@@ -76,7 +76,7 @@ TEST(Scenario, SavedFileLoadsBackToTheSameScenario) {
   s.plant.integrator = Integrator::ExplicitEuler;
   s.plant.substeps = 4;
   setKey(s, "model.b2", -0.1);
-  s.nominal.offset = 1.0 / 3.0;
+  setKey(s, "nominal.offset", 1.0 / 3.0);
   const std::string json = scenarioToJson(s);
   EXPECT_EQ(scenarioFromJson(json), s);
   EXPECT_NE(json.find("\"seed\": 18446744073709551615"), std::string::npos);

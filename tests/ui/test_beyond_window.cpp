@@ -15,6 +15,7 @@
 #include <qcustomplot.h>
 
 #include "core/keys.h"
+#include "core/nominal_kinds.h"
 #include "core/presets.h"
 #include "gui_test_support.h"
 #include "ui/event_markers.h"
@@ -97,7 +98,7 @@ class BeyondWindowTest : public QObject {
     QTRY_VERIFY(w->parameterPanel()->termsEditor() != nullptr);
     QVERIFY(!w->findChild<SciSpinBox*>(QStringLiteral("nominal.amplitude")));
     QCOMPARE(w->parameterPanel()->termsEditor()->rowCount(), 1);
-    QTRY_VERIFY(w->scenario().nominal.kind == NominalKind::Multisine);
+    QTRY_VERIFY(w->scenario().nominal.kind == findNominalKind("multisine"));
     QVERIFY(waitForFinishedRun(*w, w->liveRun().generation() - 1));
     QCOMPARE(w->scenario().nominal.terms.size(), std::size_t{1});
     grabIfAsked(*w, QStringLiteral("kinds-duffing-msd-model-multisine"));
