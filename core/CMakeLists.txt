@@ -13,6 +13,7 @@ add_library(fpi_core STATIC
   channels.cpp
   comparison.cpp
   decimated_recording.cpp
+  deformation_kinds.cpp
   disturbance.cpp
   json_values.cpp
   keys.cpp

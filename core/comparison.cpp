@@ -2,64 +2,65 @@
 
 #include <algorithm>
 
+#include "core/deformation_kinds.h"
+
 namespace fpi {
 namespace {
 
-constexpr ControllerChoice kChoices[] = {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive,
-                                         ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
-
 Scenario adaptivity(const Scenario& s, bool adaptive) { return s.controller.adaptive == adaptive ? s : twinOf(s); }
+
+// The deformation of a choice after Adaptive; nullptr for NonAdaptive and Adaptive (or a
+// value past the list).
+const DeformationInfo* deformationOf(ControllerChoice c) {
+  const int k = static_cast<int>(c) - static_cast<int>(ControllerChoice::Adaptive) - 1;
+  return k >= 0 && k < deformationCount() ? &deformationInfo(static_cast<DeformationKind>(k)) : nullptr;
+}
 
 }  // namespace
 
+std::vector<ControllerChoice> allControllerChoices() {
+  std::vector<ControllerChoice> out = {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive};
+  for (int k = 0; k < deformationCount(); ++k) out.push_back(deformationChoice(static_cast<DeformationKind>(k)));
+  return out;
+}
+
+std::vector<ControllerChoice> everyDeformation() {
+  std::vector<ControllerChoice> out = {ControllerChoice::NonAdaptive};
+  for (int k = 0; k < deformationCount(); ++k) out.push_back(deformationChoice(static_cast<DeformationKind>(k)));
+  return out;
+}
+
 Scenario withController(const Scenario& s, ControllerChoice c) {
-  switch (c) {
-    case ControllerChoice::NonAdaptive: return adaptivity(s, false);
-    case ControllerChoice::Adaptive: return adaptivity(s, true);
-    case ControllerChoice::AbstractRotation: {
-      Scenario a = adaptivity(s, true);
-      a.controller.deformation = DeformationKind::AbstractRotation;
-      return a;
-    }
-    case ControllerChoice::Rfpt: {
-      Scenario a = adaptivity(s, true);
-      a.controller.deformation = DeformationKind::Rfpt;
-      return a;
-    }
-  }
-  return s;
+  if (c == ControllerChoice::NonAdaptive) return adaptivity(s, false);
+  Scenario a = adaptivity(s, true);
+  if (const DeformationInfo* d = deformationOf(c)) a.controller.deformation = d->kind;
+  return a;
 }
 
 std::string_view choiceName(ControllerChoice c) {
-  switch (c) {
-    case ControllerChoice::NonAdaptive: return "nonadaptive";
-    case ControllerChoice::Adaptive: return "adaptive";
-    case ControllerChoice::AbstractRotation: return "abstract-rotation";
-    case ControllerChoice::Rfpt: return "rfpt";
-  }
-  return {};
+  if (c == ControllerChoice::NonAdaptive) return "nonadaptive";
+  if (c == ControllerChoice::Adaptive) return "adaptive";
+  const DeformationInfo* d = deformationOf(c);
+  return d ? d->name : "";
 }
 
 std::string_view choiceLabel(ControllerChoice c) {
-  switch (c) {
-    case ControllerChoice::NonAdaptive: return "non-adaptive";
-    case ControllerChoice::Adaptive: return "adaptive";
-    case ControllerChoice::AbstractRotation: return "abstract rotation";
-    case ControllerChoice::Rfpt: return "RFPT";
-  }
-  return {};
+  if (c == ControllerChoice::NonAdaptive) return "non-adaptive";
+  if (c == ControllerChoice::Adaptive) return "adaptive";
+  const DeformationInfo* d = deformationOf(c);
+  return d ? d->label : "";
 }
 
 std::vector<ControllerChoice> parseControllerList(std::string_view list) {
   std::vector<ControllerChoice> out;
   std::string names;
-  for (ControllerChoice c : kChoices) names += (names.empty() ? "" : ", ") + std::string(choiceName(c));
+  for (ControllerChoice c : allControllerChoices()) names += (names.empty() ? "" : ", ") + std::string(choiceName(c));
   std::size_t begin = 0;
   for (;;) {
     const auto comma = list.find(',', begin);
     const std::string_view item = list.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
     bool found = false;
-    for (ControllerChoice c : kChoices)
+    for (ControllerChoice c : allControllerChoices())
       if (item == choiceName(c)) {
         if (std::find(out.begin(), out.end(), c) != out.end())
           throw ScenarioError::about("--compare", "--compare names '" + std::string(item) + "' twice");
@@ -79,7 +80,9 @@ std::vector<ControllerChoice> parseControllerList(std::string_view list) {
 
 std::string controllerLabel(const Scenario& s) {
   if (!s.controller.adaptive) return "non-adaptive";
-  return s.controller.deformation == DeformationKind::Rfpt ? "adaptive (RFPT)" : "adaptive";
+  // The list's first deformation is the scenario's default: "adaptive" alone names it.
+  if (static_cast<int>(s.controller.deformation) == 0) return "adaptive";
+  return "adaptive (" + std::string(deformationInfo(s.controller.deformation).label) + ")";
 }
 
 Comparison singleRun(const Scenario& s) {

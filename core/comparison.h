@@ -13,12 +13,21 @@
 
 namespace fpi {
 
-enum class ControllerChoice {
+// A controller of a comparison: the approximate model alone, the adaptive controller with
+// the scenario's own deformation, or the adaptive controller with one deformation of the
+// list (core/deformation_kinds.h): deformationChoice(kind), kind's value after Adaptive.
+// AbstractRotation and Rfpt name the list's two for the code that means them.
+enum class ControllerChoice : int {
   NonAdaptive,       // "nonadaptive": the approximate model alone
   Adaptive,          // "adaptive": the scenario's own deformation
-  AbstractRotation,  // "abstract-rotation": adaptive, the seed paper's rotation
-  Rfpt               // "rfpt": adaptive, the Robust Fixed Point Transformation
+  AbstractRotation,  // "abstract-rotation" = deformationChoice(DeformationKind::AbstractRotation)
+  Rfpt               // "rfpt" = deformationChoice(DeformationKind::Rfpt)
 };
+constexpr ControllerChoice deformationChoice(DeformationKind k) {
+  return static_cast<ControllerChoice>(static_cast<int>(ControllerChoice::Adaptive) + 1 + static_cast<int>(k));
+}
+static_assert(deformationChoice(DeformationKind::AbstractRotation) == ControllerChoice::AbstractRotation &&
+              deformationChoice(DeformationKind::Rfpt) == ControllerChoice::Rfpt);
 
 // The scenario with that controller. Switching the adaptation on or off is the twin of
 // docs/method.md §9.3: controller.adaptive flips in every event too.
@@ -28,13 +37,16 @@ std::string_view choiceLabel(ControllerChoice c);  // "non-adaptive", "abstract 
 // "nonadaptive,abstract-rotation,rfpt" → the choices; throws ScenarioError naming a bad one.
 std::vector<ControllerChoice> parseControllerList(std::string_view list);
 
-// The adaptive controller with its non-adaptive twin; the three controllers of docs/method.md §9.
-// Every choice, in the order --compare's help lists them.
-inline const std::vector<ControllerChoice> kControllerChoices = {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive,
-                                                                 ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
+// Every choice, in the order --compare's help lists them: non-adaptive, adaptive, then one
+// per deformation of the list.
+std::vector<ControllerChoice> allControllerChoices();
+// The non-adaptive controller and one adaptive controller per deformation of the list.
+std::vector<ControllerChoice> everyDeformation();
+inline const std::vector<ControllerChoice> kControllerChoices = allControllerChoices();
+// The adaptive controller with its non-adaptive twin.
 inline const std::vector<ControllerChoice> kTwinChoices = {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive};
-inline const std::vector<ControllerChoice> kThreeControllers = {
-    ControllerChoice::NonAdaptive, ControllerChoice::AbstractRotation, ControllerChoice::Rfpt};
+// The three controllers of docs/method.md §9.
+inline const std::vector<ControllerChoice> kThreeControllers = everyDeformation();
 
 struct Variant {
   std::string tag;    // directory and file names: "adaptive", "nonadaptive", "rfpt"

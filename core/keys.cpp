@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 
+#include "core/deformation_kinds.h"
 #include "core/list_keys.h"
 #include "core/nominal_kinds.h"
 #include "core/plant_kinds.h"
@@ -343,14 +344,20 @@ std::vector<KeyRow> buildTable() {
                        Editor::LinearSlider, 0.0, 1.0);
     r.eventable = true;
   }
-  describeRow(add(choiceRow<DeformationKind>("controller.deformation",
-                                             [](Scenario& s) -> DeformationKind& { return s.controller.deformation; },
-                                             {DeformationKind::AbstractRotation, DeformationKind::Rfpt}, G::Controller)),
-              "", "", "Deformation",
-              "abstract-rotation: the multiple-components iteration of the seed paper, which rotates a buffer of "
-              "positions. rfpt: the single-variable Robust Fixed Point Transformation it generalises, which "
-              "deforms the acceleration itself (docs/method.md §9.2).")
-      .isKind = true;
+  {
+    std::vector<DeformationKind> kinds;
+    std::string help;
+    for (int k = 0; k < deformationCount(); ++k) {
+      const DeformationInfo& d = deformationInfo(static_cast<DeformationKind>(k));
+      kinds.push_back(d.kind);
+      help += std::string(help.empty() ? "" : " ") + d.name + ": " + d.description + ".";
+    }
+    describeRow(add(choiceRow<DeformationKind>(
+                    "controller.deformation", [](Scenario& s) -> DeformationKind& { return s.controller.deformation; },
+                    kinds, G::Controller)),
+                "", "", "Deformation", help)
+        .isKind = true;
+  }
   {
     KeyRow& r = describeRow(add(numberRow("controller.rfpt.K", [](Scenario& s) -> double& { return s.controller.rfpt.K; },
                                           Rule::NonZero, G::Rfpt, 1e5)),

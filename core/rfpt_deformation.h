@@ -20,6 +20,11 @@ class RfptDeformation {
  public:
   static constexpr bool kRotation = false;
   static constexpr DeformationKind kKind = DeformationKind::Rfpt;
+  static constexpr const char* kName = "rfpt";
+  static constexpr const char* kLabel = "RFPT";
+  static constexpr const char* kDescription =
+      "the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself "
+      "(docs/method.md §9.2)";
 
   RfptDeformation(int length, const ControllerParams& c, double /*cycleTime_s*/, bool /*keepDesired*/)
       : L_(length) {

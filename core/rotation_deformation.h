@@ -21,6 +21,10 @@ class RotationDeformation {
  public:
   static constexpr bool kRotation = true;
   static constexpr DeformationKind kKind = DeformationKind::AbstractRotation;
+  static constexpr const char* kName = "abstract-rotation";  // controller.deformation, --compare
+  static constexpr const char* kLabel = "abstract rotation";  // legends and tables
+  static constexpr const char* kDescription =  // in the help of controller.deformation
+      "the multiple-components iteration of the seed paper, which rotates a buffer of positions";
 
   // `keepDesired`: non-adaptive cycles keep X = D because an event may switch the
   // adaptation on (otherwise they need no buffers at all).

@@ -61,7 +61,6 @@ std::string_view toString(Integrator i) {
   return i == Integrator::ExplicitEuler ? "explicit-euler" : "semi-implicit-euler";
 }
 std::string_view toString(Kinematic k) { return k == Kinematic::PD ? "PD" : "PID"; }
-std::string_view toString(DeformationKind d) { return d == DeformationKind::Rfpt ? "rfpt" : "abstract-rotation"; }
 std::string_view toString(Sigmoid s) { return s == Sigmoid::Algebraic ? "algebraic" : "tanh"; }
 std::string_view toString(DisturbanceKind d) {
   switch (d) {

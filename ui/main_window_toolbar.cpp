@@ -69,7 +69,7 @@ void MainWindow::buildToolBar() {
   modeCombo_->addItem(tr("Non-adaptive"), utf8(choiceNames({CC::NonAdaptive})));
   modeCombo_->addItem(tr("Both (twins, same noise)"), utf8(choiceNames({CC::Adaptive, CC::NonAdaptive})));
   modeCombo_->addItem(tr("Three: non-adaptive, rotation, RFPT"),
-                      utf8(choiceNames({CC::NonAdaptive, CC::AbstractRotation, CC::Rfpt})));
+                      utf8(choiceNames(everyDeformation())));
   const QString modeTip = tr(
       "<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the deformation (the abstract "
       "rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. "

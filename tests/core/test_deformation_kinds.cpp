@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/comparison.h"
 #include "core/deformation_kinds.h"
 #include "core/engine.h"
+#include "core/keys.h"
 #include "core/presets.h"
 #include "core/simulation.h"
 
@@ -47,6 +49,31 @@ TEST(DeformationKinds, TheListChoosesEachKind) {
         withDeformation(kind, DeformationKinds{}, [&]<template <class> class D>() { return D<ScalarNumbers>::kKind; });
     EXPECT_EQ(chosen, kind);
   }
+}
+
+// The choices of controller.deformation, of --compare and of the window's controller menu,
+// and the texts they are shown with, come from the list.
+TEST(DeformationKinds, TheChoicesWalkTheList) {
+  std::vector<std::string> names;
+  for (const DeformationInfo& d : DeformationKinds::infos) names.emplace_back(d.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"abstract-rotation", "rfpt"}));
+  EXPECT_EQ(findKey("controller.deformation", Scenario{})->choices, names);
+  const std::vector<ControllerChoice> all = allControllerChoices();
+  ASSERT_EQ(all.size(), 2u + DeformationKinds::infos.size());
+  EXPECT_EQ(choiceNames(all), "nonadaptive,adaptive,abstract-rotation,rfpt");
+  EXPECT_EQ(choiceNames(everyDeformation()), "nonadaptive,abstract-rotation,rfpt");
+  for (const DeformationInfo& d : DeformationKinds::infos) {
+    const ControllerChoice c = deformationChoice(d.kind);
+    EXPECT_EQ(parseControllerList(d.name), std::vector<ControllerChoice>{c});
+    EXPECT_EQ(choiceLabel(c), std::string_view(d.label));
+    const Scenario s = withController(presetScenario("paper-L5-nonadaptive"), c);
+    EXPECT_TRUE(s.controller.adaptive);
+    EXPECT_EQ(s.controller.deformation, d.kind);
+    EXPECT_NE(findKey("controller.deformation", s)->help.find(std::string(d.name) + ": " + d.description),
+              std::string::npos);
+  }
+  EXPECT_EQ(controllerLabel(withController(Scenario{}, ControllerChoice::Rfpt)), "adaptive (RFPT)");
+  EXPECT_EQ(controllerLabel(withController(Scenario{}, ControllerChoice::AbstractRotation)), "adaptive");
 }
 
 TEST(DeformationKinds, TheIdentityEqualsTheNonAdaptiveRunBitForBit) {
