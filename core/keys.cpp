@@ -132,7 +132,10 @@ KeyRow kindRow(bool model) {
   r.key = model ? "model.kind" : "plant.kind";
   r.type = ValueType::Choice;
   r.isKind = true;
-  for (int k = 0; k < plantKindCount(); ++k) r.choices.emplace_back(plantKind(k).name);
+  for (int k = 0; k < plantKindCount(); ++k) {
+    r.choices.emplace_back(plantKind(k).name);
+    r.choiceTitles.emplace_back(plantKind(k).title);
+  }
   r.group = model ? KeyGroup::Model : KeyGroup::Plant;
   r.get = [model](const Scenario& s) { return KeyValue(std::string(plantKind(model ? s.model.kind : s.plant.kind).name)); };
   r.assign = [model](Scenario& s, const KeyValue& v) {

@@ -45,6 +45,7 @@ struct KeyRow {
   std::uint64_t minimum = 0;         // Integer
   std::uint64_t maximum = 0;
   std::vector<std::string> choices;  // Choice
+  std::vector<std::string> choiceTitles;  // Choice: how texts name each choice ("Duffing oscillator"); empty: by itself
   std::string unit;                  // "s", "N/m"; empty when dimensionless
   std::string symbol;                // "λₐ"
   std::string label;                 // "Rotation fraction λₐ"

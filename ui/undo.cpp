@@ -6,8 +6,8 @@
 #include <QUndoStack>
 
 #include "core/keys.h"
-#include "core/plant_kinds.h"
 #include "ui/icons.h"
+#include "ui/language.h"
 #include "ui/parameter_panel.h"
 
 namespace fpi::ui {
@@ -19,15 +19,15 @@ QString utf8(const std::string& s) { return QString::fromStdString(s); }
 // "λₐ", or the label when the key has no symbol ("plant kind").
 QString nameOf(const KeyRow& row) {
   if (!row.symbol.empty()) return utf8(row.symbol);
-  QString label = utf8(row.label);
+  QString label = coreText(row.label);
   if (label.size() > 1 && label[1].isLower()) label[0] = label[0].toLower();
   return label;
 }
 
 QString valueText(const KeyRow& row, const KeyValue& v) {
-  if (row.key == "plant.kind" || row.key == "model.kind")
-    if (const auto* name = std::get_if<std::string>(&v))
-      if (const int kind = findPlantKind(*name); kind >= 0) return utf8(plantKind(kind).title);
+  if (const auto* name = std::get_if<std::string>(&v))
+    for (std::size_t i = 0; i < row.choiceTitles.size() && i < row.choices.size(); ++i)
+      if (row.choices[i] == *name) return coreText(row.choiceTitles[i]);
   if (const double* d = std::get_if<double>(&v)) return QString::number(*d, 'g', 6);
   return utf8(describe(v, false));
 }

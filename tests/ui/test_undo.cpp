@@ -15,6 +15,7 @@
 #include "core/presets.h"
 #include "ui/events_editor.h"
 #include "ui/field_table.h"
+#include "ui/language.h"
 #include "ui/parameter_panel.h"
 #include "ui/parameter_widgets.h"
 #include "ui/undo.h"
@@ -170,6 +171,11 @@ void UndoTest::kindsEventsAndMapCellsAreNamedSteps() {
   kind->setCurrentIndex(duffing);
   emit kind->activated(duffing);
   QCOMPARE(undo->text(), QStringLiteral("Undo plant kind van der Pol oscillator → Duffing oscillator"));
+  // In Hungarian the step is named in Hungarian, the kinds' titles too.
+  QVERIFY(setLanguage(QStringLiteral("hu")));
+  const QString hu = describeChange(Scenario{}, w->parameterPanel()->scenario());
+  QVERIFY(setLanguage(QStringLiteral("en")));
+  QCOMPARE(hu, QStringLiteral("szakasz fajtája van der Pol-oszcillátor → Duffing-oszcillátor"));
   undo->trigger();
   QCOMPARE(w->parameterPanel()->scenario().plant.kind, Scenario{}.plant.kind);
   QVERIFY(w->findChild<QComboBox*>(QStringLiteral("plant.kind")));  // the panel rebuilt for the kind
