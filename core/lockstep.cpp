@@ -157,7 +157,6 @@ struct Runner::Impl {
   std::array<std::optional<NominalSource>, kMaxLanes> nominal;
   std::array<std::vector<Disturbance>, kMaxLanes> disturbance;
   std::array<LaneEvents, kMaxLanes> events;
-  std::array<std::array<double, 3 * kNominalBlock>, kMaxLanes> nominalBlock{};
   std::size_t running = 0;
 
   int lanes() const {
@@ -167,14 +166,13 @@ struct Runner::Impl {
     }
   }
 
-  static void refill(void* context, int lane, std::int64_t i) {
-    auto& self = *static_cast<Impl*>(context);
-    double* out = self.nominalBlock[static_cast<std::size_t>(lane)].data();
-    for (int j = 0; j < kNominalBlock; ++j) {
-      const NominalPoint p = self.nominal[static_cast<std::size_t>(lane)]->at(i + j);
-      out[3 * j] = p.q;
-      out[3 * j + 1] = p.qDot;
-      out[3 * j + 2] = p.qDdot;
+  static void refill(void* context, Kernel& kernel, int lane, std::int64_t i, int from) {
+    NominalSource& source = *static_cast<Impl*>(context)->nominal[static_cast<std::size_t>(lane)];
+    for (int j = from; j < kNominalBlock; ++j) {
+      const NominalPoint p = source.at(i + (j - from));
+      kernel.nominalLanes[0][j][lane] = p.q;
+      kernel.nominalLanes[1][j][lane] = p.qDot;
+      kernel.nominalLanes[2][j][lane] = p.qDdot;
     }
   }
 
@@ -194,7 +192,6 @@ struct Runner::Impl {
     }
     kernel->refillNominal = &Impl::refill;
     kernel->context = this;
-    for (int k = 0; k < kMaxLanes; ++k) kernel->nominal[k] = nominalBlock[static_cast<std::size_t>(k)].data();
   }
 };
 

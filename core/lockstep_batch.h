@@ -10,13 +10,13 @@
 #include <memory>
 #include <vector>
 
+#include "core/nominal_kind.h"
 #include "core/scenario.h"
 #include "core/window_filter.h"
 
 namespace fpi::lockstep {
 
 inline constexpr int kMaxLanes = 8;
-inline constexpr int kNominalBlock = 64;  // nominal points handed to a lane at a time
 
 // Why a lane stopped.
 enum LaneStatus : int { kEmpty = -1, kRunning = 0, kOk = 1, kDiverged = 2 };
@@ -54,10 +54,14 @@ class Kernel {
   double count[kMaxLanes] = {}, sumE2[kMaxLanes] = {}, sumAbsE[kMaxLanes] = {}, maxAbsE[kMaxLanes] = {},
          sumU2[kMaxLanes] = {}, maxAbsU[kMaxLanes] = {};
 
-  const double* nominal[kMaxLanes] = {};  // kNominalBlock points (q, q̇, q̈)
-  int nominalNext[kMaxLanes] = {};        // the next point of the block to use
-  // Fills lane's block with the nominal at cycles i … i + kNominalBlock − 1.
-  void (*refillNominal)(void* context, int lane, std::int64_t i) = nullptr;
+  // The lanes' nominal for the next cycles, lane by lane: qᴺ, q̇ᴺ, q̈ᴺ (v = 0, 1, 2) of slot j
+  // of lane k at nominalLanes[v][j][k], so that a cycle loads each as one pack. Every lane
+  // reads slot nominalSlot in the same cycle; at kNominalBlock the running lanes are filled
+  // again.
+  alignas(64) double nominalLanes[3][kNominalBlock][kMaxLanes] = {};
+  int nominalSlot = kNominalBlock;
+  // Fills slots from … kNominalBlock − 1 of lane with the nominal at cycles i, i + 1, ….
+  void (*refillNominal)(void* context, Kernel& kernel, int lane, std::int64_t i, int from) = nullptr;
   void* context = nullptr;
 };
 

@@ -45,7 +45,8 @@ class LaneKernel final : public Kernel {
     nextEvent[lane] = run.nextEvent;
     for (T* sum : {&count_, &sumE2_, &sumAbsE_, &maxAbsE_, &sumU2_, &maxAbsU_}) N::set(*sum, lane, 0.0);
     N::setBits(rng_, lane, s.seed);
-    nominalNext[lane] = kNominalBlock;  // filled at the first cycle
+    // The slots the other lanes have left in this block; the next block fills it with them.
+    if (nominalSlot < kNominalBlock) refillNominal(context, *this, lane, 0, nominalSlot);
     steps[lane] = 0;
     status[lane] = kRunning;
     reason[lane] = kNone;
@@ -88,19 +89,14 @@ class LaneKernel final : public Kernel {
 
       // 1. Measurement: one draw per cycle, also without noise.
       const T r = N::uniform(rng_, active);
-      alignas(64) double nominalAt[3][N::kLanes] = {};
-      for (int k = 0; k < N::kLanes; ++k) {
-        if (!active[k]) continue;
-        if (nominalNext[k] == kNominalBlock) {
-          refillNominal(context, k, static_cast<std::int64_t>(N::get(i, k)));
-          nominalNext[k] = 0;
-        }
-        const double* n = nominal[k] + 3 * nominalNext[k]++;
-        nominalAt[0][k] = n[0];
-        nominalAt[1][k] = n[1];
-        nominalAt[2][k] = n[2];
+      if (nominalSlot == kNominalBlock) {
+        for (int k = 0; k < N::kLanes; ++k)
+          if (active[k]) refillNominal(context, *this, k, static_cast<std::int64_t>(N::get(i, k)), 0);
+        nominalSlot = 0;
       }
-      const T qN = N::load(nominalAt[0]), qNDot = N::load(nominalAt[1]), qNDdot = N::load(nominalAt[2]);
+      const T qN = N::load(nominalLanes[0][nominalSlot]), qNDot = N::load(nominalLanes[1][nominalSlot]),
+              qNDdot = N::load(nominalLanes[2][nominalSlot]);
+      ++nominalSlot;
       const T qMeasured = q + noise_ * 2.0 * (0.5 - r);
 
       const ControllerOutput<N> c = controller_.cycle(i, qMeasured, qN, qNDot, qNDdot);
