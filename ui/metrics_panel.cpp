@@ -73,15 +73,24 @@ QString shortExponent(QString text) {
   return text.left(e + 1) + (sign == QLatin1Char('-') ? QStringLiteral("-") : QString()) + text.mid(digits);
 }
 
+// `v` with `digits` significant digits in the shorter of the two forms, the exponent
+// written short: "0.0579", but "2.31e-4" rather than "0.000231" (seen elided to "×0.0002…"
+// in a narrow column: the ISE ratio of a 1000 s run of beyond-kick).
+QString shortest(double v, int digits) {
+  const QString plain = shortExponent(QString::number(v, 'g', digits));
+  const QString scientific = shortExponent(QString::number(v, 'e', digits - 1));
+  return scientific.size() < plain.size() ? scientific : plain;
+}
+
 // A value with four significant digits, or in a narrow table (three or more columns) three,
-// its exponent written short.
+// in its shorter form.
 QString value(const std::optional<double>& v, bool narrow) {
   if (!v) return QStringLiteral("—");
-  return narrow ? shortExponent(QString::number(*v, 'g', 3)) : QString::number(*v, 'g', 4);
+  return narrow ? shortest(*v, 3) : QString::number(*v, 'g', 4);
 }
 // A ratio under its value: "×0.123" (three digits say enough of a ratio).
 QString ratioLine(const std::optional<double>& r) {
-  return r ? QStringLiteral("×") + shortExponent(QString::number(*r, 'g', 3)) : QStringLiteral("×—");
+  return r ? QStringLiteral("×") + shortest(*r, 3) : QStringLiteral("×—");
 }
 
 // `text` broken at spaces, and after the hyphen of a compound ("non-" over "adaptive"),

@@ -342,18 +342,45 @@ void LecternTest::anExportOfThreeControllersKeepsItsTextInside() {
 
 void LecternTest::theMetricsOfThreeControllersAreWrittenWhole_data() {
   QTest::addColumn<QString>("language");
-  QTest::newRow("en") << QStringLiteral("en");
-  QTest::newRow("hu") << QStringLiteral("hu");
+  QTest::addColumn<bool>("longRun");
+  for (bool longRun : {false, true}) {
+    QTest::addRow("%s, %s", longRun ? "1000 s of beyond-kick" : "diverged RFPT", "en") << QStringLiteral("en") << longRun;
+    QTest::addRow("%s, %s", longRun ? "1000 s of beyond-kick" : "diverged RFPT", "hu") << QStringLiteral("hu") << longRun;
+  }
 }
+
+namespace {
+
+// The metrics a screenshot of beyond-kick run for 1000 s showed at 1280 × 800, where the ISE
+// ratio "×0.000230" was elided to "×0.0002…"; the third side's ratios are smaller still.
+fpi::Metrics longRunMetrics(double scale) {
+  fpi::Metrics m;
+  m.outcome.status = fpi::RunStatus::Ok;
+  m.outcome.steps = 1000000;
+  m.rmsError = 0.602 * scale, m.maxAbsError = 1.42 * scale, m.iae = 542 * scale, m.ise = 363 * scale * scale;
+  m.rmsU = 20.6, m.maxAbsU = 154, m.controlEffort = 4.24e5;
+  return m;
+}
+
+}  // namespace
 
 // Seen at 1280 × 800: RFPT diverges in paper-L5-noise-adaptive, its metrics reach 1e15 and
 // its ratios 1e5, and the narrow columns of three controllers elided "×1.45e+05" to
 // "×1.45e…". Every line of every cell fits its column (the exponents are written short).
 void LecternTest::theMetricsOfThreeControllersAreWrittenWhole() {
   QFETCH(QString, language);
+  QFETCH(bool, longRun);
   QVERIFY(fpi::ui::setLanguage(language));
   auto w = finishedWindow(3, QSize(1280, 800), "paper-L5-noise-adaptive");
   QVERIFY(w);
+  if (longRun) {
+    w->metricsPanel()->setMetrics(0, longRunMetrics(1.0), false, false);
+    w->metricsPanel()->setMetrics(1, longRunMetrics(0.0152), false, false);    // ISE ratio 2.31e-4
+    w->metricsPanel()->setMetrics(2, longRunMetrics(0.000483), false, false);  // ISE ratio 2.33e-7
+    const QTableWidgetItem* ise = w->metricsPanel()->table()->item(5, 1);
+    QVERIFY(ise);
+    QCOMPARE(ise->text().section(QLatin1Char('\n'), 1), QStringLiteral("×2.31e-4"));  // not "×0.000231"
+  }
   QTableWidget* table = w->metricsPanel()->table();
   QVERIFY(table->isVisible());
   const int margin = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
