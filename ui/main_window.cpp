@@ -246,6 +246,14 @@ void MainWindow::buildDocks() {
   metricsLayout->setContentsMargins(1, 2, 1, 2);
   metrics_ = new MetricsPanel(metricsBox);
   metricsLayout->addWidget(metrics_);
+  // QMainWindow keeps a dock at the width it was given, and the side's minimum (250) lets it
+  // be narrower than the table: where the table came to need more (longer row heads in
+  // Hungarian, another font), the dock widens by what it lacks rather than cut the values.
+  connect(metrics_, &MetricsPanel::widthChanged, this, [this, metricsBox] {
+    const int lack = metricsBox->minimumSizeHint().width() - metricsBox->width();
+    if (lack > 0 && paramDock_->isVisible() && !paramDock_->isFloating())
+      resizeDocks({paramDock_}, {paramDock_->width() + lack}, Qt::Horizontal);
+  }, Qt::QueuedConnection);
   layout->addWidget(metricsBox, 0);
   side->setMinimumWidth(250);
   paramDock_->setWidget(side);
@@ -663,6 +671,7 @@ void MainWindow::showEvent(QShowEvent* event) {
     if (!stateRestored_) {
       const int side = std::clamp(width() * 22 / 100, 270, 420);
       resizeDocks({paramDock_, bufferDock_}, {side, side}, Qt::Horizontal);
+      emit metrics_->widthChanged();  // the metrics may need more than that
     }
   }
   // Moving to a screen of another pixel density: redraw the plots at its resolution.

@@ -151,6 +151,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
 void MetricsPanel::setPlantKind(int kind) {
   kind_ = kind;
   updateRowHeads();
+  fitToFont();  // the kind's units lengthen or shorten the heads
 }
 
 void MetricsPanel::updateRowHeads() {
@@ -251,6 +252,7 @@ void MetricsPanel::fitToFont() {
     width += widest + pad;
   }
   table_->setMinimumWidth(width);
+  emit widthChanged();
   table_->horizontalHeader()->setMinimumHeight(0);
   const int height = table_->horizontalHeader()->sizeHint().height() + table_->verticalHeader()->length() +
                      2 * table_->frameWidth() + 2;

@@ -36,6 +36,9 @@ class MetricsPanel : public QWidget {
   std::optional<double> ratio(int row, int variant = -1) const;
   int ratioColumnOf(int variant) const;  // -1 for the baseline, and when the ratios stand under the values
 
+ signals:
+  void widthChanged();  // the table's width was fitted to its content again (sides, kind, font)
+
  protected:
   void changeEvent(QEvent* event) override;  // a larger font (presentation mode): larger rows
 

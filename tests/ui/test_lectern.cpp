@@ -117,6 +117,8 @@ class LecternTest : public QObject {
   void anExportOfThreeControllersKeepsItsTextInside();
   void theMetricsOfThreeControllersAreWrittenWhole_data();
   void theMetricsOfThreeControllersAreWrittenWhole();
+  void theMetricsTableIsSeenWhole_data();
+  void theMetricsTableIsSeenWhole();
 
  private:
   QTemporaryDir settingsDir_;
@@ -402,6 +404,55 @@ void LecternTest::theMetricsOfThreeControllersAreWrittenWhole() {
       }
     }
   QVERIFY2(exponents > 5, qPrintable(QStringLiteral("%1 values with an exponent").arg(exponents)));  // the case of the finding
+}
+
+void LecternTest::theMetricsTableIsSeenWhole_data() {
+  QTest::addColumn<int>("runs");
+  QTest::addColumn<QString>("language");
+  for (const char* language : {"en", "hu"})
+    for (int runs : {1, 2, 3}) QTest::addRow("%d controller(s), %s", runs, language) << runs << QString::fromLatin1(language);
+}
+
+// Seen at 1280 × 800 in Hungarian with one controller: the long row heads ("beavatkozási
+// energia (N²·s)") made the table wider than its dock, which cut its values at the window's
+// edge ("rendber", "5.129e+0"). The table is seen whole, and every cell fits its column.
+void LecternTest::theMetricsTableIsSeenWhole() {
+  QFETCH(int, runs);
+  QFETCH(QString, language);
+  QVERIFY(fpi::ui::setLanguage(language));
+  auto w = finishedWindow(runs, QSize(1280, 800), "beyond-multisine");
+  QVERIFY(w);
+  QTableWidget* table = w->metricsPanel()->table();
+  QVERIFY(table->isVisible());
+  const QRect seen = table->visibleRegion().boundingRect();
+  QVERIFY2(seen.width() >= table->width() && seen.height() >= table->height(),
+           qPrintable(QStringLiteral("%1 × %2 of the table's %3 × %4 px are seen")
+                          .arg(seen.width())
+                          .arg(seen.height())
+                          .arg(table->width())
+                          .arg(table->height())));
+  const int margin = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
+  for (int r = 0; r < table->rowCount(); ++r) {
+    const QTableWidgetItem* head = table->verticalHeaderItem(r);
+    QVERIFY(head);
+    const QFontMetrics headFm(table->verticalHeader()->font());
+    for (const QString& line : head->text().split(QLatin1Char('\n')))
+      QVERIFY2(headFm.horizontalAdvance(line) <= table->verticalHeader()->width(),
+               qPrintable(QStringLiteral("row head '%1' in %2 px").arg(line).arg(table->verticalHeader()->width())));
+    for (int c = 0; c < table->columnCount(); ++c) {
+      const QTableWidgetItem* item = table->item(r, c);
+      if (!item) continue;
+      const QFontMetrics fm(item->font());
+      for (const QString& line : item->text().split(QLatin1Char('\n')))
+        QVERIFY2(fm.horizontalAdvance(line) <= table->columnWidth(c) - margin,
+                 qPrintable(QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
+                                .arg(r)
+                                .arg(c)
+                                .arg(line)
+                                .arg(fm.horizontalAdvance(line))
+                                .arg(table->columnWidth(c))));
+    }
+  }
 }
 
 QTEST_MAIN(LecternTest)
