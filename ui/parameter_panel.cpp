@@ -54,6 +54,17 @@ double stepOf(const KeyRow& row, const Scenario& s) {
   return std::pow(10.0, std::floor(std::log10(v)) - 1.0) * (v < 10 ? 1.0 : 10.0);
 }
 
+// A choice box that asks for its longest choice whole, at every font size: where the panel
+// is too narrow for it beside its label (presentation mode), the row puts the label above
+// it. QComboBox forgets its size hint when its font changes but keeps its minimum one, so a
+// box made before presentation mode scaled the fonts was squeezed to its small-font width
+// and cut its choice ("abstract-rotati", 202 px of text in 168).
+class ChoiceBox : public QComboBox {
+ public:
+  explicit ChoiceBox(QWidget* parent) : QComboBox(parent) { setSizeAdjustPolicy(QComboBox::AdjustToContents); }
+  QSize minimumSizeHint() const override { return sizeHint(); }
+};
+
 QString groupTitle(KeyGroup g) {
   switch (g) {
     case KeyGroup::Controller: return ParameterPanel::tr("Controller");
@@ -199,7 +210,7 @@ QLabel* ParameterPanel::addEditor(const KeyRow& row, QWidget* parent, QFormLayou
   const QString tip = toolTipOf(row);
   QWidget* field = nullptr;
   if (row.type == ValueType::Choice) {
-    e.combo = new QComboBox(parent);
+    e.combo = new ChoiceBox(parent);
     e.combo->setObjectName(key);
     for (const auto& c : row.choices) e.combo->addItem(coreText(c), utf8(c));
     e.combo->setToolTip(tip);

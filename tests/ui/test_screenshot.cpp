@@ -7,8 +7,11 @@
 #include <cstdint>
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QImage>
+#include <QStyle>
+#include <QStyleOptionComboBox>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -16,7 +19,10 @@
 
 #include "core/presets.h"
 #include "ui/buffer_view.h"
+#include "ui/language.h"
 #include "ui/main_window.h"
+#include "ui/parameter_panel.h"
+#include "ui/presentation.h"
 #include "ui/screenshot.h"
 
 using namespace fpi;
@@ -53,6 +59,7 @@ class ScreenshotTest : public QObject {
   void initTestCase() { QVERIFY(fpi::test::isolateSettings(settingsDir_)); }
   void fiftyScreenshotsInARowShowTheBufferViewsLastCycle();
   void twinScreenshotShowsTheBufferView();
+  void aPresentationScreenshotShowsEveryChoiceWhole();
 
  private:
   void takeAndCheck(const Scenario& s, const std::vector<ControllerChoice>& controllers, int times);
@@ -108,6 +115,48 @@ void ScreenshotTest::fiftyScreenshotsInARowShowTheBufferViewsLastCycle() {
 
 void ScreenshotTest::twinScreenshotShowsTheBufferView() {
   takeAndCheck(shortPreset("paper-L5-adaptive", 0.3), {ControllerChoice::Adaptive, ControllerChoice::NonAdaptive}, 5);
+}
+
+// Seen in `--screenshot … --presentation 2 --lang hu`: the deformation's box cut its choice
+// ("absztrakt forgatá"), in English too ("abstract-rotati"). Every choice of every key's box
+// in the parameter panel fits its field, in both languages, and so does the preset shown.
+void ScreenshotTest::aPresentationScreenshotShowsEveryChoiceWhole() {
+  for (const char* language : {"en", "hu"}) {
+    QVERIFY(setLanguage(QString::fromLatin1(language)));
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    PresentationSettings presentation;
+    presentation.scale = 2.0;
+    QStringList cut;
+    int boxes = 0;
+    const int status = runScreenshot(*qApp, shortPreset("paper-L5-adaptive", 0.3), QStringLiteral("test"), {},
+                                     dir.filePath(QStringLiteral("talk.png")), QSize(1920, 1080), presentation,
+                                     [&](MainWindow& w) {
+                                       for (QComboBox* box : w.parameterPanel()->findChildren<QComboBox*>()) {
+                                         if (!box->isVisibleTo(&w)) continue;
+                                         ++boxes;
+                                         QStyleOptionComboBox option;
+                                         option.initFrom(box);
+                                         const int room = box->style()
+                                                              ->subControlRect(QStyle::CC_ComboBox, &option,
+                                                                               QStyle::SC_ComboBoxEditField, box)
+                                                              .width();
+                                         // Every choice of a key's box; the preset box's current one.
+                                         const bool preset = box->objectName() == QStringLiteral("presetCombo");
+                                         for (int i = preset ? box->currentIndex() : 0;
+                                              i < (preset ? box->currentIndex() + 1 : box->count()); ++i)
+                                           if (box->fontMetrics().horizontalAdvance(box->itemText(i)) > room)
+                                             cut << QStringLiteral("%1: '%2' (%3 px in %4)")
+                                                        .arg(box->objectName(), box->itemText(i))
+                                                        .arg(box->fontMetrics().horizontalAdvance(box->itemText(i)))
+                                                        .arg(room);
+                                       }
+                                     });
+    QVERIFY(setLanguage(QStringLiteral("en")));
+    QCOMPARE(status, 0);
+    QVERIFY(boxes >= 3);
+    QVERIFY2(cut.isEmpty(), qPrintable(QLatin1String(language) + QStringLiteral(": ") + cut.join(QStringLiteral("; "))));
+  }
 }
 
 QTEST_MAIN(ScreenshotTest)
