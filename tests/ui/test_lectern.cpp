@@ -353,6 +353,29 @@ void LecternTest::theMetricsOfThreeControllersAreWrittenWhole_data() {
 
 namespace {
 
+// The first line of a cell of `table` wider than its column, as a message; empty when every
+// line fits. `exponents` counts the lines written with an exponent.
+QString cutCell(const QTableWidget& table, int* exponents = nullptr) {
+  const int margin = 2 * (table.style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, &table) + 1);
+  for (int r = 0; r < table.rowCount(); ++r)
+    for (int c = 0; c < table.columnCount(); ++c) {
+      const QTableWidgetItem* item = table.item(r, c);
+      if (!item) continue;
+      const QFontMetrics fm(item->font());
+      for (const QString& line : item->text().split(QLatin1Char('\n'))) {
+        if (exponents) *exponents += line.contains(QRegularExpression(QStringLiteral("\\de")));
+        if (fm.horizontalAdvance(line) > table.columnWidth(c) - margin)
+          return QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
+              .arg(r)
+              .arg(c)
+              .arg(line)
+              .arg(fm.horizontalAdvance(line))
+              .arg(table.columnWidth(c));
+      }
+    }
+  return {};
+}
+
 // The metrics a screenshot of beyond-kick run for 1000 s showed at 1280 × 800, where the ISE
 // ratio "×0.000230" was elided to "×0.0002…"; the third side's ratios are smaller still.
 fpi::Metrics longRunMetrics(double scale) {
@@ -385,24 +408,9 @@ void LecternTest::theMetricsOfThreeControllersAreWrittenWhole() {
   }
   QTableWidget* table = w->metricsPanel()->table();
   QVERIFY(table->isVisible());
-  const int margin = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
   int exponents = 0;
-  for (int r = 0; r < table->rowCount(); ++r)
-    for (int c = 0; c < table->columnCount(); ++c) {
-      const QTableWidgetItem* item = table->item(r, c);
-      if (!item) continue;
-      const QFontMetrics fm(item->font());
-      for (const QString& line : item->text().split(QLatin1Char('\n'))) {
-        exponents += line.contains(QRegularExpression(QStringLiteral("\\de")));
-        QVERIFY2(fm.horizontalAdvance(line) <= table->columnWidth(c) - margin,
-                 qPrintable(QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
-                                .arg(r)
-                                .arg(c)
-                                .arg(line)
-                                .arg(fm.horizontalAdvance(line))
-                                .arg(table->columnWidth(c))));
-      }
-    }
+  const QString cut = cutCell(*table, &exponents);
+  QVERIFY2(cut.isEmpty(), qPrintable(cut));
   QVERIFY2(exponents > 5, qPrintable(QStringLiteral("%1 values with an exponent").arg(exponents)));  // the case of the finding
 }
 
@@ -431,7 +439,6 @@ void LecternTest::theMetricsTableIsSeenWhole() {
                           .arg(seen.height())
                           .arg(table->width())
                           .arg(table->height())));
-  const int margin = 2 * (table->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table) + 1);
   for (int r = 0; r < table->rowCount(); ++r) {
     const QTableWidgetItem* head = table->verticalHeaderItem(r);
     QVERIFY(head);
@@ -439,20 +446,9 @@ void LecternTest::theMetricsTableIsSeenWhole() {
     for (const QString& line : head->text().split(QLatin1Char('\n')))
       QVERIFY2(headFm.horizontalAdvance(line) <= table->verticalHeader()->width(),
                qPrintable(QStringLiteral("row head '%1' in %2 px").arg(line).arg(table->verticalHeader()->width())));
-    for (int c = 0; c < table->columnCount(); ++c) {
-      const QTableWidgetItem* item = table->item(r, c);
-      if (!item) continue;
-      const QFontMetrics fm(item->font());
-      for (const QString& line : item->text().split(QLatin1Char('\n')))
-        QVERIFY2(fm.horizontalAdvance(line) <= table->columnWidth(c) - margin,
-                 qPrintable(QStringLiteral("row %1, column %2: '%3' is %4 px in a column of %5")
-                                .arg(r)
-                                .arg(c)
-                                .arg(line)
-                                .arg(fm.horizontalAdvance(line))
-                                .arg(table->columnWidth(c))));
-    }
   }
+  const QString cut = cutCell(*table);
+  QVERIFY2(cut.isEmpty(), qPrintable(cut));
 }
 
 QTEST_MAIN(LecternTest)
