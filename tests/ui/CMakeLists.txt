@@ -109,7 +109,8 @@ target_link_libraries(fpi_screenshot_tests PRIVATE fpi_gui fpi_figures fpi_core 
 target_compile_options(fpi_screenshot_tests PRIVATE -Wall -Wextra)
 fpi_add_qt_test_cases(fpi_screenshot_tests ui.screenshot 300
     fiftyScreenshotsInARowShowTheBufferViewsLastCycle
-    twinScreenshotShowsTheBufferView)
+    twinScreenshotShowsTheBufferView
+    aPresentationScreenshotShowsEveryChoiceWhole)
 
 # The Hungarian translation: the Language menu, and the translations of core's texts.
 add_executable(fpi_language_tests test_language.cpp)
@@ -214,7 +215,8 @@ fpi_add_qt_test_cases(fpi_gui_lectern_tests ui.window.lectern 120
     autoFitsTheWindowAgainOnResizeWithPages
     presentationAtTwiceTheScaleGivesEveryPlot300px
     anExportOfThreeControllersKeepsItsTextInside
-    theMetricsOfThreeControllersAreWrittenWhole)
+    theMetricsOfThreeControllersAreWrittenWhole
+    theMetricsTableIsSeenWhole)
 fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
     aSliderDragIsOneStepThatNamesTheChange
     aPresetLoadIsOneStepBackToTheWholeScenario
