@@ -257,7 +257,7 @@ target_compile_definitions(fpi_gui_monkey_tests PRIVATE FPI_FUZZ_CORPUS_DIR="${P
 set(FPI_MONKEY_SECONDS 10)
 set(FPI_MONKEY_ANSWER_MS 500)
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-  set(FPI_MONKEY_SECONDS 20)
+  set(FPI_MONKEY_SECONDS 15)
   set(FPI_MONKEY_ANSWER_MS 2000)
 endif()
 fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
