@@ -16,19 +16,19 @@ const DeformationInfo* deformationOf(ControllerChoice c) {
   return k >= 0 && k < deformationCount() ? &deformationInfo(static_cast<DeformationKind>(k)) : nullptr;
 }
 
+// `out`, then one adaptive controller per deformation of the list.
+std::vector<ControllerChoice> thenEveryDeformation(std::vector<ControllerChoice> out) {
+  for (int k = 0; k < deformationCount(); ++k) out.push_back(deformationChoice(static_cast<DeformationKind>(k)));
+  return out;
+}
+
 }  // namespace
 
 std::vector<ControllerChoice> allControllerChoices() {
-  std::vector<ControllerChoice> out = {ControllerChoice::NonAdaptive, ControllerChoice::Adaptive};
-  for (int k = 0; k < deformationCount(); ++k) out.push_back(deformationChoice(static_cast<DeformationKind>(k)));
-  return out;
+  return thenEveryDeformation({ControllerChoice::NonAdaptive, ControllerChoice::Adaptive});
 }
 
-std::vector<ControllerChoice> everyDeformation() {
-  std::vector<ControllerChoice> out = {ControllerChoice::NonAdaptive};
-  for (int k = 0; k < deformationCount(); ++k) out.push_back(deformationChoice(static_cast<DeformationKind>(k)));
-  return out;
-}
+std::vector<ControllerChoice> everyDeformation() { return thenEveryDeformation({ControllerChoice::NonAdaptive}); }
 
 Scenario withController(const Scenario& s, ControllerChoice c) {
   if (c == ControllerChoice::NonAdaptive) return adaptivity(s, false);
@@ -54,13 +54,13 @@ std::string_view choiceLabel(ControllerChoice c) {
 std::vector<ControllerChoice> parseControllerList(std::string_view list) {
   std::vector<ControllerChoice> out;
   std::string names;
-  for (ControllerChoice c : allControllerChoices()) names += (names.empty() ? "" : ", ") + std::string(choiceName(c));
+  for (ControllerChoice c : kControllerChoices) names += (names.empty() ? "" : ", ") + std::string(choiceName(c));
   std::size_t begin = 0;
   for (;;) {
     const auto comma = list.find(',', begin);
     const std::string_view item = list.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin);
     bool found = false;
-    for (ControllerChoice c : allControllerChoices())
+    for (ControllerChoice c : kControllerChoices)
       if (item == choiceName(c)) {
         if (std::find(out.begin(), out.end(), c) != out.end())
           throw ScenarioError::about("--compare", "--compare names '" + std::string(item) + "' twice");

@@ -169,8 +169,8 @@ class LaneKernel final : public Kernel {
 // The kernel for the kinds of `shape`.
 template <class N>
 std::unique_ptr<Kernel> makeKernel(const Scenario& shape, const FilterBasis& basis) {
-  return withPlantKind(shape.plant.kind, PlantKinds{}, [&]<class Plant>() {
-    return withPlantKind(shape.model.kind, PlantKinds{}, [&]<class Model>() {
+  return withKind(shape.plant.kind, PlantKinds{}, [&]<class Plant>() {
+    return withKind(shape.model.kind, PlantKinds{}, [&]<class Model>() {
       return withDeformation(shape.controller.deformation, DeformationKinds{},
                              [&]<template <class> class Deformation>() -> std::unique_ptr<Kernel> {
                                return std::make_unique<LaneKernel<N, Plant, Model, Deformation>>(shape, basis);

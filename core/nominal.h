@@ -15,7 +15,7 @@ namespace fpi {
 // The nominal at time t, from the library's sin and cos (any kind of List).
 template <class List = NominalKinds>
 NominalPoint nominalAt(const NominalParams& n, double t, List list = {}) {
-  return withNominalKind(n.kind, list, [&]<class K>() { return K::at(n, t); });
+  return withKind(n.kind, list, [&]<class K>() { return K::at(n, t); });
 }
 
 // The nominal at the cycle times t_i = i·δt, for the simulation loop. Values are made
@@ -29,7 +29,7 @@ class NominalSource {
   // The kind is chosen once here, from List.
   template <class List = NominalKinds>
   NominalSource(const NominalParams& n, double cycleTime_s, List list = {}) : n_(n), cycleTime_s_(cycleTime_s) {
-    withNominalKind(n.kind, list, [&]<class K>() {
+    withKind(n.kind, list, [&]<class K>() {
       fill_ = &fillWith<K>;
       if constexpr (requires(std::vector<NominalSine>& out) { K::sines(n, out); }) {
         std::vector<NominalSine> sines;

@@ -1,27 +1,12 @@
 #include "core/plant_kinds.h"
 
-#include <array>
 #include <string>
 
 namespace fpi {
-namespace {
 
-template <class... Kinds>
-constexpr auto infos(KindList<Kinds...>) {
-  return std::array<const PlantKindInfo*, sizeof...(Kinds)>{&Kinds::kInfo...};
-}
-constexpr auto kKinds = infos(PlantKinds{});
-
-}  // namespace
-
-int plantKindCount() { return static_cast<int>(kKinds.size()); }
-const PlantKindInfo& plantKind(int index) { return *kKinds[static_cast<std::size_t>(index)]; }
-
-int findPlantKind(std::string_view name) {
-  for (std::size_t k = 0; k < kKinds.size(); ++k)
-    if (name == kKinds[k]->name) return static_cast<int>(k);
-  return -1;
-}
+int plantKindCount() { return static_cast<int>(PlantKinds::size); }
+const PlantKindInfo& plantKind(int index) { return *PlantKinds::infos[static_cast<std::size_t>(index)]; }
+int findPlantKind(std::string_view name) { return PlantKinds::find(name); }
 
 std::string channelUnit(std::string_view unit, int kind) {
   const PlantKindInfo& k = plantKind(kind);
@@ -35,7 +20,7 @@ std::string channelUnit(std::string_view unit, int kind) {
 std::string_view plantKindNames() {
   static const std::string names = [] {
     std::string out;
-    for (const PlantKindInfo* k : kKinds) out += (out.empty() ? "" : ", ") + std::string(k->name);
+    for (const PlantKindInfo* k : PlantKinds::infos) out += (out.empty() ? "" : ", ") + std::string(k->name);
     return out;
   }();
   return names;

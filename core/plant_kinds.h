@@ -7,17 +7,13 @@
 #include <string_view>
 #include <utility>
 
+#include "core/kind_list.h"
 #include "core/plants/duffing.h"
 #include "core/plants/mass_spring_damper.h"
 #include "core/plants/pendulum.h"
 #include "core/plants/van_der_pol.h"
 
 namespace fpi {
-
-template <class... Kinds>
-struct KindList {
-  static constexpr std::size_t size = sizeof...(Kinds);
-};
 
 // The one list. Index 0 is the default kind.
 using PlantKinds = KindList<VanDerPol, Duffing, Pendulum, MassSpringDamper>;
@@ -48,17 +44,5 @@ inline T modelForce(const T* v, T m, T qddDeformed, T q, T qDot) {
   else return m * qddDeformed + K::template g<N>(v, q, qDot);
 }
 
-// Calls f.template operator()<Kind>() for the kind at `index` and returns its result (a
-// default-constructible type): the one place where a kind chosen at run time becomes a
-// type, once per run.
-template <class F, class... Kinds>
-auto withPlantKind(int index, KindList<Kinds...>, F&& f) {
-  using Result = decltype(f.template operator()<VanDerPol>());
-  Result r{};
-  int k = 0;
-  // The fold stops at the first kind whose turn it is; the cast says its value is not needed.
-  static_cast<void>(((k++ == index ? (r = f.template operator()<Kinds>(), true) : false) || ...));
-  return r;
-}
 
 }  // namespace fpi

@@ -24,8 +24,8 @@ std::int64_t firstCycleAtOrAfter(double t, double cycleTime_s, std::int64_t neve
 namespace detail {
 
 std::unique_ptr<Engine> makeEngine(const Scenario& s) {
-  return withPlantKind(s.plant.kind, PlantKinds{}, [&]<class Plant>() {
-    return withPlantKind(s.model.kind, PlantKinds{}, [&]<class Model>() {
+  return withKind(s.plant.kind, PlantKinds{}, [&]<class Plant>() {
+    return withKind(s.model.kind, PlantKinds{}, [&]<class Model>() {
       return withDeformation(s.controller.deformation, DeformationKinds{},
                              [&]<template <class> class Deformation>() -> std::unique_ptr<Engine> {
                                return std::make_unique<EngineFor<Plant, Model, Deformation>>(s);

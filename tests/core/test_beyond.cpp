@@ -57,7 +57,7 @@ TEST(PlantKinds, OneStepFollowsTheRestoringForceOfTheSpec) {
     const double u = 3.0, h = 1e-3;
     const double expected = -0.4 + h * (-gOf(s, "plant", 0.7, -0.4) + u) / s.plant.m;
     double got = 0.0;
-    withPlantKind(s.plant.kind, PlantKinds{}, [&]<class K>() {
+    withKind(s.plant.kind, PlantKinds{}, [&]<class K>() {
       DelayedPlant<K> plant(s.plant, h);
       plant.advanceCycle(u);
       got = plant.qDot();

@@ -84,8 +84,8 @@ TEST(DeformationKinds, TheIdentityEqualsTheNonAdaptiveRunBitForBit) {
     adaptive.duration_s = 2.0;
     Scenario fixed = adaptive;
     fixed.controller.adaptive = false;
-    const std::vector<Sample> identity = withPlantKind(adaptive.plant.kind, PlantKinds{}, [&]<class Plant>() {
-      return withPlantKind(adaptive.model.kind, PlantKinds{}, [&]<class Model>() {
+    const std::vector<Sample> identity = withKind(adaptive.plant.kind, PlantKinds{}, [&]<class Plant>() {
+      return withKind(adaptive.model.kind, PlantKinds{}, [&]<class Model>() {
         return rowsOf(Simulation(std::make_unique<detail::EngineFor<Plant, Model, IdentityDeformation>>(adaptive)));
       });
     });

@@ -32,7 +32,7 @@ struct RampNominal {
 };
 
 // The one line: the program's list with the ramp after it.
-using WithRamp = NominalList<SineNominal, MultisineNominal, SmoothStepNominal, RampNominal>;
+using WithRamp = KindList<SineNominal, MultisineNominal, SmoothStepNominal, RampNominal>;
 constexpr int kRamp = 3;
 
 std::vector<Sample> rowsOf(Simulation sim) {
@@ -51,7 +51,7 @@ std::vector<Sample> rampRun(const Scenario& s) {
 TEST(NominalKinds, TheListNamesEachKindOnce) {
   ASSERT_EQ(nominalKindCount(), 3);
   for (int k = 0; k < nominalKindCount(); ++k) {
-    const char* name = withNominalKind(k, NominalKinds{}, [&]<class K>() { return K::kInfo.name; });
+    const char* name = withKind(k, NominalKinds{}, [&]<class K>() { return K::kInfo.name; });
     EXPECT_STREQ(name, nominalKind(k).name);
     EXPECT_EQ(findNominalKind(name), k);
   }
