@@ -56,7 +56,7 @@ add_library(fpi_gui STATIC
   language.cpp language.h
   language_menu.cpp language_menu.h
   live_changes.cpp live_changes.h
-  live_plot.h
+  live_plot.cpp live_plot.h
   live_run.cpp live_run.h
   main_window.cpp main_window.h
   main_window_data_export.cpp

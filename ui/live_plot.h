@@ -1,10 +1,11 @@
 #pragma once
 // A plot of the window that redraws once per pass of the event loop, however often a
-// layout resizes it. QCustomPlot's own resizeEvent redraws at once, each time: switching
-// presentation mode on resized every plot about four times while the layout settled, 23
-// redraws of the scaled curves of three controllers, 0.6 s in which the window did not
-// answer. The layout (where the axis rects lie) still follows each resize at once: only
-// the drawing waits. Exports draw with an explicit replot and are not concerned.
+// layout resizes it, and one plot per pass when several wait. QCustomPlot's own
+// resizeEvent redraws at once, each time: switching presentation mode on resized every
+// plot about four times while the layout settled, 23 redraws of the scaled curves of three
+// controllers, 0.6 s in which the window did not answer. The layout (where the axis rects
+// lie) still follows each resize at once: only the drawing waits. Exports draw with an
+// explicit replot and are not concerned.
 
 #include <qcustomplot.h>
 
@@ -20,22 +21,21 @@ class LivePlot final : public QCustomPlot {
   explicit LivePlot(QWidget* parent = nullptr) : QCustomPlot(parent) {
     if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
   }
+  ~LivePlot() override;
 
-  // A redraw in the next pass of the event loop, however often asked for in this one.
-  // QCustomPlot's queued replot is a zero timer that redraws whatever happened meanwhile:
-  // an immediate replot in between (a frame with new rows) did not spare it, and the plot
-  // was drawn twice in one pass (at 3840 × 2160 each drawing of the plots costs 100-190 ms
-  // of the GUI thread). Its zero timer fires before the one that ends redrawQueued().
-  void queueRedraw() {
-    replot(rpQueuedReplot);
-    if (!queued_) {
-      queued_ = true;
-      QTimer::singleShot(0, this, [this] { queued_ = false; });
-    }
-  }
+  // A redraw in a coming pass of the event loop, however often asked for before it. The
+  // plots that wait are drawn one per pass, in the order they asked (ui/live_plot.cpp):
+  // what the user does in between (a click, a key, a resize) is answered after one plot's
+  // drawing, not after all of them (at 3840 × 2160 with three controllers the six plots
+  // take 100-190 ms together). QCustomPlot's own queued replot is a zero timer per plot
+  // that redraws whatever happened meanwhile; all of them fired in the same pass.
+  void queueRedraw();
   // Whether a queued redraw will draw the plot: a frame that brings new rows then leaves
   // the drawing to it.
   bool redrawQueued() const { return queued_; }
+  // Draws what waits now: the plots in the queue, in order (a grab or an export that must
+  // see them drawn).
+  static void drawQueued();
 
  protected:
   void resizeEvent(QResizeEvent*) override {
@@ -45,6 +45,7 @@ class LivePlot final : public QCustomPlot {
   }
 
  private:
+  friend class RedrawQueue;
   bool queued_ = false;
 };
 

@@ -269,14 +269,16 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
     anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly
     aRunOfTheLongestBufferHandsOverAfterAFewCycles
-    presentationModeAnswersAtEverySizeScaleAndLayout)
+    presentationModeAnswersAtEverySizeScaleAndLayout
+    waitingPlotsAreDrawnOnePerPassOfTheEventLoop)
 # The monkey's regression tests are window tests, not thread tests: the default and the ASan
 # builds run them, TSan (label threads) does not.
 foreach(case IN ITEMS presentationModeWithEveryDockAnswersInTime aPastedMegabyteKeepsTheWindowsWidth
     aWindowWithAFloatingPanelAndATypedValueGoesCleanly aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly
     everyFieldTakesEveryTypedValueWithoutThrowing aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
     anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly aRunOfTheLongestBufferHandsOverAfterAFewCycles
-    presentationModeAnswersAtEverySizeScaleAndLayout)
+    presentationModeAnswersAtEverySizeScaleAndLayout
+    waitingPlotsAreDrawnOnePerPassOfTheEventLoop)
   set_tests_properties(ui.monkey.${case} PROPERTIES LABELS "ui;monkey")
 endforeach()
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the

@@ -649,6 +649,7 @@ class MonkeyTest : public QObject {
   void randomActionsKeepTheWindowWhole();
   void presentationModeWithEveryDockAnswersInTime();
   void presentationModeAnswersAtEverySizeScaleAndLayout();
+  void waitingPlotsAreDrawnOnePerPassOfTheEventLoop();
   void everyFieldTakesEveryTypedValueWithoutThrowing();
   void aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow();
   void anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly();
@@ -784,6 +785,49 @@ void MonkeyTest::presentationModeWithEveryDockAnswersInTime() {
                 static_cast<long long>(answer), redraws);
     QVERIFY2(answer <= kAnswer_ms, qPrintable(QStringLiteral("%1 ms").arg(answer)));
     QVERIFY2(redraws <= 12, qPrintable(QStringLiteral("%1 redraws of 6 plots").arg(redraws)));  // 23 before
+  }
+}
+
+// Found by the monkey (seeds 81-83): a resize or a layout change of a large window with
+// three controllers kept the event loop from answering for 250-320 ms of the GUI thread,
+// the time to draw all six plots (QCustomPlot's queued replot, a zero timer per plot, drew
+// them all in one pass). The plots that wait are now drawn one per pass: a queued call
+// posted again at each of its turns sees at most one drawing between two of its turns (six
+// before). Counted, not timed.
+void MonkeyTest::waitingPlotsAreDrawnOnePerPassOfTheEventLoop() {
+  auto w = fpi::test::makeWindow();
+  w->setControllers(kThreeControllers);
+  QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  QTest::qWait(50);
+  int redraws = 0;
+  for (QCustomPlot* p : w->plotPanel()->findChildren<QCustomPlot*>())
+    connect(p, &QCustomPlot::afterReplot, this, [&redraws] { ++redraws; });
+  for (const QSize size : {QSize(1920, 1080), QSize(1280, 800), QSize(3840, 2160)}) {
+    for (const bool presentation : {false, true}) {
+      redraws = 0;
+      int seen = 0, most = 0;
+      bool stop = false;
+      std::function<void()> turn = [&] {
+        most = std::max(most, redraws - seen);
+        seen = redraws;
+        if (!stop) QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
+      };
+      QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
+      w->resize(size);
+      if (presentation) w->presentation()->setOn(true, /*fullScreen=*/false);
+      QTest::qWait(400);
+      stop = true;
+      QTest::qWait(20);
+      if (presentation) {
+        w->presentation()->setOn(false);
+        QTest::qWait(400);
+      }
+      std::printf("%d x %d, presentation %s: %d redraws, at most %d between two turns of the event loop\n", size.width(),
+                  size.height(), presentation ? "on" : "off", redraws, most);
+      QVERIFY2(redraws >= 3, qPrintable(QStringLiteral("%1 redraws").arg(redraws)));  // the plots were drawn
+      QVERIFY2(most <= 1, qPrintable(QStringLiteral("%1 drawings in one pass").arg(most)));
+    }
   }
 }
 

@@ -1,0 +1,76 @@
+#include "ui/live_plot.h"
+
+#include <QCoreApplication>
+#include <QPointer>
+
+#include <deque>
+
+namespace fpi::ui {
+
+// The plots that wait for their redraw, drawn one per pass of the event loop. Each drawing
+// posts the next: Qt leaves an event posted while it delivers posted events to its next
+// pass, after the window system's input and whatever was posted before it (the monkey's
+// probe of the event loop, tests/ui/test_monkey.cpp).
+class RedrawQueue {
+ public:
+  static RedrawQueue& instance() {
+    static RedrawQueue queue;
+    return queue;
+  }
+
+  void add(LivePlot* plot) {
+    plots_.emplace_back(plot);
+    post();
+  }
+  void remove(LivePlot* plot) {
+    for (QPointer<LivePlot>& p : plots_)
+      if (p == plot) p = nullptr;
+  }
+  // Draws the next plot that still waits; true when one was drawn.
+  bool drawNext() {
+    while (!plots_.empty()) {
+      QPointer<LivePlot> plot = plots_.front();
+      plots_.pop_front();
+      if (!plot || !plot->queued_) continue;
+      plot->queued_ = false;
+      plot->replot(QCustomPlot::rpQueuedRefresh);  // the buffer now, the widget at its next paint
+      return true;
+    }
+    return false;
+  }
+  void drawAll() {
+    while (drawNext()) {
+    }
+  }
+
+ private:
+  void post() {
+    if (posted_ || plots_.empty()) return;
+    posted_ = true;
+    QMetaObject::invokeMethod(
+        qApp,
+        [this] {
+          posted_ = false;
+          drawNext();
+          post();
+        },
+        Qt::QueuedConnection);
+  }
+
+  std::deque<QPointer<LivePlot>> plots_;
+  bool posted_ = false;
+};
+
+LivePlot::~LivePlot() {
+  if (queued_) RedrawQueue::instance().remove(this);
+}
+
+void LivePlot::queueRedraw() {
+  if (queued_) return;
+  queued_ = true;
+  RedrawQueue::instance().add(this);
+}
+
+void LivePlot::drawQueued() { RedrawQueue::instance().drawAll(); }
+
+}  // namespace fpi::ui
