@@ -26,21 +26,21 @@ class RedrawQueue {
     for (QPointer<LivePlot>& p : plots_)
       if (p == plot) p = nullptr;
   }
-  // Draws the next plot that still waits; true when one was drawn.
-  bool drawNext() {
+  // Draws the next plot that still waits.
+  void drawNext() {
     while (!plots_.empty()) {
       QPointer<LivePlot> plot = plots_.front();
       plots_.pop_front();
       if (!plot || !plot->queued_) continue;
       plot->queued_ = false;
       plot->replot(QCustomPlot::rpQueuedRefresh);  // the buffer now, the widget at its next paint
-      return true;
+      return;
     }
-    return false;
   }
-  void drawAll() {
-    while (drawNext()) {
-    }
+  bool waiting() const {
+    for (const QPointer<LivePlot>& p : plots_)
+      if (p && p->queued_) return true;
+    return false;
   }
 
  private:
@@ -71,6 +71,6 @@ void LivePlot::queueRedraw() {
   RedrawQueue::instance().add(this);
 }
 
-void LivePlot::drawQueued() { RedrawQueue::instance().drawAll(); }
+bool LivePlot::anyQueued() { return RedrawQueue::instance().waiting(); }
 
 }  // namespace fpi::ui

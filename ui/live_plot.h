@@ -33,9 +33,9 @@ class LivePlot final : public QCustomPlot {
   // Whether a queued redraw will draw the plot: a frame that brings new rows then leaves
   // the drawing to it.
   bool redrawQueued() const { return queued_; }
-  // Draws what waits now: the plots in the queue, in order (a grab or an export that must
-  // see them drawn).
-  static void drawQueued();
+  // Whether any plot waits for its redraw: a frame that brings new rows then adds its plot
+  // to the queue instead of drawing it in the same pass as the queue's next drawing.
+  static bool anyQueued();
 
  protected:
   void resizeEvent(QResizeEvent*) override {

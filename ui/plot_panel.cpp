@@ -214,7 +214,12 @@ bool PlotPanel::showRuns(const std::vector<const RunRecord*>& runs, bool final,
     QElapsedTimer cost;
     cost.start();
     update(s, runs, final, rowsGenerations);
-    if (!final && !static_cast<LivePlot*>(s.plot)->redrawQueued()) s.plot->replot(QCustomPlot::rpImmediateRefresh);
+    // Drawn now, unless plots wait for the queue (ui/live_plot.h): then it joins them, so that
+    // no pass of the event loop draws twice.
+    if (auto* live = static_cast<LivePlot*>(s.plot); !final && !live->redrawQueued()) {
+      if (LivePlot::anyQueued()) live->queueRedraw();
+      else s.plot->replot(QCustomPlot::rpImmediateRefresh);
+    }
     s.nextUpdateAt_ms = clock_.elapsed() + 2 * cost.elapsed();
     nextPlot_ = (i + 1) % plots_.size();
   }

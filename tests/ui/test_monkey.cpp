@@ -637,9 +637,11 @@ class MonkeyTest : public QObject {
 
  public:
   // Qt Test ends a test function after 5 minutes unless told otherwise: a longer monkey
-  // gets its seconds and 5 minutes more (for the end: the last run, saved and run again).
+  // gets its seconds and 5 minutes more (for the end: the last run, saved and run again). A
+  // replay takes as long as the run it replays, which its list does not say: an hour.
   MonkeyTest() {
-    const std::uint64_t seconds = envNumber("FPI_MONKEY_SECONDS", 30);
+    const std::uint64_t seconds =
+        qEnvironmentVariableIsSet("FPI_MONKEY_REPLAY") ? 3300 : envNumber("FPI_MONKEY_SECONDS", 30);
     if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT") && seconds > 200)
       qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number(static_cast<qulonglong>((seconds + 300) * 1000)));
   }
