@@ -247,10 +247,11 @@ void MainWindow::buildDocks() {
   metrics_ = new MetricsPanel(metricsBox);
   metricsLayout->addWidget(metrics_);
   // QMainWindow keeps a dock at the width it was given, and the side's minimum (250) lets it
-  // be narrower than the table: where the table came to need more (longer row heads in
-  // Hungarian, another font), the dock widens by what it lacks rather than cut the values.
-  connect(metrics_, &MetricsPanel::widthChanged, this, [this, metricsBox] {
-    const int lack = metricsBox->minimumSizeHint().width() - metricsBox->width();
+  // be narrower than its content: where the table or the preset box came to need more
+  // (longer row heads in Hungarian, presentation mode's fonts), the dock widens by what they
+  // lack rather than cut the values and the names.
+  connect(metrics_, &MetricsPanel::widthChanged, this, [this, side] {
+    const int lack = side->minimumSizeHint().width() - side->width();
     if (lack > 0 && paramDock_->isVisible() && !paramDock_->isFloating())
       resizeDocks({paramDock_}, {paramDock_->width() + lack}, Qt::Horizontal);
   }, Qt::QueuedConnection);

@@ -130,9 +130,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   outer->setSpacing(4);
 
   // Preset selector: the seed paper's simulations (docs/method.md §8), then those beyond it (§9.5).
+  // Its box asks for its longest name whole, and where the panel is too narrow for it beside
+  // its label (presentation mode) the label goes above it.
   auto* presetRow = new QFormLayout;
   presetRow->setContentsMargins(6, 6, 6, 0);
-  presetCombo_ = new QComboBox(this);
+  presetRow->setRowWrapPolicy(QFormLayout::WrapLongRows);
+  presetCombo_ = new ChoiceBox(this);
   presetCombo_->setObjectName(QStringLiteral("presetCombo"));
   presetCombo_->addItem(tr("Custom"), QString());
   bool beyondHeader = false;

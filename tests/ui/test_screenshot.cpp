@@ -119,7 +119,8 @@ void ScreenshotTest::twinScreenshotShowsTheBufferView() {
 
 // Seen in `--screenshot … --presentation 2 --lang hu`: the deformation's box cut its choice
 // ("absztrakt forgatá"), in English too ("abstract-rotati"). Every choice of every key's box
-// in the parameter panel fits its field, in both languages, and so does the preset shown.
+// in the parameter panel fits its field, in both languages, and so does every preset's name
+// (the longest were cut too: "paper-dt10ms-noise-adapti").
 void ScreenshotTest::aPresentationScreenshotShowsEveryChoiceWhole() {
   for (const char* language : {"en", "hu"}) {
     QVERIFY(setLanguage(QString::fromLatin1(language)));
@@ -141,10 +142,9 @@ void ScreenshotTest::aPresentationScreenshotShowsEveryChoiceWhole() {
                                                               ->subControlRect(QStyle::CC_ComboBox, &option,
                                                                                QStyle::SC_ComboBoxEditField, box)
                                                               .width();
-                                         // Every choice of a key's box; the preset box's current one.
-                                         const bool preset = box->objectName() == QStringLiteral("presetCombo");
-                                         for (int i = preset ? box->currentIndex() : 0;
-                                              i < (preset ? box->currentIndex() + 1 : box->count()); ++i)
+                                         // Every choice of every box, the presets' too
+                                         // ("paper-dt10ms-noise-nonadaptive").
+                                         for (int i = 0; i < box->count(); ++i)
                                            if (box->fontMetrics().horizontalAdvance(box->itemText(i)) > room)
                                              cut << QStringLiteral("%1: '%2' (%3 px in %4)")
                                                         .arg(box->objectName(), box->itemText(i))
