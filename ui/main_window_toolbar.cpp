@@ -3,6 +3,7 @@
 #include "ui/main_window.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QLabel>
 #include <QStatusBar>
 #include <QToolBar>
@@ -29,6 +30,57 @@ constexpr SpeedChoice kSpeeds[] = {
     {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "5× real time"), 5.0},
     {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "10× real time"), 10.0},
     {QT_TRANSLATE_NOOP("fpi::ui::MainWindow", "As fast as possible"), 0.0},
+};
+
+// The run toolbar's buttons drop their text where the bar does not fit the window with it
+// (presentation mode's fonts; Hungarian's longer words at 1280 px), so that the kick and Help
+// stay in sight rather than behind the bar's » menu. Their icons and tooltips still name
+// them. The width the bar needs with its text is measured again when a font, the language,
+// the style or the icons' size change; a resize only compares.
+class ToolBarFit final : public QObject {
+ public:
+  ToolBarFit(QMainWindow* window, QToolBar* bar) : QObject(bar), window_(window), bar_(bar) {
+    window->installEventFilter(this);
+    connect(bar, &QToolBar::iconSizeChanged, this, [this] { measureLater(); });
+    measureLater();
+  }
+
+  bool eventFilter(QObject*, QEvent* event) override {
+    switch (event->type()) {
+      case QEvent::FontChange:
+      case QEvent::LanguageChange:
+      case QEvent::StyleChange: measureLater(); break;
+      case QEvent::Resize:
+      case QEvent::Show: apply(); break;
+      default: break;
+    }
+    return false;
+  }
+
+ private:
+  // After the window's own handling (its texts are translated in its changeEvent).
+  void measureLater() {
+    if (pending_) return;
+    pending_ = true;
+    QMetaObject::invokeMethod(this, [this] {
+      pending_ = false;
+      const Qt::ToolButtonStyle style = bar_->toolButtonStyle();
+      bar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+      withText_ = bar_->sizeHint().width();
+      bar_->setToolButtonStyle(style);
+      apply();
+    }, Qt::QueuedConnection);
+  }
+  void apply() {
+    if (withText_ <= 0) return;
+    const Qt::ToolButtonStyle style = withText_ > window_->width() ? Qt::ToolButtonIconOnly : Qt::ToolButtonTextBesideIcon;
+    if (bar_->toolButtonStyle() != style) bar_->setToolButtonStyle(style);
+  }
+
+  QMainWindow* window_;
+  QToolBar* bar_;
+  int withText_ = 0;
+  bool pending_ = false;
 };
 
 }  // namespace
@@ -90,6 +142,7 @@ void MainWindow::buildToolBar() {
     if (!kick(amplitude, width)) statusBar()->showMessage(tr("A kick needs a run in progress (Run at a real-time speed)"), 5000);
   });
   bar->addWidget(kick_);
+  new ToolBarFit(this, bar);
 }
 
 }  // namespace fpi::ui

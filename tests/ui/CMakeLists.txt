@@ -216,7 +216,8 @@ fpi_add_qt_test_cases(fpi_gui_lectern_tests ui.window.lectern 120
     presentationAtTwiceTheScaleGivesEveryPlot300px
     anExportOfThreeControllersKeepsItsTextInside
     theMetricsOfThreeControllersAreWrittenWhole
-    theMetricsTableIsSeenWhole)
+    theMetricsTableIsSeenWhole
+    theRunToolbarKeepsTheKickInSight)
 fpi_add_qt_test_cases(fpi_gui_undo_tests ui.window.undo 60
     aSliderDragIsOneStepThatNamesTheChange
     aPresetLoadIsOneStepBackToTheWholeScenario

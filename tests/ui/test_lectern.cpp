@@ -17,6 +17,7 @@
 #include <QImage>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 #include <QToolButton>
 
 #include <qcustomplot.h>
@@ -119,6 +120,8 @@ class LecternTest : public QObject {
   void theMetricsOfThreeControllersAreWrittenWhole();
   void theMetricsTableIsSeenWhole_data();
   void theMetricsTableIsSeenWhole();
+  void theRunToolbarKeepsTheKickInSight_data();
+  void theRunToolbarKeepsTheKickInSight();
 
  private:
   QTemporaryDir settingsDir_;
@@ -449,6 +452,57 @@ void LecternTest::theMetricsTableIsSeenWhole() {
   }
   const QString cut = cutCell(*table);
   QVERIFY2(cut.isEmpty(), qPrintable(cut));
+}
+
+// Seen in `--screenshot … --presentation 2 --lang hu` at 1920 × 1080: the run toolbar's
+// labelled buttons pushed the kick (a lecture's demonstration) behind the bar's » menu. The
+// buttons now drop their text where the bar does not fit the window with it.
+void LecternTest::theRunToolbarKeepsTheKickInSight_data() {
+  QTest::addColumn<QString>("language");
+  QTest::addColumn<QSize>("size");
+  QTest::addColumn<double>("scale");  // 1: no presentation mode
+  for (const char* language : {"en", "hu"}) {
+    QTest::addRow("1280 x 800, %s", language) << QString::fromLatin1(language) << QSize(1280, 800) << 1.0;
+    QTest::addRow("1920 x 1080, presentation 2, %s", language) << QString::fromLatin1(language) << QSize(1920, 1080)
+                                                                << 2.0;
+  }
+}
+
+void LecternTest::theRunToolbarKeepsTheKickInSight() {
+  QFETCH(QString, language);
+  QFETCH(QSize, size);
+  QFETCH(double, scale);
+  QVERIFY(fpi::ui::setLanguage(language));
+  auto w = finishedWindow(3, size);
+  QVERIFY(w);
+  if (scale != 1.0) {
+    fpi::ui::PresentationSettings s;
+    s.scale = scale;
+    w->presentation()->setSettings(s);
+    w->presentation()->setOn(true, /*fullScreen=*/false);
+    QTest::qWait(200);
+  }
+  auto* bar = w->findChild<QToolBar*>(QStringLiteral("runToolBar"));
+  QVERIFY(bar);
+  for (const char* name : {"kick", "kick/amplitude", "kick/width", "speedCombo", "modeCombo"}) {
+    auto* widget = bar->findChild<QWidget*>(QString::fromLatin1(name));
+    QVERIFY2(widget, name);
+    const QRect inBar(widget->mapTo(bar, QPoint(0, 0)), widget->size());
+    QVERIFY2(widget->isVisible() && bar->rect().contains(inBar),
+             qPrintable(QStringLiteral("%1 at %2, %3 (%4 × %5) in a bar of %6 px, %7")
+                            .arg(QString::fromLatin1(name))
+                            .arg(inBar.x())
+                            .arg(inBar.y())
+                            .arg(inBar.width())
+                            .arg(inBar.height())
+                            .arg(bar->width())
+                            .arg(widget->isVisible() ? QStringLiteral("shown") : QStringLiteral("hidden"))));
+  }
+  // Every action of the bar has a button in it (none behind the » menu).
+  for (QAction* a : bar->actions())
+    if (!a->isSeparator())
+      if (QWidget* button = bar->widgetForAction(a))
+        QVERIFY2(button->isVisible(), qPrintable(a->text()));
 }
 
 QTEST_MAIN(LecternTest)
