@@ -9,11 +9,15 @@ namespace {
 
 Scenario adaptivity(const Scenario& s, bool adaptive) { return s.controller.adaptive == adaptive ? s : twinOf(s); }
 
-// The deformation of a choice after Adaptive; nullptr for NonAdaptive and Adaptive (or a
-// value past the list).
-const DeformationInfo* deformationOf(ControllerChoice c) {
+// The deformation of a choice after Adaptive; -1 for NonAdaptive and Adaptive (or a value past
+// the list).
+int deformationIndexOf(ControllerChoice c) {
   const int k = static_cast<int>(c) - static_cast<int>(ControllerChoice::Adaptive) - 1;
-  return k >= 0 && k < deformationCount() ? &deformationInfo(static_cast<DeformationKind>(k)) : nullptr;
+  return k >= 0 && k < deformationCount() ? k : -1;
+}
+const DeformationInfo* deformationOf(ControllerChoice c) {
+  const int k = deformationIndexOf(c);
+  return k >= 0 ? &deformationInfo(static_cast<DeformationKind>(k)) : nullptr;
 }
 
 // `out`, then one adaptive controller per deformation of the list.
@@ -33,7 +37,7 @@ std::vector<ControllerChoice> everyDeformation() { return thenEveryDeformation({
 Scenario withController(const Scenario& s, ControllerChoice c) {
   if (c == ControllerChoice::NonAdaptive) return adaptivity(s, false);
   Scenario a = adaptivity(s, true);
-  if (const DeformationInfo* d = deformationOf(c)) a.controller.deformation = d->kind;
+  if (const int k = deformationIndexOf(c); k >= 0) a.controller.deformation = static_cast<DeformationKind>(k);
   return a;
 }
 

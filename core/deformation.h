@@ -1,6 +1,6 @@
 #pragma once
 // The adaptive deformation of the controller (docs/method.md §2 steps 6–7, §9.2): what it makes of
-// the kinematic block's demand q̈ᴰᵉˢ. Two kinds, each a class template of its own on the
+// the kinematic block's demand q̈ᴰᵉˢ. Each deformation is a class template of its own on the
 // number type (core/numbers.h) with the same members, chosen once per run as a template
 // parameter of the controller:
 //
@@ -13,7 +13,8 @@
 //   void setParameters(const ControllerParams&, lane)   an event changed R, λa, K, B or A
 //   void enter(lane, const ControllerParams&, δt)        a run enters a lane (the lockstep sweep)
 //   static constexpr bool kRotation                     whether it keeps the buffers D and X
-//   static constexpr DeformationKind kKind              its kind in the list (deformation_kinds.h)
+//   static constexpr DeformationInfo kInfo              its name, label, help and parameter rows
+//                                                       (core/deformation_kind.h)
 
 #include "core/numbers.h"
 #include "core/stop_cause.h"

@@ -1,22 +1,24 @@
 #include "core/deformation_kinds.h"
 
+#include <string>
+
 namespace fpi {
 namespace {
 
-// The list's infos are in the order of DeformationKind: the kind's value is its index.
-constexpr bool inOrder() {
-  for (std::size_t k = 0; k < DeformationKinds::infos.size(); ++k)
-    if (static_cast<std::size_t>(DeformationKinds::infos[k].kind) != k) return false;
-  return true;
+// DeformationKind names the paper's two where the list has them.
+constexpr bool named() {
+  return std::string_view(DeformationKinds::infos[static_cast<std::size_t>(DeformationKind::AbstractRotation)]->name) ==
+             "abstract-rotation" &&
+         std::string_view(DeformationKinds::infos[static_cast<std::size_t>(DeformationKind::Rfpt)]->name) == "rfpt";
 }
-static_assert(inOrder(), "DeformationKinds lists the deformations in the order of DeformationKind");
+static_assert(named(), "DeformationKinds keeps the rotation and RFPT where DeformationKind names them");
 
 }  // namespace
 
-int deformationCount() { return DeformationKinds::size; }
+int deformationCount() { return static_cast<int>(DeformationKinds::size); }
 
 const DeformationInfo& deformationInfo(DeformationKind kind) {
-  return DeformationKinds::infos[static_cast<std::size_t>(kind)];
+  return *DeformationKinds::infos[static_cast<std::size_t>(kind)];
 }
 
 std::string_view toString(DeformationKind d) { return deformationInfo(d).name; }

@@ -1,37 +1,37 @@
 #pragma once
 // The list of deformations (docs/method.md §2 steps 6–7, §9.2), as PlantKinds lists the plant
-// kinds: each a class template on the number type (core/deformation.h) that names its
-// DeformationKind. The one place where the scenario's deformation becomes a type, once per
-// run: the single run's engine (core/engine.h) and the lockstep kernel
+// kinds: each a class template on the number type (core/deformation.h) with a
+// `static constexpr DeformationInfo kInfo` (core/deformation_kind.h). A deformation's index
+// in the list is its DeformationKind. The one place where the scenario's deformation becomes
+// a type, once per run: the single run's engine (core/engine.h) and the lockstep kernel
 // (core/lockstep_cycle.h) choose theirs from this list.
 
 #include <array>
+#include <string_view>
 
+#include "core/deformation_kind.h"
+#include "core/numbers.h"
 #include "core/rfpt_deformation.h"
 #include "core/rotation_deformation.h"
 #include "core/scenario.h"
 
 namespace fpi {
 
-// What the list says of a deformation outside the cycle: its kind, its name in the scenario
-// file and --compare, its label in legends and tables.
-struct DeformationInfo {
-  DeformationKind kind;
-  const char* name;   // "abstract-rotation"
-  const char* label;  // "abstract rotation"
-  const char* description;  // what the help of controller.deformation says of it
-};
-
 template <template <class> class... Kinds>
 struct DeformationList {
-  static constexpr int size = sizeof...(Kinds);
-  static constexpr std::array<DeformationInfo, sizeof...(Kinds)> infos{
-      DeformationInfo{Kinds<ScalarNumbers>::kKind, Kinds<ScalarNumbers>::kName, Kinds<ScalarNumbers>::kLabel,
-                      Kinds<ScalarNumbers>::kDescription}...};
+  static constexpr std::size_t size = sizeof...(Kinds);
+  static_assert(size <= kMaxDeformations, "ControllerParams keeps the values of at most kMaxDeformations");
+  static constexpr std::array<const DeformationInfo*, size> infos{&Kinds<ScalarNumbers>::kInfo...};
+  // The kind of the deformation named `name`; -1 when there is none.
+  static int find(std::string_view name) {
+    for (std::size_t k = 0; k < size; ++k)
+      if (name == infos[k]->name) return static_cast<int>(k);
+    return -1;
+  }
 };
 
-// The one list, in the order of DeformationKind (index = the kind's value). The first is the
-// scenario's default.
+// The one list. The first is the scenario's default; the two that DeformationKind names stay
+// where it names them.
 using DeformationKinds = DeformationList<RotationDeformation, RfptDeformation>;
 
 int deformationCount();
@@ -43,7 +43,10 @@ template <class F, template <class> class... Kinds>
 auto withDeformation(DeformationKind kind, DeformationList<Kinds...>, F&& f) {
   using Result = decltype(f.template operator()<RotationDeformation>());
   Result r{};
-  static_cast<void>(((Kinds<ScalarNumbers>::kKind == kind ? (r = f.template operator()<Kinds>(), true) : false) || ...));
+  int k = 0;
+  const int index = static_cast<int>(kind);
+  // The fold stops at the deformation whose turn it is.
+  static_cast<void>(((k++ == index ? (r = f.template operator()<Kinds>(), true) : false) || ...));
   return r;
 }
 

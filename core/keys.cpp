@@ -218,6 +218,43 @@ std::vector<KeyRow> nominalKeyRows(const NominalKindInfo& info, int k) {
   return t;
 }
 
+std::vector<KeyRow> deformationKeyRows(const DeformationInfo& info, int k) {
+  std::vector<KeyRow> t;
+  const auto kind = static_cast<std::size_t>(k);
+  for (const DeformationParameter& p : info.parameters) {
+    KeyRow r;
+    r.key = std::string("controller.") + info.name + "." + p.name;
+    r.group = KeyGroup::Deformation;
+    r.deformationKind = info.name;
+    describeRow(r, p.unit, p.symbol, p.label, p.help);
+    const auto slot = static_cast<std::size_t>(p.slot);
+    if (p.choices.empty()) {
+      r.type = ValueType::Number;
+      r.rule = p.rule;
+      r.eventable = true;
+      r.get = [kind, slot](const Scenario& s) { return KeyValue(s.controller.deformations[kind][slot]); };
+      r.assign = [kind, slot](Scenario& s, const KeyValue& v) { s.controller.deformations[kind][slot] = std::get<double>(v); };
+      const double def = p.defaultValue;
+      r.defaultValue = [def](const Scenario&) { return KeyValue(def); };
+    } else {
+      r.type = ValueType::Choice;
+      for (const char* c : p.choices) r.choices.emplace_back(c);
+      const std::vector<std::string> names = r.choices;
+      r.get = [kind, slot, names](const Scenario& s) {
+        return KeyValue(names[static_cast<std::size_t>(s.controller.deformations[kind][slot])]);
+      };
+      r.assign = [kind, slot, names](Scenario& s, const KeyValue& v) {
+        for (std::size_t c = 0; c < names.size(); ++c)
+          if (names[c] == std::get<std::string>(v)) s.controller.deformations[kind][slot] = static_cast<double>(c);
+      };
+      const std::string def = names[static_cast<std::size_t>(p.defaultValue)];
+      r.defaultValue = [def](const Scenario&) { return KeyValue(def); };
+    }
+    t.push_back(std::move(r));
+  }
+  return t;
+}
+
 namespace {
 
 // Keys as a sentence names them: each section's first key in full, the next ones of that
@@ -352,7 +389,7 @@ std::vector<KeyRow> buildTable() {
     std::string help;
     for (int k = 0; k < deformationCount(); ++k) {
       const DeformationInfo& d = deformationInfo(static_cast<DeformationKind>(k));
-      kinds.push_back(d.kind);
+      kinds.push_back(static_cast<DeformationKind>(k));
       help += std::string(help.empty() ? "" : " ") + d.name + ": " + d.description + ".";
     }
     describeRow(add(choiceRow<DeformationKind>(
@@ -361,33 +398,8 @@ std::vector<KeyRow> buildTable() {
                 "", "", "Deformation", help)
         .isKind = true;
   }
-  {
-    KeyRow& r = describeRow(add(numberRow("controller.rfpt.K", [](Scenario& s) -> double& { return s.controller.rfpt.K; },
-                                          Rule::NonZero, G::Rfpt, 1e5)),
-                            "m/s²", "K", "RFPT K",
-                            "The shift of the fixed point transformation: it needs |K| far above |q̈ᴰᵉᶠ|; with noise a "
-                            "larger K (and a smaller A) keeps the iteration contracting.");
-    r.eventable = true;
-  }
-  {
-    KeyRow& r = describeRow(add(numberRow("controller.rfpt.B", [](Scenario& s) -> double& { return s.controller.rfpt.B; },
-                                          Rule::SignedUnitNonZero, G::Rfpt, -1.0)),
-                            "", "B", "RFPT B",
-                            "The sign and size (−1 … 1, not 0) of the correction per cycle; it must have the sign "
-                            "that makes the iteration contract.");
-    r.eventable = true;
-  }
-  {
-    KeyRow& r = describeRow(add(numberRow("controller.rfpt.A", [](Scenario& s) -> double& { return s.controller.rfpt.A; },
-                                          Rule::Positive, G::Rfpt, 1e-5)),
-                            "s²/m", "A", "RFPT A",
-                            "Scales the acceleration error inside the sigmoid: each cycle adds about A·K·|B| times "
-                            "(q̈ᴰᵉˢ − q̈ᴼᵇˢ) to q̈ᴰᵉᶠ.");
-    r.eventable = true;
-  }
-  describeRow(add(choiceRow<Sigmoid>("controller.rfpt.sigmoid", [](Scenario& s) -> Sigmoid& { return s.controller.rfpt.sigmoid; },
-                                     {Sigmoid::Tanh, Sigmoid::Algebraic}, G::Rfpt)),
-              "", "σ", "RFPT sigmoid", "tanh, or the algebraic σ(x) = x/(1 + |x|).");
+  for (int k = 0; k < deformationCount(); ++k)
+    for (KeyRow& r : deformationKeyRows(deformationInfo(static_cast<DeformationKind>(k)), k)) t.push_back(std::move(r));
 
   // ---- the exact plant and the approximate model (docs/method.md §1, §9.1) -------------------
   describeRow(add(kindRow(false)), "", "", "Plant kind",

@@ -32,7 +32,7 @@ enum class ValueType {
 };
 
 // Where a key belongs in the window and the glossary.
-enum class KeyGroup { Controller, Rfpt, Timing, Plant, Model, Nominal, Disturbance, Events };
+enum class KeyGroup { Controller, Deformation, Timing, Plant, Model, Nominal, Disturbance, Events };
 
 // How the window edits a number: a slider with a spin box over the usual range, or a spin
 // box alone (Spin). The spin box always takes the whole valid range of the rule.
@@ -58,6 +58,7 @@ struct KeyRow {
   double sliderMin = 0.0, sliderMax = 0.0;  // the slider's usual range
   std::string kindName;              // the plant kind this row belongs to ("duffing"); empty: every kind
   std::string nominalKind;           // the nominal kind this row belongs to ("smooth-step"); empty: every kind
+  std::string deformationKind;       // Deformation: the deformation whose parameter it is ("rfpt")
 
   std::function<bool(const Scenario&)> applies;  // empty: always
   std::function<KeyValue(const Scenario&)> get;   // not for lists
@@ -74,6 +75,10 @@ const std::vector<KeyRow>& keyTable();
 // of NominalKinds (core/nominal_kinds.h): one per parameter, then nominal.terms where the
 // kind takes terms.
 std::vector<KeyRow> nominalKeyRows(const NominalKindInfo& info, int index);
+// The rows of the deformation at `index` of its list, as keyTable holds them for each
+// deformation of DeformationKinds (core/deformation_kinds.h): controller.<name>.<parameter>,
+// in the order of its parameters.
+std::vector<KeyRow> deformationKeyRows(const DeformationInfo& info, int index);
 // The rows that apply to `s` (its kinds), in order.
 std::vector<const KeyRow*> keysOf(const Scenario& s);
 // The row of `key` that applies to `s`; nullptr when there is none.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/channels.h"
+#include "core/deformation_kinds.h"
 #include "core/keys.h"
 #include "core/lanes.h"
 #include "core/lockstep_batch.h"
@@ -88,7 +89,7 @@ struct Shape {
   bool adaptive = true;
   int plantKind = 0, modelKind = 0;
   DeformationKind deformation = DeformationKind::AbstractRotation;
-  Sigmoid sigmoid = Sigmoid::Tanh;
+  DeformationValues choices{};  // the deformation's choices (RFPT's sigmoid): its lanes share them
 
   bool operator==(const Shape&) const = default;
 };
@@ -106,7 +107,9 @@ Shape shapeOf(const Scenario& s) {
   sh.plantKind = s.plant.kind;
   sh.modelKind = s.model.kind;
   sh.deformation = s.controller.deformation;
-  sh.sigmoid = s.controller.rfpt.sigmoid;
+  for (const DeformationParameter& p : deformationInfo(s.controller.deformation).parameters)
+    if (!p.choices.empty())
+      sh.choices[static_cast<std::size_t>(p.slot)] = s.controller.deformationValues()[static_cast<std::size_t>(p.slot)];
   return sh;
 }
 

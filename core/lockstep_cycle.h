@@ -28,14 +28,12 @@ class LaneKernel final : public Kernel {
   LaneKernel(const Scenario& shape, const FilterBasis& basis)
       : plant_(shape.plant, shape.cycleTime_s), controller_(shape, false, &basis) {
     lanes = N::kLanes;
-    algebraic_ = shape.controller.rfpt.sigmoid == Sigmoid::Algebraic;
   }
 
   void enter(int lane, const LaneRun& run) override {
     const Scenario& s = *run.scenario;
     plant_.enter(lane, s.plant, s.cycleTime_s, run.disturbance);
     controller_.enter(lane, s);
-    if constexpr (!Deformation<N>::kRotation) controller_.deformation().setSigmoids(algebraic_, algebraic_);
     N::set(i_, lane, 0.0);
     N::set(dt_, lane, s.cycleTime_s);
     N::set(invDt_, lane, 1.0 / s.cycleTime_s);
@@ -159,7 +157,6 @@ class LaneKernel final : public Kernel {
  private:
   DelayedPlant<PlantKind, N> plant_;
   FpiController<ModelKind, Deformation, N> controller_;
-  bool algebraic_ = false;
   typename N::Bits rng_{};  // SplitMix64 states (docs/method.md §4), one per lane
   T i_ = N::splat(0.0), dt_ = N::splat(0.0), invDt_ = N::splat(0.0), noise_ = N::splat(0.0),
     metricsFrom_ = N::splat(0.0), total_ = N::splat(0.0);

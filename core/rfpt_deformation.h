@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "core/deformation.h"
+#include "core/deformation_kind.h"
 #include "core/numbers.h"
 #include "core/scenario.h"
 
@@ -19,34 +20,43 @@ class RfptDeformation {
 
  public:
   static constexpr bool kRotation = false;
-  static constexpr DeformationKind kKind = DeformationKind::Rfpt;
-  static constexpr const char* kName = "rfpt";
-  static constexpr const char* kLabel = "RFPT";
-  static constexpr const char* kDescription =
+  enum Slot { kK, kB, kA, kSigmoid };  // its values (ControllerParams::deformationValues())
+  static constexpr const char* kSigmoids[] = {"tanh", "algebraic"};
+  static constexpr DeformationParameter kParameters[] = {
+      {"K", kK, 1e5, Rule::NonZero, "m/s²", "K", "RFPT K",
+       "The shift of the fixed point transformation: it needs |K| far above |q̈ᴰᵉᶠ|; with noise a larger K (and a "
+       "smaller A) keeps the iteration contracting."},
+      {"B", kB, -1.0, Rule::SignedUnitNonZero, "", "B", "RFPT B",
+       "The sign and size (−1 … 1, not 0) of the correction per cycle; it must have the sign that makes the "
+       "iteration contract."},
+      {"A", kA, 1e-5, Rule::Positive, "s²/m", "A", "RFPT A",
+       "Scales the acceleration error inside the sigmoid: each cycle adds about A·K·|B| times (q̈ᴰᵉˢ − q̈ᴼᵇˢ) to "
+       "q̈ᴰᵉᶠ."},
+      {"sigmoid", kSigmoid, 0.0, Rule::Finite, "", "σ", "RFPT sigmoid", "tanh, or the algebraic σ(x) = x/(1 + |x|).",
+       kSigmoids},
+  };
+  static constexpr DeformationInfo kInfo{
+      "rfpt", "RFPT",
       "the single-variable Robust Fixed Point Transformation it generalises, which deforms the acceleration itself "
-      "(docs/method.md §9.2)";
+      "(docs/method.md §9.2)",
+      kRotation, kParameters, "RFPT deformation", "The Robust Fixed Point Transformation (docs/method.md §9.2)"};
 
   RfptDeformation(int length, const ControllerParams& c, double /*cycleTime_s*/, bool /*keepDesired*/)
       : L_(length) {
     setParameters(c);
-    algebraicEverywhere_ = algebraicAnywhere_ = c.rfpt.sigmoid == Sigmoid::Algebraic;
+    algebraicEverywhere_ = algebraicAnywhere_ = algebraic(c);
   }
 
   void setParameters(const ControllerParams& c, int lane = 0) {
-    N::set(K_, lane, c.rfpt.K);
-    N::set(B_, lane, c.rfpt.B);
-    N::set(A_, lane, c.rfpt.A);
-    N::set(algebraic_, lane, c.rfpt.sigmoid == Sigmoid::Algebraic ? 1.0 : 0.0);
-    if constexpr (N::kLanes == 1) algebraicEverywhere_ = algebraicAnywhere_ = c.rfpt.sigmoid == Sigmoid::Algebraic;
+    const DeformationValues& v = c.deformationValues();
+    N::set(K_, lane, v[kK]);
+    N::set(B_, lane, v[kB]);
+    N::set(A_, lane, v[kA]);
+    N::set(algebraic_, lane, algebraic(c) ? 1.0 : 0.0);
+    if constexpr (N::kLanes == 1) algebraicEverywhere_ = algebraicAnywhere_ = algebraic(c);
   }
   // A new run in `lane` (the lockstep sweep); `lanes` says which lanes hold runs.
   void enter(int lane, const ControllerParams& c, double /*cycleTime_s*/) { setParameters(c, lane); }
-  // Whether any lane / every lane runs the algebraic sigmoid (the lockstep sweep says it
-  // when its lanes change).
-  void setSigmoids(bool anyAlgebraic, bool allAlgebraic) {
-    algebraicAnywhere_ = anyAlgebraic;
-    algebraicEverywhere_ = allAlgebraic;
-  }
 
   T* shiftedTarget(bool /*adaptive*/) { return nullptr; }
 
@@ -72,6 +82,8 @@ class RfptDeformation {
   void follow(Index /*i*/, const T* /*fitted*/, T qddDesired) { previous_ = qddDesired; }
 
  private:
+  static bool algebraic(const ControllerParams& c) { return c.deformationValues()[kSigmoid] == 1.0; }
+
   int L_;
   T K_ = N::splat(0.0), B_ = N::splat(0.0), A_ = N::splat(0.0);
   T algebraic_ = N::splat(0.0);  // 1 in the lanes of the algebraic sigmoid

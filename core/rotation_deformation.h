@@ -8,6 +8,7 @@
 
 #include "core/abstract_rotation.h"
 #include "core/deformation.h"
+#include "core/deformation_kind.h"
 #include "core/numbers.h"
 #include "core/scenario.h"
 
@@ -20,11 +21,10 @@ class RotationDeformation {
 
  public:
   static constexpr bool kRotation = true;
-  static constexpr DeformationKind kKind = DeformationKind::AbstractRotation;
-  static constexpr const char* kName = "abstract-rotation";  // controller.deformation, --compare
-  static constexpr const char* kLabel = "abstract rotation";  // legends and tables
-  static constexpr const char* kDescription =  // in the help of controller.deformation
-      "the multiple-components iteration of the seed paper, which rotates a buffer of positions";
+  // Its parameters R and λa are the controller's own (controller.R, controller.lambda_a).
+  static constexpr DeformationInfo kInfo{
+      "abstract-rotation", "abstract rotation",
+      "the multiple-components iteration of the seed paper, which rotates a buffer of positions", kRotation};
 
   // `keepDesired`: non-adaptive cycles keep X = D because an event may switch the
   // adaptation on (otherwise they need no buffers at all).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/deformation_kinds.h"
 #include "core/nominal_kinds.h"
 #include "core/plant_kinds.h"
 
@@ -57,11 +58,16 @@ void resetToNominalKind(NominalParams& n, int kind) {
 
 NominalParams::NominalParams() { resetToNominalKind(*this, 0); }
 
+ControllerParams::ControllerParams() {
+  for (std::size_t k = 0; k < DeformationKinds::size; ++k)
+    for (const DeformationParameter& p : DeformationKinds::infos[k]->parameters)
+      deformations[k][static_cast<std::size_t>(p.slot)] = p.defaultValue;
+}
+
 std::string_view toString(Integrator i) {
   return i == Integrator::ExplicitEuler ? "explicit-euler" : "semi-implicit-euler";
 }
 std::string_view toString(Kinematic k) { return k == Kinematic::PD ? "PD" : "PID"; }
-std::string_view toString(Sigmoid s) { return s == Sigmoid::Algebraic ? "algebraic" : "tanh"; }
 std::string_view toString(DisturbanceKind d) {
   switch (d) {
     case DisturbanceKind::Step: return "step";

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/deformation_kind.h"
 #include "core/nominal_kind.h"
 #include "core/plant_kind.h"
 
@@ -19,8 +20,10 @@ namespace fpi {
 
 enum class Integrator { SemiImplicitEuler, ExplicitEuler };
 enum class Kinematic { PID, PD };
-enum class DeformationKind { AbstractRotation, Rfpt };
-enum class Sigmoid { Tanh, Algebraic };
+// The index of a deformation in its list (core/deformation_kinds.h), as plant kinds are:
+// the two of the paper's comparison are named; a deformation added to the list needs no name
+// here.
+enum class DeformationKind : int { AbstractRotation = 0, Rfpt = 1 };
 enum class DisturbanceKind { Step, Pulse, Sine };
 
 // The value of one key: true/false, a number, an integer (buffer_length, substeps, seed:
@@ -59,24 +62,20 @@ struct ModelParams : PhysicalParams {
 // approximate model's.
 void resetToKind(PhysicalParams& p, int kind, bool model);
 
-// The single-variable Robust Fixed Point Transformation (docs/method.md §9.2).
-struct RfptParams {
-  double K = 1e5;
-  double B = -1.0;
-  double A = 1e-5;
-  Sigmoid sigmoid = Sigmoid::Tanh;
-
-  bool operator==(const RfptParams&) const = default;
-};
-
 struct ControllerParams {
+  ControllerParams();  // every deformation's values at their defaults
   bool adaptive = true;
   Kinematic kinematic = Kinematic::PID;
   double Lambda_per_s = 2.0;
   double R = 1e4;
   double lambda_a = 0.9;
   DeformationKind deformation = DeformationKind::AbstractRotation;
-  RfptParams rfpt;
+  // Each deformation's values by slot (core/deformation_kind.h), indexed by its kind: the
+  // chosen one's and the others' (controller.rfpt.* while the rotation is chosen). Slots a
+  // deformation does not use hold 0.
+  std::array<DeformationValues, kMaxDeformations> deformations{};
+
+  const DeformationValues& deformationValues() const { return deformations[static_cast<std::size_t>(deformation)]; }
 
   bool operator==(const ControllerParams&) const = default;
 };
@@ -224,7 +223,6 @@ Scenario twinOf(const Scenario& s);
 std::string_view toString(Integrator i);
 std::string_view toString(Kinematic k);
 std::string_view toString(DeformationKind d);
-std::string_view toString(Sigmoid s);
 std::string_view toString(DisturbanceKind d);
 
 }  // namespace fpi

@@ -17,6 +17,7 @@
 
 #include "core/channels.h"
 #include "core/comparison.h"
+#include "core/deformation_kinds.h"
 #include "core/keys.h"
 #include "core/plant_kinds.h"
 #include "core/presets.h"
@@ -67,6 +68,10 @@ int main(int argc, char** argv) {
     add(controllerLabel(withController(Scenario{}, c)), "a controller, as legends and the metrics table name it");
   }
   for (int k = 0; k < plantKindCount(); ++k) add(plantKind(k).title, "title of a plant kind");
+  for (const DeformationInfo* d : DeformationKinds::infos) {
+    if (d->groupTitle) add(d->groupTitle, "title of the parameters' box of a deformation");
+    if (d->groupHelp) add(d->groupHelp, "tooltip of the parameters' box of a deformation");
+  }
   for (const ChannelInfo& c : kChannels) add(std::string(c.description), "description of a channel");
   for (const Preset& p : presets()) add(p.description, ("description of the preset " + p.name).c_str());
   for (Rule r :

@@ -312,6 +312,10 @@
     QT_TRANSLATE_NOOP("fpi::keys", "Duffing oscillator"),
     //: title of a plant kind
     QT_TRANSLATE_NOOP("fpi::keys", "mass–spring–damper"),
+    //: title of the parameters' box of a deformation
+    QT_TRANSLATE_NOOP("fpi::keys", "RFPT deformation"),
+    //: tooltip of the parameters' box of a deformation
+    QT_TRANSLATE_NOOP("fpi::keys", "The Robust Fixed Point Transformation (docs/method.md §9.2)"),
     //: description of a channel
     QT_TRANSLATE_NOOP("fpi::keys", "time of the control cycle, t_i = i·δt"),
     //: description of a channel

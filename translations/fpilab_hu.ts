@@ -1140,10 +1140,6 @@ X = D, nincs forgatás</translation>
         <translation>Szabályozó</translation>
     </message>
     <message>
-        <source>RFPT deformation</source>
-        <translation>RFPT-deformáció</translation>
-    </message>
-    <message>
         <source>Timing &amp;&amp; noise</source>
         <translation>Időzítés &amp;&amp; zaj</translation>
     </message>
@@ -1214,10 +1210,6 @@ X = D, nincs forgatás</translation>
     <message>
         <source>The fixed point iteration-based adaptive controller (docs/method.md §2, §3, §9.2)</source>
         <translation>A fixpont-iteráción alapuló adaptív szabályozó (docs/method.md §2, §3, §9.2)</translation>
-    </message>
-    <message>
-        <source>The Robust Fixed Point Transformation (docs/method.md §9.2)</source>
-        <translation>A robusztus fixpont-transzformáció (RFPT, docs/method.md §9.2)</translation>
     </message>
     <message>
         <source>Control cycle, run length and measurement noise (docs/method.md §2, §4)</source>
@@ -3313,6 +3305,16 @@ Forgatókönyvkulcsok (a --set KEY=VALUE, a --sweep és a forgatókönyvfájlok 
         <source>Changes of parameters during the run: {&quot;t_s&quot;: T, &quot;set&quot;: {KEY: VALUE, …}} takes effect at the start of the first cycle with t ≥ T. KEY is a parameter of the plant or the model (not tau_s), noise_amplitude, controller.adaptive, Lambda_per_s, R, lambda_a, or controller.rfpt.K, B, A.</source>
         <extracomment>help of events</extracomment>
         <translation>Paraméterváltozások futás közben: {&quot;t_s&quot;: T, &quot;set&quot;: {KULCS: ÉRTÉK, …}} az első olyan ciklus elején lép életbe, amelyre t ≥ T. A KULCS a szakasz vagy a modell egy paramétere (a tau_s kivételével), noise_amplitude, controller.adaptive, Lambda_per_s, R, lambda_a, vagy controller.rfpt.K, B, A.</translation>
+    </message>
+    <message>
+        <source>RFPT deformation</source>
+        <extracomment>title of the parameters&apos; box of a deformation</extracomment>
+        <translation>RFPT-deformáció</translation>
+    </message>
+    <message>
+        <source>The Robust Fixed Point Transformation (docs/method.md §9.2)</source>
+        <extracomment>tooltip of the parameters&apos; box of a deformation</extracomment>
+        <translation>A robusztus fixpont-transzformáció (RFPT, docs/method.md §9.2)</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
+#include "core/deformation_kinds.h"
 #include "core/nominal_kinds.h"
 #include "core/presets.h"
 #include "ui/events_editor.h"
@@ -68,7 +69,7 @@ class ChoiceBox : public QComboBox {
 QString groupTitle(KeyGroup g) {
   switch (g) {
     case KeyGroup::Controller: return ParameterPanel::tr("Controller");
-    case KeyGroup::Rfpt: return ParameterPanel::tr("RFPT deformation");
+    case KeyGroup::Deformation: return {};  // a box per deformation, titled by it
     case KeyGroup::Timing: return ParameterPanel::tr("Timing && noise");
     case KeyGroup::Plant: return ParameterPanel::tr("Plant (exact)");
     case KeyGroup::Model: return ParameterPanel::tr("Model (approximate)");
@@ -82,7 +83,7 @@ QString groupTitle(KeyGroup g) {
 QString groupToolTip(KeyGroup g) {
   switch (g) {
     case KeyGroup::Controller: return ParameterPanel::tr("The fixed point iteration-based adaptive controller (docs/method.md §2, §3, §9.2)");
-    case KeyGroup::Rfpt: return ParameterPanel::tr("The Robust Fixed Point Transformation (docs/method.md §9.2)");
+    case KeyGroup::Deformation: return {};
     case KeyGroup::Timing: return ParameterPanel::tr("Control cycle, run length and measurement noise (docs/method.md §2, §4)");
     case KeyGroup::Plant: return ParameterPanel::tr("The system that is really controlled (docs/method.md §1, §9.1)");
     case KeyGroup::Model: return ParameterPanel::tr("The imprecise model the controller computes its force from (hatted symbols)");
@@ -93,8 +94,37 @@ QString groupToolTip(KeyGroup g) {
   return {};
 }
 
-constexpr KeyGroup kGroups[] = {KeyGroup::Controller, KeyGroup::Rfpt,    KeyGroup::Timing,      KeyGroup::Plant,
-                                KeyGroup::Model,      KeyGroup::Nominal, KeyGroup::Disturbance, KeyGroup::Events};
+constexpr KeyGroup kGroups[] = {KeyGroup::Controller, KeyGroup::Deformation, KeyGroup::Timing,      KeyGroup::Plant,
+                                KeyGroup::Model,      KeyGroup::Nominal,     KeyGroup::Disturbance, KeyGroup::Events};
+
+// The panel's boxes: one per group, and one per deformation that has parameters (its rows
+// are shown while it is chosen, or while the window compares every deformation).
+struct Box {
+  QString title, toolTip;
+  std::vector<const KeyRow*> rows;
+};
+
+std::vector<Box> boxesOf(const std::vector<const KeyRow*>& shown) {
+  std::vector<Box> boxes;
+  for (KeyGroup g : kGroups) {
+    if (g == KeyGroup::Deformation) {
+      for (int k = 0; k < deformationCount(); ++k) {
+        const DeformationInfo& d = deformationInfo(static_cast<DeformationKind>(k));
+        Box box{d.groupTitle ? coreText(d.groupTitle) : coreText(d.label),
+                d.groupHelp ? coreText(d.groupHelp) : QString(), {}};
+        for (const KeyRow* row : shown)
+          if (row->group == g && row->deformationKind == d.name) box.rows.push_back(row);
+        if (!box.rows.empty()) boxes.push_back(std::move(box));
+      }
+      continue;
+    }
+    Box box{groupTitle(g), groupToolTip(g), {}};
+    for (const KeyRow* row : shown)
+      if (row->group == g) box.rows.push_back(row);
+    if (!box.rows.empty()) boxes.push_back(std::move(box));
+  }
+  return boxes;
+}
 
 }  // namespace
 
@@ -198,9 +228,9 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 
 std::vector<const KeyRow*> ParameterPanel::shownRows(const Scenario& s) const {
   std::vector<const KeyRow*> rows;
-  const bool rfpt = showAllControllers_ || s.controller.deformation == DeformationKind::Rfpt;
+  const std::string_view chosen = deformationInfo(s.controller.deformation).name;
   for (const KeyRow* row : keysOf(s)) {
-    if (row->group == KeyGroup::Rfpt && !rfpt) continue;
+    if (row->group == KeyGroup::Deformation && !showAllControllers_ && row->deformationKind != chosen) continue;
     rows.push_back(row);
   }
   return rows;
@@ -276,14 +306,11 @@ void ParameterPanel::rebuild() {
   auto* groups = new QVBoxLayout(content);
   groups->setContentsMargins(4, 0, 4, 4);
   std::vector<QLabel*> labels;
-  for (KeyGroup g : kGroups) {
-    std::vector<const KeyRow*> rows;
-    for (const KeyRow* row : shown_)
-      if (row->group == g) rows.push_back(row);
-    if (rows.empty()) continue;
-    auto* box = new QGroupBox(groupTitle(g), content);
-    box->setObjectName(QStringLiteral("group/") + groupTitle(g).remove(QLatin1Char('&')));
-    box->setToolTip(groupToolTip(g));
+  for (const Box& b : boxesOf(shown_)) {
+    const std::vector<const KeyRow*>& rows = b.rows;
+    auto* box = new QGroupBox(b.title, content);
+    box->setObjectName(QStringLiteral("group/") + QString(b.title).remove(QLatin1Char('&')));
+    box->setToolTip(b.toolTip);
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrowed panel puts labels above their editors

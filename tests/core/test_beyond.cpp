@@ -145,7 +145,8 @@ TEST(Rfpt, EveryCycleFollowsTheRecursionOfTheSpec) {
     setKey(s, "controller.rfpt.sigmoid", std::string(sigmoid));
     const auto rows = test::runAll(s).rows;
     ASSERT_EQ(rows.size(), 1000u);
-    const double K = s.controller.rfpt.K, B = s.controller.rfpt.B, A = s.controller.rfpt.A;
+    const double K = numberOf(getKey(s, "controller.rfpt.K")), B = numberOf(getKey(s, "controller.rfpt.B")),
+                 A = numberOf(getKey(s, "controller.rfpt.A"));
     for (std::size_t i = 0; i < rows.size(); ++i) {
       EXPECT_EQ(rows[i].phi(), 0.0);
       if (i < 4) {  // i < L − 1

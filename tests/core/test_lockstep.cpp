@@ -177,8 +177,8 @@ TEST(Lockstep, EveryKindDeformationAndDisturbanceEqualsTheSingleRun) {
     resetToKind(s.model, s.model.kind, true);
     if (variant >= 4) {
       s.controller.deformation = DeformationKind::Rfpt;
-      s.controller.rfpt.K = 1e5;
-      if (variant >= 6) s.controller.rfpt.sigmoid = Sigmoid::Algebraic;
+      setKey(s, "controller.rfpt.K", 1e5);
+      if (variant >= 6) setKey(s, "controller.rfpt.sigmoid", std::string("algebraic"));
     }
     if (variant % 2 == 1) {
       s.disturbance.push_back(Disturbance{DisturbanceKind::Step, 0.05, 3.0});

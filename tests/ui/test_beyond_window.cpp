@@ -9,6 +9,7 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QGroupBox>
 #include <QTest>
 #include <QToolButton>
 
@@ -246,7 +247,16 @@ class BeyondWindowTest : public QObject {
     QVERIFY(*m->ratio(rmsRow, 1) < 0.5);
     QVERIFY(!m->ratio(rmsRow, 0).has_value());
     // The parameter panel shows RFPT's keys in this comparison.
-    QVERIFY(w->findChild<SciSpinBox*>(QStringLiteral("controller.rfpt.K")));
+    // In their box, titled from RFPT's own header (core/rfpt_deformation.h).
+    auto* k = w->findChild<SciSpinBox*>(QStringLiteral("controller.rfpt.K"));
+    QVERIFY(k);
+    auto* box = w->findChild<QGroupBox*>(QStringLiteral("group/RFPT deformation"));
+    QVERIFY(box);
+    QVERIFY(box->isAncestorOf(k));
+    QCOMPARE(box->toolTip(), QStringLiteral("The Robust Fixed Point Transformation (docs/method.md §9.2)"));
+    auto* sigmoid = box->findChild<QComboBox*>(QStringLiteral("controller.rfpt.sigmoid"));
+    QVERIFY(sigmoid);
+    QCOMPARE(sigmoid->count(), 2);
     // Every plot has a curve of each controller.
     grabIfAsked(*w, QStringLiteral("three-controllers"));
     QCustomPlot* u = w->plotPanel()->plot(Figure::Control);
