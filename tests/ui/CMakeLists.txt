@@ -69,6 +69,15 @@ function(fpi_add_qt_test_cases exe prefix timeout)
       TIMEOUT ${timeout} LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
   endforeach()
 endfunction()
+# The same for tests of what the window shows (sizes, text, layout) rather than of its
+# threads: the default and the ASan builds run them, TSan (label threads) does not build them.
+function(fpi_add_qt_layout_cases exe prefix timeout)
+  foreach(case IN LISTS ARGN)
+    add_test(NAME ${prefix}.${case} COMMAND ${exe} ${case})
+    set_tests_properties(${prefix}.${case} PROPERTIES
+      TIMEOUT ${timeout} LABELS "ui" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+  endforeach()
+endfunction()
 # ui/background_job.h, the window's one way to compute off the GUI thread (label threads:
 # it runs under TSan as well).
 add_executable(fpi_background_job_tests test_background_job.cpp)
@@ -151,6 +160,11 @@ add_test(NAME translations.upToDate
           --source-dir ${PROJECT_SOURCE_DIR} --core-strings $<TARGET_FILE:fpi_core_strings>
           --work ${CMAKE_CURRENT_BINARY_DIR}/translations-check)
 set_tests_properties(translations.complete translations.upToDate PROPERTIES TIMEOUT 60 LABELS ui)
+# Every Qt Test function of these files runs in CTest: named in a list below, or its
+# executable run whole (a function left out is never run by CI otherwise).
+add_test(NAME ui.everyQtTestFunctionRuns
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_registered.py ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(ui.everyQtTestFunctionRuns PROPERTIES TIMEOUT 30 LABELS ui)
 
 # The real executable's --screenshot (docs/method.md §7), offscreen.
 if(TARGET fpisim)
@@ -209,7 +223,7 @@ fpi_add_qt_test_cases(fpi_gui_presentation_tests ui.window.presentation 60
     theBufferViewMovesFromItsDockIntoACellAndBack
     choicesAreRememberedBetweenSessions
     f11GoesFullScreenAndBack)
-fpi_add_qt_test_cases(fpi_gui_lectern_tests ui.window.lectern 120
+fpi_add_qt_layout_cases(fpi_gui_lectern_tests ui.window.lectern 120
     theWindowAt1280x800KeepsEveryDataAreaReadable
     legendsListChannelsAndTheStripNamesControllersOnce
     autoFitsTheWindowAgainOnResizeWithPages
