@@ -299,12 +299,15 @@ endforeach()
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).
 set_tests_properties(ui.monkey.presentationModeAnswersAtEverySizeScaleAndLayout PROPERTIES
-  TIMEOUT 300 COST 30 ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
+  TIMEOUT 300 COST 30 ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_CTEST_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
 foreach(seed IN ITEMS 1 2 3)
+  # The user's FPI_MONKEY_SEED and FPI_MONKEY_SECONDS come before these (test_monkey.cpp):
+  # `FPI_MONKEY_SEED=S FPI_MONKEY_SECONDS=600 ctest -R monkey` runs seeds S, S + 1, S + 2 for
+  # 600 s each (the timeout allows that, and the end: the last run saved and run again).
   add_test(NAME ui.monkey.seed${seed} COMMAND fpi_gui_monkey_tests randomActionsKeepTheWindowWhole)
   set_tests_properties(ui.monkey.seed${seed} PROPERTIES
-    TIMEOUT 300 COST 40 LABELS "ui;monkey"
-    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_SEED=${seed};FPI_MONKEY_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
+    TIMEOUT 1000 COST 40 LABELS "ui;monkey"
+    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_CTEST_SEED=${seed};FPI_MONKEY_CTEST_SECONDS=${FPI_MONKEY_SECONDS};FPI_MONKEY_CTEST_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
 endforeach()
 # ---- end of the map, determinism and stress tests -----------------------------------
 

@@ -16,7 +16,8 @@
 //
 // Any failure prints the seed and the action list; FPI_MONKEY_REPLAY=FILE replays such a
 // list (one "name argument" per line). FPI_MONKEY_SEED, FPI_MONKEY_ACTIONS and
-// FPI_MONKEY_SECONDS choose a run; CTest runs three seeds for a bounded time.
+// FPI_MONKEY_SECONDS choose a run; CTest runs three seeds for a bounded time (and the
+// user's, when they are set: see kAnswer_ms).
 
 #include "gui_test_support.h"
 #include <malloc.h>
@@ -91,9 +92,15 @@ constexpr long kMaxResident_kB = 2048L * 1024;
 constexpr qint64 kDefaultAnswer_ms = 250;
 constexpr long kMaxResident_kB = 600L * 1024;
 #endif
-const qint64 kAnswer_ms = qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS") > 0
-                              ? qEnvironmentVariableIntValue("FPI_MONKEY_ANSWER_MS")
-                              : kDefaultAnswer_ms;
+// The monkey's variables are the user's (FPI_MONKEY_SEED, …) before CTest's own
+// (FPI_MONKEY_CTEST_SEED, …, which tests/ui/CMakeLists.txt sets), so that
+// `FPI_MONKEY_SEED=S FPI_MONKEY_SECONDS=600 ctest -R monkey` runs what it says: seeds S, S + 1
+// and S + 2 for 600 s each.
+const qint64 kAnswer_ms = [] {
+  for (const char* name : {"FPI_MONKEY_ANSWER_MS", "FPI_MONKEY_CTEST_ANSWER_MS"})
+    if (qEnvironmentVariableIntValue(name) > 0) return qint64{qEnvironmentVariableIntValue(name)};
+  return kDefaultAnswer_ms;
+}();
 
 // A click as QTest::mouseClick makes it, but the release goes only to a widget the press
 // left alive. A press may run an event loop (a tool button's menu pops up on press) in
@@ -618,6 +625,15 @@ std::uint64_t envNumber(const char* name, std::uint64_t fallback) {
   return ok ? n : fallback;
 }
 
+// The run's seed: the user's (CTest's n-th seed runs the user's + n − 1), else CTest's, else 1.
+std::uint64_t monkeySeed() {
+  const std::uint64_t ctest = envNumber("FPI_MONKEY_CTEST_SEED", 0);
+  if (qEnvironmentVariableIsSet("FPI_MONKEY_SEED")) return envNumber("FPI_MONKEY_SEED", 1) + (ctest > 0 ? ctest - 1 : 0);
+  return ctest > 0 ? ctest : 1;
+}
+// How long it runs: the user's, else CTest's, else 30 s.
+std::uint64_t monkeySeconds() { return envNumber("FPI_MONKEY_SECONDS", envNumber("FPI_MONKEY_CTEST_SECONDS", 30)); }
+
 std::vector<Action> readReplay(const QString& path) {
   std::vector<Action> list;
   std::ifstream in(path.toStdString());
@@ -641,7 +657,7 @@ class MonkeyTest : public QObject {
   // replay takes as long as the run it replays, which its list does not say: an hour.
   MonkeyTest() {
     const std::uint64_t seconds =
-        qEnvironmentVariableIsSet("FPI_MONKEY_REPLAY") ? 3300 : envNumber("FPI_MONKEY_SECONDS", 30);
+        qEnvironmentVariableIsSet("FPI_MONKEY_REPLAY") ? 3300 : monkeySeconds();
     if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT") && seconds > 200)
       qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number(static_cast<qulonglong>((seconds + 300) * 1000)));
   }
@@ -671,9 +687,9 @@ void MonkeyTest::initTestCase() {
 }
 
 void MonkeyTest::randomActionsKeepTheWindowWhole() {
-  const std::uint64_t seed = envNumber("FPI_MONKEY_SEED", 1);
+  const std::uint64_t seed = monkeySeed();
   const std::uint64_t maxActions = envNumber("FPI_MONKEY_ACTIONS", 100000);
-  const std::uint64_t seconds = envNumber("FPI_MONKEY_SECONDS", 30);
+  const std::uint64_t seconds = monkeySeconds();
   const QString replayPath = qEnvironmentVariable("FPI_MONKEY_REPLAY");
   const bool trace = qEnvironmentVariableIsSet("FPI_MONKEY_TRACE");  // each action and its times on stderr
   const std::vector<Action> replay = replayPath.isEmpty() ? std::vector<Action>{} : readReplay(replayPath);
