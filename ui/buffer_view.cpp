@@ -312,7 +312,7 @@ void BufferView::redraw() {
     in.note = following_ ? tr("Following the run (pause it to choose a cycle)")
                          : tr("Chosen with the slider below or a click on a time plot");
   drawBufferFigure(*plot_, in, kLivePenWidth, scale_);
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  queueRedrawOf(plot_);
 }
 
 void BufferView::updateSlider() {
@@ -335,7 +335,7 @@ void BufferView::updateMarkers() {
     if (!on) {
       if (m.line && m.line->visible()) {
         m.line->setVisible(false);
-        m.plot->replot(QCustomPlot::rpQueuedReplot);
+        queueRedrawOf(m.plot);
       }
       continue;
     }
@@ -353,7 +353,7 @@ void BufferView::updateMarkers() {
     m.line->point1->setCoords(t, 0.0);
     m.line->point2->setCoords(t, 1.0);
     m.line->setVisible(true);
-    m.plot->replot(QCustomPlot::rpQueuedReplot);
+    queueRedrawOf(m.plot);
   }
 }
 

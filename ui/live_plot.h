@@ -49,4 +49,12 @@ class LivePlot final : public QCustomPlot {
   bool queued_ = false;
 };
 
+// A redraw in the queue for a plot of the window (a LivePlot), QCustomPlot's own queued one
+// for another: what a view calls when it changes a plot it does not own (the buffer view's
+// cycle marker on the time plots).
+inline void queueRedrawOf(QCustomPlot* plot) {
+  if (auto* live = dynamic_cast<LivePlot*>(plot)) live->queueRedraw();
+  else plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
 }  // namespace fpi::ui

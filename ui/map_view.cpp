@@ -281,7 +281,7 @@ void MapView::redraw() {
   if (!hasMap()) return;
   drawSweep(*plot_, plan_, result_, operatingPoint(plan_));
   drawOverlay(plan_);
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  queueRedrawOf(plot_);
 }
 
 bool MapView::hasAxes(const std::string& keyX, const std::string& keyY) const {
@@ -296,7 +296,7 @@ void MapView::setOverlay(std::optional<MapOverlay> overlay) {
   if (computing_) {
     drawSweep(*plot_, pending_, partial_, operatingPoint(pending_));
     drawOverlay(pending_);
-    plot_->replot(QCustomPlot::rpQueuedReplot);
+    queueRedrawOf(plot_);
   } else if (hasMap()) {
     redraw();
   } else {
@@ -364,7 +364,7 @@ void MapView::drawFinishedCells() {
   partial_.cancelled = partial_.completed < partial_.metrics.size();
   drawSweep(*plot_, pending_, partial_, operatingPoint(pending_));
   drawOverlay(pending_);
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  queueRedrawOf(plot_);
   ++progressiveDraws_;
 }
 

@@ -809,8 +809,9 @@ void MonkeyTest::presentationModeWithEveryDockAnswersInTime() {
 // Found by the monkey (seeds 81-83): a resize or a layout change of a large window with
 // three controllers kept the event loop from answering for 250-320 ms of the GUI thread,
 // the time to draw all six plots (QCustomPlot's queued replot, a zero timer per plot, drew
-// them all in one pass). The plots that wait are now drawn one per pass: a queued call
-// posted again at each of its turns sees at most one drawing between two of its turns (six
+// them all in one pass); seed 74 met the same after the buffer view's cycle marker moved on
+// the time plots. The plots that wait are now drawn one per pass: a queued call posted
+// again at each of its turns sees at most one drawing between two of its turns (six
 // before). Counted, not timed.
 void MonkeyTest::waitingPlotsAreDrawnOnePerPassOfTheEventLoop() {
   auto w = fpi::test::makeWindow();
@@ -819,33 +820,54 @@ void MonkeyTest::waitingPlotsAreDrawnOnePerPassOfTheEventLoop() {
   QVERIFY(fpi::test::waitForFinishedRun(*w));
   QTest::qWait(50);
   int redraws = 0;
-  for (QCustomPlot* p : w->plotPanel()->findChildren<QCustomPlot*>())
+  for (QCustomPlot* p : w->findChildren<QCustomPlot*>())
     connect(p, &QCustomPlot::afterReplot, this, [&redraws] { ++redraws; });
+  // The drawings after `change`, and the most between two turns of the event loop.
+  auto count = [&](const QString& what, const std::function<void()>& change) {
+    redraws = 0;
+    int seen = 0, most = 0;
+    bool stop = false;
+    std::function<void()> turn = [&] {
+      most = std::max(most, redraws - seen);
+      seen = redraws;
+      if (!stop) QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
+    };
+    QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
+    change();
+    QTest::qWait(400);
+    stop = true;
+    QTest::qWait(20);
+    std::printf("%s: %d redraws, at most %d between two turns of the event loop\n", qPrintable(what), redraws, most);
+    return std::pair{redraws, most};
+  };
   for (const QSize size : {QSize(1920, 1080), QSize(1280, 800), QSize(3840, 2160)}) {
     for (const bool presentation : {false, true}) {
-      redraws = 0;
-      int seen = 0, most = 0;
-      bool stop = false;
-      std::function<void()> turn = [&] {
-        most = std::max(most, redraws - seen);
-        seen = redraws;
-        if (!stop) QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
-      };
-      QMetaObject::invokeMethod(qApp, turn, Qt::QueuedConnection);
-      w->resize(size);
-      if (presentation) w->presentation()->setOn(true, /*fullScreen=*/false);
-      QTest::qWait(400);
-      stop = true;
-      QTest::qWait(20);
+      const auto [drawn, most] = count(QStringLiteral("%1 x %2, presentation %3")
+                                           .arg(size.width())
+                                           .arg(size.height())
+                                           .arg(presentation ? QStringLiteral("on") : QStringLiteral("off")),
+                                       [&] {
+                                         w->resize(size);
+                                         if (presentation) w->presentation()->setOn(true, /*fullScreen=*/false);
+                                       });
       if (presentation) {
         w->presentation()->setOn(false);
         QTest::qWait(400);
       }
-      std::printf("%d x %d, presentation %s: %d redraws, at most %d between two turns of the event loop\n", size.width(),
-                  size.height(), presentation ? "on" : "off", redraws, most);
-      QVERIFY2(redraws >= 3, qPrintable(QStringLiteral("%1 redraws").arg(redraws)));  // the plots were drawn
+      QVERIFY2(drawn >= 3, qPrintable(QStringLiteral("%1 redraws").arg(drawn)));  // the plots were drawn
       QVERIFY2(most <= 1, qPrintable(QStringLiteral("%1 drawings in one pass").arg(most)));
     }
+  }
+  // Seed 74: the buffer view's cycle marker is drawn on the five time plots, and a cycle
+  // chosen with its slider redrew them all in one pass.
+  w->bufferDock()->show();
+  QTest::qWait(200);
+  QSlider* slider = w->bufferView()->slider();
+  QVERIFY(slider->maximum() > 10);
+  for (const int value : {slider->maximum() / 3, slider->maximum() / 2, 10}) {
+    const auto [drawn, most] = count(QStringLiteral("the buffer view's cycle %1").arg(value), [&] { slider->setValue(value); });
+    QVERIFY2(drawn >= 5, qPrintable(QStringLiteral("%1 redraws").arg(drawn)));  // the view and the time plots
+    QVERIFY2(most <= 1, qPrintable(QStringLiteral("%1 drawings in one pass").arg(most)));
   }
 }
 
