@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <QEvent>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLineEdit>
@@ -121,16 +120,6 @@ void SciSpinBox::stepBy(int steps) {
   setValue(std::clamp(v, minimum(), maximum()));
 }
 
-void LinkedSlider::fitToFont() {
-  spin_->setMinimumWidth(spin_->fontMetrics().horizontalAdvance(QStringLiteral("0.000123456")) + 28);
-  slider_->setMinimumWidth(4 * fontMetrics().height());
-}
-
-void LinkedSlider::changeEvent(QEvent* event) {
-  QWidget::changeEvent(event);
-  if (event->type() == QEvent::FontChange) fitToFont();
-}
-
 LinkedSlider::LinkedSlider(Scale scale, double sliderMin, double sliderMax, double spinMin, double spinMax,
                            QWidget* parent)
     : QWidget(parent), scale_(scale), lo_(sliderMin), hi_(sliderMax) {
@@ -148,7 +137,7 @@ LinkedSlider::LinkedSlider(Scale scale, double sliderMin, double sliderMax, doub
     if (scale_ == Scale::Logarithmic) spin_->setLogarithmicSteps(true);
     else spin_->setSingleStep((hi_ - lo_) / 100.0);
   }
-  fitToFont();
+  spin_->setMinimumWidth(spin_->fontMetrics().horizontalAdvance(QStringLiteral("0.000123456")) + 28);
 
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);

@@ -62,14 +62,7 @@ class LinkedSlider : public QWidget {
  signals:
   void valueChanged(double value);
 
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
-  // Both parts at least as wide as the font asks (a slider of four lines' height), so that
-  // a narrow row puts its label above rather than squeeze the slider to its handle
-  // (presentation mode).
-  void fitToFont();
   int sliderPosition(double v) const;
   double sliderValue(int position) const;
   void syncSlider(double v);

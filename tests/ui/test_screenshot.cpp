@@ -8,7 +8,6 @@
 
 #include <QApplication>
 #include <QComboBox>
-#include <QSlider>
 #include <QDir>
 #include <QImage>
 #include <QStyle>
@@ -134,11 +133,6 @@ void ScreenshotTest::aPresentationScreenshotShowsEveryChoiceWhole() {
     const int status = runScreenshot(*qApp, shortPreset("paper-L5-adaptive", 0.3), QStringLiteral("test"), {},
                                      dir.filePath(QStringLiteral("talk.png")), QSize(1920, 1080), presentation,
                                      [&](MainWindow& w) {
-                                       // A key's slider keeps a usable width (the R slider was
-                                       // squeezed to its handle at scale 2 in Hungarian).
-                                       for (QSlider* slider : w.parameterPanel()->findChildren<QSlider*>())
-                                         if (slider->isVisibleTo(&w) && slider->width() < 3 * slider->fontMetrics().height())
-                                           cut << QStringLiteral("%1: a slider %2 px wide").arg(slider->objectName()).arg(slider->width());
                                        for (QComboBox* box : w.parameterPanel()->findChildren<QComboBox*>()) {
                                          if (!box->isVisibleTo(&w)) continue;
                                          ++boxes;
