@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "core/deformation_kind.h"
+#include "core/kind_list.h"
 #include "core/numbers.h"
 #include "core/rfpt_deformation.h"
 #include "core/rotation_deformation.h"
@@ -17,17 +18,11 @@
 
 namespace fpi {
 
+// The deformations as a KindList of their scalar instances (core/kind_list.h): its infos
+// and find().
 template <template <class> class... Kinds>
-struct DeformationList {
-  static constexpr std::size_t size = sizeof...(Kinds);
-  static_assert(size <= kMaxDeformations, "ControllerParams keeps the values of at most kMaxDeformations");
-  static constexpr std::array<const DeformationInfo*, size> infos{&Kinds<ScalarNumbers>::kInfo...};
-  // The kind of the deformation named `name`; -1 when there is none.
-  static int find(std::string_view name) {
-    for (std::size_t k = 0; k < size; ++k)
-      if (name == infos[k]->name) return static_cast<int>(k);
-    return -1;
-  }
+struct DeformationList : KindList<Kinds<ScalarNumbers>...> {
+  static_assert(sizeof...(Kinds) <= kMaxDeformations, "ControllerParams keeps the values of at most kMaxDeformations");
 };
 
 // The one list. The first is the scenario's default; the two that DeformationKind names stay

@@ -7,7 +7,8 @@
 
 namespace fpi::ui {
 
-// The plots that wait for their redraw, drawn one per pass of the event loop. Each drawing
+// The plots that wait for their redraw, drawn one per pass of the event loop. A plot deleted
+// while it waits is skipped: its QPointer is null by then. Each drawing
 // posts the next: Qt leaves an event posted while it delivers posted events to its next
 // pass, after the window system's input and whatever was posted before it (the monkey's
 // probe of the event loop, tests/ui/test_monkey.cpp).
@@ -21,10 +22,6 @@ class RedrawQueue {
   void add(LivePlot* plot) {
     plots_.emplace_back(plot);
     post();
-  }
-  void remove(LivePlot* plot) {
-    for (QPointer<LivePlot>& p : plots_)
-      if (p == plot) p = nullptr;
   }
   // Draws the next plot that still waits.
   void drawNext() {
@@ -60,10 +57,6 @@ class RedrawQueue {
   std::deque<QPointer<LivePlot>> plots_;
   bool posted_ = false;
 };
-
-LivePlot::~LivePlot() {
-  if (queued_) RedrawQueue::instance().remove(this);
-}
 
 void LivePlot::queueRedraw() {
   if (queued_) return;

@@ -21,7 +21,6 @@ class LivePlot final : public QCustomPlot {
   explicit LivePlot(QWidget* parent = nullptr) : QCustomPlot(parent) {
     if (QCPLayer* overlay = layer(QStringLiteral("overlay"))) overlay->setMode(QCPLayer::lmLogical);
   }
-  ~LivePlot() override;
 
   // A redraw in a coming pass of the event loop, however often asked for before it. The
   // plots that wait are drawn one per pass, in the order they asked (ui/live_plot.cpp):

@@ -60,23 +60,24 @@ if(TARGET fpisim)
   add_dependencies(fpi_threads_tests fpisim)
 endif()
 
-# One CTest test per Qt Test function: PREFIX.CASE runs `exe CASE`, bounded by TIMEOUT.
-function(fpi_add_qt_test_cases exe prefix timeout)
-  add_dependencies(fpi_threads_tests ${exe})
+# One CTest test per Qt Test function: PREFIX.CASE runs `exe CASE`, bounded by TIMEOUT, with
+# LABELS.
+function(fpi_add_qt_cases exe prefix timeout labels)
   foreach(case IN LISTS ARGN)
     add_test(NAME ${prefix}.${case} COMMAND ${exe} ${case})
     set_tests_properties(${prefix}.${case} PROPERTIES
-      TIMEOUT ${timeout} LABELS "ui;threads" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
+      TIMEOUT ${timeout} LABELS "${labels}" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
   endforeach()
 endfunction()
-# The same for tests of what the window shows (sizes, text, layout) rather than of its
-# threads: the default and the ASan builds run them, TSan (label threads) does not build them.
+# Tests of the window's threads: TSan (label threads) builds and runs them too.
+function(fpi_add_qt_test_cases exe prefix timeout)
+  add_dependencies(fpi_threads_tests ${exe})
+  fpi_add_qt_cases(${exe} ${prefix} ${timeout} "ui;threads" ${ARGN})
+endfunction()
+# Tests of what the window shows (sizes, text, layout): the default and the ASan builds run
+# them, TSan does not build them.
 function(fpi_add_qt_layout_cases exe prefix timeout)
-  foreach(case IN LISTS ARGN)
-    add_test(NAME ${prefix}.${case} COMMAND ${exe} ${case})
-    set_tests_properties(${prefix}.${case} PROPERTIES
-      TIMEOUT ${timeout} LABELS "ui" ENVIRONMENT "${FPI_GUI_TEST_ENV}")
-  endforeach()
+  fpi_add_qt_cases(${exe} ${prefix} ${timeout} "ui" ${ARGN})
 endfunction()
 # ui/background_job.h, the window's one way to compute off the GUI thread (label threads:
 # it runs under TSan as well).
