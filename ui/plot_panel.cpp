@@ -161,6 +161,7 @@ void PlotPanel::beginRun(const std::vector<QString>& labels) {
   for (int i = 0; i < strip_->runCount(); ++i) strip_->setRunShown(i, !hiddenRuns_.contains(i));
   for (PlotState& s : plots_) {
     const QCPRange x = s.plot->xAxis->range(), y = s.plot->yAxis->range();
+    applyAxisLook(s, 1.0);
     setupFigure(*s.plot, s.figure, labels);
     captureLook(s);
     if (QCPTextElement* title = titleOf(*s.plot)) s.titlePt = title->font().pointSizeF();

@@ -166,6 +166,7 @@ class PlotPanel : public QWidget {
   int autoChoice(QSize* grid);
   void captureLook(PlotState& s);
   void applyScale(PlotState& s);
+  void applyAxisLook(PlotState& s, double k);
   void fitPens(PlotState& s);
   void scaleItems(PlotState& s);
   void relayout();

@@ -44,8 +44,24 @@ void PlotPanel::captureLook(PlotState& s) {
 }
 
 void PlotPanel::applyScale(PlotState& s) {
+  applyAxisLook(s, scale_);
   QCustomPlot& plot = *s.plot;
   const double k = scale_;
+  for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
+    QCPAbstractPlottable* p = plot.plottable(i);
+    QPen pen = p->pen();
+    pen.setWidthF(s.penWidths[static_cast<std::size_t>(i)] * k);
+    p->setPen(pen);
+  }
+  scaleItems(s);
+}
+
+// The axes' captured look at `k` times its size. At 1 it is what the figure set: beginRun
+// goes back to it before the figure is set up again, since setupFigure sets the axes' fonts
+// and grid anew but not their lines, ticks and gaps (captured scaled, these grew by the
+// scale at every run).
+void PlotPanel::applyAxisLook(PlotState& s, double k) {
+  QCustomPlot& plot = *s.plot;
   const QList<QCPAxis*> axes = plot.axisRect()->axes();
   for (qsizetype i = 0; i < axes.size() && i < static_cast<qsizetype>(s.axes.size()); ++i) {
     QCPAxis* a = axes[i];
@@ -63,13 +79,6 @@ void PlotPanel::applyScale(PlotState& s) {
     a->setLabelPadding(scaled(look.labelPadding, std::sqrt(k)));
     a->setTickLabelPadding(scaled(look.tickLabelPadding, std::sqrt(k)));
   }
-  for (int i = 0; i < plot.plottableCount() && i < static_cast<int>(s.penWidths.size()); ++i) {
-    QCPAbstractPlottable* p = plot.plottable(i);
-    QPen pen = p->pen();
-    pen.setWidthF(s.penWidths[static_cast<std::size_t>(i)] * k);
-    p->setPen(pen);
-  }
-  scaleItems(s);
 }
 
 // A curve drawn long (a noisy one) keeps a one-pixel pen when the plot is scaled up

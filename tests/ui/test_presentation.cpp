@@ -68,6 +68,8 @@ void PresentationTest::fontsAndLinesOfPlotsAndPanelsAreScaled() {
   const double pen = plot->graph(0)->pen().widthF();
   const double axisPen = std::max(1.0, plot->xAxis->basePen().widthF());
   const int tickHeight = QFontMetrics(plot->xAxis->tickLabelFont()).height();
+  const double tickPen = std::max(1.0, plot->xAxis->tickPen().widthF());
+  const int tickOut = plot->xAxis->tickLengthOut();
   QCOMPARE(tickPt, 10.0);
   QCOMPARE(pen, kLivePenWidth);
   const double panelPt = w->parameterPanel()->font().pointSizeF();
@@ -94,13 +96,23 @@ void PresentationTest::fontsAndLinesOfPlotsAndPanelsAreScaled() {
   QVERIFY(w->metricsPanel()->table()->rowHeight(0) > 1.5 * rowHeight);
   QCOMPARE(w->findChild<QToolBar*>()->font().pointSizeF(), 2 * toolBarPt);
 
-  // A new run draws the figures anew: still ×2, as are the other plots.
-  const std::uint64_t before = w->liveRun().generation();
-  w->resetRun();
-  QVERIFY(test::waitForFinishedRun(*w, before, kRunTimeout_ms));
-  QCOMPARE(plot->xAxis->tickLabelFont().pointSizeF(), 2 * tickPt);
-  QCOMPARE(plot->graph(0)->pen().widthF(), 2 * pen);
-  QCOMPARE(w->plotPanel()->plot(Figure::Error)->yAxis->tickLabelFont().pointSizeF(), 2 * tickPt);
+  QCOMPARE(plot->xAxis->tickPen().widthF(), 2 * tickPen);
+  QCOMPARE(plot->xAxis->tickLengthOut(), 2 * tickOut);
+
+  // Each new run draws the figures anew: still ×2, as are the other plots. (The axes' lines
+  // and ticks, which the figure does not set again, doubled at every run: after fifteen
+  // runs in presentation mode Qt refused their widths.)
+  for (int run = 0; run < 3; ++run) {
+    const std::uint64_t before = w->liveRun().generation();
+    w->resetRun();
+    QVERIFY(test::waitForFinishedRun(*w, before, kRunTimeout_ms));
+    QCOMPARE(plot->xAxis->tickLabelFont().pointSizeF(), 2 * tickPt);
+    QCOMPARE(plot->graph(0)->pen().widthF(), 2 * pen);
+    QCOMPARE(plot->xAxis->basePen().widthF(), 2 * axisPen);
+    QCOMPARE(plot->yAxis->tickPen().widthF(), 2 * tickPen);
+    QCOMPARE(plot->xAxis->tickLengthOut(), 2 * tickOut);
+    QCOMPARE(w->plotPanel()->plot(Figure::Error)->yAxis->tickLabelFont().pointSizeF(), 2 * tickPt);
+  }
 
   p->setScale(1.5);
   QCOMPARE(plot->xAxis->tickLabelFont().pointSizeF(), 1.5 * tickPt);
@@ -109,6 +121,8 @@ void PresentationTest::fontsAndLinesOfPlotsAndPanelsAreScaled() {
   p->setOn(false);  // the window as it was
   QCOMPARE(plot->xAxis->tickLabelFont().pointSizeF(), tickPt);
   QCOMPARE(plot->graph(0)->pen().widthF(), pen);
+  QCOMPARE(std::max(1.0, plot->xAxis->basePen().widthF()), axisPen);
+  QCOMPARE(plot->xAxis->tickLengthOut(), tickOut);
   QCOMPARE(w->parameterPanel()->font().pointSizeF(), panelPt);
   QCOMPARE(w->metricsPanel()->table()->rowHeight(0), rowHeight);
 }
