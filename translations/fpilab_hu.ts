@@ -591,14 +591,6 @@ X = D, nincs forgatás</translation>
         <translation>Mindkettő (ikrek, azonos zaj)</translation>
     </message>
     <message>
-        <source>Three: non-adaptive, rotation, RFPT</source>
-        <translation>Három: nem adaptív, forgatás, RFPT</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Controller&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptive: the deformation (the abstract rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. Three: the non-adaptive controller, the abstract rotation and RFPT on the same noise and events, with their metrics divided by the non-adaptive ones.</source>
-        <translation>&lt;b&gt;Szabályozó&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptív: a deformáció (az absztrakt forgatás vagy az RFPT) adaptálja a kívánt gyorsulást. Nem adaptív: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t. Mindkettő: a kettő egymás mellett fut azonos mérési zajjal, és minden grafikonon egymásra rajzolódik. Három: a nem adaptív szabályozó, az absztrakt forgatás és az RFPT azonos zajjal és eseményekkel, mérőszámaikat a nem adaptív mérőszámaival osztva.</translation>
-    </message>
-    <message>
         <source>A kick needs a run in progress (Run at a real-time speed)</source>
         <translation>A lökéshez folyamatban lévő futás kell (futtatás valós idejű sebességgel)</translation>
     </message>
@@ -825,6 +817,15 @@ X = D, nincs forgatás</translation>
     <message>
         <source>Not applied from the tune: %1</source>
         <translation>Nem került át a hangolásból: %1</translation>
+    </message>
+    <message>
+        <source>All: %1</source>
+        <extracomment>the controller menu&apos;s entry that runs the non-adaptive controller and every deformation; %1 lists them</extracomment>
+        <translation>Mindegyik: %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Controller&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptive: the chosen deformation (controller.deformation) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. All: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.</source>
+        <translation>&lt;b&gt;Szabályozó&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptív: a választott deformáció (controller.deformation) adaptálja a kívánt gyorsulást. Nem adaptív: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t. Mindkettő: a kettő egymás mellett fut azonos mérési zajjal, és minden grafikonon egymásra rajzolódik. Mindegyik: %1 azonos zajjal és eseményekkel, mérőszámaikat a nem adaptív mérőszámaival osztva.</translation>
     </message>
 </context>
 <context>

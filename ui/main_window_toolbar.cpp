@@ -120,14 +120,16 @@ void MainWindow::buildToolBar() {
   modeCombo_->addItem(tr("Adaptive"), utf8(choiceNames({CC::Adaptive})));
   modeCombo_->addItem(tr("Non-adaptive"), utf8(choiceNames({CC::NonAdaptive})));
   modeCombo_->addItem(tr("Both (twins, same noise)"), utf8(choiceNames({CC::Adaptive, CC::NonAdaptive})));
-  modeCombo_->addItem(tr("Three: non-adaptive, rotation, RFPT"),
-                      utf8(choiceNames(everyDeformation())));
-  const QString modeTip = tr(
-      "<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the deformation (the abstract "
-      "rotation or RFPT) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. "
-      "Both: the two run side by side with the same measurement noise and are overlaid in every plot. Three: the "
-      "non-adaptive controller, the abstract rotation and RFPT on the same noise and events, with their metrics "
-      "divided by the non-adaptive ones.");
+  // The last entry: the non-adaptive controller and every deformation of core's list.
+  const QString every = controllersName(everyDeformation());
+  //: the controller menu's entry that runs the non-adaptive controller and every deformation; %1 lists them
+  modeCombo_->addItem(tr("All: %1").arg(every), utf8(choiceNames(everyDeformation())));
+  const QString modeTip =
+      tr("<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the chosen deformation "
+         "(controller.deformation) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ "
+         "unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. "
+         "All: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.")
+          .arg(every);
   modeCombo_->setToolTip(withMathFont(modeTip));
   modeLabel->setToolTip(withMathFont(modeTip));
   connect(modeCombo_, &QComboBox::activated, this,
