@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <limits>
 #include <cmath>
 #include <cstdlib>
@@ -158,6 +159,7 @@ struct Runner::Impl {
   std::array<std::size_t, kMaxLanes> ids{};
   std::array<double, kMaxLanes> cycleTime{}, metricsFrom{};
   std::array<std::optional<NominalSource>, kMaxLanes> nominal;
+  std::array<NominalParams, kMaxLanes> nominalParams;
   std::array<std::vector<Disturbance>, kMaxLanes> disturbance;
   std::array<LaneEvents, kMaxLanes> events;
   std::size_t running = 0;
@@ -169,8 +171,50 @@ struct Runner::Impl {
     }
   }
 
+  // The cycle at which a lane's slots were last filled whole (from slot 0), while they still
+  // hold its run's nominal; −1 for none.
+  std::array<std::int64_t, kMaxLanes> filledFrom = noneFilled();
+  static std::array<std::int64_t, kMaxLanes> noneFilled() {
+    std::array<std::int64_t, kMaxLanes> a;
+    a.fill(-1);
+    return a;
+  }
+
+  // Whether the nominals of lanes j and k give the same bits at every cycle: the same kind,
+  // values, terms and cycle time, bit for bit (−0 and 0 are not the same here).
+  bool sameNominal(std::size_t j, std::size_t k) const {
+    const NominalParams &a = nominalParams[j], &b = nominalParams[k];
+    const auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
+    if (a.kind != b.kind || !same(cycleTime[j], cycleTime[k]) || a.terms.size() != b.terms.size()) return false;
+    for (std::size_t v = 0; v < a.values.size(); ++v)
+      if (!same(a.values[v], b.values[v])) return false;
+    for (std::size_t t = 0; t < a.terms.size(); ++t)
+      if (!same(a.terms[t].amplitude, b.terms[t].amplitude) || !same(a.terms[t].omega_rad_per_s, b.terms[t].omega_rad_per_s) ||
+          !same(a.terms[t].phase_rad, b.terms[t].phase_rad))
+        return false;
+    return true;
+  }
+
+  // The kernel fills the running lanes in increasing order at the same cycle. A sweep's runs
+  // mostly share their nominal and start together, so a lane whose nominal and cycle equal
+  // those of a lane filled before it copies that lane's slots: the same values, made once
+  // (NominalSource::at is a function of the cycle alone).
   static void refill(void* context, Kernel& kernel, int lane, std::int64_t i, int from) {
-    NominalSource& source = *static_cast<Impl*>(context)->nominal[static_cast<std::size_t>(lane)];
+    Impl& m = *static_cast<Impl*>(context);
+    const auto k = static_cast<std::size_t>(lane);
+    if (from == 0) {
+      for (std::size_t j = 0; j < k; ++j)
+        if (m.filledFrom[j] == i && m.sameNominal(j, k)) {
+          for (auto& channel : kernel.nominalLanes)
+            for (auto& slot : channel) slot[k] = slot[j];
+          m.filledFrom[k] = i;
+          return;
+        }
+      m.filledFrom[k] = i;
+    } else {
+      m.filledFrom[k] = -1;
+    }
+    NominalSource& source = *m.nominal[k];
     for (int j = from; j < kNominalBlock; ++j) {
       const NominalPoint p = source.at(i + (j - from));
       kernel.nominalLanes[0][j][lane] = p.q;
@@ -194,6 +238,7 @@ struct Runner::Impl {
       default: kernel = makeSse2Kernel(s, basis); break;
     }
     kernel->refillNominal = &Impl::refill;
+    filledFrom = noneFilled();  // the new kernel's slots hold nothing yet
     kernel->context = this;
   }
 };
@@ -221,6 +266,8 @@ void Runner::add(std::size_t id, const Scenario& s) {
   m.cycleTime[lane] = s.cycleTime_s;
   m.metricsFrom[lane] = s.metricsFrom_s;
   m.nominal[lane].emplace(s.nominal, s.cycleTime_s);
+  m.nominalParams[lane] = s.nominal;
+  m.filledFrom[lane] = -1;
   m.disturbance[lane] = s.disturbance;
   const std::int64_t total = s.cycleCount();
   std::int64_t nextEvent = std::numeric_limits<std::int64_t>::max();

@@ -140,6 +140,26 @@ TEST(Lockstep, OtherShapesAndNominalsEqualTheSingleRun) {
   }
 }
 
+// Lanes that start a block at the same cycle with the same nominal share its values
+// (core/lockstep.cpp, Runner::Impl::refill); neighbours whose nominal or cycle time differ,
+// or that entered at another cycle (after a shorter run ended in the middle of a block), make
+// their own. The amplitude changes from lane to lane, and the sum of sines' offset with it
+// (−0 is not 0).
+TEST(Lockstep, LanesShareTheirNominalOnlyWhereItIsTheSame) {
+  Scenario base = shortScenario();
+  base.noiseAmplitude = 0.01;
+  const std::vector<SweepAxis> sine{parseSweepAxis("seed=1,2"), parseSweepAxis("duration_s=0.1,0.3"),
+                                    parseSweepAxis("cycle_time_s=0.001,0.0005"),
+                                    parseSweepAxis("nominal.amplitude=1,2,1")};
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, planSweep(base, sine));
+  Scenario multisine = base;
+  setKey(multisine, "nominal.kind", std::string("multisine"));
+  multisine.nominal.terms = {MultisineTerm{1.0, 2.0, 0.0}, MultisineTerm{0.3, 7.0, 0.5}};
+  const std::vector<SweepAxis> sums{parseSweepAxis("seed=1,2,3"), parseSweepAxis("duration_s=0.1,0.3"),
+                                    parseSweepAxis("nominal.offset=0,-0,0.5")};
+  for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, planSweep(multisine, sums));
+}
+
 // runSweep takes the kernel FPI_LOCKSTEP names (and runs singly with off): the same CSV.
 TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
   const SweepPlan plan = planSweep(threeSubsteps(), manyKeys());
