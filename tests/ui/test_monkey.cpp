@@ -256,6 +256,7 @@ class Monkey {
       if (!combos.empty()) {
         QComboBox* c = combos[below(combos.size())];
         static const Qt::Key keys[] = {Qt::Key_Down, Qt::Key_Up, Qt::Key_Home, Qt::Key_End, Qt::Key_PageDown};
+        detail_ = nameOf(c);
         c->setFocus();
         QTest::keyClick(c, keys[below(std::size(keys))]);
       }
@@ -263,7 +264,11 @@ class Monkey {
       std::vector<QAbstractButton*> buttons;
       for (QAbstractButton* b : visible<QAbstractButton>(*w))
         if (b->isCheckable() == (a.name == "check")) buttons.push_back(b);
-      if (!buttons.empty()) click(buttons[below(buttons.size())]);
+      if (!buttons.empty()) {
+        QAbstractButton* b = buttons[below(buttons.size())];
+        detail_ = QStringLiteral("%1 \"%2\"%3").arg(nameOf(b), b->text(), b->isChecked() ? QStringLiteral(", checked") : QString());
+        click(b);
+      }
     } else if (a.name == "undoStorm") {
       ParameterHistory* h = w->history();
       const int n = 1 + static_cast<int>(below(25));
