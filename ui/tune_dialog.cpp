@@ -28,6 +28,7 @@
 #include "ui/parameter_panel.h"
 #include "ui/figures.h"
 #include "ui/parameter_widgets.h"
+#include "ui/run_text.h"
 #include "ui/tune_figure.h"
 #include "ui/tune_names.h"
 
@@ -410,7 +411,7 @@ bool TuneDialog::setVariant(int row, const std::string& key, const QString& valu
 }
 
 void TuneDialog::setError(const QString& message) {
-  error_->setText(message);
+  error_->setText(withShortWords(message));  // a pasted megabyte is named by its ends
   error_->setVisible(!message.isEmpty());
   runButton_->setEnabled(message.isEmpty() && !running_);
 }

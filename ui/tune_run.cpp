@@ -18,6 +18,7 @@
 #include "ui/figures.h"
 #include "ui/map_view.h"
 #include "ui/parameter_widgets.h"
+#include "ui/run_text.h"
 #include "ui/tune_figure.h"
 #include "ui/tune_names.h"
 
@@ -153,7 +154,7 @@ void TuneDialog::onFinished() {
                          : result_.stopReason == "converged" ? tr("the search converged")
                                                              : tr("cancelled");
   if (!failure.empty())
-    status_->setText(tr("The tune failed: %1").arg(utf8(failure)));
+    status_->setText(tr("The tune failed: %1").arg(withShortWords(utf8(failure))));
   else
     status_->setText(tr("%1 points, %2 runs: %3.").arg(result_.evaluations.size()).arg(result_.runs).arg(reason) +
                      (map_ && map_->overlayShown() ? tr(" The points are drawn over the stability map.") : QString()));

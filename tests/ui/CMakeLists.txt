@@ -286,7 +286,9 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly
     aRunOfTheLongestBufferHandsOverAfterAFewCycles
     presentationModeAnswersAtEverySizeScaleAndLayout
-    waitingPlotsAreDrawnOnePerPassOfTheEventLoop)
+    waitingPlotsAreDrawnOnePerPassOfTheEventLoop
+    presentationModeRunAfterRunKeepsTheAxesPens
+    aPastedMegabyteInTheTuneDialogIsRefusedInTime)
 # The monkey's regression tests are window tests, not thread tests: the default and the ASan
 # builds run them, TSan (label threads) does not.
 foreach(case IN ITEMS presentationModeWithEveryDockAnswersInTime aPastedMegabyteKeepsTheWindowsWidth
@@ -294,13 +296,19 @@ foreach(case IN ITEMS presentationModeWithEveryDockAnswersInTime aPastedMegabyte
     everyFieldTakesEveryTypedValueWithoutThrowing aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
     anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly aRunOfTheLongestBufferHandsOverAfterAFewCycles
     presentationModeAnswersAtEverySizeScaleAndLayout
-    waitingPlotsAreDrawnOnePerPassOfTheEventLoop)
+    waitingPlotsAreDrawnOnePerPassOfTheEventLoop presentationModeRunAfterRunKeepsTheAxesPens
+    aPastedMegabyteInTheTuneDialogIsRefusedInTime)
   set_tests_properties(ui.monkey.${case} PROPERTIES LABELS "ui;monkey")
 endforeach()
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).
 set_tests_properties(ui.monkey.presentationModeAnswersAtEverySizeScaleAndLayout PROPERTIES
   TIMEOUT 300 COST 30 ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_CTEST_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
+# So are the replayed lists and the tests that time an answer.
+foreach(case IN ITEMS presentationModeRunAfterRunKeepsTheAxesPens aPastedMegabyteInTheTuneDialogIsRefusedInTime)
+  set_tests_properties(ui.monkey.${case} PROPERTIES
+    ENVIRONMENT "${FPI_GUI_TEST_ENV};FPI_MONKEY_CTEST_ANSWER_MS=${FPI_MONKEY_ANSWER_MS}")
+endforeach()
 foreach(seed IN ITEMS 1 2 3)
   # The user's FPI_MONKEY_SEED and FPI_MONKEY_SECONDS come before these (test_monkey.cpp):
   # `FPI_MONKEY_SEED=S FPI_MONKEY_SECONDS=600 ctest -R monkey` runs seeds S, S + 1, S + 2 for

@@ -9,7 +9,8 @@
 // fields get random values too before they are accepted or closed.
 //
 // After every action: the event loop answers a queued call in time (except while a dialog
-// of the window is modal), resident memory stays bounded, and whenever the window is at rest
+// of the window is modal), Qt warned of nothing (WarningWatch), resident memory stays
+// bounded, and whenever the window is at rest
 // its run, its plots and its metrics belong to the same comparison of the same scenario.
 // At the end the scenario is saved, run headless, and its metrics must equal the window's
 // bit for bit (live changes included).
@@ -26,6 +27,7 @@
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <mutex>
 #include <functional>
 #include <memory>
 #include <sstream>
@@ -639,6 +641,40 @@ std::uint64_t monkeySeed() {
 // How long it runs: the user's, else CTest's, else 30 s.
 std::uint64_t monkeySeconds() { return envNumber("FPI_MONKEY_SECONDS", envNumber("FPI_MONKEY_CTEST_SECONDS", 30)); }
 
+// Qt's warnings while the monkey acts. Each is taken for a fault found, but the offscreen
+// platform's "This plugin does not support …": a flood of "QPen::setWidthF: Setting a pen
+// width that is out of range" went unseen in the long runs' logs while the axes' pens
+// doubled at every run in presentation mode.
+class WarningWatch {
+ public:
+  WarningWatch() {
+    take();
+    previous_ = qInstallMessageHandler(&WarningWatch::handle);
+  }
+  ~WarningWatch() { qInstallMessageHandler(previous_); }
+  WarningWatch(const WarningWatch&) = delete;
+  WarningWatch& operator=(const WarningWatch&) = delete;
+  // The first warning since the last call (empty for none).
+  static QString take() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const QString first = first_;
+    first_.clear();
+    return first;
+  }
+
+ private:
+  static void handle(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (type != QtDebugMsg && type != QtInfoMsg && !message.startsWith(QLatin1String("This plugin does not support"))) {
+      const std::lock_guard<std::mutex> lock(mutex_);  // a warning may come from another thread
+      if (first_.isEmpty()) first_ = message;
+    }
+    if (previous_) previous_(type, context, message);
+  }
+  static inline QtMessageHandler previous_ = nullptr;
+  static inline std::mutex mutex_;
+  static inline QString first_;
+};
+
 std::vector<Action> readReplay(const QString& path) {
   std::vector<Action> list;
   std::ifstream in(path.toStdString());
@@ -680,8 +716,12 @@ class MonkeyTest : public QObject {
   void aWindowWithAFloatingPanelAndATypedValueGoesCleanly();
   void aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly();
   void aRunOfTheLongestBufferHandsOverAfterAFewCycles();
+  void presentationModeRunAfterRunKeepsTheAxesPens();
+  void aPastedMegabyteInTheTuneDialogIsRefusedInTime();
 
  private:
+  void monkeyRun(const std::vector<Action>& replay);
+
   QTemporaryDir settingsDir_;
   QTemporaryDir workDir_;
 };
@@ -692,17 +732,34 @@ void MonkeyTest::initTestCase() {
 }
 
 void MonkeyTest::randomActionsKeepTheWindowWhole() {
+  const QString replayPath = qEnvironmentVariable("FPI_MONKEY_REPLAY");
+  const std::vector<Action> replay = replayPath.isEmpty() ? std::vector<Action>{} : readReplay(replayPath);
+  if (!replayPath.isEmpty()) QVERIFY2(!replay.empty(), qPrintable(QStringLiteral("nothing to replay in ") + replayPath));
+  monkeyRun(replay);
+}
+
+// Found by the monkey (seed 61, its 73 actions reduced to these 6): presentation mode, then
+// an undo storm that starts run after run. The axes' lines and ticks doubled at every run
+// until Qt refused their widths ("QPen::setWidthF: Setting a pen width that is out of
+// range"), after stroking lines hundreds of pixels wide. The replay fails in the 6 actions
+// without the fix (ui/plot_panel.cpp, beginRun), every time it was tried.
+void MonkeyTest::presentationModeRunAfterRunKeepsTheAxesPens() {
+  monkeyRun({{"presentationLayout", 8303338632334228372ULL}, {"preset", 27049276977905448ULL},
+             {"type", 5674754052975208355ULL}, {"presentation", 5300409288433888681ULL},
+             {"paste", 685390213783622089ULL}, {"undoStorm", 6740820351308743921ULL}});
+}
+
+// The monkey: from the seed, or the actions of `replay` when it is not empty.
+void MonkeyTest::monkeyRun(const std::vector<Action>& replay) {
   const std::uint64_t seed = monkeySeed();
   const std::uint64_t maxActions = envNumber("FPI_MONKEY_ACTIONS", 100000);
   const std::uint64_t seconds = monkeySeconds();
-  const QString replayPath = qEnvironmentVariable("FPI_MONKEY_REPLAY");
   const bool trace = qEnvironmentVariableIsSet("FPI_MONKEY_TRACE");  // each action and its times on stderr
-  const std::vector<Action> replay = replayPath.isEmpty() ? std::vector<Action>{} : readReplay(replayPath);
-  if (!replayPath.isEmpty()) QVERIFY2(!replay.empty(), qPrintable(QStringLiteral("nothing to replay in ") + replayPath));
 
   setLanguage(QStringLiteral("en"));
   // FPI_MONKEY_PRESENTATION=0 leaves presentation mode alone (to look for something else).
   const bool withPresentation = envNumber("FPI_MONKEY_PRESENTATION", 1) != 0;
+  const WarningWatch warnings;
   Monkey monkey(seed, workDir_.path(), withPresentation);
   monkey.open();
   // Dialogs opened by an action run their own event loop inside it: this timer tends them.
@@ -748,7 +805,9 @@ void MonkeyTest::randomActionsKeepTheWindowWhole() {
       QFAIL(qPrintable(report(QStringLiteral("%1 threw %2").arg(text(a.name), QString::fromUtf8(e.what())))));
     }
     const qint64 perform_ms = took.elapsed();
-    const QString why = monkey.check();
+    QString why = monkey.check();
+    if (const QString warned = WarningWatch::take(); why.isEmpty() && !warned.isEmpty())
+      why = QStringLiteral("Qt warned: ") + warned;
     if (trace) {
       MainWindow* w = monkey.window();
       std::fprintf(stderr, "monkey: %zu %s %llu %lld ms, then %lld ms; %s %dx%d, presentation %d, %zu controllers, %zu rows\n",
@@ -761,7 +820,9 @@ void MonkeyTest::randomActionsKeepTheWindowWhole() {
       QFAIL(qPrintable(report(monkey.detail().isEmpty() ? why : why + QStringLiteral(" (after %1 \"%2\")").arg(text(a.name), monkey.detail()))));
   }
   dialogs.stop();
-  const QString end = monkey.finish();
+  QString end = monkey.finish();
+  if (const QString warned = WarningWatch::take(); end.isEmpty() && !warned.isEmpty())
+    end = QStringLiteral("Qt warned at the end: ") + warned;
   if (!end.isEmpty()) QFAIL(qPrintable(report(end)));
   std::printf("monkey: seed %llu%s: %zu actions in %lld ms; %d checks after them (%d at rest), the longest answer "
               "of the event loop %lld ms of the GUI thread's time (at most %lld; %lld ms in all), the most resident "
@@ -1139,6 +1200,49 @@ void MonkeyTest::aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly() {
   w.reset();
   QVERIFY(!alive);
   QTest::qWait(10);
+}
+
+// Found by the monkey (seed 76): a megabyte pasted into the values of a variant row of the
+// Tune dialog (a line edit keeps 32 767 of its characters), then a key chosen for the row:
+// the refusal named the value whole, and laying out its word-wrapped label took the GUI
+// thread 2-3 s. The refusal now shortens long words, as the window's other messages do.
+void MonkeyTest::aPastedMegabyteInTheTuneDialogIsRefusedInTime() {
+  auto w = fpi::test::makeWindow(QSize(2177, 869));
+  QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  auto* action = w->findChild<QAction*>(QStringLiteral("tuneAction"));
+  QVERIFY(action);
+  action->trigger();
+  QTest::qWait(20);
+  auto* values = w->findChild<QLineEdit*>(QStringLiteral("tune/over/0/values"));
+  auto* key = w->findChild<QComboBox*>(QStringLiteral("tune/over/0/key"));
+  auto* error = w->findChild<QLabel*>(QStringLiteral("tune/error"));
+  QVERIFY(values && key && error);
+  QCheckBox* use = nullptr;  // a parameter to tune, so that the variants are checked
+  for (QCheckBox* c : values->window()->findChildren<QCheckBox*>())
+    if (c->isVisible() && !use) use = c;
+  QVERIFY(use);
+  if (!use->isChecked()) use->click();
+  QGuiApplication::clipboard()->setText(QString(1 << 20, QLatin1Char('9')));
+  values->setFocus();
+  QTest::keyClick(values, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClick(values, Qt::Key_V, Qt::ControlModifier);
+  QVERIFY(values->text().size() >= 32767);
+  QTest::qWait(20);
+  const qint64 cpu0 = threadCpu_ms();
+  key->setFocus();
+  // A key for the row that is not tuned (the fourth): the variants are checked, and refused
+  // (the value is no number).
+  for (int d = 0; d < 4; ++d) QTest::keyClick(key, Qt::Key_Down);
+  bool answered = false;
+  QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
+  QVERIFY(QTest::qWaitFor([&answered] { return answered; }, 30000));
+  const qint64 took = threadCpu_ms() - cpu0;
+  QVERIFY(error->isVisible());
+  QVERIFY2(error->text().contains(QStringLiteral("999…999")), qPrintable(error->text().left(200)));
+  QVERIFY2(error->text().size() < 1000, qPrintable(QString::number(error->text().size())));
+  // The monkey's bound (CTest's: 500 ms, 2 s under a sanitizer); the refusal costs a few ms.
+  QVERIFY2(took <= kAnswer_ms, qPrintable(QStringLiteral("%1 ms").arg(took)));
 }
 
 // Found by the monkey (seed 1, under ASan + UBSan): the largest buffer length typed in
