@@ -18,6 +18,7 @@
 #include <QVBoxLayout>
 
 #include "core/deformation_kinds.h"
+#include "core/list_keys.h"
 #include "core/nominal_kinds.h"
 #include "core/presets.h"
 #include "ui/events_editor.h"
@@ -319,7 +320,7 @@ void ParameterPanel::rebuild() {
     form->setVerticalSpacing(3);
     for (const KeyRow* row : rows) {
       if (row->type == ValueType::List) {
-        if (row->key == "disturbance") {
+        if (row->list == &kDisturbanceList) {
           disturbance_ = new FieldTable(disturbanceFields(),
                                         {DisturbanceKind::Step, DisturbanceKind::Pulse, DisturbanceKind::Sine},
                                         static_cast<int>(kMaxListEntries), box);
@@ -327,12 +328,12 @@ void ParameterPanel::rebuild() {
           disturbance_->setToolTip(toolTipOf(*row));
           connect(disturbance_, &FieldTable::edited, this, &ParameterPanel::edited);
           form->addRow(disturbance_);
-        } else if (row->key == "events") {
+        } else if (row->list == &kEventsList) {
           events_ = new EventsEditor(box);
           events_->setObjectName(QStringLiteral("events"));
           connect(events_, &EventsEditor::edited, this, &ParameterPanel::edited);
           form->addRow(events_);
-        } else if (row->key == "nominal.terms") {
+        } else if (row->list == &kNominalTermsList) {
           terms_ = new FieldTable(multisineFields(), {}, static_cast<int>(kMaxMultisineTerms), box);
           terms_->setObjectName(QStringLiteral("nominal.terms"));
           terms_->setToolTip(toolTipOf(*row));
