@@ -819,13 +819,13 @@ X = D, nincs forgatás</translation>
         <translation>Nem került át a hangolásból: %1</translation>
     </message>
     <message>
-        <source>All: %1</source>
-        <extracomment>the controller menu&apos;s entry that runs the non-adaptive controller and every deformation; %1 lists them</extracomment>
-        <translation>Mindegyik: %1</translation>
+        <source>All %1 controllers</source>
+        <extracomment>the controller menu&apos;s entry that runs the non-adaptive controller and every deformation; %1 is how many</extracomment>
+        <translation>Mind a(z) %1 szabályozó</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Controller&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptive: the chosen deformation (controller.deformation) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. All: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.</source>
-        <translation>&lt;b&gt;Szabályozó&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptív: a választott deformáció (controller.deformation) adaptálja a kívánt gyorsulást. Nem adaptív: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t. Mindkettő: a kettő egymás mellett fut azonos mérési zajjal, és minden grafikonon egymásra rajzolódik. Mindegyik: %1 azonos zajjal és eseményekkel, mérőszámaikat a nem adaptív mérőszámaival osztva.</translation>
+        <source>&lt;b&gt;Controller&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptive: the chosen deformation (controller.deformation) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. All controllers: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.</source>
+        <translation>&lt;b&gt;Szabályozó&lt;/b&gt; (controller.adaptive, controller.deformation)&lt;br&gt;Adaptív: a választott deformáció (controller.deformation) adaptálja a kívánt gyorsulást. Nem adaptív: a közelítő modell változatlanul kapja a q̈ᴰᵉˢ-t. Mindkettő: a kettő egymás mellett fut azonos mérési zajjal, és minden grafikonon egymásra rajzolódik. Minden szabályozó: %1 azonos zajjal és eseményekkel, mérőszámaikat a nem adaptív mérőszámaival osztva.</translation>
     </message>
 </context>
 <context>

@@ -120,15 +120,18 @@ void MainWindow::buildToolBar() {
   modeCombo_->addItem(tr("Adaptive"), utf8(choiceNames({CC::Adaptive})));
   modeCombo_->addItem(tr("Non-adaptive"), utf8(choiceNames({CC::NonAdaptive})));
   modeCombo_->addItem(tr("Both (twins, same noise)"), utf8(choiceNames({CC::Adaptive, CC::NonAdaptive})));
-  // The last entry: the non-adaptive controller and every deformation of core's list.
-  const QString every = controllersName(everyDeformation());
-  //: the controller menu's entry that runs the non-adaptive controller and every deformation; %1 lists them
-  modeCombo_->addItem(tr("All: %1").arg(every), utf8(choiceNames(everyDeformation())));
+  // The last entry: the non-adaptive controller and every deformation of core's list, by
+  // their number (the strip above the plots names them, and so does the tooltip: a list of
+  // names made the box, as wide as its longest entry, push the kick out of the bar).
+  const std::vector<ControllerChoice> all = everyDeformation();
+  const QString every = controllersName(all);
+  //: the controller menu's entry that runs the non-adaptive controller and every deformation; %1 is how many
+  modeCombo_->addItem(tr("All %1 controllers").arg(all.size()), utf8(choiceNames(all)));
   const QString modeTip =
       tr("<b>Controller</b> (controller.adaptive, controller.deformation)<br>Adaptive: the chosen deformation "
          "(controller.deformation) adapts the desired acceleration. Non-adaptive: the approximate model gets q̈ᴰᵉˢ "
          "unchanged. Both: the two run side by side with the same measurement noise and are overlaid in every plot. "
-         "All: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.")
+         "All controllers: %1 on the same noise and events, with their metrics divided by the non-adaptive ones.")
           .arg(every);
   modeCombo_->setToolTip(withMathFont(modeTip));
   modeLabel->setToolTip(withMathFont(modeTip));

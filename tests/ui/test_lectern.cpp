@@ -9,6 +9,7 @@
 
 #include "gui_test_support.h"
 
+#include <QComboBox>
 #include <QApplication>
 #include <QHeaderView>
 #include <QRegularExpression>
@@ -497,6 +498,15 @@ void LecternTest::theRunToolbarKeepsTheKickInSight() {
                             .arg(inBar.height())
                             .arg(bar->width())
                             .arg(widget->isVisible() ? QStringLiteral("shown") : QStringLiteral("hidden"))));
+  }
+  // The choice boxes show their entries whole: the bar squeezes a box below its width when
+  // the bar is short of room (the controller box's entry that listed every controller by name
+  // did so in Hungarian, and the window's own screenshot put the kick behind the » menu).
+  for (const char* name : {"speedCombo", "modeCombo"}) {
+    auto* box = bar->findChild<QComboBox*>(QString::fromLatin1(name));
+    QVERIFY2(box && box->width() >= box->sizeHint().width(),
+             qPrintable(QStringLiteral("%1: %2 px of %3").arg(QString::fromLatin1(name)).arg(box ? box->width() : 0)
+                            .arg(box ? box->sizeHint().width() : 0)));
   }
   // Every action of the bar has a button in it (none behind the » menu).
   for (QAction* a : bar->actions())
