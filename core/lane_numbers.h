@@ -148,13 +148,18 @@ struct LaneNumbers {
     return x;
   }
   static T abs(T x) { return clearSign<Mask>(x); }
-  static T sin(T x) {
-    for (int k = 0; k < Lanes; ++k) setLane(x, k, std::sin(x[k]));
-    return x;
-  }
-  static T tanh(T x) {
-    for (int k = 0; k < Lanes; ++k) setLane(x, k, std::tanh(x[k]));
-    return x;
+  // Through arrays: the lanes are stored once, the calls run back to back, and the result is
+  // loaded once (inserting each result into the pack kept it live across every call).
+  static T sin(T x) { return eachLane(x, [](double v) { return std::sin(v); }); }
+  static T tanh(T x) { return eachLane(x, [](double v) { return std::tanh(v); }); }
+  template <class F>
+  static T eachLane(T x, F f) {
+    alignas(64) double in[Lanes], out[Lanes];
+    __builtin_memcpy(in, &x, sizeof x);
+    for (int k = 0; k < Lanes; ++k) out[k] = f(in[k]);
+    T r;
+    __builtin_memcpy(&r, out, sizeof r);
+    return r;
   }
   static T atan2Where(Mask m, T s, T c, T otherwise) {
     for (int k = 0; k < Lanes; ++k)
