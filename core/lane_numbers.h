@@ -12,6 +12,7 @@
 // code that runs on any x86-64.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -151,7 +152,65 @@ struct LaneNumbers {
   // Through arrays: the lanes are stored once, the calls run back to back, and the result is
   // loaded once (inserting each result into the pack kept it live across every call).
   static T sin(T x) { return eachLane(x, [](double v) { return std::sin(v); }); }
-  static T tanh(T x) { return eachLane(x, [](double v) { return std::tanh(v); }); }
+  // tanh: the library's, or the same bits with one library call per lane instead of two
+  // (tanhFromExpm1), where that was seen to agree with it (tanhFromExpm1Agrees).
+  static T tanh(T x) {
+    static const bool fromExpm1 = tanhFromExpm1Agrees();
+    return fromExpm1 ? tanhFromExpm1(x) : eachLane(x, [](double v) { return std::tanh(v); });
+  }
+  // glibc's tanh is fdlibm's (s_tanh.c; its compiled code has no fused operation): a few IEEE
+  // operations around the library's expm1, which it calls through the same symbol as we do.
+  // Here those operations run in the pack, and only expm1 lane by lane:
+  //   ±0 → x;  |x| < 2⁻⁵⁵ → x·(1 + x);  |x| < 1 → −t/(t + 2) with t = expm1(−2|x|);
+  //   |x| < 22 → 1 − 2/(t + 2) with t = expm1(2|x|);  else 1 − 10⁻³⁰⁰;  with the sign of x
+  //   (but the first two);  ±∞, NaN → 1/x ± 1.
+  static T tanhFromExpm1(T x) {
+    const T a = abs(x);
+    const Mask belowOne = a < 1.0;
+    const T t = eachLane(select(belowOne, a * -2.0, a + a), [](double v) { return std::expm1(v); });
+    T z = select(belowOne, (-t) / (t + 2.0), 1.0 - 2.0 / (t + 2.0));
+    z = select(a < 22.0, z, splat(1.0 - 1e-300));
+    z = select(x < 0.0, -z, z);
+    z = select(a < 0x1p-55, x * (1.0 + x), z);
+    z = select(x == 0.0, x, z);
+    const T r = 1.0 / x;
+    return select(a < __builtin_inf(), z, select(x < 0.0, r - 1.0, r + 1.0));
+  }
+  // Whether tanhFromExpm1 gives the library's tanh bit for bit on inputs that reach each of
+  // its branches, their edges and the specials, and on 20 000 spread over the exponents
+  // from 2⁻⁶⁰ to 2⁶ (SplitMix64): a library whose tanh is made otherwise (another C library)
+  // keeps its own, lane by lane.
+  static bool tanhFromExpm1Agrees() {
+    double inputs[20064];
+    int n = 0;
+    const double edges[] = {0.0, 0x1p-1074, 1e-320, 0x1p-1022, 0x1p-56, 0x1p-55, 0x1.0000000000001p-55,
+                            0x1.fffffffffffffp-56, 1e-10, 0.1, 0.5, 0x1.fffffffffffffp-1, 1.0, 0x1.0000000000001p0,
+                            1.5, 3.0, 10.0, 0x1.5ffffffffffffp4, 22.0, 0x1.6000000000001p4, 100.0, 1e308,
+                            __builtin_inf(), __builtin_nan("")};
+    for (double e : edges) {
+      inputs[n++] = e;
+      inputs[n++] = -e;
+    }
+    std::uint64_t state = 20260101;
+    while (n < 20064) {
+      state += 0x9E3779B97F4A7C15ULL;
+      std::uint64_t z = state;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+      z ^= z >> 31;
+      const double u = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
+      const int exponent = static_cast<int>(z % 67) - 60;           // 2⁻⁶⁰ … 2⁶
+      inputs[n++] = (z & 1 ? -1.0 : 1.0) * (1.0 + u) * __builtin_ldexp(1.0, exponent);
+    }
+    for (int i = 0; i + Lanes <= n; i += Lanes) {
+      const T got = tanhFromExpm1(load(inputs + i));
+      for (int k = 0; k < Lanes; ++k) {
+        const double want = std::tanh(inputs[i + k]), have = got[k];
+        if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
+      }
+    }
+    return true;
+  }
   template <class F>
   static T eachLane(T x, F f) {
     alignas(64) double in[Lanes], out[Lanes];
@@ -210,5 +269,19 @@ struct LaneNumbers {
   static T hi(Pair v) { return v.o; }
   static T sum2(Pair v) { return v.e + v.o; }
 };
+
+// Whether LaneNumbers::tanhFromExpm1 gives the library's tanh bit for bit on x[0 … n − 1]
+// (n a multiple of the lanes): for the tests, through each kernel.
+template <class N>
+bool laneTanhFromExpm1Agrees(const double* x, std::size_t n) {
+  for (std::size_t i = 0; i + N::kLanes <= n; i += N::kLanes) {
+    const typename N::T got = N::tanhFromExpm1(N::load(x + i));
+    for (int k = 0; k < N::kLanes; ++k) {
+      const double want = std::tanh(x[i + static_cast<std::size_t>(k)]), have = got[k];
+      if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
+    }
+  }
+  return true;
+}
 
 }  // namespace fpi::lockstep

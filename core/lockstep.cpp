@@ -45,6 +45,19 @@ bool avx512Available() {
 #endif
 }
 
+bool tanhFromExpm1Agrees(Path path, std::span<const double> x) {
+  switch (path) {
+#if defined(FPI_LOCKSTEP_AVX512)
+    case Path::Avx512: return avx512TanhFromExpm1Agrees(x.data(), x.size());
+#endif
+#if defined(FPI_LOCKSTEP_AVX2)
+    case Path::Avx2: return avx2TanhFromExpm1Agrees(x.data(), x.size());
+#endif
+    case Path::Off: return true;
+    default: return sse2TanhFromExpm1Agrees(x.data(), x.size());
+  }
+}
+
 Path chosenPath() {
 #if defined(__x86_64__)
   const char* env = std::getenv("FPI_LOCKSTEP");

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <span>
 
 #include "core/metrics.h"
 #include "core/scenario.h"
@@ -29,6 +30,11 @@ bool avx512Available();
 // off on processors other than x86-64.
 Path chosenPath();
 const char* name(Path p);
+
+// Whether the kernel of `path` computes the library's tanh around its expm1 bit for bit on x
+// (for the tests; its size a multiple of 8). A kernel does so where that agreed at its first
+// use (core/lane_numbers.h), and calls tanh lane by lane elsewhere.
+bool tanhFromExpm1Agrees(Path path, std::span<const double> x);
 
 // Whether `s` runs in lockstep (no event sets controller.adaptive).
 bool eligible(const Scenario& s);

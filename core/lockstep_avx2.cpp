@@ -15,4 +15,6 @@ std::unique_ptr<Kernel> makeAvx2Kernel(const Scenario& shape, const FilterBasis&
   return makeKernel<LaneNumbers<V, M, U, 4, Avx2>>(shape, basis);
 }
 
+bool avx2TanhFromExpm1Agrees(const double* x, std::size_t n) { return laneTanhFromExpm1Agrees<LaneNumbers<V, M, U, 4, Avx2>>(x, n); }
+
 }  // namespace fpi::lockstep

@@ -16,4 +16,6 @@ std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasi
   return makeKernel<LaneNumbers<V, M, U, 8, Avx512>>(shape, basis);
 }
 
+bool avx512TanhFromExpm1Agrees(const double* x, std::size_t n) { return laneTanhFromExpm1Agrees<LaneNumbers<V, M, U, 8, Avx512>>(x, n); }
+
 }  // namespace fpi::lockstep

@@ -71,5 +71,9 @@ class Kernel {
 std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis& basis);
 std::unique_ptr<Kernel> makeAvx2Kernel(const Scenario& shape, const FilterBasis& basis);
 std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasis& basis);
+// laneTanhFromExpm1Agrees (core/lane_numbers.h) through each kernel.
+bool sse2TanhFromExpm1Agrees(const double* x, std::size_t n);
+bool avx2TanhFromExpm1Agrees(const double* x, std::size_t n);
+bool avx512TanhFromExpm1Agrees(const double* x, std::size_t n);
 
 }  // namespace fpi::lockstep

@@ -18,4 +18,6 @@ std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis&
   return makeKernel<LaneNumbers<V, M, U, 4, Sse2>>(shape, basis);
 }
 
+bool sse2TanhFromExpm1Agrees(const double* x, std::size_t n) { return laneTanhFromExpm1Agrees<LaneNumbers<V, M, U, 4, Sse2>>(x, n); }
+
 }  // namespace fpi::lockstep

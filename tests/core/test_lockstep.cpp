@@ -2,7 +2,9 @@
 // the SSE2 and the AVX2 kernel, whatever the lanes next to it do.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <cstring>
 #include <set>
 #include <string>
@@ -158,6 +160,42 @@ TEST(Lockstep, LanesShareTheirNominalOnlyWhereItIsTheSame) {
   const std::vector<SweepAxis> sums{parseSweepAxis("seed=1,2,3"), parseSweepAxis("duration_s=0.1,0.3"),
                                     parseSweepAxis("nominal.offset=0,-0,0.5")};
   for (lockstep::Path path : paths()) expectLockstepEqualsSingle(path, planSweep(multisine, sums));
+}
+
+// RFPT's tanh in the lanes: glibc's tanh (fdlibm's) is a few IEEE operations around expm1,
+// which the kernels do in the pack with expm1 lane by lane (core/lane_numbers.h). A million
+// inputs: each branch's edges a few ulps either way, the specials, and random ones over the
+// exponents from 2⁻¹⁰⁷⁴ to 2¹⁰, each compared bit for bit with std::tanh on every kernel.
+TEST(Lockstep, TheLanesTanhAroundExpm1IsTheLibrarysBitForBit) {
+#if !defined(__GLIBC__)
+  GTEST_SKIP() << "the kernels' tanh around expm1 is glibc's; elsewhere they call tanh lane by lane";
+#endif
+  std::vector<double> x;
+  for (double edge : {0x1p-55, 1.0, 22.0, 0x1p-1022, 0x1p-1074}) {
+    double below = edge, above = edge;
+    for (int k = 0; k < 64; ++k) {
+      x.insert(x.end(), {below, -below, above, -above});
+      below = std::nextafter(below, 0.0);
+      above = std::nextafter(above, 1e300);
+    }
+  }
+  for (double v : {0.0, 1e300, 1e308, std::numeric_limits<double>::max(), std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN()})
+    x.insert(x.end(), {v, -v});
+  std::uint64_t state = 7;
+  auto next = [&state] {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  };
+  while (x.size() < (1u << 20)) {
+    const std::uint64_t z = next();
+    const int exponent = static_cast<int>(z % 1085) - 1074;  // 2⁻¹⁰⁷⁴ … 2¹⁰
+    x.push_back((z & 1 ? -1.0 : 1.0) * std::ldexp(1.0 + static_cast<double>(next() >> 11) * 0x1.0p-53, exponent));
+  }
+  x.resize(x.size() / 8 * 8);
+  for (lockstep::Path path : paths()) EXPECT_TRUE(lockstep::tanhFromExpm1Agrees(path, x)) << lockstep::name(path);
 }
 
 // runSweep takes the kernel FPI_LOCKSTEP names (and runs singly with off): the same CSV.
