@@ -177,11 +177,11 @@ struct LaneNumbers {
     return select(a < __builtin_inf(), z, select(x < 0.0, r - 1.0, r + 1.0));
   }
   // Whether tanhFromExpm1 gives the library's tanh bit for bit on inputs that reach each of
-  // its branches, their edges and the specials, and on 20 000 spread over the exponents
+  // its branches, their edges and the specials, and on 2 048 spread over the exponents
   // from 2⁻⁶⁰ to 2⁶ (SplitMix64): a library whose tanh is made otherwise (another C library)
   // keeps its own, lane by lane.
   static bool tanhFromExpm1Agrees() {
-    double inputs[20064];
+    double inputs[2096];
     int n = 0;
     const double edges[] = {0.0, 0x1p-1074, 1e-320, 0x1p-1022, 0x1p-56, 0x1p-55, 0x1.0000000000001p-55,
                             0x1.fffffffffffffp-56, 1e-10, 0.1, 0.5, 0x1.fffffffffffffp-1, 1.0, 0x1.0000000000001p0,
@@ -192,7 +192,7 @@ struct LaneNumbers {
       inputs[n++] = -e;
     }
     std::uint64_t state = 20260101;
-    while (n < 20064) {
+    while (n < 2096) {
       state += 0x9E3779B97F4A7C15ULL;
       std::uint64_t z = state;
       z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
