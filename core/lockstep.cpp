@@ -208,18 +208,44 @@ struct Runner::Impl {
     return true;
   }
 
+  // The lane whose slots hold lane k's nominal: k itself, or (while the kernel's nominalFrom
+  // names it) the lane it shares with.
+  std::array<int, kMaxLanes> copyOf = identity();
+  static std::array<int, kMaxLanes> identity() {
+    std::array<int, kMaxLanes> a;
+    for (int k = 0; k < kMaxLanes; ++k) a[static_cast<std::size_t>(k)] = k;
+    return a;
+  }
+
+  // Gives every running lane that shares another's nominal its own copy of it, and ends the
+  // sharing. A lane that does not run keeps nothing.
+  void ownCopies(Kernel& kernel) {
+    for (std::size_t k = 0; k < kMaxLanes; ++k) {
+      const auto j = static_cast<std::size_t>(copyOf[k]);
+      if (j == k) continue;
+      if (kernel.status[k] == kRunning)
+        for (auto& channel : kernel.nominalLanes)
+          for (auto& slot : channel) slot[k] = slot[j];
+      else
+        filledFrom[k] = -1;
+      copyOf[k] = static_cast<int>(k);
+    }
+    kernel.nominalFrom = -1;
+  }
+
   // The kernel fills the running lanes in increasing order at the same cycle. A sweep's runs
   // mostly share their nominal and start together, so a lane whose nominal and cycle equal
-  // those of a lane filled before it copies that lane's slots: the same values, made once
-  // (NominalSource::at is a function of the cycle alone).
+  // those of a lane filled before it takes that lane's slots: the same values, made once
+  // (NominalSource::at is a function of the cycle alone). When every running lane takes the
+  // same lane's, the kernel reads them from there (nominalFilled); otherwise each gets a copy.
   static void refill(void* context, Kernel& kernel, int lane, std::int64_t i, int from) {
     Impl& m = *static_cast<Impl*>(context);
     const auto k = static_cast<std::size_t>(lane);
+    if (from > 0 && kernel.nominalFrom >= 0) m.ownCopies(kernel);  // a lane enters mid-block
     if (from == 0) {
       for (std::size_t j = 0; j < k; ++j)
-        if (m.filledFrom[j] == i && m.sameNominal(j, k)) {
-          for (auto& channel : kernel.nominalLanes)
-            for (auto& slot : channel) slot[k] = slot[j];
+        if (m.copyOf[j] == static_cast<int>(j) && m.filledFrom[j] == i && m.sameNominal(j, k)) {
+          m.copyOf[k] = static_cast<int>(j);
           m.filledFrom[k] = i;
           return;
         }
@@ -227,6 +253,7 @@ struct Runner::Impl {
     } else {
       m.filledFrom[k] = -1;
     }
+    m.copyOf[k] = static_cast<int>(k);
     NominalSource& source = *m.nominal[k];
     for (int j = from; j < kNominalBlock; ++j) {
       const NominalPoint p = source.at(i + (j - from));
@@ -234,6 +261,21 @@ struct Runner::Impl {
       kernel.nominalLanes[1][j][lane] = p.qDot;
       kernel.nominalLanes[2][j][lane] = p.qDdot;
     }
+  }
+
+  static void filled(void* context, Kernel& kernel) {
+    Impl& m = *static_cast<Impl*>(context);
+    int from = -1;
+    for (int k = 0; k < kernel.lanes; ++k)
+      if (kernel.status[k] == kRunning) {
+        const int j = m.copyOf[static_cast<std::size_t>(k)];
+        if (from < 0) from = j;
+        else if (j != from) {
+          m.ownCopies(kernel);
+          return;
+        }
+      }
+    kernel.nominalFrom = from;
   }
 
   void reshape(const Scenario& s) {
@@ -251,7 +293,9 @@ struct Runner::Impl {
       default: kernel = makeSse2Kernel(s, basis); break;
     }
     kernel->refillNominal = &Impl::refill;
+    kernel->nominalFilled = &Impl::filled;
     filledFrom = noneFilled();  // the new kernel's slots hold nothing yet
+    copyOf = identity();
     kernel->context = this;
   }
 };

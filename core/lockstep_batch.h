@@ -62,6 +62,11 @@ class Kernel {
   int nominalSlot = kNominalBlock;
   // Fills slots from … kNominalBlock − 1 of lane with the nominal at cycles i, i + 1, ….
   void (*refillNominal)(void* context, Kernel& kernel, int lane, std::int64_t i, int from) = nullptr;
+  // Called after the running lanes were filled at the start of a block. It may set
+  // nominalFrom: then every running lane reads the nominal of lane nominalFrom's slots (the
+  // lanes share it), until the runner sets it back to −1.
+  void (*nominalFilled)(void* context, Kernel& kernel) = nullptr;
+  int nominalFrom = -1;
   void* context = nullptr;
 };
 

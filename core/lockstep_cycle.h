@@ -90,10 +90,19 @@ class LaneKernel final : public Kernel {
       if (nominalSlot == kNominalBlock) {
         for (int k = 0; k < N::kLanes; ++k)
           if (active[k]) refillNominal(context, *this, k, static_cast<std::int64_t>(N::get(i, k)), 0);
+        nominalFilled(context, *this);
         nominalSlot = 0;
       }
-      const T qN = N::load(nominalLanes[0][nominalSlot]), qNDot = N::load(nominalLanes[1][nominalSlot]),
-              qNDdot = N::load(nominalLanes[2][nominalSlot]);
+      T qN, qNDot, qNDdot;
+      if (nominalFrom >= 0) {  // one nominal for every lane (a sweep's usual case)
+        qN = N::splat(nominalLanes[0][nominalSlot][nominalFrom]);
+        qNDot = N::splat(nominalLanes[1][nominalSlot][nominalFrom]);
+        qNDdot = N::splat(nominalLanes[2][nominalSlot][nominalFrom]);
+      } else {
+        qN = N::load(nominalLanes[0][nominalSlot]);
+        qNDot = N::load(nominalLanes[1][nominalSlot]);
+        qNDdot = N::load(nominalLanes[2][nominalSlot]);
+      }
       ++nominalSlot;
       const T qMeasured = q + noise_ * 2.0 * (0.5 - r);
 
