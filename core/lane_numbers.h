@@ -180,7 +180,7 @@ struct LaneNumbers {
   // its branches, their edges and the specials, and on 2 048 spread over the exponents
   // from 2⁻⁶⁰ to 2⁶ (SplitMix64): a library whose tanh is made otherwise (another C library)
   // keeps its own, lane by lane.
-  static bool tanhFromExpm1Agrees() {
+  [[gnu::noinline]] static bool tanhFromExpm1Agrees() {  // kept out of the flattened kernel
     double inputs[2096];
     int n = 0;
     const double edges[] = {0.0, 0x1p-1074, 1e-320, 0x1p-1022, 0x1p-56, 0x1p-55, 0x1.0000000000001p-55,
