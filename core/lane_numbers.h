@@ -116,6 +116,11 @@ inline U bitsOf(Two<MH> m) { return {bitsOf<decltype(U{}.lo)>(m.lo), bitsOf<decl
 template <class V, class UH>
 inline V toDouble(Two<UH> u) { return {toDouble<decltype(V{}.lo)>(u.lo), toDouble<decltype(V{}.lo)>(u.hi)}; }
 
+// Whether LaneNumbers::tanhFromExpm1 gives the library's tanh bit for bit on x[0 … n − 1]
+// (below: for the kernels' check at first use and, through each kernel, for the tests).
+template <class N>
+bool laneTanhFromExpm1Agrees(const double* x, std::size_t n);
+
 template <class V, class M, class U, int Lanes, class Isa>
 struct LaneNumbers {
   using T = V;
@@ -191,7 +196,7 @@ struct LaneNumbers {
       inputs[n++] = e;
       inputs[n++] = -e;
     }
-    std::uint64_t state = 20260101;
+    std::uint64_t state = 20260101;  // SplitMix64 (core/splitmix64.h, whose inline code must not be this file's)
     while (n < 2096) {
       state += 0x9E3779B97F4A7C15ULL;
       std::uint64_t z = state;
@@ -202,14 +207,7 @@ struct LaneNumbers {
       const int exponent = static_cast<int>(z % 67) - 60;           // 2⁻⁶⁰ … 2⁶
       inputs[n++] = (z & 1 ? -1.0 : 1.0) * (1.0 + u) * __builtin_ldexp(1.0, exponent);
     }
-    for (int i = 0; i + Lanes <= n; i += Lanes) {
-      const T got = tanhFromExpm1(load(inputs + i));
-      for (int k = 0; k < Lanes; ++k) {
-        const double want = std::tanh(inputs[i + k]), have = got[k];
-        if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
-      }
-    }
-    return true;
+    return laneTanhFromExpm1Agrees<LaneNumbers>(inputs, static_cast<std::size_t>(n));
   }
   template <class F>
   static T eachLane(T x, F f) {

@@ -196,6 +196,8 @@ struct Runner::Impl {
   // Whether the nominals of lanes j and k give the same bits at every cycle: the same kind,
   // values, terms and cycle time, bit for bit (−0 and 0 are not the same here).
   bool sameNominal(std::size_t j, std::size_t k) const {
+    static_assert(sizeof(NominalParams) == sizeof(double) * (1 + kMaxNominalValues) + sizeof(std::vector<MultisineTerm>),
+                  "a field added to NominalParams is compared here too");
     const NominalParams &a = nominalParams[j], &b = nominalParams[k];
     const auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
     if (a.kind != b.kind || !same(cycleTime[j], cycleTime[k]) || a.terms.size() != b.terms.size()) return false;

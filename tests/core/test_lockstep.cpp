@@ -12,6 +12,7 @@
 #include "core/keys.h"
 #include "core/lockstep.h"
 #include "core/run.h"
+#include "core/splitmix64.h"
 #include "core/sweep.h"
 
 namespace fpi {
@@ -182,17 +183,11 @@ TEST(Lockstep, TheLanesTanhAroundExpm1IsTheLibrarysBitForBit) {
   for (double v : {0.0, 1e300, 1e308, std::numeric_limits<double>::max(), std::numeric_limits<double>::infinity(),
                    std::numeric_limits<double>::quiet_NaN()})
     x.insert(x.end(), {v, -v});
-  std::uint64_t state = 7;
-  auto next = [&state] {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  };
+  SplitMix64 r(7);
   while (x.size() < (1u << 20)) {
-    const std::uint64_t z = next();
+    const std::uint64_t z = r.next();
     const int exponent = static_cast<int>(z % 1085) - 1074;  // 2⁻¹⁰⁷⁴ … 2¹⁰
-    x.push_back((z & 1 ? -1.0 : 1.0) * std::ldexp(1.0 + static_cast<double>(next() >> 11) * 0x1.0p-53, exponent));
+    x.push_back((z & 1 ? -1.0 : 1.0) * std::ldexp(1.0 + r.uniform(), exponent));
   }
   x.resize(x.size() / 8 * 8);
   for (lockstep::Path path : paths()) EXPECT_TRUE(lockstep::tanhFromExpm1Agrees(path, x)) << lockstep::name(path);

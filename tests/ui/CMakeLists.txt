@@ -276,7 +276,9 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
   set(FPI_MONKEY_SECONDS 15)
   set(FPI_MONKEY_ANSWER_MS 2000)
 endif()
-fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
+# The monkey's regression tests are window tests, not thread tests: the default and the ASan
+# builds run them, TSan (label threads) does not.
+set(FPI_MONKEY_CASES
     presentationModeWithEveryDockAnswersInTime
     aPastedMegabyteKeepsTheWindowsWidth
     aWindowWithAFloatingPanelAndATypedValueGoesCleanly
@@ -289,17 +291,7 @@ fpi_add_qt_test_cases(fpi_gui_monkey_tests ui.monkey 60
     waitingPlotsAreDrawnOnePerPassOfTheEventLoop
     presentationModeRunAfterRunKeepsTheAxesPens
     aPastedMegabyteInTheTuneDialogIsRefusedInTime)
-# The monkey's regression tests are window tests, not thread tests: the default and the ASan
-# builds run them, TSan (label threads) does not.
-foreach(case IN ITEMS presentationModeWithEveryDockAnswersInTime aPastedMegabyteKeepsTheWindowsWidth
-    aWindowWithAFloatingPanelAndATypedValueGoesCleanly aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly
-    everyFieldTakesEveryTypedValueWithoutThrowing aLanguageSwitchAfterReopeningInPresentationModeKeepsTheWindow
-    anEventDialogOpenWhileItsPanelIsRebuiltGoesCleanly aRunOfTheLongestBufferHandsOverAfterAFewCycles
-    presentationModeAnswersAtEverySizeScaleAndLayout
-    waitingPlotsAreDrawnOnePerPassOfTheEventLoop presentationModeRunAfterRunKeepsTheAxesPens
-    aPastedMegabyteInTheTuneDialogIsRefusedInTime)
-  set_tests_properties(ui.monkey.${case} PROPERTIES LABELS "ui;monkey")
-endforeach()
+fpi_add_qt_cases(fpi_gui_monkey_tests ui.monkey 60 "ui;monkey" ${FPI_MONKEY_CASES})
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).
 set_tests_properties(ui.monkey.presentationModeAnswersAtEverySizeScaleAndLayout PROPERTIES

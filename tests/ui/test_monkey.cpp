@@ -121,6 +121,27 @@ qint64 threadCpu_ms() {
   return static_cast<qint64>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
 }
 
+// Tools ▸ Tune… of `w`: the dialog it shows (null when none is).
+QDialog* openTuneDialog(MainWindow& w) {
+  auto* action = w.findChild<QAction*>(QStringLiteral("tuneAction"));
+  if (!action) return nullptr;
+  action->trigger();
+  QTest::qWait(20);
+  QDialog* dialog = nullptr;
+  for (QDialog* d : w.findChildren<QDialog*>())
+    if (d->isVisible()) dialog = d;
+  return dialog;
+}
+
+// The monkey's probe of the event loop: a queued call, and the loop run until it is answered
+// (at most 30 s). Whether it was.
+bool eventLoopAnswers() {
+  bool answered = false;
+  QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
+  static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
+  return answered;
+}
+
 long residentKiB() {
   std::ifstream status("/proc/self/status");
   std::string line;
@@ -383,12 +404,10 @@ class Monkey {
     // The event loop answers: a queued call's round trip. A modal dialog of the window runs
     // its own loop (the call is answered there as well, but the dialog is what the user sees).
     const bool modal = QApplication::activeModalWidget() != nullptr;
-    bool answered = false;
     QElapsedTimer clock;
     clock.start();
     const qint64 cpu0 = threadCpu_ms();
-    QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
-    static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
+    const bool answered = eventLoopAnswers();
     const qint64 took = threadCpu_ms() - cpu0, wall = clock.elapsed();
     if (!modal) {
       maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
@@ -860,9 +879,7 @@ void MonkeyTest::presentationModeWithEveryDockAnswersInTime() {
     const qint64 cpu0 = threadCpu_ms();  // the GUI thread's time, as the monkey's checks count it
     w->presentation()->setOn(!w->presentation()->isOn(), /*fullScreen=*/false);
     const qint64 switched = threadCpu_ms() - cpu0;
-    bool answered = false;
-    QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
-    QVERIFY(QTest::qWaitFor([&answered] { return answered; }, 30000));
+    QVERIFY(eventLoopAnswers());
     const qint64 answer = threadCpu_ms() - cpu0 - switched;
     std::printf("presentation %s: %lld ms to switch, then %lld ms to answer, %d redraws of the plots\n",
                 w->presentation()->isOn() ? "on" : "off", static_cast<long long>(switched),
@@ -946,11 +963,8 @@ void MonkeyTest::presentationModeAnswersAtEverySizeScaleAndLayout() {
   QVERIFY(w->setScenario(presetScenario("paper-L5-noise-adaptive")));
   QVERIFY(fpi::test::waitForFinishedRun(*w));
   auto answer = [] {
-    bool answered = false;
     const qint64 cpu0 = threadCpu_ms();
-    QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
-    static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
-    return answered ? threadCpu_ms() - cpu0 : qint64{30000};
+    return eventLoopAnswers() ? threadCpu_ms() - cpu0 : qint64{30000};
   };
   qint64 worst = 0;
   QString worstAt;
@@ -1178,13 +1192,7 @@ void MonkeyTest::aWindowWithItsTuneDialogOpenAndATypedValueGoesCleanly() {
   auto w = fpi::test::makeWindow();
   QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
   QVERIFY(fpi::test::waitForFinishedRun(*w));
-  auto* action = w->findChild<QAction*>(QStringLiteral("tuneAction"));
-  QVERIFY(action);
-  action->trigger();
-  QTest::qWait(20);
-  QDialog* dialog = nullptr;
-  for (QDialog* d : w->findChildren<QDialog*>())
-    if (d->isVisible()) dialog = d;
+  QDialog* dialog = openTuneDialog(*w);
   QVERIFY(dialog);
   QLineEdit* edit = nullptr;
   for (QAbstractSpinBox* spin : dialog->findChildren<QAbstractSpinBox*>())
@@ -1210,10 +1218,7 @@ void MonkeyTest::aPastedMegabyteInTheTuneDialogIsRefusedInTime() {
   auto w = fpi::test::makeWindow(QSize(2177, 869));
   QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
   QVERIFY(fpi::test::waitForFinishedRun(*w));
-  auto* action = w->findChild<QAction*>(QStringLiteral("tuneAction"));
-  QVERIFY(action);
-  action->trigger();
-  QTest::qWait(20);
+  QVERIFY(openTuneDialog(*w));
   auto* values = w->findChild<QLineEdit*>(QStringLiteral("tune/over/0/values"));
   auto* key = w->findChild<QComboBox*>(QStringLiteral("tune/over/0/key"));
   auto* error = w->findChild<QLabel*>(QStringLiteral("tune/error"));
@@ -1234,9 +1239,7 @@ void MonkeyTest::aPastedMegabyteInTheTuneDialogIsRefusedInTime() {
   // A key for the row that is not tuned (the fourth): the variants are checked, and refused
   // (the value is no number).
   for (int d = 0; d < 4; ++d) QTest::keyClick(key, Qt::Key_Down);
-  bool answered = false;
-  QMetaObject::invokeMethod(qApp, [&answered] { answered = true; }, Qt::QueuedConnection);
-  QVERIFY(QTest::qWaitFor([&answered] { return answered; }, 30000));
+  QVERIFY(eventLoopAnswers());
   const qint64 took = threadCpu_ms() - cpu0;
   QVERIFY(error->isVisible());
   QVERIFY2(error->text().contains(QStringLiteral("999…999")), qPrintable(error->text().left(200)));
