@@ -81,10 +81,14 @@ class PlotPanel : public QWidget {
   // screen (1, 2, 4 or 6: one, side by side, 2 × 2, 3 × 2), page `page` of them
   // (clamped). perScreen = kAutoPerScreen: the most plots to a page for which every plot's
   // data area (its axis rect) stays at least kAutoMinDataSize × the scale, decided again
-  // whenever the panel's size, the runs or the scale change. `presentation`: the cells
-  // that exist only there (the buffer view) may be chosen too.
+  // whenever the panel's size, the runs or the scale change. The count and grid shown stay
+  // while every data area keeps kAutoKeep of that: a nudge of the window's edge, or tick
+  // labels that widen as the data come (a rotation angle of 2·10⁻⁷ rad), do not turn the
+  // pages over. `presentation`: the cells that exist only there (the buffer view) may be
+  // chosen too.
   static constexpr int kAutoPerScreen = 0;
   static constexpr QSize kAutoMinDataSize{250, 150};
+  static constexpr double kAutoKeep = 0.95;
   void arrange(const QStringList& names, int perScreen, int page, bool presentation = false);
   int perScreen() const { return perScreen_; }           // as chosen (kAutoPerScreen: Auto)
   int shownPerScreen() const { return shownPerScreen_; }  // Auto's choice, or the one chosen

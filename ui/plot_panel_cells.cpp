@@ -95,7 +95,8 @@ QSize PlotPanel::smallestDataArea(int rows, int columns) {
 }
 
 // The largest count to a page (6, 4, 2, 1) that some grid gives every figure a data area
-// of at least the minimum; `grid` gets the grid with the most room to spare.
+// of at least the minimum; `grid` gets the grid with the most room to spare. The page
+// shown now needs only kAutoKeep of the minimum to stay.
 int PlotPanel::autoChoice(QSize* grid) {
   int chosen = 0;
   for (const Cell& c : cells_)
@@ -115,9 +116,10 @@ int PlotPanel::autoChoice(QSize* grid) {
     for (const QSize& g : gridsFor(onPage)) {
       const QSize area = smallestDataArea(g.height(), g.width());
       const double spare = std::min(area.width() / double(need.width()), area.height() / double(need.height()));
-      if (spare >= 1.0 && spare > bestSpare) bestSpare = spare, *grid = g;
+      const bool shown = onPage == shownPerScreen_ && g == autoGrid_;
+      if (spare >= (shown ? kAutoKeep : 1.0) && spare > bestSpare) bestSpare = spare, *grid = g;
     }
-    if (bestSpare >= 1.0) return onPage;
+    if (bestSpare >= 0) return onPage;
     if (n == 1) {
       *grid = QSize(1, 1);
       return 1;

@@ -142,6 +142,12 @@ void LecternTest::theWindowAt1280x800KeepsEveryDataAreaReadable() {
   QVERIFY(fpi::ui::setLanguage(language));
   auto w = finishedWindow(runs, QSize(1280, 800));
   QVERIFY(w);
+  // A nudge of the window's edge, after the run, keeps the pages (Auto's count holds while
+  // it still nearly fits: the plots' tick labels have their final widths now).
+  w->resize(1279, 800);
+  QTest::qWait(50);
+  w->resize(1280, 800);
+  QTest::qWait(100);
   fpi::test::saveIfAsked(*w, QStringLiteral("lectern-1280x800-%1-%2").arg(runs).arg(language));
   const std::vector<QCustomPlot*> plots = visiblePlots(*w);
   QVERIFY2(plots.size() >= 4, qPrintable(QStringLiteral("%1 plots shown").arg(plots.size())));
