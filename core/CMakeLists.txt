@@ -68,12 +68,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(kernel_definitions "")
   if("avx2" IN_LIST FPI_LOCKSTEP_KERNELS)
     target_sources(fpi_core PRIVATE lockstep_avx2.cpp)
-    set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;${FPI_KERNEL_OPTIONS}")
+    set_source_files_properties(lockstep_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${FPI_KERNEL_OPTIONS}")
     list(APPEND kernel_definitions FPI_LOCKSTEP_AVX2)
   endif()
   if("avx512" IN_LIST FPI_LOCKSTEP_KERNELS)
     target_sources(fpi_core PRIVATE lockstep_avx512.cpp)
-    # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused.
+    # -mfma: Eigen's headers refuse AVX-512 without it; with -ffp-contract=off nothing is fused
+    # but the sin of core/lane_numbers.h, which fuses as the C library does (so AVX2 has it too).
     set_source_files_properties(lockstep_avx512.cpp PROPERTIES COMPILE_OPTIONS
       "-mavx512f;-mavx512dq;-mavx512vl;-mfma;${FPI_KERNEL_OPTIONS}")
     list(APPEND kernel_definitions FPI_LOCKSTEP_AVX512)

@@ -3,8 +3,10 @@
 // lane, as a vector of the compiler (GCC's vector extensions, which Clang shares). Each
 // arithmetic operator is one IEEE operation per lane, division and square root are exact,
 // the library's atan2, sin, cos and tanh are called per lane where the single run calls
-// them, and the translation units that include this are compiled without fused
-// multiply-add (-ffp-contract=off): every lane computes the single run's operations.
+// them (or their bits are computed in the pack: sin, tanh; below), and the translation units
+// that include this are compiled without fused multiply-add (-ffp-contract=off; the one
+// fused operation is Isa::fma, where the library's sin has it): every lane computes the
+// single run's operations.
 //
 // Included only by the kernels of one instruction set each (lockstep_sse2.cpp, …). Isa is
 // a type of that file's own (in an unnamed namespace), so that every function made from
@@ -15,6 +17,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+
+#include "core/sincos_table.h"
 
 namespace fpi::lockstep {
 
@@ -120,6 +124,10 @@ inline V toDouble(Two<UH> u) { return {toDouble<decltype(V{}.lo)>(u.lo), toDoubl
 // (below: for the kernels' check at first use and, through each kernel, for the tests).
 template <class N>
 bool laneTanhFromExpm1Agrees(const double* x, std::size_t n);
+// Whether LaneNumbers::sin (inPack: sinInPack) gives the library's sin bit for bit on
+// x[0 … n − 1] (the same).
+template <class N, bool inPack = false>
+bool laneSinAgrees(const double* x, std::size_t n);
 
 template <class V, class M, class U, int Lanes, class Isa>
 struct LaneNumbers {
@@ -154,9 +162,157 @@ struct LaneNumbers {
     return x;
   }
   static T abs(T x) { return clearSign<Mask>(x); }
-  // Through arrays: the lanes are stored once, the calls run back to back, and the result is
-  // loaded once (inserting each result into the pack kept it live across every call).
-  static T sin(T x) { return eachLane(x, [](double v) { return std::sin(v); }); }
+  // sin: the library's lane by lane, through arrays (the lanes are stored once, the calls run
+  // back to back, and the result is loaded once: inserting each result into the pack kept it
+  // live across every call); or the same bits in the pack (sinInPack), where the kernel's
+  // instruction set fuses multiply-add (Isa::fma) and that was seen to agree with the
+  // library at the first use (sinInPackAgrees).
+  static constexpr bool kFusedMultiplyAdd = requires(T a) { Isa::fma(a, a, a); };
+  static T sin(T x) {
+    if constexpr (kFusedMultiplyAdd)
+      if (sinRunsInPack()) return sinInPack(x);
+    return eachLane(x, [](double v) { return std::sin(v); });
+  }
+  // glibc's sin for |x| < 2.426265 (s_sin.c since glibc 2.28, as its x86-64 libm compiles it
+  // for processors with FMA, __sin_fma, which it picks at run time on those): the operations
+  // and the fused ones of that code, read from its disassembly, lane by lane in the pack.
+  //   |x| < 2⁻²⁶: x.
+  //   |x| < 0.126: x + x²·(x·P(x²)), P of degree 4 (Taylor).
+  //   |x| < 0.85546875: sin(k/128 + y) = sin(k/128) + cor, with k/128 the nearest to |x|,
+  //     sin and cos of k/128 from a table of high and low parts, y's sine and 1 − cosine as
+  //     short polynomials; with the sign of x.
+  //   |x| < 2.426265: cos(k/128 + y) the same way, of π/2 − |x| as a double and a low part.
+  // The library's table is its own: its high parts are the nearest doubles, as ours (core/
+  // sincos_table.h), but 17 of its 220 low parts are not (one to 39 units in their last place
+  // away, glibc 2.36). Each is within 2⁻¹⁰⁰ of its high part of ours (at most 1.6 % of that),
+  // so cor is computed twice, at the two corners of that box of low parts: the result grows
+  // (or shrinks) with each low part, so where both corners give the same double, so does the
+  // library. Lanes where they do not (none in four million), those beyond 2.426265, ±∞ and
+  // NaN call the library's sin.
+  static T fma(T a, T b, T c) requires kFusedMultiplyAdd { return Isa::fma(a, b, c); }
+  static T sinInPack(T x) requires kFusedMultiplyAdd {
+    const T a = abs(x);
+    // The table's ways: do_sin(x, 0) below 0.85546875, do_cos(π/2 − |x|, its low part) above.
+    const double big = 0x1.8p45, hp1 = 0x1.1a62633145c07p-54;
+    const Mask small = a < 0x1.b6p-1, table = a < 0x1.368fdp1;
+    const T t = 0x1.921fb54442d18p0 - a;
+    const T r = select(table, select(small, a, abs(t)), splat(0.0));  // 0: an index in range
+    const T u = r + big;
+    const T y0 = r - (u - big);
+    const T y = select(small, y0, y0 + select(t < 0.0, splat(-hp1), splat(hp1)));
+    const T dx = select(x > 0.0, splat(0.0), splat(-0.0));  // do_sin's: −0 for x ≤ 0
+    const T yy = y * y;
+    const T p2 = fma(yy, splat(0x1.11110e829872fp-7), splat(-0x1.5555555555515p-3));
+    T q = fma(yy, splat(0x1.6c16bedd9e239p-10), splat(-0x1.5555555555535p-5));
+    q = fma(yy, q, splat(0.5));
+    const T yq = yy * q, yp = y * yy;
+    const T s = select(small, y + fma(yp, p2, dx), fma(yp, p2, y));
+    const T c = select(small, fma(y, dx, yq), yq);
+    // k (< 110 in the table's lanes, 0 elsewhere) from the low bits of u, as an index of four
+    Bits k;
+    __builtin_memcpy(&k, &u, sizeof u);
+    k = (k & splatBits(127)) * splatBits(4);
+    T sn, ssn, cs, ccs;
+    if constexpr (requires { Isa::rows(kSinCosTable, k, sn, ssn, cs, ccs); })
+      Isa::rows(kSinCosTable, k, sn, ssn, cs, ccs);  // each lane's row of four, transposed
+    else {
+      sn = gather(kSinCosTable, k), ssn = gather(kSinCosTable + 1, k);
+      cs = gather(kSinCosTable + 2, k), ccs = gather(kSinCosTable + 3, k);
+    }
+    // cor = (ssn + s·ccs − sn·c) + cs·s  and  (ccs − s·ssn − cs·c) − sn·s, fused as compiled:
+    // both a + fma(p, b, fma(−c, a, fma(p, qq, rr))), growing with rr, and with qq where p ≥ 0.
+    const T A = select(small, sn, cs), B = select(small, cs, sn), P = select(small, s, -s);
+    const T Q = select(small, ccs, ssn), R = select(small, ssn, ccs);
+    const T mQ = abs(B) * 0x1p-100, mR = abs(A) * 0x1p-100;  // exact: the box's half widths
+    const Mask up = P >= 0.0;
+    const T Qlow = select(up, Q - mQ, Q + mQ), Qhigh = select(up, Q + mQ, Q - mQ);
+    const T mc = -c;
+    const T low = A + fma(P, B, fma(mc, A, fma(P, Qlow, R - mR)));
+    const T high = A + fma(P, B, fma(mc, A, fma(P, Qhigh, R + mR)));
+    T z = copySign(low, x);
+    const Mask tableWay = a >= 0.126;
+    if (any(a < 0.126)) {  // Taylor's polynomial, as s_sin.c's TAYLOR_SIN(x², x, 0)
+      const T xx = x * x;
+      T p = fma(xx, splat(-0x1.addffc2fcdf59p-26), splat(0x1.71de27b9a7ed9p-19));
+      p = fma(xx, p, splat(-0x1.a01a019db08b8p-13));
+      p = fma(xx, p, splat(0x1.1111111110ecep-7));
+      p = fma(xx, p, splat(-0x1.5555555555555p-3));
+      p = fma(x, p, splat(-0.0));
+      z = select(a < 0.126, x + fma(xx, p, splat(0.0)), z);
+      z = select(a < 0x1p-26, x, z);
+    }
+    const Mask library = (!table) | (tableWay & (low != high));
+    if (!any(library)) return z;
+    alignas(64) double out[Lanes], in[Lanes];
+    __builtin_memcpy(out, &z, sizeof z);
+    __builtin_memcpy(in, &x, sizeof x);
+    for (int lane = 0; lane < Lanes; ++lane)
+      if (library[lane]) out[lane] = std::sin(in[lane]);
+    return load(out);
+  }
+  // base[index] in each lane: the instruction set's gather where it has one.
+  static T gather(const double* base, Bits index) {
+    if constexpr (requires { Isa::gather(base, index); }) return Isa::gather(base, index);
+    else {
+      T t;
+      for (int k = 0; k < Lanes; ++k) setLane(t, k, base[index[k]]);
+      return t;
+    }
+  }
+  static T copySign(T v, T x) {
+    const Bits sign = splatBits(0x8000000000000000ULL);
+    Bits bv, bx;
+    __builtin_memcpy(&bv, &v, sizeof v);
+    __builtin_memcpy(&bx, &x, sizeof x);
+    const Bits b = (bv & ~sign) | (bx & sign);
+    T z;
+    __builtin_memcpy(&z, &b, sizeof b);
+    return z;
+  }
+  static Bits splatBits(std::uint64_t x) {
+    Bits b;
+    for (int k = 0; k < Lanes; ++k) setLane(b, k, x);
+    return b;
+  }
+  // Whether sinInPack gives the library's sin bit for bit on inputs that reach each of its
+  // ways and their edges, on every entry of the table, and on others spread from 2⁻³⁰ to 4.
+  [[gnu::noinline]] static bool sinInPackAgrees() requires kFusedMultiplyAdd {
+    double inputs[2400];
+    int n = 0;
+    const double edges[] = {0.0, 0x1p-1074, 0x1p-1022, 0x1.fffffffffffffp-27, 0x1p-26, 0.1, 0.125,
+                            0x1.020c49ba5e353p-3, 0.126, 0x1.020c49ba5e355p-3, 0.5, 0x1.b5fffffffffffp-1,
+                            0x1.b6p-1, 0x1.b600000000001p-1, 1.0, 0x1.921fb54442d18p0, 0x1.921fb54442d19p0,
+                            2.0, 0x1.368fcffffffffp1, 0x1.368fdp1, 3.0, 1e300, __builtin_inf(), __builtin_nan("")};
+    for (double e : edges) {
+      inputs[n++] = e;
+      inputs[n++] = -e;
+    }
+    for (int i = 0; i < 110; ++i) {  // each entry, and half-way to the next (where k rounds)
+      inputs[n++] = i / 128.0;
+      inputs[n++] = (i + 0.5) / 128.0;
+      inputs[n++] = 0x1.921fb54442d18p0 - i / 128.0;
+    }
+    std::uint64_t state = 20261224;  // SplitMix64, as tanhFromExpm1Agrees
+    while (n < 2400) {
+      state += 0x9E3779B97F4A7C15ULL;
+      std::uint64_t z = state;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+      z ^= z >> 31;
+      const double u = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
+      const int exponent = static_cast<int>(z % 33) - 30;           // 2⁻³⁰ … 2²
+      inputs[n++] = (z & 1 ? -1.0 : 1.0) * (1.0 + u) * __builtin_ldexp(1.0, exponent);
+    }
+    return laneSinAgrees<LaneNumbers, /*inPack=*/true>(inputs, static_cast<std::size_t>(n));
+  }
+  // Whether sin runs in the pack (for the tests).
+  static bool sinRunsInPack() {
+    if constexpr (kFusedMultiplyAdd) {
+      static const bool inPack = sinInPackAgrees();
+      return inPack;
+    }
+    return false;
+  }
   // tanh: the library's, or the same bits with one library call per lane instead of two
   // (tanhFromExpm1), where that was seen to agree with it (tanhFromExpm1Agrees).
   static T tanh(T x) {
@@ -276,6 +432,20 @@ bool laneTanhFromExpm1Agrees(const double* x, std::size_t n) {
     const typename N::T got = N::tanhFromExpm1(N::load(x + i));
     for (int k = 0; k < N::kLanes; ++k) {
       const double want = std::tanh(x[i + static_cast<std::size_t>(k)]), have = got[k];
+      if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
+    }
+  }
+  return true;
+}
+
+template <class N, bool inPack>
+bool laneSinAgrees(const double* x, std::size_t n) {
+  for (std::size_t i = 0; i + N::kLanes <= n; i += N::kLanes) {
+    typename N::T got;
+    if constexpr (inPack) got = N::sinInPack(N::load(x + i));
+    else got = N::sin(N::load(x + i));
+    for (int k = 0; k < N::kLanes; ++k) {
+      const double want = std::sin(x[i + static_cast<std::size_t>(k)]), have = got[k];
       if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
     }
   }

@@ -31,7 +31,7 @@ static_assert(static_cast<std::size_t>(Channel::qdd) == 12 && static_cast<std::s
 
 bool avx2Available() {
 #if defined(__x86_64__) && defined(FPI_LOCKSTEP_AVX2)
-  return __builtin_cpu_supports("avx2");
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");  // its file has -mfma
 #else
   return false;
 #endif
@@ -43,6 +43,20 @@ bool avx512Available() {
 #else
   return false;
 #endif
+}
+
+bool sinAgrees(Path path, std::span<const double> x, bool* inPack) {
+  *inPack = false;
+  switch (path) {
+#if defined(FPI_LOCKSTEP_AVX512)
+    case Path::Avx512: return avx512SinAgrees(x.data(), x.size(), inPack);
+#endif
+#if defined(FPI_LOCKSTEP_AVX2)
+    case Path::Avx2: return avx2SinAgrees(x.data(), x.size(), inPack);
+#endif
+    case Path::Off: return true;
+    default: return sse2SinAgrees(x.data(), x.size(), inPack);
+  }
 }
 
 bool tanhFromExpm1Agrees(Path path, std::span<const double> x) {

@@ -21,7 +21,8 @@ namespace fpi::lockstep {
 
 enum class Path { Off, Sse2, Avx2, Avx512 };
 
-// Whether the processor runs the AVX2 kernel, the AVX-512 kernel (F, DQ and VL).
+// Whether the processor runs the AVX2 kernel (AVX2 and FMA), the AVX-512 kernel (F, DQ and
+// VL).
 bool avx2Available();
 bool avx512Available();
 // The kernel sweeps use: FPI_LOCKSTEP=off, sse2, avx2 or avx512 when set (each where the
@@ -35,6 +36,10 @@ const char* name(Path p);
 // (for the tests; its size a multiple of 8). A kernel does so where that agreed at its first
 // use (core/lane_numbers.h), and calls tanh lane by lane elsewhere.
 bool tanhFromExpm1Agrees(Path path, std::span<const double> x);
+// Whether the kernel of `path` computes the library's sin bit for bit on x (the same), and
+// in `inPack` whether it does so in the pack: AVX2 and AVX-512 do where that agreed at their
+// first use (core/lane_numbers.h); elsewhere they call sin lane by lane.
+bool sinAgrees(Path path, std::span<const double> x, bool* inPack);
 
 // Whether `s` runs in lockstep (no event sets controller.adaptive).
 bool eligible(const Scenario& s);

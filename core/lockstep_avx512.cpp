@@ -1,15 +1,22 @@
 // The lockstep kernel for AVX-512 (F, DQ, VL): eight lanes in one 512-bit register
 // (core/CMakeLists.txt gives this file its instruction set; lockstep.cpp calls it where
 // the processor has it).
+#include <immintrin.h>
+
 #include "core/lane_numbers.h"
 #include "core/lockstep_cycle.h"
 
 namespace fpi::lockstep {
 namespace {
-struct Avx512 {};
 typedef double V __attribute__((vector_size(64)));
 typedef long long M __attribute__((vector_size(64)));
 typedef unsigned long long U __attribute__((vector_size(64)));
+struct Avx512 {
+  // For the library's sin in the pack (LaneNumbers::sinInPack): one rounding per lane, as
+  // vfmadd…sd; a table's entries at an index per lane.
+  static V fma(V a, V b, V c) { return (V)_mm512_fmadd_pd((__m512d)a, (__m512d)b, (__m512d)c); }
+  static V gather(const double* base, U index) { return (V)_mm512_i64gather_pd((__m512i)index, base, 8); }
+};
 }  // namespace
 
 std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasis& basis) {
@@ -17,5 +24,11 @@ std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasi
 }
 
 bool avx512TanhFromExpm1Agrees(const double* x, std::size_t n) { return laneTanhFromExpm1Agrees<LaneNumbers<V, M, U, 8, Avx512>>(x, n); }
+
+bool avx512SinAgrees(const double* x, std::size_t n, bool* inPack) {
+  using N = LaneNumbers<V, M, U, 8, Avx512>;
+  *inPack = N::sinRunsInPack();
+  return laneSinAgrees<N>(x, n);
+}
 
 }  // namespace fpi::lockstep

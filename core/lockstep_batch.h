@@ -80,5 +80,10 @@ std::unique_ptr<Kernel> makeAvx512Kernel(const Scenario& shape, const FilterBasi
 bool sse2TanhFromExpm1Agrees(const double* x, std::size_t n);
 bool avx2TanhFromExpm1Agrees(const double* x, std::size_t n);
 bool avx512TanhFromExpm1Agrees(const double* x, std::size_t n);
+// laneSinAgrees (core/lane_numbers.h) through each kernel; inPack: whether its sin runs in
+// the pack.
+bool sse2SinAgrees(const double* x, std::size_t n, bool* inPack);
+bool avx2SinAgrees(const double* x, std::size_t n, bool* inPack);
+bool avx512SinAgrees(const double* x, std::size_t n, bool* inPack);
 
 }  // namespace fpi::lockstep

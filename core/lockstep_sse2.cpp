@@ -20,4 +20,10 @@ std::unique_ptr<Kernel> makeSse2Kernel(const Scenario& shape, const FilterBasis&
 
 bool sse2TanhFromExpm1Agrees(const double* x, std::size_t n) { return laneTanhFromExpm1Agrees<LaneNumbers<V, M, U, 4, Sse2>>(x, n); }
 
+bool sse2SinAgrees(const double* x, std::size_t n, bool* inPack) {
+  using N = LaneNumbers<V, M, U, 4, Sse2>;
+  *inPack = N::sinRunsInPack();
+  return laneSinAgrees<N>(x, n);
+}
+
 }  // namespace fpi::lockstep

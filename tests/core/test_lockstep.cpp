@@ -193,6 +193,48 @@ TEST(Lockstep, TheLanesTanhAroundExpm1IsTheLibrarysBitForBit) {
   for (lockstep::Path path : paths()) EXPECT_TRUE(lockstep::tanhFromExpm1Agrees(path, x)) << lockstep::name(path);
 }
 
+// The pendulum's sin q in the lanes: glibc's sin as its libm compiles it for processors with
+// FMA, which the AVX2 and AVX-512 kernels do in the pack (core/lane_numbers.h). Four million
+// inputs: each way's edges a few ulps either way, the half-way points where the table's
+// entry changes, the specials, and random ones up to 2⁴ (beyond 2.43 the library's own),
+// each compared bit for bit with std::sin on every kernel; where this glibc picks that sin,
+// the two wide kernels must run it in the pack.
+TEST(Lockstep, TheLanesSinIsTheLibrarysBitForBit) {
+#if !defined(__GLIBC__)
+  GTEST_SKIP() << "the kernels' sin is glibc's; elsewhere they call sin lane by lane";
+#endif
+  std::vector<double> x;
+  auto around = [&x](double edge) {
+    double below = edge, above = edge;
+    for (int k = 0; k < 16; ++k) {
+      x.insert(x.end(), {below, -below, above, -above});
+      below = std::nextafter(below, 0.0);
+      above = std::nextafter(above, 1e300);
+    }
+  };
+  for (double edge : {0x1p-26, 0.126, 0x1.b6p-1, 0x1.368fdp1, 0x1.921fb54442d18p0}) around(edge);
+  for (int i = 0; i <= 110; ++i) {
+    around((i + 0.5) / 128);                          // |x| where k rounds to the next entry
+    around(0x1.921fb54442d18p0 - (i + 0.5) / 128);    // and π/2 − |x| there
+  }
+  for (double v : {0.0, 0x1p-1074, 1e300, std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN()})
+    x.insert(x.end(), {v, -v});
+  SplitMix64 r(11);
+  while (x.size() < (1u << 22)) {
+    const std::uint64_t z = r.next();
+    const int exponent = static_cast<int>(z % 34) - 30;  // 2⁻³⁰ … 2⁴
+    x.push_back((z & 1 ? -1.0 : 1.0) * std::ldexp(1.0 + r.uniform(), exponent));
+  }
+  x.resize(x.size() / 8 * 8);
+  for (lockstep::Path path : paths()) {
+    bool inPack = false;
+    EXPECT_TRUE(lockstep::sinAgrees(path, x, &inPack)) << lockstep::name(path);
+    if (path == lockstep::Path::Avx2 || path == lockstep::Path::Avx512)
+      EXPECT_EQ(inPack, __builtin_cpu_supports("fma") != 0) << lockstep::name(path);
+  }
+}
+
 // runSweep takes the kernel FPI_LOCKSTEP names (and runs singly with off): the same CSV.
 TEST(Lockstep, SweepCsvIsTheSameOnEveryPath) {
   const SweepPlan plan = planSweep(threeSubsteps(), manyKeys());
