@@ -56,6 +56,13 @@ if(Python3_EXECUTABLE)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/method_references.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.methodReferences PROPERTIES TIMEOUT 60 LABELS docs)
 endif()
+# The lockstep kernels' table of sin and cos (core/lane_numbers.h) is the generator's.
+if(Python3_EXECUTABLE)
+  add_test(NAME core.sincosTableIsGenerated
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/sincos_table.py --check
+                   ${PROJECT_SOURCE_DIR}/core/sincos_table.h)
+  set_tests_properties(core.sincosTableIsGenerated PROPERTIES TIMEOUT 60 LABELS core)
+endif()
 if(Python3_EXECUTABLE AND TARGET fpisim)
   add_test(NAME docs.readmeEventKeys
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_event_keys.py $<TARGET_FILE:fpisim>
