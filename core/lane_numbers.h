@@ -192,6 +192,17 @@ struct LaneNumbers {
   static T fma(T a, T b, T c) requires kFusedMultiplyAdd { return Isa::fma(a, b, c); }
   static T sinInPack(T x) requires kFusedMultiplyAdd {
     const T a = abs(x);
+    const Mask nearZero = a < 0.126;
+    auto taylor = [&] {  // Taylor's polynomial, as s_sin.c's TAYLOR_SIN(x², x, 0); x below 2⁻²⁶
+      const T xx = x * x;
+      T p = fma(xx, splat(-0x1.addffc2fcdf59p-26), splat(0x1.71de27b9a7ed9p-19));
+      p = fma(xx, p, splat(-0x1.a01a019db08b8p-13));
+      p = fma(xx, p, splat(0x1.1111111110ecep-7));
+      p = fma(xx, p, splat(-0x1.5555555555555p-3));
+      p = fma(x, p, splat(-0.0));
+      return select(a < 0x1p-26, x, x + fma(xx, p, splat(0.0)));
+    };
+    if (all(nearZero)) return taylor();  // a pendulum at rest, say: no table
     // The table's ways: do_sin(x, 0) below 0.85546875, do_cos(π/2 − |x|, its low part) above.
     const double big = 0x1.8p45, hp1 = 0x1.1a62633145c07p-54;
     const Mask small = a < 0x1.b6p-1, table = a < 0x1.368fdp1;
@@ -230,18 +241,8 @@ struct LaneNumbers {
     const T low = A + fma(P, B, fma(mc, A, fma(P, Qlow, R - mR)));
     const T high = A + fma(P, B, fma(mc, A, fma(P, Qhigh, R + mR)));
     T z = copySign(low, x);
-    const Mask tableWay = a >= 0.126;
-    if (any(a < 0.126)) {  // Taylor's polynomial, as s_sin.c's TAYLOR_SIN(x², x, 0)
-      const T xx = x * x;
-      T p = fma(xx, splat(-0x1.addffc2fcdf59p-26), splat(0x1.71de27b9a7ed9p-19));
-      p = fma(xx, p, splat(-0x1.a01a019db08b8p-13));
-      p = fma(xx, p, splat(0x1.1111111110ecep-7));
-      p = fma(xx, p, splat(-0x1.5555555555555p-3));
-      p = fma(x, p, splat(-0.0));
-      z = select(a < 0.126, x + fma(xx, p, splat(0.0)), z);
-      z = select(a < 0x1p-26, x, z);
-    }
-    const Mask library = (!table) | (tableWay & (low != high));
+    if (any(nearZero)) z = select(nearZero, taylor(), z);
+    const Mask library = (!table) | ((!nearZero) & (low != high));
     if (!any(library)) return z;
     alignas(64) double out[Lanes], in[Lanes];
     __builtin_memcpy(out, &z, sizeof z);
