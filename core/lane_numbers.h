@@ -183,8 +183,8 @@ struct LaneNumbers {
   //     short polynomials; with the sign of x.
   //   |x| < 2.426265: cos(k/128 + y) the same way, of π/2 − |x| as a double and a low part.
   // The library's table is its own: its high parts are the nearest doubles, as ours (core/
-  // sincos_table.h), but 17 of its 220 low parts are not (one to 39 units in their last place
-  // away, glibc 2.36). Each is within 2⁻¹⁰⁰ of its high part of ours (at most 1.6 % of that),
+  // sincos_table.h), but 18 of its 220 low parts (at 17 k) are not (one to 39 units in their
+  // last place away, glibc 2.36). Each is within 2⁻¹⁰⁰ of its high part of ours (at most 1.6 % of that),
   // so cor is computed twice, at the two corners of that box of low parts: the result grows
   // (or shrinks) with each low part, so where both corners give the same double, so does the
   // library. Lanes where they do not (none in four million), those beyond 2.426265, ±∞ and
@@ -288,10 +288,11 @@ struct LaneNumbers {
       inputs[n++] = e;
       inputs[n++] = -e;
     }
-    for (int i = 0; i < 110; ++i) {  // each entry, and half-way to the next (where k rounds)
-      inputs[n++] = i / 128.0;
+    for (int i = 0; i < 110; ++i) {  // each entry, and half-way to the next (where k rounds),
+      inputs[n++] = i / 128.0;         // for the sine and for the cosine of π/2 − |x| either side
       inputs[n++] = (i + 0.5) / 128.0;
-      inputs[n++] = 0x1.921fb54442d18p0 - i / 128.0;
+      inputs[n++] = 0x1.921fb54442d18p0 - (i + 0.5) / 128.0;
+      if (i < 95) inputs[n++] = 0x1.921fb54442d18p0 + (i + 0.5) / 128.0;
     }
     std::uint64_t state = 20261224;  // SplitMix64, as tanhFromExpm1Agrees
     while (n < 2400) {

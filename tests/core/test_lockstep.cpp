@@ -215,7 +215,8 @@ TEST(Lockstep, TheLanesSinIsTheLibrarysBitForBit) {
   for (double edge : {0x1p-26, 0.126, 0x1.b6p-1, 0x1.368fdp1, 0x1.921fb54442d18p0}) around(edge);
   for (int i = 0; i <= 110; ++i) {
     around((i + 0.5) / 128);                          // |x| where k rounds to the next entry
-    around(0x1.921fb54442d18p0 - (i + 0.5) / 128);    // and π/2 − |x| there
+    around(0x1.921fb54442d18p0 - (i + 0.5) / 128);    // and π/2 − |x| there, either side
+    if (i < 95) around(0x1.921fb54442d18p0 + (i + 0.5) / 128);
   }
   for (double v : {0.0, 0x1p-1074, 1e300, std::numeric_limits<double>::infinity(),
                    std::numeric_limits<double>::quiet_NaN()})
