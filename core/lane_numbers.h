@@ -165,8 +165,8 @@ struct LaneNumbers {
   // sin: the library's lane by lane, through arrays (the lanes are stored once, the calls run
   // back to back, and the result is loaded once: inserting each result into the pack kept it
   // live across every call); or the same bits in the pack (sinInPack), where the kernel's
-  // instruction set fuses multiply-add (Isa::fma) and that was seen to agree with the
-  // library at the first use (sinInPackAgrees).
+  // instruction set fuses multiply-add (Isa::fma; Isa::rows reads the table) and that was
+  // seen to agree with the library at the first use (sinInPackAgrees).
   static constexpr bool kFusedMultiplyAdd = requires(T a) { Isa::fma(a, a, a); };
   static T sin(T x) {
     if constexpr (kFusedMultiplyAdd)
@@ -224,12 +224,7 @@ struct LaneNumbers {
     __builtin_memcpy(&k, &u, sizeof u);
     k = (k & splatBits(127)) * splatBits(4);
     T sn, ssn, cs, ccs;
-    if constexpr (requires { Isa::rows(kSinCosTable, k, sn, ssn, cs, ccs); })
-      Isa::rows(kSinCosTable, k, sn, ssn, cs, ccs);  // each lane's row of four, transposed
-    else {
-      sn = gather(kSinCosTable, k), ssn = gather(kSinCosTable + 1, k);
-      cs = gather(kSinCosTable + 2, k), ccs = gather(kSinCosTable + 3, k);
-    }
+    Isa::rows(kSinCosTable, k, sn, ssn, cs, ccs);  // each lane's row of four, as four packs
     // cor = (ssn + s·ccs − sn·c) + cs·s  and  (ccs − s·ssn − cs·c) − sn·s, fused as compiled:
     // both a + fma(p, b, fma(−c, a, fma(p, qq, rr))), growing with rr, and with qq where p ≥ 0.
     const T A = select(small, sn, cs), B = select(small, cs, sn), P = select(small, s, -s);
@@ -243,22 +238,10 @@ struct LaneNumbers {
     T z = copySign(low, x);
     if (any(nearZero)) z = select(nearZero, taylor(), z);
     const Mask library = (!table) | ((!nearZero) & (low != high));
-    if (!any(library)) return z;
-    alignas(64) double out[Lanes], in[Lanes];
-    __builtin_memcpy(out, &z, sizeof z);
-    __builtin_memcpy(in, &x, sizeof x);
-    for (int lane = 0; lane < Lanes; ++lane)
-      if (library[lane]) out[lane] = std::sin(in[lane]);
-    return load(out);
-  }
-  // base[index] in each lane: the instruction set's gather where it has one.
-  static T gather(const double* base, Bits index) {
-    if constexpr (requires { Isa::gather(base, index); }) return Isa::gather(base, index);
-    else {
-      T t;
-      for (int k = 0; k < Lanes; ++k) setLane(t, k, base[index[k]]);
-      return t;
-    }
+    if (any(library))
+      for (int lane = 0; lane < Lanes; ++lane)
+        if (library[lane]) setLane(z, lane, std::sin(x[lane]));
+    return z;
   }
   static T copySign(T v, T x) {
     const Bits sign = splatBits(0x8000000000000000ULL);
@@ -294,17 +277,7 @@ struct LaneNumbers {
       inputs[n++] = 0x1.921fb54442d18p0 - (i + 0.5) / 128.0;
       if (i < 95) inputs[n++] = 0x1.921fb54442d18p0 + (i + 0.5) / 128.0;
     }
-    std::uint64_t state = 20261224;  // SplitMix64, as tanhFromExpm1Agrees
-    while (n < 2400) {
-      state += 0x9E3779B97F4A7C15ULL;
-      std::uint64_t z = state;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-      z ^= z >> 31;
-      const double u = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
-      const int exponent = static_cast<int>(z % 33) - 30;           // 2⁻³⁰ … 2²
-      inputs[n++] = (z & 1 ? -1.0 : 1.0) * (1.0 + u) * __builtin_ldexp(1.0, exponent);
-    }
+    spread(inputs, n, 2400, 20261224, -30, 33);  // 2⁻³⁰ … 2³
     return laneSinAgrees<LaneNumbers, /*inPack=*/true>(inputs, static_cast<std::size_t>(n));
   }
   // Whether sin runs in the pack (for the tests).
@@ -354,18 +327,24 @@ struct LaneNumbers {
       inputs[n++] = e;
       inputs[n++] = -e;
     }
-    std::uint64_t state = 20260101;  // SplitMix64 (core/splitmix64.h, whose inline code must not be this file's)
-    while (n < 2096) {
+    spread(inputs, n, 2096, 20260101, -60, 67);  // 2⁻⁶⁰ … 2⁶
+    return laneTanhFromExpm1Agrees<LaneNumbers>(inputs, static_cast<std::size_t>(n));
+  }
+  // inputs[n … until − 1] for the checks above: ± (1 + u)·2ᵉ, e from `lowest` over
+  // `exponents` values, drawn with SplitMix64 from `seed` (written out: core/splitmix64.h's
+  // inline code must not be compiled into this file's instruction set).
+  static void spread(double* inputs, int& n, int until, std::uint64_t seed, int lowest, int exponents) {
+    std::uint64_t state = seed;
+    while (n < until) {
       state += 0x9E3779B97F4A7C15ULL;
       std::uint64_t z = state;
       z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
       z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
       z ^= z >> 31;
       const double u = static_cast<double>(z >> 11) * 0x1.0p-53;  // [0, 1)
-      const int exponent = static_cast<int>(z % 67) - 60;           // 2⁻⁶⁰ … 2⁶
+      const int exponent = static_cast<int>(z % static_cast<std::uint64_t>(exponents)) + lowest;
       inputs[n++] = (z & 1 ? -1.0 : 1.0) * (1.0 + u) * __builtin_ldexp(1.0, exponent);
     }
-    return laneTanhFromExpm1Agrees<LaneNumbers>(inputs, static_cast<std::size_t>(n));
   }
   template <class F>
   static T eachLane(T x, F f) {
@@ -428,30 +407,30 @@ struct LaneNumbers {
 
 // Whether LaneNumbers::tanhFromExpm1 gives the library's tanh bit for bit on x[0 … n − 1]
 // (n a multiple of the lanes): for the tests, through each kernel.
-template <class N>
-bool laneTanhFromExpm1Agrees(const double* x, std::size_t n) {
+// Whether pack(x) gives library(x)'s bits in every lane, pack by pack over x[0 … n − 1].
+template <class N, class Pack, class Library>
+bool lanesAgree(const double* x, std::size_t n, Pack pack, Library library) {
   for (std::size_t i = 0; i + N::kLanes <= n; i += N::kLanes) {
-    const typename N::T got = N::tanhFromExpm1(N::load(x + i));
+    const typename N::T got = pack(N::load(x + i));
     for (int k = 0; k < N::kLanes; ++k) {
-      const double want = std::tanh(x[i + static_cast<std::size_t>(k)]), have = got[k];
+      const double want = library(x[i + static_cast<std::size_t>(k)]), have = got[k];
       if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
     }
   }
   return true;
 }
 
+template <class N>
+bool laneTanhFromExpm1Agrees(const double* x, std::size_t n) {
+  return lanesAgree<N>(x, n, [](typename N::T v) { return N::tanhFromExpm1(v); }, [](double v) { return std::tanh(v); });
+}
+
 template <class N, bool inPack>
 bool laneSinAgrees(const double* x, std::size_t n) {
-  for (std::size_t i = 0; i + N::kLanes <= n; i += N::kLanes) {
-    typename N::T got;
-    if constexpr (inPack) got = N::sinInPack(N::load(x + i));
-    else got = N::sin(N::load(x + i));
-    for (int k = 0; k < N::kLanes; ++k) {
-      const double want = std::sin(x[i + static_cast<std::size_t>(k)]), have = got[k];
-      if (__builtin_memcmp(&want, &have, sizeof want) != 0) return false;
-    }
-  }
-  return true;
+  return lanesAgree<N>(x, n, [](typename N::T v) {
+    if constexpr (inPack) return N::sinInPack(v);
+    else return N::sin(v);
+  }, [](double v) { return std::sin(v); });
 }
 
 }  // namespace fpi::lockstep

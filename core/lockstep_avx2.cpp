@@ -12,10 +12,9 @@ typedef long long M __attribute__((vector_size(32)));
 typedef unsigned long long U __attribute__((vector_size(32)));
 struct Avx2 {
   // For the library's sin in the pack (LaneNumbers::sinInPack): one rounding per lane, as
-  // vfmadd…sd; a table's entries at an index per lane.
+  // vfmadd…sd; the rows of four at base + index[k] (32-byte aligned) as four packs, by a
+  // 4 × 4 transpose (gathers were slower).
   static V fma(V a, V b, V c) { return (V)_mm256_fmadd_pd((__m256d)a, (__m256d)b, (__m256d)c); }
-  static V gather(const double* base, U index) { return (V)_mm256_i64gather_pd(base, (__m256i)index, 8); }
-  // The rows of four at base + index[k] (32-byte aligned), as four packs: a 4 × 4 transpose.
   static void rows(const double* base, U index, V& a, V& b, V& c, V& d) {
     const __m256d r0 = _mm256_load_pd(base + index[0]), r1 = _mm256_load_pd(base + index[1]);
     const __m256d r2 = _mm256_load_pd(base + index[2]), r3 = _mm256_load_pd(base + index[3]);

@@ -13,9 +13,14 @@ typedef long long M __attribute__((vector_size(64)));
 typedef unsigned long long U __attribute__((vector_size(64)));
 struct Avx512 {
   // For the library's sin in the pack (LaneNumbers::sinInPack): one rounding per lane, as
-  // vfmadd…sd; a table's entries at an index per lane.
+  // vfmadd…sd; the rows of four at base + index[k] as four packs, by four gathers.
   static V fma(V a, V b, V c) { return (V)_mm512_fmadd_pd((__m512d)a, (__m512d)b, (__m512d)c); }
-  static V gather(const double* base, U index) { return (V)_mm512_i64gather_pd((__m512i)index, base, 8); }
+  static void rows(const double* base, U index, V& a, V& b, V& c, V& d) {
+    a = (V)_mm512_i64gather_pd((__m512i)index, base, 8);
+    b = (V)_mm512_i64gather_pd((__m512i)index, base + 1, 8);
+    c = (V)_mm512_i64gather_pd((__m512i)index, base + 2, 8);
+    d = (V)_mm512_i64gather_pd((__m512i)index, base + 3, 8);
+  }
 };
 }  // namespace
 
