@@ -5,7 +5,7 @@ endif()
 # Figure code shared by the window and the headless export. QCustomPlot is public: the
 # API draws into a caller's QCustomPlot.
 add_library(fpi_figures STATIC buffer_figure.cpp buffer_figure.h event_markers.cpp event_markers.h figures.cpp figures.h
-  figure_data.cpp figure_data.h figure_export.cpp figure_specs.cpp figure_specs.h figure_text.cpp figure_text.h
+  dashed_lines.cpp dashed_lines.h figure_data.cpp figure_data.h figure_export.cpp figure_specs.cpp figure_specs.h figure_text.cpp figure_text.h
   run_text.cpp run_text.h
   sweep_figure.cpp sweep_figure.h tune_figure.cpp tune_figure.h plot_list.cpp plot_list.h)
 target_link_libraries(fpi_figures

@@ -12,6 +12,7 @@
 #include <qcustomplot.h>
 
 #include "core/plant_kinds.h"
+#include "ui/dashed_lines.h"
 
 namespace fpi::ui {
 
@@ -348,7 +349,7 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
   auto graph = [&](const std::vector<double>& values, const QString& name, const QColor& colour, Qt::PenStyle style,
                    QCPScatterStyle::ScatterShape shape, bool line) {
     if (values.empty()) return;
-    QCPGraph* g = plot.addGraph(plot.xAxis, plot.yAxis);
+    QCPGraph* g = new DashedGraph(plot.xAxis, plot.yAxis);  // registers with the plot
     QVector<double> x, y;
     for (std::size_t j = 0; j < values.size(); ++j) {
       if (!std::isfinite(values[j])) continue;

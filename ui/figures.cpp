@@ -11,6 +11,7 @@
 
 #include <qcustomplot.h>
 
+#include "ui/dashed_lines.h"
 #include "ui/figure_data.h"
 #include "ui/figure_text.h"
 
@@ -119,6 +120,14 @@ class ThinnedCurve : public QCPCurve {
     painter->setPen(mPen);
     painter->setBrush(Qt::NoBrush);
     drawCurveLine(painter, lines);  // NaN points separate the polylines
+  }
+  void drawCurveLine(QCPPainter* painter, const QVector<QPointF>& lines) const override {
+    if (!drawsDashesAsLines(*painter) || painter->pen().color().alpha() == 0) {
+      QCPCurve::drawCurveLine(painter, lines);
+      return;
+    }
+    applyDefaultAntialiasingHint(painter);
+    drawDashesAsLines(*painter, lines);
   }
 
  private:
@@ -335,7 +344,7 @@ void setupFigure(QCustomPlot& plot, Figure f, const std::vector<QString>& runLab
         curve->setLineStyle(QCPCurve::lsLine);
         p = curve;
       } else {
-        QCPGraph* graph = plot.addGraph(plot.xAxis, plot.yAxis);
+        QCPGraph* graph = new DashedGraph(plot.xAxis, plot.yAxis);  // registers with the plot
         graph->setAdaptiveSampling(true);
         graph->setLineStyle(QCPGraph::lsLine);
         p = graph;

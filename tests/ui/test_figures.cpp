@@ -3,6 +3,8 @@
 // a failing export leaves nothing behind.
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -27,6 +29,7 @@
 #include "core/simulation.h"
 #include "core/buffer_replay.h"
 #include "ui/buffer_figure.h"
+#include "ui/dashed_lines.h"
 #include "ui/event_markers.h"
 #include "ui/figures.h"
 
@@ -691,3 +694,183 @@ TEST(BufferFigure, SaysWhenThereIsNoRotationYetAndLaysOutBySize) {
       << error.toStdString();
   EXPECT_EQ(QImage(dir.filePath("b.png")).size(), QSize(600, 400));
 }
+
+// ---- Wide dashed lines (ui/dashed_lines.h) ------------------------------------------
+
+namespace fpi::ui {
+namespace {
+
+// A white image with `draw` done on it, antialiased.
+QImage drawnImage(const std::function<void(QCPPainter&)>& draw) {
+  QImage image(640, 360, QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::white);
+  QCPPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  draw(painter);
+  painter.end();
+  return image;
+}
+
+// How much ink: the sum of (255 − grey) over the pixels.
+double inkOf(const QImage& image) {
+  double ink = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) ink += 255 - qGray(image.pixel(x, y));
+  return ink;
+}
+
+// The mean absolute difference of the two images' ink over 8 × 8 blocks, as a fraction of
+// the first image's mean ink per block: where the ink lies, not pixel by pixel.
+double blockDifference(const QImage& a, const QImage& b) {
+  double difference = 0, total = 0;
+  for (int by = 0; by < a.height(); by += 8)
+    for (int bx = 0; bx < a.width(); bx += 8) {
+      double inkA = 0, inkB = 0;
+      for (int y = by; y < std::min(by + 8, a.height()); ++y)
+        for (int x = bx; x < std::min(bx + 8, a.width()); ++x) {
+          inkA += 255 - qGray(a.pixel(x, y));
+          inkB += 255 - qGray(b.pixel(x, y));
+        }
+      difference += std::abs(inkA - inkB);
+      total += inkA;
+    }
+  return total > 0 ? difference / total : 1.0;
+}
+
+QVector<QPointF> sineLine() {
+  QVector<QPointF> points;
+  for (int i = 0; i <= 600; ++i) points << QPointF(20 + i, 180 - 120 * std::sin(i / 60.0));
+  return points;
+}
+
+// A noisy signal: every point jumps by up to ±60 px (a fixed linear congruential sequence).
+QVector<QPointF> zigzagLine() {
+  QVector<QPointF> points;
+  std::uint32_t state = 12345;
+  for (int i = 0; i <= 400; ++i) {
+    state = state * 1664525u + 1013904223u;
+    points << QPointF(20 + 1.5 * i, 180 + 120 * std::sin(i / 40.0) + ((state >> 8) % 121) - 60.0);
+  }
+  return points;
+}
+
+}  // namespace
+
+// The dashes cut along the line and drawn as solid lines put the ink where Qt's own dashes
+// put it: the same dash lengths and gaps, from the same start, along a smooth curve and a
+// noisy one, for each wide non-solid style the figures use (the pen's caps on every dash).
+TEST(DashedLines, WideDashesAreDrawnWhereQtDrawsThem) {
+  const QVector<QPointF> nanGap = [] {
+    QVector<QPointF> p = sineLine();
+    p[300] = QPointF(qQNaN(), qQNaN());  // two polylines: the pattern starts again after the gap
+    return p;
+  }();
+  struct Case {
+    const char* what;
+    QVector<QPointF> points;
+    double tolerance;  // of the block difference
+  };
+  const Case cases[] = {{"sine", sineLine(), 0.06}, {"sine with a gap", nanGap, 0.06}, {"zigzag", zigzagLine(), 0.15}};
+  for (const Qt::PenStyle style : {Qt::DashLine, Qt::DotLine, Qt::DashDotLine}) {
+    for (const double width : {1.5, 2.0, 3.0, 4.0}) {
+      const QPen pen(QColor(20, 20, 20), width, style);
+      for (const Case& c : cases) {
+        const QImage qt = drawnImage([&](QCPPainter& painter) {
+          painter.setPen(pen);
+          int start = 0;  // Qt draws each polyline between the gaps, as QCustomPlot does
+          for (int i = 0; i <= c.points.size(); ++i)
+            if (i == c.points.size() || std::isnan(c.points[i].x())) {
+              painter.drawPolyline(c.points.constData() + start, i - start);
+              start = i + 1;
+            }
+        });
+        const QImage ours = drawnImage([&](QCPPainter& painter) {
+          painter.setPen(pen);
+          ASSERT_TRUE(drawsDashesAsLines(painter));
+          drawDashesAsLines(painter, c.points);
+        });
+        const double inkQt = inkOf(qt), inkOurs = inkOf(ours);
+        SCOPED_TRACE(std::string(c.what) + ", style " + std::to_string(static_cast<int>(style)) + ", width " +
+                     std::to_string(width));
+        EXPECT_GT(inkQt, 1000.0);
+        EXPECT_NEAR(inkOurs / inkQt, 1.0, c.tolerance);
+        EXPECT_LT(blockDifference(qt, ours), c.tolerance);
+        // A solid line is not what the dashes are: the comparison can tell them apart.
+        const QImage solid = drawnImage([&](QCPPainter& painter) {
+          painter.setPen(QPen(pen.color(), width));
+          painter.drawPolyline(c.points.constData(), 300);
+          painter.drawPolyline(c.points.constData() + 301, static_cast<int>(c.points.size()) - 301);
+        });
+        if (std::string(c.what) != "zigzag") EXPECT_GT(blockDifference(qt, solid), 3 * c.tolerance);
+      }
+    }
+  }
+}
+
+// One-pixel, solid and vector (SVG, PDF) drawing keep Qt's way; a diverged run's far-off
+// points only move the pattern on (the drawing ends, and draws inside the image only).
+TEST(DashedLines, OnlyWideDashesOnPixelsAreCutAndFarOffPointsEndTheirDrawing) {
+  QImage image(100, 100, QImage::Format_ARGB32_Premultiplied);
+  QCPPainter painter(&image);
+  painter.setPen(QPen(Qt::black, 2.0, Qt::DashLine));
+  EXPECT_TRUE(drawsDashesAsLines(painter));
+  painter.setPen(QPen(Qt::black, 1.0, Qt::DashLine));
+  EXPECT_FALSE(drawsDashesAsLines(painter));  // QCustomPlot's cosmetic pen: Qt dashes it fast
+  painter.setPen(QPen(Qt::black, 2.0, Qt::SolidLine));
+  EXPECT_FALSE(drawsDashesAsLines(painter));
+  painter.setPen(QPen(Qt::black, 2.0, Qt::DotLine));
+  painter.setMode(QCPPainter::pmVectorized);
+  EXPECT_FALSE(drawsDashesAsLines(painter));
+  painter.end();
+
+  const QImage far = drawnImage([](QCPPainter& painter) {
+    painter.setPen(QPen(Qt::black, 2.0, Qt::DashLine));
+    drawDashesAsLines(painter, {QPointF(10, 10), QPointF(300, 10), QPointF(1e300, 1e300), QPointF(-1e300, 50),
+                                QPointF(10, 200), QPointF(300, 200)});
+  });
+  const QImage near = drawnImage([](QCPPainter& painter) {
+    painter.setPen(QPen(Qt::black, 2.0, Qt::DashLine));
+    painter.drawLine(QPointF(10, 10), QPointF(300, 10));
+  });
+  // The first stretch is dashed (less ink than a solid line), and is drawn.
+  double firstRow = 0;
+  for (int y = 6; y < 15; ++y)
+    for (int x = 0; x < 320; ++x) firstRow += 255 - qGray(far.pixel(x, y));
+  EXPECT_GT(firstRow, 0.4 * inkOf(near));
+  EXPECT_LT(firstRow, 1.2 * inkOf(near));
+}
+
+// The figures' graphs and the phase portrait's curve draw wide dashes this way: the deformed
+// q̈ of three controllers (dashed) in a presentation's scaled pen.
+TEST(DashedLines, TheFiguresCurvesDrawThem) {
+  QCustomPlot plot;
+  plot.resize(800, 500);
+  setupFigure(plot, Figure::Accelerations, {"non-adaptive", "abstract rotation", "RFPT"});
+  int dashed = 0;
+  for (int i = 0; i < plot.graphCount(); ++i) {
+    EXPECT_NE(dynamic_cast<DashedGraph*>(plot.graph(i)), nullptr) << i;
+    if (plot.graph(i)->pen().style() == Qt::DashLine) ++dashed;
+  }
+  EXPECT_EQ(dashed, 3);  // the deformed q̈ of each controller
+
+  // The buffer view: a buffer of L = 1000 whose desired values jump across the plot (the
+  // monkey's seed 100, after a mutated scenario: 254 ms for one drawing of the view).
+  Scenario s = presetScenario("paper-L5-noise-adaptive");
+  s.bufferLength = 1000;
+  s.duration_s = 1.1;
+  BufferReplay replay;
+  auto cycle = replay.at(s, 1003);
+  ASSERT_TRUE(cycle);
+  for (std::size_t j = 0; j < cycle->buffers.desired.size(); ++j) cycle->buffers.desired[j] = j % 2 ? 1e10 : -1e10;
+  QCustomPlot buffers;
+  buffers.resize(436, 773);
+  drawBufferFigure(buffers, {&*cycle, s.cycleTime_s, 0, {}, {}}, 2 * kLivePenWidth, 2.0);
+  int wideDashed = 0;
+  for (int i = 0; i < buffers.graphCount(); ++i) {
+    EXPECT_NE(dynamic_cast<DashedGraph*>(buffers.graph(i)), nullptr) << i;
+    if (buffers.graph(i)->pen().style() != Qt::SolidLine && buffers.graph(i)->pen().widthF() > 1) ++wideDashed;
+  }
+  EXPECT_EQ(wideDashed, 2);  // D (dashed) and X (dotted)
+}
+
+}  // namespace fpi::ui
