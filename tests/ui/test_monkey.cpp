@@ -23,12 +23,14 @@
 #include "gui_test_support.h"
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <chrono>
 #include <ctime>
 #include <fstream>
 #include <mutex>
 #include <functional>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -51,6 +53,7 @@
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QMenu>
+#include <QMetaEnum>
 #include <QPointer>
 #include <QPushButton>
 #include <QSlider>
@@ -141,6 +144,119 @@ bool eventLoopAnswers() {
   static_cast<void>(QTest::qWaitFor([&answered] { return answered; }, 30000));
   return answered;
 }
+
+QString nameOf(const QObject* o);
+
+// What the GUI thread spent an answer on, for a failure's message: the plots' drawings
+// (QCustomPlot's replots), the longest gaps between two events the application delivered
+// (the event before a gap is the one that held the loop, or the start of what did), and the
+// kinds of event (type and receiver's class) that took the most time in all, with their
+// counts: a backlog of small events shows there, where no gap is long. Times are the GUI
+// thread's CPU time. Watched from begin() to end() of one check.
+class AnswerWatch final : public QObject {
+ public:
+  static AnswerWatch& instance() {
+    static AnswerWatch watch;
+    return watch;
+  }
+  void begin() {
+    for (QWidget* top : QApplication::topLevelWidgets())
+      for (QCustomPlot* p : top->findChildren<QCustomPlot*>()) {
+        if (p->property("fpiMonkeyWatched").toBool()) continue;
+        p->setProperty("fpiMonkeyWatched", true);
+        connect(p, &QCustomPlot::beforeReplot, this, [this] { replotStart_us_ = threadCpu_us(); });
+        connect(p, &QCustomPlot::afterReplot, this, [this, p] {
+          if (watching_)
+            drawn_.push_back(QStringLiteral("%1 %2 × %3 in %4 ms")
+                                 .arg(nameOf(p))
+                                 .arg(p->width())
+                                 .arg(p->height())
+                                 .arg((threadCpu_us() - replotStart_us_) / 1000));
+        });
+      }
+    drawn_.clear();
+    gaps_.clear();
+    kinds_.clear();
+    lastType_ = kStart;
+    last_ = nullptr;
+    lastClass_ = "";
+    events_ = 0;
+    lastAt_us_ = threadCpu_us();
+    watching_ = true;
+    qApp->installEventFilter(this);
+  }
+  // What was seen.
+  QString end() {
+    qApp->removeEventFilter(this);
+    watching_ = false;
+    note(nullptr, kStart);
+    std::sort(gaps_.begin(), gaps_.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    QStringList gaps;
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, gaps_.size()); ++k)
+      gaps << QStringLiteral("%1 ms after %2").arg(gaps_[k].first / 1000).arg(gaps_[k].second);
+    std::vector<std::pair<Kind, Sum>> kinds(kinds_.begin(), kinds_.end());
+    std::sort(kinds.begin(), kinds.end(), [](const auto& a, const auto& b) { return a.second.us > b.second.us; });
+    QStringList most;
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, kinds.size()); ++k)
+      most << QStringLiteral("%1 ms in %2 × %3").arg(kinds[k].second.us / 1000).arg(kinds[k].second.count).arg(describe(kinds[k].first.first, nullptr, kinds[k].first.second));
+    return QStringLiteral("drawn: %1; %2 events, the longest gaps between them: %3; the most time: %4")
+        .arg(drawn_.isEmpty() ? QStringLiteral("nothing") : drawn_.join(QStringLiteral(", ")))
+        .arg(events_)
+        .arg(gaps.isEmpty() ? QStringLiteral("none") : gaps.join(QStringLiteral(", ")))
+        .arg(most.join(QStringLiteral(", ")));
+  }
+
+ protected:
+  bool eventFilter(QObject* receiver, QEvent* event) override {
+    note(receiver, event->type());
+    return false;
+  }
+
+ private:
+  static constexpr int kStart = -1;  // the answer's start, before its first event
+  using Kind = std::pair<int, const char*>;  // event type, the receiver's class name (static)
+  struct Sum {
+    qint64 us = 0;
+    int count = 0;
+  };
+
+  static qint64 threadCpu_us() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
+  }
+  static QString describe(int type, const QObject* receiver, const char* className) {
+    if (type == kStart) return QStringLiteral("the start, before any event");
+    const char* typeName = QMetaEnum::fromType<QEvent::Type>().valueToKey(type);
+    return QStringLiteral("%1 to %2").arg(typeName ? QString::fromLatin1(typeName) : QString::number(type),
+                                          receiver ? nameOf(receiver) : QString::fromLatin1(className));
+  }
+  // An event to `receiver` begins (none: the answer came); the time since the last one is
+  // the last one's. Only a long gap is described (its receiver may be gone by then: its
+  // class was kept).
+  void note(QObject* receiver, int type) {
+    const qint64 now = threadCpu_us();
+    const qint64 spent = now - lastAt_us_;
+    if (spent >= 2000) gaps_.emplace_back(spent, describe(lastType_, last_, lastClass_));
+    Sum& sum = kinds_[Kind(lastType_, lastClass_)];
+    sum.us += spent;
+    ++sum.count;
+    if (receiver) ++events_;
+    lastType_ = type;
+    last_ = receiver;
+    lastClass_ = receiver ? receiver->metaObject()->className() : "";
+    lastAt_us_ = threadCpu_us();  // the watch's own time is left out
+  }
+
+  bool watching_ = false;
+  qint64 replotStart_us_ = 0, lastAt_us_ = 0;
+  int lastType_ = kStart, events_ = 0;
+  QPointer<QObject> last_;
+  const char* lastClass_ = "";
+  QStringList drawn_;
+  std::vector<std::pair<qint64, QString>> gaps_;
+  std::map<Kind, Sum> kinds_;
+};
 
 long residentKiB() {
   std::ifstream status("/proc/self/status");
@@ -406,9 +522,11 @@ class Monkey {
     const bool modal = QApplication::activeModalWidget() != nullptr;
     QElapsedTimer clock;
     clock.start();
+    AnswerWatch::instance().begin();
     const qint64 cpu0 = threadCpu_ms();
     const bool answered = eventLoopAnswers();
     const qint64 took = threadCpu_ms() - cpu0, wall = clock.elapsed();
+    const QString spent = AnswerWatch::instance().end();
     if (!modal) {
       maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
       maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
@@ -417,7 +535,7 @@ class Monkey {
     if (!modal && took > kAnswer_ms) {
       const MainWindow* w = window();
       return QStringLiteral("the event loop answered after %1 ms of the GUI thread's time, %2 ms in all (at most %3 ms); "
-                            "the window %4 × %5, presentation %6, %7 controller(s), %8 rows")
+                            "the window %4 × %5, presentation %6, %7 controller(s), %8 rows; %9")
           .arg(took)
           .arg(wall)
           .arg(kAnswer_ms)
@@ -425,7 +543,8 @@ class Monkey {
           .arg(w ? w->height() : 0)
           .arg(w && w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
           .arg(w ? w->controllers().size() : 0)
-          .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0);
+          .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0)
+          .arg(spent);
     }
     const long rss = residentKiB();
     maxResident_kB_ = std::max(maxResident_kB_, rss);
