@@ -277,6 +277,38 @@ QString nameOf(const QObject* o) {
   return names.join(QLatin1Char('/'));
 }
 
+// The monkey's name of `o` for its choices: the names of it and its parents, and its place
+// among its parent's children (the order they were made in, whatever is shown or enabled).
+QString stableName(const QObject* o) {
+  const QObject* parent = o->parent();
+  return QStringLiteral("%1#%2").arg(nameOf(o)).arg(parent ? parent->children().indexOf(const_cast<QObject*>(o)) : 0);
+}
+
+std::uint64_t fnv1a(const QString& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const QChar c : s) {
+    h ^= c.unicode();
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+// One of `candidates` for the draw `key`, by rendezvous hashing: the one whose stable name
+// scores highest with the key. A widget that comes or goes meanwhile (a button enabled while
+// a run streams, a field of a panel rebuilt) changes the choice only when it is the chosen
+// one, where an index into the list would shift for every widget after it: a replayed
+// action list meets the widgets its run met, though its timing differs.
+template <class T>
+T* chosenOf(const std::vector<T*>& candidates, std::uint64_t key) {
+  T* best = nullptr;
+  std::uint64_t bestScore = 0;
+  for (T* c : candidates) {
+    const std::uint64_t score = SplitMix64(key ^ fnv1a(stableName(c))).next();
+    if (!best || score > bestScore) best = c, bestScore = score;
+  }
+  return best;
+}
+
 const char* const kTyped[] = {"0.5", "3", "1e-3", "20", "1e308", "-0", "5e-324", "abc", "", "1e999", "-1", "nan",
                               "0,5", "  7 ", "1e-320", "inf", "12345678901234567890"};
 
@@ -332,10 +364,13 @@ class Monkey {
     if (!w) return false;
     SplitMix64 r(a.arg);
     auto below = [&r](std::size_t n) { return n == 0 ? std::size_t{0} : static_cast<std::size_t>(r.next() % n); };
+    auto pick = [&r](const auto& candidates) { return chosenOf(candidates, r.next()); };
+    dialogRng_ = SplitMix64(a.arg ^ 0x9E3779B97F4A7C15ull);  // a dialog the action opens is tended alike
+    dialogSteps_ = 0;
     if (a.name == "action") {
       auto actions = usableActions(*w, withPresentation_);
       if (!actions.empty()) {
-        QAction* act = actions[below(actions.size())];
+        QAction* act = pick(actions);
         detail_ = act->text();
         act->trigger();
       }
@@ -344,14 +379,14 @@ class Monkey {
       for (QAction* act : usableActions(*w, withPresentation_))
         if (!act->shortcut().isEmpty()) withKeys.push_back(act);
       if (!withKeys.empty()) {
-        QAction* act = withKeys[below(withKeys.size())];
+        QAction* act = pick(withKeys);
         detail_ = act->shortcut().toString();
         QTest::keySequence(w, act->shortcut());
       }
     } else if (a.name == "slider") {
       auto sliders = visible<QSlider>(*w);
       if (!sliders.empty()) {
-        QPointer<QSlider> s = sliders[below(sliders.size())];  // a step may rebuild the panel
+        QPointer<QSlider> s = pick(sliders);  // a step may rebuild the panel
         const int steps = 1 + static_cast<int>(below(6));
         s->setSliderDown(true);  // a drag: pressed, moved a few times, released
         for (int i = 0; i < steps && s; ++i)
@@ -361,7 +396,7 @@ class Monkey {
     } else if (a.name == "wheel") {
       auto spins = visible<QAbstractSpinBox>(*w);
       if (!spins.empty()) {
-        QAbstractSpinBox* s = spins[below(spins.size())];
+        QAbstractSpinBox* s = pick(spins);
         const int clicks = static_cast<int>(below(7)) - 3;
         const QPoint at = s->rect().center();
         QWheelEvent wheel(at, s->mapToGlobal(at), QPoint(), QPoint(0, 120 * (clicks == 0 ? 1 : clicks)), Qt::NoButton,
@@ -371,7 +406,7 @@ class Monkey {
     } else if (a.name == "type") {
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
-        QPointer<QLineEdit> e = edits[below(edits.size())];
+        QPointer<QLineEdit> e = pick(edits);
         const char* typed = kTyped[below(std::size(kTyped))];
         detail_ = QStringLiteral("\"%1\" into %2").arg(QString::fromLatin1(typed), nameOf(e));
         e->setFocus();
@@ -382,7 +417,7 @@ class Monkey {
     } else if (a.name == "paste") {  // a megabyte put in at once, as a paste does
       auto edits = visible<QLineEdit>(*w);
       if (!edits.empty()) {
-        QPointer<QLineEdit> e = edits[below(edits.size())];
+        QPointer<QLineEdit> e = pick(edits);
         detail_ = QStringLiteral("into %1").arg(nameOf(e));
         QGuiApplication::clipboard()->setText(QString(1 << 20, below(2) ? QLatin1Char('9') : QLatin1Char('x')));
         e->setFocus();
@@ -393,7 +428,7 @@ class Monkey {
     } else if (a.name == "combo") {
       auto combos = visible<QComboBox>(*w);
       if (!combos.empty()) {
-        QComboBox* c = combos[below(combos.size())];
+        QComboBox* c = pick(combos);
         static const Qt::Key keys[] = {Qt::Key_Down, Qt::Key_Up, Qt::Key_Home, Qt::Key_End, Qt::Key_PageDown};
         detail_ = nameOf(c);
         c->setFocus();
@@ -404,7 +439,7 @@ class Monkey {
       for (QAbstractButton* b : visible<QAbstractButton>(*w))
         if (b->isCheckable() == (a.name == "check")) buttons.push_back(b);
       if (!buttons.empty()) {
-        QAbstractButton* b = buttons[below(buttons.size())];
+        QAbstractButton* b = pick(buttons);
         detail_ = QStringLiteral("%1 \"%2\"%3").arg(nameOf(b), b->text(), b->isChecked() ? QStringLiteral(", checked") : QString());
         click(b);
       }
@@ -461,7 +496,7 @@ class Monkey {
     } else if (a.name == "plotClick") {
       auto plots = visible<QCustomPlot>(*w);
       if (!plots.empty()) {
-        QCustomPlot* p = plots[below(plots.size())];
+        QCustomPlot* p = pick(plots);
         const QPoint at(static_cast<int>(below(static_cast<std::size_t>(std::max(1, p->width())))),
                         static_cast<int>(below(static_cast<std::size_t>(std::max(1, p->height())))));
         switch (below(3)) {
@@ -632,22 +667,23 @@ class Monkey {
     ++dialogSteps_;
     SplitMix64 r(dialogRng_.next());
     auto below = [&r](std::size_t n) { return n == 0 ? std::size_t{0} : static_cast<std::size_t>(r.next() % n); };
+    auto pick = [&r](const auto& candidates) { return chosenOf(candidates, r.next()); };
     auto edits = visible<QLineEdit>(*dialog);
     auto spins = visible<QAbstractSpinBox>(*dialog);
     switch (below(4)) {
       case 0:
         if (!edits.empty()) {
-          QLineEdit* e = edits[below(edits.size())];
+          QLineEdit* e = pick(edits);
           e->selectAll();
           e->insert(QString::fromLatin1(kTyped[below(std::size(kTyped))]));
         }
         break;
       case 1:
-        if (!spins.empty()) spins[below(spins.size())]->stepBy(static_cast<int>(below(11)) - 5);
+        if (!spins.empty()) pick(spins)->stepBy(static_cast<int>(below(11)) - 5);
         break;
       case 2:
         if (auto combos = visible<QComboBox>(*dialog); !combos.empty()) {
-          QComboBox* c = combos[below(combos.size())];
+          QComboBox* c = pick(combos);
           if (c->count() > 0) c->setCurrentIndex(static_cast<int>(below(static_cast<std::size_t>(c->count()))));
         }
         break;
