@@ -359,6 +359,7 @@ class Monkey {
   // window). `arg` drives every random choice inside it, so a listed action replays.
   bool perform(const Action& a) {
     detail_.clear();
+    lastAction_ = QString::fromStdString(a.name);
     if (!withPresentation_ && (a.name == "presentation" || a.name == "presentationLayout")) return true;
     MainWindow* w = window();
     if (!w) return false;
@@ -563,6 +564,16 @@ class Monkey {
     const qint64 took = threadCpu_ms() - cpu0, wall = clock.elapsed();
     const QString spent = AnswerWatch::instance().end();
     if (!modal) {
+      if (took > maxAnswer_ms_ || maxAnswerAt_.isEmpty()) {
+        const MainWindow* w = window();
+        maxAnswerAt_ = QStringLiteral("after %1%2, the window %3 × %4, presentation %5, %6 controller(s); %7")
+                           .arg(lastAction_, detail_.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(detail_))
+                           .arg(w ? w->width() : 0)
+                           .arg(w ? w->height() : 0)
+                           .arg(w && w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
+                           .arg(w ? w->controllers().size() : 0)
+                           .arg(spent);
+      }
       maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
       maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
     }
@@ -705,6 +716,7 @@ class Monkey {
   const QString& detail() const { return detail_; }  // what the last action chose (an action's text)
   qint64 maxAnswer_ms() const { return maxAnswer_ms_; }
   qint64 maxAnswerWall_ms() const { return maxAnswerWall_ms_; }
+  const QString& maxAnswerAt() const { return maxAnswerAt_; }
   long maxResident_kB() const { return maxResident_kB_; }
   int checks() const { return checks_; }
   int restChecks() const { return restChecks_; }
@@ -795,6 +807,8 @@ class Monkey {
   bool withPresentation_ = true;
   int dialogSteps_ = 0;
   qint64 maxAnswer_ms_ = 0, maxAnswerWall_ms_ = 0;
+  QString maxAnswerAt_;  // where the longest answer came, and what it was spent on
+  QString lastAction_;   // the name of the action performed last
   long maxResident_kB_ = 0;
   int checks_ = 0, restChecks_ = 0, comparedSides_ = 0;
 };
@@ -1007,6 +1021,7 @@ void MonkeyTest::monkeyRun(const std::vector<Action>& replay) {
               static_cast<long long>(monkey.maxAnswer_ms()), static_cast<long long>(kAnswer_ms),
               static_cast<long long>(monkey.maxAnswerWall_ms()), monkey.maxResident_kB(), kMaxResident_kB,
               monkey.comparedSides());
+  std::printf("monkey: the longest answer came %s\n", qPrintable(monkey.maxAnswerAt()));
   std::fflush(stdout);
   QVERIFY(monkey.checks() > 0);
   if (replay.empty() && seconds >= 10) QVERIFY(monkey.restChecks() > 0);  // the window was at rest, and checked
