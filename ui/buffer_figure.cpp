@@ -364,6 +364,12 @@ void drawOnce(QCustomPlot& plot, const BufferFigureInput& in, double penWidth, d
     g->setPen(line ? QPen(colour, penWidth * 1.5, style) : QPen(Qt::NoPen));
     if (!line) g->setLineStyle(QCPGraph::lsNone);
     g->setScatterStyle(QCPScatterStyle(shape, colour, colour, 7 * fontScale));
+    // Where L markers and their gaps do not fit across the plot, every n-th is drawn: a
+    // marker per buffer entry is for buffers of tens (a buffer of L = 100 000 drew its markers
+    // for 0.45 s whenever its values jumped across the plot).
+    const double markerSpan = 2 * 7 * fontScale;
+    const auto every = static_cast<int>(std::ceil(static_cast<double>(values.size()) * markerSpan / std::max(1, plot.width())));
+    g->setScatterSkip(std::max(0, every - 1));
     g->addToLegend(legend);
   };
   if (b) {

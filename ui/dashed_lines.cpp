@@ -142,7 +142,30 @@ void drawDashesAsLines(QCPPainter& painter, const QVector<QPointF>& points) {
   painter.setPen(pen);
 }
 
+double drawnLength(const QVector<QPointF>& points) {
+  double length = 0;
+  bool have = false;
+  QPointF last;
+  for (const QPointF& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      have = false;
+      continue;
+    }
+    if (have) length += std::abs(p.x() - last.x()) + std::abs(p.y() - last.y());
+    last = p;
+    have = true;
+  }
+  return length;
+}
+
+double drawnLengthLimit(const QRect& rect) { return 40.0 * std::max(1, rect.width() + rect.height()) / 2.0; }
+
 void DashedGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
+  if (painter->pen().widthF() > 1.0 && mKeyAxis && drawnLength(lines) > drawnLengthLimit(mKeyAxis->axisRect()->rect())) {
+    QPen thin = painter->pen();
+    thin.setWidthF(1.0);
+    painter->setPen(thin);
+  }
   if (!drawsDashesAsLines(*painter) || painter->pen().color().alpha() == 0) {
     QCPGraph::drawLinePlot(painter, lines);
     return;

@@ -11,6 +11,7 @@
 
 #include <QVector>
 #include <QPointF>
+#include <QRect>
 
 #include <qcustomplot.h>
 
@@ -25,7 +26,18 @@ bool drawsDashesAsLines(const QCPPainter& painter);
 // dash offset) cut along the polyline, each dash drawn as solid lines.
 void drawDashesAsLines(QCPPainter& painter, const QVector<QPointF>& points);
 
-// A graph whose wide dashed or dotted line is drawn by drawDashesAsLines.
+// The length in pixels of the polyline `points` as drawn (|dx| + |dy| of each step between
+// finite points), and the length beyond which a pen wider than one pixel is drawn one pixel
+// wide: 40 sizes of the axis rect `rect` (its mean side), the rule of the window's plots and
+// the exports (ui/figures.h, DrawnLength), for a dense zigzag that Qt strokes slowly in any
+// style.
+double drawnLength(const QVector<QPointF>& points);
+double drawnLengthLimit(const QRect& rect);
+
+// A graph whose wide dashed or dotted line is drawn by drawDashesAsLines, and whose line
+// drawn longer than drawnLengthLimit takes a one-pixel pen for the drawing (the buffer
+// view: a buffer of L = 1000 whose values jump across the plot took 465 ms with its solid
+// 1.5 px pen).
 class DashedGraph : public QCPGraph {
  public:
   using QCPGraph::QCPGraph;

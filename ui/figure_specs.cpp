@@ -11,6 +11,7 @@
 #include <qcustomplot.h>
 
 #include "core/plant_kinds.h"
+#include "ui/dashed_lines.h"
 
 namespace fpi::ui {
 namespace figure_parts {
@@ -166,7 +167,7 @@ bool isDrawnTooLong(const QCPAbstractPlottable& p, DrawnLength& walk) {
     std::copy(rect, rect + 4, walk.rect);
     std::copy(ranges, ranges + 4, walk.ranges);
   }
-  const double limit = 40.0 * std::max(1, r.width() + r.height()) / 2.0;
+  const double limit = drawnLengthLimit(r);
   for (int j = walk.seen; j < count && walk.length <= limit; ++j) {
     const double x = p.keyAxis()->coordToPixel(data->dataMainKey(j));
     const double y = p.valueAxis()->coordToPixel(data->dataMainValue(j));

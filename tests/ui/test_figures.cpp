@@ -874,3 +874,34 @@ TEST(DashedLines, TheFiguresCurvesDrawThem) {
 }
 
 }  // namespace fpi::ui
+
+namespace fpi::ui {
+
+// A polyline drawn longer than 40 plot sizes takes a one-pixel pen when it is drawn (the
+// buffer view's solid F of a jumping buffer of L = 1000 took 465 ms at 1.5 px), and the
+// buffer view draws at most about one marker per 14 px across (L = 100 000: 0.45 s).
+TEST(DashedLines, ALineDrawnLongTakesOnePixelAndBufferMarkersFitAcross) {
+  EXPECT_DOUBLE_EQ(drawnLength({QPointF(0, 0), QPointF(3, 4), QPointF(qQNaN(), 0), QPointF(10, 10), QPointF(10, 0)}),
+                   7.0 + 10.0);  // |dx| + |dy|, nothing across the gap
+  EXPECT_DOUBLE_EQ(drawnLengthLimit(QRect(0, 0, 300, 100)), 40.0 * 200);
+
+  Scenario s = presetScenario("paper-L5-noise-adaptive");
+  for (const int L : {5, 30, 1000}) {
+    s.bufferLength = L;
+    s.duration_s = 0.001 * (L + 5) + 0.01;
+    BufferReplay replay;
+    auto cycle = replay.at(s, L + 3);
+    ASSERT_TRUE(cycle);
+    QCustomPlot plot;
+    plot.resize(436, 773);
+    drawBufferFigure(plot, {&*cycle, s.cycleTime_s, 0, {}, {}}, kLivePenWidth, 1.0);
+    ASSERT_EQ(plot.graphCount(), 4);
+    for (int i = 0; i < plot.graphCount(); ++i) {
+      const int drawn = (L + plot.graph(i)->scatterSkip()) / (plot.graph(i)->scatterSkip() + 1);
+      if (L <= 30) EXPECT_EQ(plot.graph(i)->scatterSkip(), 0) << L;  // every entry marked
+      EXPECT_LE(drawn * 14, 436 + 14 * 2) << L;
+    }
+  }
+}
+
+}  // namespace fpi::ui
