@@ -160,13 +160,17 @@ double drawnLength(const QVector<QPointF>& points) {
 
 double drawnLengthLimit(const QRect& rect) { return 40.0 * std::max(1, rect.width() + rect.height()) / 2.0; }
 
-void DashedGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
-  if (painter->pen().widthF() > 1.0 && mKeyAxis && drawnLength(lines) > drawnLengthLimit(mKeyAxis->axisRect()->rect())) {
-    QPen thin = painter->pen();
+bool drawsLineItself(QCPPainter& painter, const QVector<QPointF>& lines, const QCPAxis* keyAxis) {
+  if (painter.pen().widthF() > 1.0 && keyAxis && drawnLength(lines) > drawnLengthLimit(keyAxis->axisRect()->rect())) {
+    QPen thin = painter.pen();
     thin.setWidthF(1.0);
-    painter->setPen(thin);
+    painter.setPen(thin);
   }
-  if (!drawsDashesAsLines(*painter) || painter->pen().color().alpha() == 0) {
+  return drawsDashesAsLines(painter) && painter.pen().color().alpha() != 0;
+}
+
+void DashedGraph::drawLinePlot(QCPPainter* painter, const QVector<QPointF>& lines) const {
+  if (!drawsLineItself(*painter, lines, mKeyAxis)) {
     QCPGraph::drawLinePlot(painter, lines);
     return;
   }

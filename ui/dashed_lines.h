@@ -34,6 +34,12 @@ void drawDashesAsLines(QCPPainter& painter, const QVector<QPointF>& points);
 double drawnLength(const QVector<QPointF>& points);
 double drawnLengthLimit(const QRect& rect);
 
+// For a plottable's drawLinePlot or drawCurveLine, before it draws `lines` on the axes of
+// `keyAxis`: gives the painter a one-pixel pen where the line is drawn longer than
+// drawnLengthLimit, and says whether the line is then to be drawn by drawDashesAsLines
+// (after the plottable's antialiasing hint), not by QCustomPlot's own way.
+bool drawsLineItself(QCPPainter& painter, const QVector<QPointF>& lines, const QCPAxis* keyAxis);
+
 // A graph whose wide dashed or dotted line is drawn by drawDashesAsLines, and whose line
 // drawn longer than drawnLengthLimit takes a one-pixel pen for the drawing (the buffer
 // view: a buffer of L = 1000 whose values jump across the plot took 465 ms with its solid

@@ -122,7 +122,7 @@ class ThinnedCurve : public QCPCurve {
     drawCurveLine(painter, lines);  // NaN points separate the polylines
   }
   void drawCurveLine(QCPPainter* painter, const QVector<QPointF>& lines) const override {
-    if (!drawsDashesAsLines(*painter) || painter->pen().color().alpha() == 0) {
+    if (!drawsLineItself(*painter, lines, mKeyAxis)) {
       QCPCurve::drawCurveLine(painter, lines);
       return;
     }

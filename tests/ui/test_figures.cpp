@@ -884,6 +884,27 @@ TEST(DashedLines, ALineDrawnLongTakesOnePixelAndBufferMarkersFitAcross) {
   EXPECT_DOUBLE_EQ(drawnLength({QPointF(0, 0), QPointF(3, 4), QPointF(qQNaN(), 0), QPointF(10, 10), QPointF(10, 0)}),
                    7.0 + 10.0);  // |dx| + |dy|, nothing across the gap
   EXPECT_DOUBLE_EQ(drawnLengthLimit(QRect(0, 0, 300, 100)), 40.0 * 200);
+  {
+    QCustomPlot axes;
+    axes.resize(400, 300);
+    axes.replot(QCustomPlot::rpImmediateRefresh);  // lays out the axis rect
+    const QRect rect = axes.axisRect()->rect();
+    QVector<QPointF> zigzag, shortLine{QPointF(10, 10), QPointF(200, 100)};
+    for (int i = 0; i < 400; ++i) zigzag << QPointF(rect.left() + i, i % 2 ? rect.top() : rect.bottom());
+    ASSERT_GT(drawnLength(zigzag), drawnLengthLimit(rect));
+    QImage image(400, 300, QImage::Format_ARGB32_Premultiplied);
+    QCPPainter painter(&image);
+    painter.setPen(QPen(Qt::black, 2.0, Qt::SolidLine));
+    EXPECT_FALSE(drawsLineItself(painter, shortLine, axes.xAxis));
+    EXPECT_EQ(painter.pen().widthF(), 2.0);
+    EXPECT_FALSE(drawsLineItself(painter, zigzag, axes.xAxis));  // solid: QCustomPlot draws it, one pixel wide
+    EXPECT_EQ(painter.pen().widthF(), 1.0);
+    painter.setPen(QPen(Qt::black, 2.0, Qt::DashLine));
+    EXPECT_TRUE(drawsLineItself(painter, shortLine, axes.xAxis));
+    EXPECT_FALSE(drawsLineItself(painter, zigzag, axes.xAxis));  // one pixel: Qt's cosmetic dashes
+    EXPECT_EQ(painter.pen().widthF(), 1.0);
+    painter.end();
+  }
 
   Scenario s = presetScenario("paper-L5-noise-adaptive");
   for (const int L : {5, 30, 1000}) {
