@@ -271,22 +271,30 @@ void LecternTest::presentationAtTwiceTheScaleGivesEveryPlot300px() {
                QStringLiteral("control")};
     w->presentation()->setSettings(s);
     w->presentation()->setOn(true, /*fullScreen=*/false);
-    QTest::qWait(200);
+    // The fitting of fonts and pages is queued after the change: awaited (up to 5 s), not
+    // sampled after a fixed wait that a sanitizer on a busy machine can outlast.
+    const auto wrong = [&w, language]() -> QString {
+      const std::vector<QCustomPlot*> plots = visiblePlots(*w);
+      if (plots.size() != 4) return QStringLiteral("%1 plots shown, not 4").arg(plots.size());
+      for (QCustomPlot* plot : plots) {
+        const QRect data = plot->axisRect()->rect();
+        if (data.height() < 300)
+          return QStringLiteral("%1 (%2): %3 × %4")
+              .arg(plot->objectName(), QLatin1String(language))
+              .arg(data.width())
+              .arg(data.height());
+        const QString clipped = clippedText(*plot);
+        if (!clipped.isEmpty()) return plot->objectName() + QStringLiteral(": ") + clipped;
+        const QString crowded = crowdedTicks(*plot);
+        if (!crowded.isEmpty()) return plot->objectName() + QStringLiteral(": ") + crowded;
+      }
+      return {};
+    };
+    QTRY_VERIFY2_WITH_TIMEOUT(wrong().isEmpty(), qPrintable(wrong()), 5000);
+    QTest::qWait(200);  // and it stays so once the replots are done
     fpi::test::saveIfAsked(*w, QStringLiteral("lectern-presentation-1920x1080-%1").arg(QLatin1String(language)));
-    const std::vector<QCustomPlot*> plots = visiblePlots(*w);
-    QCOMPARE(plots.size(), std::size_t{4});
-    for (QCustomPlot* plot : plots) {
-      const QRect data = plot->axisRect()->rect();
-      QVERIFY2(data.height() >= 300,
-               qPrintable(QStringLiteral("%1 (%2): %3 × %4")
-                              .arg(plot->objectName(), QLatin1String(language))
-                              .arg(data.width())
-                              .arg(data.height())));
-      const QString clipped = clippedText(*plot);
-      QVERIFY2(clipped.isEmpty(), qPrintable(plot->objectName() + QStringLiteral(": ") + clipped));
-      const QString crowded = crowdedTicks(*plot);
-      QVERIFY2(crowded.isEmpty(), qPrintable(plot->objectName() + QStringLiteral(": ") + crowded));
-    }
+    const QString after = wrong();
+    QVERIFY2(after.isEmpty(), qPrintable(after));
   }
 }
 
@@ -491,34 +499,48 @@ void LecternTest::theRunToolbarKeepsTheKickInSight() {
   }
   auto* bar = w->findChild<QToolBar*>(QStringLiteral("runToolBar"));
   QVERIFY(bar);
-  for (const char* name : {"kick", "kick/amplitude", "kick/width", "speedCombo", "modeCombo"}) {
-    auto* widget = bar->findChild<QWidget*>(QString::fromLatin1(name));
-    QVERIFY2(widget, name);
-    const QRect inBar(widget->mapTo(bar, QPoint(0, 0)), widget->size());
-    QVERIFY2(widget->isVisible() && bar->rect().contains(inBar),
-             qPrintable(QStringLiteral("%1 at %2, %3 (%4 × %5) in a bar of %6 px, %7")
-                            .arg(QString::fromLatin1(name))
-                            .arg(inBar.x())
-                            .arg(inBar.y())
-                            .arg(inBar.width())
-                            .arg(inBar.height())
-                            .arg(bar->width())
-                            .arg(widget->isVisible() ? QStringLiteral("shown") : QStringLiteral("hidden"))));
-  }
-  // The choice boxes show their entries whole: the bar squeezes a box below its width when
-  // the bar is short of room (the controller box's entry that listed every controller by name
-  // did so in Hungarian, and the window's own screenshot put the kick behind the » menu).
-  for (const char* name : {"speedCombo", "modeCombo"}) {
-    auto* box = bar->findChild<QComboBox*>(QString::fromLatin1(name));
-    QVERIFY2(box && box->width() >= box->sizeHint().width(),
-             qPrintable(QStringLiteral("%1: %2 px of %3").arg(QString::fromLatin1(name)).arg(box ? box->width() : 0)
-                            .arg(box ? box->sizeHint().width() : 0)));
-  }
-  // Every action of the bar has a button in it (none behind the » menu).
-  for (QAction* a : bar->actions())
-    if (!a->isSeparator())
-      if (QWidget* button = bar->widgetForAction(a))
-        QVERIFY2(button->isVisible(), qPrintable(a->text()));
+  // What is wrong with the bar, or nothing. The bar's fitting is queued after a change of
+  // font (and its layout after that), so the state is awaited rather than sampled once: under
+  // a sanitizer on a busy machine the presentation's first replots can outlast a fixed wait.
+  const auto wrong = [bar]() -> QString {
+    for (const char* name : {"kick", "kick/amplitude", "kick/width", "speedCombo", "modeCombo"}) {
+      auto* widget = bar->findChild<QWidget*>(QString::fromLatin1(name));
+      if (!widget) return QStringLiteral("no %1").arg(QString::fromLatin1(name));
+      const QRect inBar(widget->mapTo(bar, QPoint(0, 0)), widget->size());
+      if (!widget->isVisible() || !bar->rect().contains(inBar))
+        return QStringLiteral("%1 at %2, %3 (%4 × %5) in a bar of %6 px, %7")
+            .arg(QString::fromLatin1(name))
+            .arg(inBar.x())
+            .arg(inBar.y())
+            .arg(inBar.width())
+            .arg(inBar.height())
+            .arg(bar->width())
+            .arg(widget->isVisible() ? QStringLiteral("shown") : QStringLiteral("hidden"));
+    }
+    // The choice boxes show their entries whole: the bar squeezes a box below its width when
+    // the bar is short of room (the controller box's entry that listed every controller by
+    // name did so in Hungarian, and the window's own screenshot put the kick behind the »
+    // menu).
+    for (const char* name : {"speedCombo", "modeCombo"}) {
+      auto* box = bar->findChild<QComboBox*>(QString::fromLatin1(name));
+      if (!box || box->width() < box->sizeHint().width())
+        return QStringLiteral("%1: %2 px of %3")
+            .arg(QString::fromLatin1(name))
+            .arg(box ? box->width() : 0)
+            .arg(box ? box->sizeHint().width() : 0);
+    }
+    // Every action of the bar has a button in it (none behind the » menu).
+    for (QAction* a : bar->actions())
+      if (!a->isSeparator())
+        if (QWidget* button = bar->widgetForAction(a); button && !button->isVisible())
+          return QStringLiteral("'%1' behind the » menu").arg(a->text());
+    return {};
+  };
+  QTRY_VERIFY2_WITH_TIMEOUT(wrong().isEmpty(), qPrintable(wrong()), 5000);
+  // And it stays so: the fitting does not flip back once the replots are done.
+  QTest::qWait(300);
+  const QString after = wrong();
+  QVERIFY2(after.isEmpty(), qPrintable(after));
 }
 
 QTEST_MAIN(LecternTest)
