@@ -70,6 +70,8 @@ class BackgroundJob {
   }
 
   bool running() const { return running_.load(); }
+  // The units done so far, as the work last said (0 before it says).
+  std::int64_t done() const { return progress_.done.load(std::memory_order_relaxed); }
   // done / total in [0, 1]; 0 before the work says its total.
   double fraction() const {
     const auto total = progress_.total.load(std::memory_order_relaxed);

@@ -126,7 +126,6 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
     const auto cell = sweepCellAt(plan_, plot_->xAxis->pixelToCoord(pos.x()), plot_->yAxis->pixelToCoord(pos.y()));
     if (cell) chooseCell(static_cast<int>(cell->first), static_cast<int>(cell->second));
   });
-  connect(this, &MapView::progressed, this, &MapView::onProgress, Qt::QueuedConnection);
   drawTimer_ = new QTimer(this);
   drawTimer_->setInterval(kProgressiveDrawMs);
   connect(drawTimer_, &QTimer::timeout, this, &MapView::drawFinishedCells);
@@ -211,11 +210,16 @@ bool MapView::compute() {
   drawTimer_->start();
   job_.start(
       this,
-      [this, plan = std::move(plan)](std::stop_token stop, BackgroundJob::Progress&) {
+      [this, plan = std::move(plan)](std::stop_token stop, BackgroundJob::Progress& progress) {
         std::atomic<bool> cancel{false};  // runSweep's way to be stopped
         const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
         SweepResult r = runSweep(
-            plan, 0, [this](std::size_t done, std::size_t total) { emit progressed(done, total); }, &cancel, {},
+            plan, 0,
+            [&progress](std::size_t done, std::size_t total) {
+              progress.total = static_cast<std::int64_t>(total);
+              progress.done = static_cast<std::int64_t>(done);
+            },
+            &cancel, {},
             [this](std::size_t cell, const Metrics& m) {  // a previous job was joined, its cells cleared
               std::lock_guard lock(mutex_);
               finishedCells_.emplace_back(cell, m);
@@ -229,11 +233,6 @@ bool MapView::compute() {
 
 void MapView::cancel() {
   if (computing_) job_.requestStop();
-}
-
-void MapView::onProgress(qulonglong done, qulonglong total) {
-  if (!computing_ || total != pending_.size()) return;
-  progress_->setValue(static_cast<int>(done));
 }
 
 void MapView::onComputed() {  // only the running job's end comes here
@@ -349,6 +348,7 @@ void MapView::updateOperatingPoint() {
 
 void MapView::drawFinishedCells() {
   if (!computing_) return;
+  if (job_.running()) progress_->setValue(static_cast<int>(job_.done()));  // the job of pending_
   std::vector<std::pair<std::size_t, Metrics>> cells;
   {
     std::lock_guard lock(mutex_);

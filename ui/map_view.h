@@ -6,11 +6,13 @@
 // recomputed.
 //
 // Threads: the computation is a BackgroundJob (ui/background_job.h) that owns a copy of the
-// plan, reports progress through a queued signal, hands each finished cell over under a
-// mutex (drawn at most every kProgressiveDrawMs while the map is computed: the cells appear
-// as they finish) and leaves its result under the mutex; its end comes back as a queued call
-// (a computation stopped by a newer one never delivers). Only the GUI thread touches widgets.
-// Destroying the view stops the computation and waits for it.
+// plan, counts its runs in the job's progress, hands each finished cell over under a mutex
+// (the count and the cells are drawn at most every kProgressiveDrawMs while the map is
+// computed: the cells appear as they finish, and cells that end within a few cycles cannot
+// flood the event loop with repaints of the bar) and leaves its result under the mutex; its
+// end comes back as a queued call (a computation stopped by a newer one never delivers).
+// Only the GUI thread touches widgets. Destroying the view stops the computation and waits
+// for it.
 
 #include <cstdint>
 #include <functional>
@@ -90,7 +92,8 @@ class MapView : public QWidget {
   // The map being computed as far as it is drawn: its cells finished so far.
   const SweepResult& partialResult() const { return partial_; }
   int progressiveDraws() const { return progressiveDraws_; }
-  // Draws the cells finished since the last drawing (the timer's slot).
+  // Shows the runs counted so far and draws the cells finished since the last drawing (the
+  // timer's slot).
   void drawFinishedCells();
 
  public slots:
@@ -103,7 +106,6 @@ class MapView : public QWidget {
  signals:
   void cellChosen(const QString& keyX, const QString& valueX, const QString& keyY, const QString& valueY);
   void computed();  // a map (complete or cancelled) has been drawn
-  void progressed(qulonglong done, qulonglong total);  // emitted by the computing thread
 
  private:
   struct AxisEditors {
@@ -113,7 +115,6 @@ class MapView : public QWidget {
     QLineEdit* step = nullptr;
   };
 
-  void onProgress(qulonglong done, qulonglong total);
   void onComputed();
   void redraw();
   void setError(const QString& message);

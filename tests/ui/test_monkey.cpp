@@ -55,7 +55,9 @@
 #include <QMenu>
 #include <QMetaEnum>
 #include <QPointer>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
@@ -906,6 +908,7 @@ class MonkeyTest : public QObject {
   void aRunOfTheLongestBufferHandsOverAfterAFewCycles();
   void presentationModeRunAfterRunKeepsTheAxesPens();
   void aPastedMegabyteInTheTuneDialogIsRefusedInTime();
+  void aMapOfManyCellsShowsItsCountAtTheDrawingPace();
 
  private:
   void monkeyRun(const std::vector<Action>& replay);
@@ -1439,6 +1442,43 @@ void MonkeyTest::aRunOfTheLongestBufferHandsOverAfterAFewCycles() {
   std::printf("the first hand-over of a run with L = %d: %zu rows\n", s.bufferLength, first);
   QVERIFY(first > 0);
   QVERIFY2(first < 4096, qPrintable(QStringLiteral("%1 rows in the first hand-over").arg(first)));
+}
+
+// Found by the monkey (seed 112, 258 ms of the GUI thread, in a window 3563 px wide): each
+// cell of a stability map being computed reported its progress with a queued call that
+// repainted the map's bar, and cells that end in a few hundred cycles come faster than the
+// GUI thread repaints: 1907 repaints of the bar (214 ms) came before the event loop's answer.
+// The bar now shows the count the job keeps, read at each drawing of the finished cells
+// (every 33 ms at most): it changes no more often than that timer fires. (Before: once a
+// cell, 2500 changes.)
+void MonkeyTest::aMapOfManyCellsShowsItsCountAtTheDrawingPace() {
+  auto w = fpi::test::makeWindow(QSize(1600, 900));
+  // Up to 10 000 cycles a cell (a large λa or L diverges within a few hundred): the timer
+  // fires while the map is computed.
+  QVERIFY(w->setScenario(presetScenario("paper-L5-adaptive")));
+  QVERIFY(fpi::test::waitForFinishedRun(*w));
+  w->mapDock()->show();
+  MapView* map = w->mapView();
+  map->setAxis(0, QStringLiteral("buffer_length"), QStringLiteral("3"), QStringLiteral("52"), QStringLiteral("1"));
+  map->setAxis(1, QStringLiteral("controller.lambda_a"), QStringLiteral("0.02"), QStringLiteral("1"),
+               QStringLiteral("0.02"));
+  QTimer* drawing = nullptr;  // the map's one timer of its own: the drawing of finished cells
+  for (QTimer* t : map->findChildren<QTimer*>(Qt::FindDirectChildrenOnly))
+    if (t->interval() == kProgressiveDrawMs) drawing = t;
+  QVERIFY(drawing);
+  int ticks = 0, changes = 0;
+  connect(drawing, &QTimer::timeout, map, [&ticks] { ++ticks; });
+  connect(map->progressBar(), &QProgressBar::valueChanged, map, [&changes] { ++changes; });
+  QSignalSpy computed(map, &MapView::computed);
+  QVERIFY(map->compute());
+  QCOMPARE(map->progressBar()->maximum(), 2500);
+  QVERIFY(computed.wait(120000));
+  QCOMPARE(map->result().completed, std::size_t{2500});
+  QCOMPARE(map->progressBar()->value(), 2500);
+  std::printf("a map of 2500 cells of up to 10 000 cycles: the bar changed %d times, the drawing timer fired %d times\n", changes,
+              ticks);
+  // One change a tick at most, and the last count when the map is done.
+  QVERIFY2(changes <= ticks + 1, qPrintable(QStringLiteral("%1 changes, %2 ticks").arg(changes).arg(ticks)));
 }
 
 QTEST_MAIN(MonkeyTest)
