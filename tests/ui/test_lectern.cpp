@@ -147,28 +147,34 @@ void LecternTest::theWindowAt1280x800KeepsEveryDataAreaReadable() {
   w->resize(1279, 800);
   QTest::qWait(50);
   w->resize(1280, 800);
+  // What is wrong with the plots, or nothing: awaited (the fitting after a resize is queued,
+  // and a sanitizer on a busy machine can outlast a fixed wait), then checked again.
+  const auto wrong = [&w]() -> QString {
+    const std::vector<QCustomPlot*> plots = visiblePlots(*w);
+    if (plots.size() < 4) return QStringLiteral("%1 plots shown").arg(plots.size());
+    for (QCustomPlot* plot : plots) {
+      const QString name = plot->objectName();
+      const QRect data = plot->axisRect()->rect();
+      if (data.height() < 150 || data.width() < 250)
+        return QStringLiteral("%1: data area %2 × %3").arg(name).arg(data.width()).arg(data.height());
+      for (int i = 0; i < plot->legend->itemCount(); ++i)
+        if (QCPAbstractLegendItem* item = plot->legend->item(i);
+            item && (item->outerRect().width() > plot->width() || item->outerRect().left() < 0 ||
+                     item->outerRect().right() > plot->width()))
+          return QStringLiteral("%1: legend entry '%2' %3 px wide")
+              .arg(name, fpi::ui::legendEntryText(item))
+              .arg(item->outerRect().width());
+      if (const QString clipped = clippedText(*plot); !clipped.isEmpty()) return name + QStringLiteral(": ") + clipped;
+      if (const QString crowded = crowdedTicks(*plot); !crowded.isEmpty()) return name + QStringLiteral(": ") + crowded;
+    }
+    return {};
+  };
+  QTRY_VERIFY2_WITH_TIMEOUT(wrong().isEmpty(), qPrintable(wrong()), 5000);
   QTest::qWait(100);
   fpi::test::saveIfAsked(*w, QStringLiteral("lectern-1280x800-%1-%2").arg(runs).arg(language));
+  const QString after = wrong();
+  QVERIFY2(after.isEmpty(), qPrintable(after));
   const std::vector<QCustomPlot*> plots = visiblePlots(*w);
-  QVERIFY2(plots.size() >= 4, qPrintable(QStringLiteral("%1 plots shown").arg(plots.size())));
-  for (QCustomPlot* plot : plots) {
-    const QString name = plot->objectName();
-    const QRect data = plot->axisRect()->rect();
-    QVERIFY2(data.height() >= 150 && data.width() >= 250,
-             qPrintable(QStringLiteral("%1: data area %2 × %3").arg(name).arg(data.width()).arg(data.height())));
-    for (int i = 0; i < plot->legend->itemCount(); ++i)
-      if (QCPAbstractLegendItem* item = plot->legend->item(i)) {
-        QVERIFY2(item->outerRect().width() <= plot->width() && item->outerRect().left() >= 0 &&
-                     item->outerRect().right() <= plot->width(),
-                 qPrintable(QStringLiteral("%1: legend entry '%2' %3 px wide")
-                                .arg(name, fpi::ui::legendEntryText(item))
-                                .arg(item->outerRect().width())));
-      }
-    const QString clipped = clippedText(*plot);
-    QVERIFY2(clipped.isEmpty(), qPrintable(name + QStringLiteral(": ") + clipped));
-    const QString crowded = crowdedTicks(*plot);
-    QVERIFY2(crowded.isEmpty(), qPrintable(name + QStringLiteral(": ") + crowded));
-  }
   // The strip names the controllers once, above the plots, when there are several.
   fpi::ui::RunStrip* strip = w->plotPanel()->runStrip();
   QCOMPARE(strip->isVisible(), runs > 1);
