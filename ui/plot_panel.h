@@ -166,7 +166,9 @@ class PlotPanel : public QWidget {
   void applyHidden(PlotState& s);
   // Fits the text to the plot at `size` (its own size when empty), and lays it out there.
   void fitText(PlotState& s, QSize size = {});
-  void decideAuto();
+  // Auto's choice of plots a page and grid for the grid's size; lays them out when they
+  // change (true then).
+  bool decideAuto();
   int autoChoice(QSize* grid);
   void captureLook(PlotState& s);
   void applyScale(PlotState& s);
@@ -174,6 +176,8 @@ class PlotPanel : public QWidget {
   void fitPens(PlotState& s);
   void scaleItems(PlotState& s);
   void relayout();
+  // Decides and lays out again after the relayout under way (a queued call, once).
+  void relayoutLater();
   void applyRunVisibility();
   static void hideStatusLine(QCustomPlot& plot);
   void onLegendClick(PlotState& s, QCPAbstractLegendItem* item);
@@ -195,6 +199,11 @@ class PlotPanel : public QWidget {
   QSet<int> hiddenRuns_;
   double scale_ = 1.0;
   std::vector<QWidget*> fillers_;  // empty places of a page's grid
+  // relayout() shows the cells it places, and a widget shown activates the layouts above it:
+  // the grid can be resized from within relayout(), and Auto would decide again there and
+  // delete the layout being filled (found by the monkey, seeds 115 and 117). What comes
+  // during a relayout waits for its end.
+  bool relayingOut_ = false, relayoutQueued_ = false;
 };
 
 }  // namespace fpi::ui

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include <QGridLayout>
+#include <QScopedValueRollback>
 
 #include <qcustomplot.h>
 
@@ -129,16 +130,21 @@ int PlotPanel::autoChoice(QSize* grid) {
   return 1;
 }
 
-void PlotPanel::decideAuto() {
+bool PlotPanel::decideAuto() {
+  if (relayingOut_) {
+    relayoutLater();
+    return false;
+  }
   QSize grid;
   const int n = autoChoice(&grid);
-  if (n == shownPerScreen_ && grid == autoGrid_) return;
+  if (n == shownPerScreen_ && grid == autoGrid_) return false;
   // The first plot of the page shown stays on screen.
   page_ = shownPerScreen_ > 0 ? page_ * shownPerScreen_ / std::max(1, n) : 0;
   shownPerScreen_ = n;
   autoGrid_ = grid;
   relayout();
   emit arrangementChanged();
+  return true;
 }
 
 // The cells arrange() chose, in the panel's order.
@@ -156,7 +162,21 @@ int PlotPanel::pageCount() const {
   return std::max(1, (chosen + shownPerScreen_ - 1) / std::max(1, shownPerScreen_));
 }
 
+void PlotPanel::relayoutLater() {
+  if (relayoutQueued_) return;
+  relayoutQueued_ = true;
+  QMetaObject::invokeMethod(this, [this] {
+    relayoutQueued_ = false;
+    if (perScreen_ != kAutoPerScreen || !decideAuto()) relayout();
+  }, Qt::QueuedConnection);
+}
+
 void PlotPanel::relayout() {
+  if (relayingOut_) {
+    relayoutLater();
+    return;
+  }
+  const QScopedValueRollback<bool> busy(relayingOut_, true);
   std::vector<const Cell*> chosen;
   for (const Cell& c : cells_)
     if ((presentation_ || !c.presentationOnly) && (chosen_.isEmpty() || chosen_.contains(c.name))) chosen.push_back(&c);
@@ -181,7 +201,6 @@ void PlotPanel::relayout() {
     const int r = i / columns, c = i % columns;
     if (i < static_cast<int>(shown.size())) {
       grid->addWidget(shown[static_cast<std::size_t>(i)]->widget, r, c);
-      shown[static_cast<std::size_t>(i)]->widget->show();
     } else if (paged) {  // the last page keeps the size of the plots
       auto* filler = new QWidget(grid_);
       fillers_.push_back(filler);
@@ -190,6 +209,8 @@ void PlotPanel::relayout() {
   }
   for (int r = 0; r < rows; ++r) grid->setRowStretch(r, 1);
   for (int c = 0; c < columns; ++c) grid->setColumnStretch(c, 1);
+  // Shown once the grid is whole (each show activates the layouts above it).
+  for (const Cell* c : shown) c->widget->show();
 }
 
 }  // namespace fpi::ui

@@ -291,7 +291,8 @@ set(FPI_MONKEY_CASES
     waitingPlotsAreDrawnOnePerPassOfTheEventLoop
     presentationModeRunAfterRunKeepsTheAxesPens
     aPastedMegabyteInTheTuneDialogIsRefusedInTime
-    aMapOfManyCellsShowsItsCountAtTheDrawingPace)
+    aMapOfManyCellsShowsItsCountAtTheDrawingPace
+    aResizeWhileThePlotsAreLaidOutWaitsForTheirLayout)
 fpi_add_qt_cases(fpi_gui_monkey_tests ui.monkey 60 "ui;monkey" ${FPI_MONKEY_CASES})
 # Presentation mode at every size, scale and layout: bound as the seeds are (the time is the
 # GUI thread's CPU time, and machines differ in speed).

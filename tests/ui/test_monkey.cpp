@@ -909,6 +909,7 @@ class MonkeyTest : public QObject {
   void presentationModeRunAfterRunKeepsTheAxesPens();
   void aPastedMegabyteInTheTuneDialogIsRefusedInTime();
   void aMapOfManyCellsShowsItsCountAtTheDrawingPace();
+  void aResizeWhileThePlotsAreLaidOutWaitsForTheirLayout();
 
  private:
   void monkeyRun(const std::vector<Action>& replay);
@@ -1479,6 +1480,68 @@ void MonkeyTest::aMapOfManyCellsShowsItsCountAtTheDrawingPace() {
               ticks);
   // One change a tick at most, and the last count when the map is done.
   QVERIFY2(changes <= ticks + 1, qPrintable(QStringLiteral("%1 changes, %2 ticks").arg(changes).arg(ticks)));
+}
+
+// Found by the monkey (seeds 115 and 117, two at a time: a crash in QGridLayout::addWidget
+// from PlotPanel::relayout, after presentation mode's page or layout changed). Showing a
+// cell activates the layouts above it; when that resized the plots' grid, Auto decided
+// again inside the relayout under way, deleted the layout it was filling and hid the cells
+// it was placing, and the outer relayout went on with the deleted layout. Here the panel is
+// resized whenever a plot is shown, as such an activation can do: the decision then waits
+// for the relayout's end, and the cells shown are the ones the last decision laid out.
+void MonkeyTest::aResizeWhileThePlotsAreLaidOutWaitsForTheirLayout() {
+  auto w = fpi::test::makeWindow(QSize(1600, 1000));
+  PlotPanel* panel = w->plotPanel();
+  QVERIFY(panel->perScreen() == PlotPanel::kAutoPerScreen);
+  w->presentation()->setPlotsPerScreen(1);
+  QTest::qWait(20);
+  QCOMPARE(panel->shownCells().size(), qsizetype{1});
+
+  // While a plot is being shown, the panel takes another size (within a resize's own
+  // handling, which a layout's activation does). Each shown plot alternates the size.
+  class Squeeze final : public QObject {
+   public:
+    explicit Squeeze(PlotPanel* panel) : panel_(panel) {}
+    int resizes = 0;
+   protected:
+    bool eventFilter(QObject*, QEvent* event) override {
+      if (event->type() == QEvent::Show && resizes < 20) {
+        ++resizes;
+        panel_->resize(resizes % 2 ? QSize(560, 420) : QSize(1500, 900));
+      }
+      return false;
+    }
+   private:
+    PlotPanel* panel_;
+  } squeeze(panel);
+  for (const QString& name : panel->cellNames())
+    if (QWidget* cell = panel->cell(name)) cell->installEventFilter(&squeeze);
+  w->presentation()->setPlotsPerScreen(PlotPanel::kAutoPerScreen);  // all six may show again
+  QVERIFY(eventLoopAnswers());
+  QTest::qWait(50);
+  for (const QString& name : panel->cellNames())
+    if (QWidget* cell = panel->cell(name)) cell->removeEventFilter(&squeeze);
+  QVERIFY2(squeeze.resizes > 0, "no plot was shown");
+  std::printf("the panel was resized %d times while its plots were shown\n", squeeze.resizes);
+
+  // Every cell on screen is in the grid's layout, and as many as the page holds.
+  const QStringList shown = panel->shownCells();
+  QVERIFY(!shown.isEmpty());
+  QVERIFY2(shown.size() <= panel->shownPerScreen(),
+           qPrintable(QStringLiteral("%1 cells shown, %2 a page").arg(shown.size()).arg(panel->shownPerScreen())));
+  for (const QString& name : shown) {
+    QWidget* cell = panel->cell(name);
+    QLayout* grid = cell->parentWidget() ? cell->parentWidget()->layout() : nullptr;
+    QVERIFY2(grid && grid->indexOf(cell) >= 0, qPrintable(name + QStringLiteral(" is shown outside the layout")));
+  }
+  // And Auto's choice holds for the size the panel has now: deciding again changes nothing.
+  const int n = panel->shownPerScreen();
+  const QStringList before = shown;
+  w->resize(w->size() + QSize(1, 0));
+  w->resize(w->size() - QSize(1, 0));
+  QVERIFY(eventLoopAnswers());
+  QCOMPARE(panel->shownPerScreen(), n);
+  QCOMPARE(panel->shownCells(), before);
 }
 
 QTEST_MAIN(MonkeyTest)
