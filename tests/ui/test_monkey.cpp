@@ -595,7 +595,16 @@ class Monkey {
           .arg(spent);
     }
     const long rss = residentKiB();
-    maxResident_kB_ = std::max(maxResident_kB_, rss);
+    if (rss > maxResident_kB_) {
+      const MainWindow* w = window();
+      maxResidentAt_ = QStringLiteral("after %1 (action %2), the window's run of L = %4 on %5 side(s) holding %3 row(s) each")
+                           .arg(lastAction_)
+                           .arg(checks_)
+                           .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0)
+                           .arg(w ? w->scenario().bufferLength : 0)
+                           .arg(w ? w->liveRun().sideCount() : 0);
+      maxResident_kB_ = rss;
+    }
     if (rss > kMaxResident_kB) return QStringLiteral("resident memory %1 kB (at most %2 kB)").arg(rss).arg(kMaxResident_kB);
     ++checks_;
     if (MainWindow* w = window(); w && !modal) {
@@ -720,6 +729,7 @@ class Monkey {
   qint64 maxAnswerWall_ms() const { return maxAnswerWall_ms_; }
   const QString& maxAnswerAt() const { return maxAnswerAt_; }
   long maxResident_kB() const { return maxResident_kB_; }
+  const QString& maxResidentAt() const { return maxResidentAt_; }
   int checks() const { return checks_; }
   int restChecks() const { return restChecks_; }
   int comparedSides() const { return comparedSides_; }
@@ -812,6 +822,7 @@ class Monkey {
   QString maxAnswerAt_;  // where the longest answer came, and what it was spent on
   QString lastAction_;   // the name of the action performed last
   long maxResident_kB_ = 0;
+  QString maxResidentAt_;  // where the most resident memory was seen
   int checks_ = 0, restChecks_ = 0, comparedSides_ = 0;
 };
 
@@ -1026,6 +1037,7 @@ void MonkeyTest::monkeyRun(const std::vector<Action>& replay) {
               static_cast<long long>(monkey.maxAnswerWall_ms()), monkey.maxResident_kB(), kMaxResident_kB,
               monkey.comparedSides());
   std::printf("monkey: the longest answer came %s\n", qPrintable(monkey.maxAnswerAt()));
+  std::printf("monkey: the most resident memory came %s\n", qPrintable(monkey.maxResidentAt()));
   std::fflush(stdout);
   QVERIFY(monkey.checks() > 0);
   if (replay.empty() && seconds >= 10) QVERIFY(monkey.restChecks() > 0);  // the window was at rest, and checked
