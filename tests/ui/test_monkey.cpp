@@ -183,7 +183,10 @@ class AnswerWatch final : public QObject {
     last_ = nullptr;
     lastClass_ = "";
     events_ = 0;
+    longestWait_us_ = 0;
+    longestWaitIn_.clear();
     lastAt_us_ = threadCpu_us();
+    lastWallAt_us_ = wall_us();
     watching_ = true;
     qApp->installEventFilter(this);
   }
@@ -201,11 +204,13 @@ class AnswerWatch final : public QObject {
     QStringList most;
     for (std::size_t k = 0; k < std::min<std::size_t>(3, kinds.size()); ++k)
       most << QStringLiteral("%1 ms in %2 × %3").arg(kinds[k].second.us / 1000).arg(kinds[k].second.count).arg(describe(kinds[k].first.first, nullptr, kinds[k].first.second));
-    return QStringLiteral("drawn: %1; %2 events, the longest gaps between them: %3; the most time: %4")
+    return QStringLiteral("drawn: %1; %2 events, the longest gaps between them: %3; the most time: %4; the longest "
+                          "between two events in all: %5")
         .arg(drawn_.isEmpty() ? QStringLiteral("nothing") : drawn_.join(QStringLiteral(", ")))
         .arg(events_)
         .arg(gaps.isEmpty() ? QStringLiteral("none") : gaps.join(QStringLiteral(", ")))
-        .arg(most.join(QStringLiteral(", ")));
+        .arg(most.join(QStringLiteral(", ")))
+        .arg(longestWaitIn_.isEmpty() ? QStringLiteral("none") : longestWaitIn_);
   }
 
  protected:
@@ -227,6 +232,11 @@ class AnswerWatch final : public QObject {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
   }
+  static qint64 wall_us() {
+    timespec t{};
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
+  }
   static QString describe(int type, const QObject* receiver, const char* className) {
     if (type == kStart) return QStringLiteral("the start, before any event");
     const char* typeName = QMetaEnum::fromType<QEvent::Type>().valueToKey(type);
@@ -240,6 +250,14 @@ class AnswerWatch final : public QObject {
     const qint64 now = threadCpu_us();
     const qint64 spent = now - lastAt_us_;
     if (spent >= 2000) gaps_.emplace_back(spent, describe(lastType_, last_, lastClass_));
+    // In all: the time the GUI thread waited (a join, a lock) or was not run shows here.
+    if (const qint64 waited = wall_us() - lastWallAt_us_; waited > longestWait_us_) {
+      longestWait_us_ = waited;
+      longestWaitIn_ = QStringLiteral("%1 ms in all (%2 ms of the GUI thread) in %3")
+                           .arg(waited / 1000)
+                           .arg(spent / 1000)
+                           .arg(describe(lastType_, last_, lastClass_));
+    }
     Sum& sum = kinds_[Kind(lastType_, lastClass_)];
     sum.us += spent;
     ++sum.count;
@@ -248,10 +266,12 @@ class AnswerWatch final : public QObject {
     last_ = receiver;
     lastClass_ = receiver ? receiver->metaObject()->className() : "";
     lastAt_us_ = threadCpu_us();  // the watch's own time is left out
+    lastWallAt_us_ = wall_us();
   }
 
   bool watching_ = false;
-  qint64 replotStart_us_ = 0, lastAt_us_ = 0;
+  qint64 replotStart_us_ = 0, lastAt_us_ = 0, lastWallAt_us_ = 0, longestWait_us_ = 0;
+  QString longestWaitIn_;
   int lastType_ = kStart, events_ = 0;
   QPointer<QObject> last_;
   const char* lastClass_ = "";
@@ -577,6 +597,16 @@ class Monkey {
                            .arg(spent);
       }
       maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
+      if (wall > maxAnswerWall_ms_ || maxAnswerWallAt_.isEmpty()) {
+        const MainWindow* w = window();
+        maxAnswerWallAt_ = QStringLiteral("after %1%2 (%3 ms of the GUI thread), the window %4 × %5, %6 controller(s); %7")
+                               .arg(lastAction_, detail_.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(detail_))
+                               .arg(took)
+                               .arg(w ? w->width() : 0)
+                               .arg(w ? w->height() : 0)
+                               .arg(w ? w->controllers().size() : 0)
+                               .arg(spent);
+      }
       maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
     }
     if (!answered) return QStringLiteral("the event loop did not answer within 30 s");
@@ -727,6 +757,7 @@ class Monkey {
   const QString& detail() const { return detail_; }  // what the last action chose (an action's text)
   qint64 maxAnswer_ms() const { return maxAnswer_ms_; }
   qint64 maxAnswerWall_ms() const { return maxAnswerWall_ms_; }
+  const QString& maxAnswerWallAt() const { return maxAnswerWallAt_; }
   const QString& maxAnswerAt() const { return maxAnswerAt_; }
   long maxResident_kB() const { return maxResident_kB_; }
   const QString& maxResidentAt() const { return maxResidentAt_; }
@@ -819,6 +850,7 @@ class Monkey {
   bool withPresentation_ = true;
   int dialogSteps_ = 0;
   qint64 maxAnswer_ms_ = 0, maxAnswerWall_ms_ = 0;
+  QString maxAnswerWallAt_;  // where the longest answer in all (wall-clock time) came
   QString maxAnswerAt_;  // where the longest answer came, and what it was spent on
   QString lastAction_;   // the name of the action performed last
   long maxResident_kB_ = 0;
@@ -1037,6 +1069,7 @@ void MonkeyTest::monkeyRun(const std::vector<Action>& replay) {
               static_cast<long long>(monkey.maxAnswerWall_ms()), monkey.maxResident_kB(), kMaxResident_kB,
               monkey.comparedSides());
   std::printf("monkey: the longest answer came %s\n", qPrintable(monkey.maxAnswerAt()));
+  std::printf("monkey: the longest answer in all came %s\n", qPrintable(monkey.maxAnswerWallAt()));
   std::printf("monkey: the most resident memory came %s\n", qPrintable(monkey.maxResidentAt()));
   std::fflush(stdout);
   QVERIFY(monkey.checks() > 0);
