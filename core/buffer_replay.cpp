@@ -22,7 +22,7 @@ std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cyc
     sim_ = std::make_unique<Simulation>(s);
     scenario_ = s;
   }
-  constexpr std::int64_t kBlock = 4096;
+  const std::int64_t kBlock = blockCycles(s);
   scratch_.resize(static_cast<std::size_t>(kBlock));
   while (sim_->cyclesDone() < cycle + 1) {
     if (cancel && cancel->load(std::memory_order_relaxed)) return std::nullopt;
@@ -35,6 +35,12 @@ std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cyc
   // A replay that stopped at `cycle` has not attempted the next cycle, so a run that
   // diverges later shows the buffers that cycle left, not a half-computed one.
   return CycleBuffers{sim_->buffers(), last_};
+}
+
+std::int64_t BufferReplay::blockCycles(const Scenario& s) {
+  constexpr std::int64_t kMostCycles = 4096;
+  constexpr std::int64_t kWork = kMostCycles * 128;  // buffer entries (plus a cycle's own cost) between two looks
+  return std::clamp<std::int64_t>(kWork / cycleWork(s), 1, kMostCycles);
 }
 
 RotationPlane rotationPlane(const BufferSnapshot& b) {

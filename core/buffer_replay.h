@@ -35,9 +35,15 @@ class BufferReplay {
   // The buffers after cycle `cycle` (0-based) of the run of `s` (a valid scenario);
   // nullopt when the run ends (all cycles done, or diverged) before computing that cycle.
   // The cycle that diverged is never shown: the last one is the cycle before it.
-  // `cancel` (looked at every 4096 cycles) gives up early, also with nullopt; a later call
-  // continues from where this one stopped.
+  // `cancel` (looked at every blockCycles(s) cycles) gives up early, also with nullopt; a
+  // later call continues from where this one stopped.
   std::optional<CycleBuffers> at(const Scenario& s, std::int64_t cycle, const std::atomic<bool>* cancel = nullptr);
+
+  // The cycles replayed between two looks at `cancel`: 4096, fewer for a long buffer or
+  // many substeps, so that the work between two looks stays bounded (cycleWork: with
+  // L = 100 000, 4096 cycles took seconds, and the window waited for them when another cycle
+  // was chosen).
+  static std::int64_t blockCycles(const Scenario& s);
 
  private:
   std::optional<Scenario> scenario_;  // of sim_

@@ -161,6 +161,14 @@ inline constexpr std::int64_t kMaxDelaySteps = 10'000'000LL;
 inline constexpr std::uintmax_t kMaxScenarioFileBytes = 1u << 20;  // a scenario is a few KiB
 inline constexpr std::size_t kMaxListEntries = 10000;             // events, disturbance terms
 
+// What one control cycle of `s` costs, in buffer entries: O(L) for the buffers and the
+// rotation, and about 32 entries for each of the plant's substeps. Loops that look at a
+// cancel flag between blocks of cycles size their blocks by it, so that a cancel is answered
+// within about the same time for any L and any number of substeps.
+inline std::int64_t cycleWork(const Scenario& s) {
+  return std::int64_t{s.bufferLength > 0 ? s.bufferLength : 0} + 32 * std::int64_t{s.plant.substeps > 1 ? s.plant.substeps : 1};
+}
+
 // Raised for any invalid scenario. what() is the whole message ("--set plant.m=0: plant.m
 // must be a finite number > 0, got 0"); the parts let each front end word it its own way.
 class ScenarioError : public std::runtime_error {

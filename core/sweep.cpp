@@ -226,8 +226,14 @@ namespace {
 
 // Runs drawn ahead of their batch (of another shape than the batch running), per thread.
 constexpr std::size_t kWaitingRuns = 16;
-// Cycles between two looks at *cancel in a batch (a few hundred microseconds).
+// Cycles between two looks at *cancel in a batch (a few hundred microseconds): 1024, fewer
+// for runs whose cycles cost more (cycleWork: with L = 100 000, 1024 cycles of a batch took
+// seconds, and the window's map waited for them when it was computed again).
 constexpr int kLockstepCycles = 1024;
+int lockstepCycles(const Scenario& s) {
+  constexpr std::int64_t kWork = std::int64_t{kLockstepCycles} * 128;  // up to L = 96: 1024 cycles
+  return static_cast<int>(std::clamp<std::int64_t>(kWork / cycleWork(s), 1, kLockstepCycles));
+}
 
 std::string combinationName(const SweepPlan& plan, std::size_t c) {
   std::string where;
@@ -368,6 +374,7 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
     // Runs in lockstep where the kernel covers them (core/lockstep.h), the others singly.
     std::optional<lockstep::Runner> batch;
     if (path != lockstep::Path::Off) batch.emplace(path);
+    int batchCycles = kLockstepCycles;  // of the batch's shape (its runs share L and substeps)
     std::deque<std::pair<std::size_t, Scenario>> waiting;  // drawn, for a batch of their shape
     bool drawnAll = false;
     for (;;) {
@@ -375,6 +382,7 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
       while (batch && !batch->full()) {
         const auto fits = std::find_if(waiting.begin(), waiting.end(), [&](const auto& w) { return batch->accepts(w.second); });
         if (fits != waiting.end()) {
+          if (batch->running() == 0) batchCycles = lockstepCycles(fits->second);
           batch->add(fits->first, fits->second);
           waiting.erase(fits);
           continue;
@@ -397,7 +405,7 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
         if (cancel && cancel->load()) return;
       }
       if (batch && batch->running() > 0) {
-        batch->advance(kLockstepCycles, record);
+        batch->advance(batchCycles, record);
         continue;
       }
       if (batch) {

@@ -20,7 +20,7 @@ constexpr std::int64_t kChunkWork = kChunkCycles * 128;
 
 std::int64_t chunkCycles(const std::vector<Scenario>& variants) {
   std::int64_t perCycle = 0;
-  for (const Scenario& s : variants) perCycle += s.bufferLength + 32;
+  for (const Scenario& s : variants) perCycle += cycleWork(s);
   return std::clamp<std::int64_t>(kChunkWork / std::max<std::int64_t>(perCycle, 1), 1, kChunkCycles);
 }
 // Longest single sleep of a throttled run, so that a speed change is felt at once.

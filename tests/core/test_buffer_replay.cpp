@@ -55,6 +55,31 @@ TEST(BufferReplay, AnyCycleEqualsTheRunSteppedToIt) {
   EXPECT_NE(b->buffers.measured, truth[250].buffers.measured);
 }
 
+// A long buffer is replayed a few cycles between two looks at the cancel flag (with
+// L = 100 000 the window waited seconds for 4096 of them when another cycle was chosen), and
+// a replay continued block after block gives the run's buffers.
+TEST(BufferReplay, ALongBufferIsReplayedInShortBlocks) {
+  Scenario s = presetScenario("paper-L5-adaptive");
+  EXPECT_EQ(BufferReplay::blockCycles(s), 4096);
+  s.bufferLength = kMaxBufferLength;
+  EXPECT_GE(BufferReplay::blockCycles(s), 1);
+  EXPECT_LE(BufferReplay::blockCycles(s), 8);
+  s.bufferLength = 2000;  // 258 cycles a block
+  ASSERT_LT(BufferReplay::blockCycles(s), 300);
+  s.duration_s = 0.3;
+  const auto truth = stepped(s, 300);
+  ASSERT_EQ(truth.size(), 300u);
+  BufferReplay replay;
+  for (std::int64_t k : {299, 60}) {  // across blocks; then anew from the start
+    const auto b = replay.at(s, k);
+    ASSERT_TRUE(b) << k;
+    const CycleBuffers& t = truth[static_cast<std::size_t>(k)];
+    EXPECT_TRUE(sameRow(b->row, t.row)) << k;
+    EXPECT_EQ(b->buffers.fitted, t.buffers.fitted) << k;
+    EXPECT_EQ(b->buffers.deformed, t.buffers.deformed) << k;
+  }
+}
+
 // docs/method.md §2: W ends with q̃_i, F = O ends with q̄_i, D ends with the next desired position
 // (seed eq. 4), q̈ᴰᵉᶠ comes from X's last three entries (seed eq. 5), and the plane's φ
 // is the recorded φ; λa and R are those in force.
