@@ -627,12 +627,21 @@ class Monkey {
     const long rss = residentKiB();
     if (rss > maxResident_kB_) {
       const MainWindow* w = window();
+      // What the allocator holds for the program, and what it holds free (freed memory that
+      // the allocator has not handed back to the system counts as resident too).
+      // (A sanitizer's allocator is not glibc's: it says nothing there.)
+      const struct mallinfo2 heap = mallinfo2();
       maxResidentAt_ = QStringLiteral("after %1 (action %2), the window's run of L = %4 on %5 side(s) holding %3 row(s) each")
                            .arg(lastAction_)
                            .arg(checks_)
                            .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0)
                            .arg(w ? w->scenario().bufferLength : 0)
                            .arg(w ? w->liveRun().sideCount() : 0);
+      if (heap.uordblks + heap.fordblks > 0)
+        maxResidentAt_ += QStringLiteral("; the heap %1 MB in use, %2 MB free in it, %3 MB mapped apart")
+                              .arg(static_cast<qulonglong>(heap.uordblks >> 20))
+                              .arg(static_cast<qulonglong>(heap.fordblks >> 20))
+                              .arg(static_cast<qulonglong>(heap.hblkhd >> 20));
       maxResident_kB_ = rss;
     }
     if (rss > kMaxResident_kB) return QStringLiteral("resident memory %1 kB (at most %2 kB)").arg(rss).arg(kMaxResident_kB);
