@@ -37,11 +37,7 @@ std::optional<CycleBuffers> BufferReplay::at(const Scenario& s, std::int64_t cyc
   return CycleBuffers{sim_->buffers(), last_};
 }
 
-std::int64_t BufferReplay::blockCycles(const Scenario& s) {
-  constexpr std::int64_t kMostCycles = 4096;
-  constexpr std::int64_t kWork = kMostCycles * 128;  // buffer entries (plus a cycle's own cost) between two looks
-  return std::clamp<std::int64_t>(kWork / cycleWork(s), 1, kMostCycles);
-}
+std::int64_t BufferReplay::blockCycles(const Scenario& s) { return cancelBlockCycles(4096, cycleWork(s)); }
 
 RotationPlane rotationPlane(const BufferSnapshot& b) {
   RotationPlane p;

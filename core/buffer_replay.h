@@ -39,10 +39,8 @@ class BufferReplay {
   // later call continues from where this one stopped.
   std::optional<CycleBuffers> at(const Scenario& s, std::int64_t cycle, const std::atomic<bool>* cancel = nullptr);
 
-  // The cycles replayed between two looks at `cancel`: 4096, fewer for a long buffer or
-  // many substeps, so that the work between two looks stays bounded (cycleWork: with
-  // L = 100 000, 4096 cycles took seconds, and the window waited for them when another cycle
-  // was chosen).
+  // The cycles replayed between two looks at `cancel`: cancelBlockCycles of 4096 (fewer for
+  // a long buffer or many substeps: the window waits for them when another cycle is chosen).
   static std::int64_t blockCycles(const Scenario& s);
 
  private:

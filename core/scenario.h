@@ -4,6 +4,7 @@
 // the table of keys (core/keys.h); the JSON reader and writer, --set and the checks here
 // walk that table.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <stdexcept>
@@ -162,11 +163,16 @@ inline constexpr std::uintmax_t kMaxScenarioFileBytes = 1u << 20;  // a scenario
 inline constexpr std::size_t kMaxListEntries = 10000;             // events, disturbance terms
 
 // What one control cycle of `s` costs, in buffer entries: O(L) for the buffers and the
-// rotation, and about 32 entries for each of the plant's substeps. Loops that look at a
-// cancel flag between blocks of cycles size their blocks by it, so that a cancel is answered
-// within about the same time for any L and any number of substeps.
+// rotation, and about 32 entries for each of the plant's substeps.
 inline std::int64_t cycleWork(const Scenario& s) {
-  return std::int64_t{s.bufferLength > 0 ? s.bufferLength : 0} + 32 * std::int64_t{s.plant.substeps > 1 ? s.plant.substeps : 1};
+  return std::max<std::int64_t>(s.bufferLength, 0) + 32 * std::max<std::int64_t>(s.plant.substeps, 1);
+}
+// The cycles a loop computes between two looks at a cancel flag: `most`, fewer where a
+// cycle costs more than 128 entries (`work`: cycleWork, summed over the runs the loop
+// advances together), so that a cancel is answered within about the same time for any L and
+// any number of substeps (with L = 100 000, 4096 cycles took seconds).
+inline std::int64_t cancelBlockCycles(std::int64_t most, std::int64_t work) {
+  return std::clamp<std::int64_t>(most * 128 / std::max<std::int64_t>(work, 1), 1, most);
 }
 
 // Raised for any invalid scenario. what() is the whole message ("--set plant.m=0: plant.m

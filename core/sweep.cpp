@@ -226,14 +226,9 @@ namespace {
 
 // Runs drawn ahead of their batch (of another shape than the batch running), per thread.
 constexpr std::size_t kWaitingRuns = 16;
-// Cycles between two looks at *cancel in a batch (a few hundred microseconds): 1024, fewer
-// for runs whose cycles cost more (cycleWork: with L = 100 000, 1024 cycles of a batch took
-// seconds, and the window's map waited for them when it was computed again).
+// Cycles between two looks at *cancel in a batch (a few hundred microseconds), at most: the
+// window's map waits for them when it is computed again (cancelBlockCycles).
 constexpr int kLockstepCycles = 1024;
-int lockstepCycles(const Scenario& s) {
-  constexpr std::int64_t kWork = std::int64_t{kLockstepCycles} * 128;  // up to L = 96: 1024 cycles
-  return static_cast<int>(std::clamp<std::int64_t>(kWork / cycleWork(s), 1, kLockstepCycles));
-}
 
 std::string combinationName(const SweepPlan& plan, std::size_t c) {
   std::string where;
@@ -382,7 +377,8 @@ SweepResult runSweep(const SweepPlan& plan, unsigned jobs, const std::function<v
       while (batch && !batch->full()) {
         const auto fits = std::find_if(waiting.begin(), waiting.end(), [&](const auto& w) { return batch->accepts(w.second); });
         if (fits != waiting.end()) {
-          if (batch->running() == 0) batchCycles = lockstepCycles(fits->second);
+          if (batch->running() == 0)
+            batchCycles = static_cast<int>(cancelBlockCycles(kLockstepCycles, cycleWork(fits->second)));
           batch->add(fits->first, fits->second);
           waiting.erase(fits);
           continue;

@@ -215,10 +215,7 @@ bool MapView::compute() {
         const std::stop_callback onStop(stop, [&cancel] { cancel = true; });
         SweepResult r = runSweep(
             plan, 0,
-            [&progress](std::size_t done, std::size_t total) {
-              progress.total = static_cast<std::int64_t>(total);
-              progress.done = static_cast<std::int64_t>(done);
-            },
+            [&progress](std::size_t done, std::size_t) { progress.done = static_cast<std::int64_t>(done); },
             &cancel, {},
             [this](std::size_t cell, const Metrics& m) {  // a previous job was joined, its cells cleared
               std::lock_guard lock(mutex_);

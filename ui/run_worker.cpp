@@ -14,14 +14,13 @@ using Clock = std::chrono::steady_clock;
 // costs nothing next to the simulation.
 constexpr std::int64_t kChunkCycles = 4096;
 // A cycle costs O(L), and a cancel (a new run, a close) waits for the chunk under way: the
-// chunk's work is bounded, not only its cycles. With L = 100 000, 4096 cycles took seconds
-// (20 s under ASan, the monkey's seed 1, whose window then closed that late).
-constexpr std::int64_t kChunkWork = kChunkCycles * 128;
-
+// chunk's work is bounded, not only its cycles (cancelBlockCycles). With L = 100 000, 4096
+// cycles took seconds (20 s under ASan, the monkey's seed 1, whose window then closed that
+// late).
 std::int64_t chunkCycles(const std::vector<Scenario>& variants) {
   std::int64_t perCycle = 0;
   for (const Scenario& s : variants) perCycle += cycleWork(s);
-  return std::clamp<std::int64_t>(kChunkWork / std::max<std::int64_t>(perCycle, 1), 1, kChunkCycles);
+  return cancelBlockCycles(kChunkCycles, perCycle);
 }
 // Longest single sleep of a throttled run, so that a speed change is felt at once.
 constexpr auto kMaxSleep = std::chrono::milliseconds(20);

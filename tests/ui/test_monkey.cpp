@@ -120,10 +120,18 @@ void click(QWidget* widget, QPoint at = QPoint()) {
   if (alive) QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, at);
 }
 
-qint64 threadCpu_ms() {
+// The time of `clock` in µs: CLOCK_THREAD_CPUTIME_ID (this thread's CPU time) or
+// CLOCK_MONOTONIC (in all).
+qint64 clock_us(clockid_t clock) {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<qint64>(t.tv_sec) * 1000 + t.tv_nsec / 1000000;
+  clock_gettime(clock, &t);
+  return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
+}
+qint64 threadCpu_ms() { return clock_us(CLOCK_THREAD_CPUTIME_ID) / 1000; }
+
+// The rows of the window's first run (0 without a window or a run).
+std::size_t rowsShown(const MainWindow* w) {
+  return w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0;
 }
 
 // Tools ▸ Tune… of `w`: the dialog it shows (null when none is).
@@ -227,16 +235,8 @@ class AnswerWatch final : public QObject {
     int count = 0;
   };
 
-  static qint64 threadCpu_us() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
-  }
-  static qint64 wall_us() {
-    timespec t{};
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return static_cast<qint64>(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
-  }
+  static qint64 threadCpu_us() { return clock_us(CLOCK_THREAD_CPUTIME_ID); }
+  static qint64 wall_us() { return clock_us(CLOCK_MONOTONIC); }
   static QString describe(int type, const QObject* receiver, const char* className) {
     if (type == kStart) return QStringLiteral("the start, before any event");
     const char* typeName = QMetaEnum::fromType<QEvent::Type>().valueToKey(type);
@@ -586,44 +586,27 @@ class Monkey {
     const qint64 took = threadCpu_ms() - cpu0, wall = clock.elapsed();
     const QString spent = AnswerWatch::instance().end();
     if (!modal) {
-      if (took > maxAnswer_ms_ || maxAnswerAt_.isEmpty()) {
-        const MainWindow* w = window();
-        maxAnswerAt_ = QStringLiteral("after %1%2, the window %3 × %4, presentation %5, %6 controller(s); %7")
-                           .arg(lastAction_, detail_.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(detail_))
-                           .arg(w ? w->width() : 0)
-                           .arg(w ? w->height() : 0)
-                           .arg(w && w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
-                           .arg(w ? w->controllers().size() : 0)
-                           .arg(spent);
-      }
+      // After which action, the window then, and what the answer was spent on.
+      const QString where = QStringLiteral("after %1%2 (%3 ms of the GUI thread, %4 ms in all), %5; %6")
+                                .arg(lastAction_, detail_.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(detail_))
+                                .arg(took)
+                                .arg(wall)
+                                .arg(windowState())
+                                .arg(spent);
+      if (took > maxAnswer_ms_ || maxAnswerAt_.isEmpty()) maxAnswerAt_ = where;
+      if (wall > maxAnswerWall_ms_ || maxAnswerWallAt_.isEmpty()) maxAnswerWallAt_ = where;
       maxAnswer_ms_ = std::max(maxAnswer_ms_, took);
-      if (wall > maxAnswerWall_ms_ || maxAnswerWallAt_.isEmpty()) {
-        const MainWindow* w = window();
-        maxAnswerWallAt_ = QStringLiteral("after %1%2 (%3 ms of the GUI thread), the window %4 × %5, %6 controller(s); %7")
-                               .arg(lastAction_, detail_.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(detail_))
-                               .arg(took)
-                               .arg(w ? w->width() : 0)
-                               .arg(w ? w->height() : 0)
-                               .arg(w ? w->controllers().size() : 0)
-                               .arg(spent);
-      }
       maxAnswerWall_ms_ = std::max(maxAnswerWall_ms_, wall);
     }
     if (!answered) return QStringLiteral("the event loop did not answer within 30 s");
-    if (!modal && took > kAnswer_ms) {
-      const MainWindow* w = window();
+    if (!modal && took > kAnswer_ms)
       return QStringLiteral("the event loop answered after %1 ms of the GUI thread's time, %2 ms in all (at most %3 ms); "
-                            "the window %4 × %5, presentation %6, %7 controller(s), %8 rows; %9")
+                            "%4; %5")
           .arg(took)
           .arg(wall)
           .arg(kAnswer_ms)
-          .arg(w ? w->width() : 0)
-          .arg(w ? w->height() : 0)
-          .arg(w && w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
-          .arg(w ? w->controllers().size() : 0)
-          .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0)
+          .arg(windowState())
           .arg(spent);
-    }
     const long rss = residentKiB();
     if (rss > maxResident_kB_) {
       const MainWindow* w = window();
@@ -631,12 +614,11 @@ class Monkey {
       // the allocator has not handed back to the system counts as resident too).
       // (A sanitizer's allocator is not glibc's: it says nothing there.)
       const struct mallinfo2 heap = mallinfo2();
-      maxResidentAt_ = QStringLiteral("after %1 (action %2), the window's run of L = %4 on %5 side(s) holding %3 row(s) each")
+      maxResidentAt_ = QStringLiteral("after %1 (action %2), %3, L = %4")
                            .arg(lastAction_)
                            .arg(checks_)
-                           .arg(w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0)
-                           .arg(w ? w->scenario().bufferLength : 0)
-                           .arg(w ? w->liveRun().sideCount() : 0);
+                           .arg(windowState())
+                           .arg(w ? w->scenario().bufferLength : 0);
       if (heap.uordblks + heap.fordblks > 0)
         maxResidentAt_ += QStringLiteral("; the heap %1 MB in use, %2 MB free in it, %3 MB mapped apart")
                               .arg(static_cast<qulonglong>(heap.uordblks >> 20))
@@ -768,6 +750,17 @@ class Monkey {
   qint64 maxAnswerWall_ms() const { return maxAnswerWall_ms_; }
   const QString& maxAnswerWallAt() const { return maxAnswerWallAt_; }
   const QString& maxAnswerAt() const { return maxAnswerAt_; }
+  // The window now, for the messages: its size, presentation mode, controllers and rows.
+  QString windowState() {
+    const MainWindow* w = window();
+    if (!w) return QStringLiteral("no window");
+    return QStringLiteral("the window %1 × %2, presentation %3, %4 controller(s), %5 rows")
+        .arg(w->width())
+        .arg(w->height())
+        .arg(w->presentation()->isOn() ? QStringLiteral("on") : QStringLiteral("off"))
+        .arg(w->controllers().size())
+        .arg(rowsShown(w));
+  }
   long maxResident_kB() const { return maxResident_kB_; }
   const QString& maxResidentAt() const { return maxResidentAt_; }
   int checks() const { return checks_; }
@@ -1058,7 +1051,7 @@ void MonkeyTest::monkeyRun(const std::vector<Action>& replay) {
                    i, a.name.c_str(), static_cast<unsigned long long>(a.arg), static_cast<long long>(perform_ms),
                    static_cast<long long>(took.elapsed() - perform_ms), qPrintable(monkey.detail()), w ? w->width() : 0,
                    w ? w->height() : 0, w && w->presentation()->isOn() ? 1 : 0, w ? w->controllers().size() : 0,
-                   w && w->liveRun().sideCount() > 0 ? w->liveRun().record(0).recording.size() : 0);
+                   rowsShown(w));
     }
     if (!why.isEmpty())
       QFAIL(qPrintable(report(monkey.detail().isEmpty() ? why : why + QStringLiteral(" (after %1 \"%2\")").arg(text(a.name), monkey.detail()))));
